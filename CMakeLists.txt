@@ -1,0 +1,51 @@
+cmake_minimum_required(VERSION 3.25)
+project(Mien VERSION 0.1.0 DESCRIPTION "Facial expression editing in video" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Debug, Release or RelWithDebInfo" FORCE)
+endif()
+
+option(MIEN_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(MIEN_BUILD_BENCH "Build the benchmarks" ON)
+set(MIEN_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefined")
+set(MIEN_DATA_DIR "$ENV{HOME}/.cache/mien" CACHE PATH
+    "Cache folder prepared by scripts/fetch-data.sh (tests and benchmarks read footage there)")
+
+find_program(CCACHE_PROGRAM ccache)
+if(CCACHE_PROGRAM)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")
+endif()
+
+# Dependencies: Debian packages only (scripts/setup-deps.sh installs them). Imported
+# targets put their headers on the system include path, so -Werror applies to our code only.
+find_package(Eigen3 3.4 REQUIRED CONFIG)
+find_package(Ceres 2.1 REQUIRED CONFIG)
+find_package(OpenImageIO 2.4 REQUIRED CONFIG)
+find_package(OpenEXR 3.1 REQUIRED CONFIG)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc video optflow)
+find_package(nlohmann_json 3.11 REQUIRED CONFIG)
+find_package(dlib 19.24 REQUIRED CONFIG)
+
+# Compile flags every project target gets; third-party code is never held to them.
+add_library(mien_warnings INTERFACE)
+target_compile_options(mien_warnings INTERFACE -Wall -Wextra -Werror)
+if(MIEN_SANITIZE)
+  target_compile_options(mien_warnings INTERFACE -fsanitize=${MIEN_SANITIZE} -fno-omit-frame-pointer
+                                                 -fno-sanitize-recover=all)
+  target_link_options(mien_warnings INTERFACE -fsanitize=${MIEN_SANITIZE})
+endif()
+
+add_subdirectory(core)
+add_subdirectory(tools)
+
+if(MIEN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MIEN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,54 @@
+// One image in memory and its file I/O through OpenImageIO (EXR, and on input any format
+// OIIO reads). Pixels are float in memory whatever the file holds; the file's pixel type is
+// kept so that a half-float EXR written back is bit-identical.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace mien {
+
+// Pixel rectangle, y down from the top-left corner (OpenEXR's and OIIO's convention).
+struct Rect {
+  int x = 0;
+  int y = 0;
+  int width = 0;
+  int height = 0;
+  bool operator==(const Rect& other) const {
+    return x == other.x && y == other.y && width == other.width && height == other.height;
+  }
+};
+
+enum class PixelType { half, float32, uint8, uint16 };
+
+struct Image {
+  Rect data_window;                   // the pixels stored
+  Rect display_window;                // the frame they belong to; may differ from the data window
+  std::vector<std::string> channels;  // e.g. R, G, B, A
+  float pixel_aspect = 1.0f;
+  PixelType file_pixel_type = PixelType::float32;  // what the file held / what a write stores
+  std::vector<float> pixels;  // interleaved channels, rows top to bottom over the data window
+
+  int channel_count() const { return static_cast<int>(channels.size()); }
+  size_t value_count() const {
+    return static_cast<size_t>(data_window.width) * data_window.height * channels.size();
+  }
+  // Value of channel c at pixel (x, y), in data-window-relative coordinates.
+  float& at(int x, int y, int c) {
+    return pixels[(static_cast<size_t>(y) * data_window.width + x) * channels.size() + c];
+  }
+  float at(int x, int y, int c) const {
+    return pixels[(static_cast<size_t>(y) * data_window.width + x) * channels.size() + c];
+  }
+};
+
+// Reads the first subimage. Throws mien::Error naming the file when it cannot be opened,
+// is not an image, or is truncated.
+Image read_image(const std::string& path);
+
+// Writes atomically: to a temporary file in the same folder, then renamed over `path`, so
+// an interrupted or failed write never leaves a partial file and never damages an existing
+// one. EXR output uses ZIP compression.
+void write_image(const std::string& path, const Image& image);
+
+}  // namespace mien

@@ -1,0 +1,86 @@
+#include "mien/image.hpp"
+
+#include <OpenImageIO/imageio.h>
+
+#include "mien/atomic_file.hpp"
+#include "mien/error.hpp"
+
+namespace mien {
+namespace {
+
+PixelType pixel_type_of(const OIIO::TypeDesc& type) {
+  if (type == OIIO::TypeDesc::HALF) return PixelType::half;
+  if (type == OIIO::TypeDesc::UINT8) return PixelType::uint8;
+  if (type == OIIO::TypeDesc::UINT16) return PixelType::uint16;
+  return PixelType::float32;
+}
+
+OIIO::TypeDesc type_desc_of(PixelType type) {
+  switch (type) {
+    case PixelType::half:
+      return OIIO::TypeDesc::HALF;
+    case PixelType::uint8:
+      return OIIO::TypeDesc::UINT8;
+    case PixelType::uint16:
+      return OIIO::TypeDesc::UINT16;
+    case PixelType::float32:
+      break;
+  }
+  return OIIO::TypeDesc::FLOAT;
+}
+
+}  // namespace
+
+Image read_image(const std::string& path) {
+  const ErrorContext where{path, {}, {}};
+  auto input = OIIO::ImageInput::open(path);
+  if (!input) throw Error(where, "cannot read image: " + OIIO::geterror());
+
+  const OIIO::ImageSpec& spec = input->spec();
+  Image image;
+  image.data_window = {spec.x, spec.y, spec.width, spec.height};
+  image.display_window = {spec.full_x, spec.full_y, spec.full_width, spec.full_height};
+  image.channels = spec.channelnames;
+  image.pixel_aspect = spec.get_float_attribute("PixelAspectRatio", 1.0f);
+  image.file_pixel_type = pixel_type_of(spec.format);
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+    throw Error(where, "image has no pixels");
+
+  image.pixels.resize(image.value_count());
+  if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data()))
+    throw Error(where, "cannot read pixels (truncated or corrupt file?): " + input->geterror());
+  input->close();
+  return image;
+}
+
+void write_image(const std::string& path, const Image& image) {
+  const ErrorContext where{path, {}, {}};
+  if (image.pixels.size() != image.value_count())
+    throw Error(where, "pixel buffer holds " + std::to_string(image.pixels.size()) +
+                           " values, the data window and channels need " +
+                           std::to_string(image.value_count()));
+
+  AtomicFile file(path);
+  auto output = OIIO::ImageOutput::create(file.temporary_path());
+  if (!output) throw Error(where, "no image writer for this file name: " + OIIO::geterror());
+
+  OIIO::ImageSpec spec(image.data_window.width, image.data_window.height, image.channel_count(),
+                       type_desc_of(image.file_pixel_type));
+  spec.x = image.data_window.x;
+  spec.y = image.data_window.y;
+  spec.full_x = image.display_window.x;
+  spec.full_y = image.display_window.y;
+  spec.full_width = image.display_window.width;
+  spec.full_height = image.display_window.height;
+  spec.channelnames = image.channels;
+  spec.attribute("PixelAspectRatio", image.pixel_aspect);
+  spec.attribute("compression", "zip");
+
+  if (!output->open(file.temporary_path(), spec))
+    throw Error(where, "cannot open for writing: " + output->geterror());
+  if (!output->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data()) || !output->close())
+    throw Error(where, "write failed: " + output->geterror());
+  file.commit();
+}
+
+}  // namespace mien

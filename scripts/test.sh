@@ -1,0 +1,15 @@
+#!/usr/bin/env bash
+# The test command of the README: sets a fresh Debian 12 machine up (packages, data),
+# builds, and runs every test suite with ctest. CI runs exactly this (.ci/run).
+set -euo pipefail
+repo_root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+start=$SECONDS
+
+bash "$repo_root/scripts/setup-deps.sh"
+# The tests need the first 300 frames of the footage only; that keeps CI fast.
+bash "$repo_root/scripts/fetch-data.sh" --frames 1-300
+bash "$repo_root/scripts/build.sh"
+
+cd "${MIEN_BUILD_DIR:-$repo_root/build}"
+ctest --output-on-failure -j "${MIEN_JOBS:-$(nproc)}"
+echo "test.sh: setup, build and tests took $((SECONDS - start)) s"

@@ -1,0 +1,18 @@
+find_package(GTest 1.12 REQUIRED CONFIG)
+include(GoogleTest)
+
+# Where scripts/fetch-data.sh put the footage and model data; $MIEN_CACHE overrides at run time.
+set(MIEN_TEST_ENV "MIEN_CACHE_DEFAULT=${MIEN_DATA_DIR}")
+
+function(mien_test name)
+  add_executable(${name} ${name}.cpp test_support.cpp)
+  target_link_libraries(${name} PRIVATE mien_core mien_warnings GTest::gtest GTest::gtest_main ${ARGN})
+  gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}" DISCOVERY_TIMEOUT 60)
+endfunction()
+
+mien_test(image_test)
+
+# The data script refuses corrupted inputs (runs the real script against a doctored cache).
+add_test(NAME data_checksum_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/data_checksum_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(data_checksum_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}")

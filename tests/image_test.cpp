@@ -1,0 +1,130 @@
+// EXR frames of the real footage through OpenImageIO: what the data script produced, and
+// that a read -> write -> read cycle is lossless and atomic.
+#include "mien/image.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <fstream>
+#include <iterator>
+
+#include "mien/error.hpp"
+#include "test_support.hpp"
+
+namespace mien {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string file_bytes(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+bool bit_identical(const std::vector<float>& a, const std::vector<float>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+TEST(ImageTest, FranckFrameIsLinearHalfRgbaAtFullResolution) {
+  const Image frame = read_image(test::footage_frame("franck", 1).string());
+  EXPECT_EQ(frame.data_window, (Rect{0, 0, 360, 288}));
+  EXPECT_EQ(frame.display_window, (Rect{0, 0, 360, 288}));
+  EXPECT_EQ(frame.channels, (std::vector<std::string>{"R", "G", "B", "A"}));
+  EXPECT_EQ(frame.file_pixel_type, PixelType::half);
+  double sum_rgb = 0;
+  for (int y = 0; y < 288; ++y)
+    for (int x = 0; x < 360; ++x) {
+      ASSERT_EQ(frame.at(x, y, 3), 1.0f) << "alpha at " << x << "," << y;
+      for (int c = 0; c < 3; ++c) {
+        ASSERT_GE(frame.at(x, y, c), 0.0f);
+        ASSERT_LE(frame.at(x, y, c), 1.0f);
+        sum_rgb += frame.at(x, y, c);
+      }
+    }
+  // Linear, not sRGB-encoded: the sRGB curve maps a mid-grey code 0.5 to 0.214, so the mean
+  // of a linear frame sits well below the mean of its 8-bit source (about 0.4 for franck).
+  const double mean = sum_rgb / (360.0 * 288 * 3);
+  EXPECT_GT(mean, 0.05);
+  EXPECT_LT(mean, 0.35);
+}
+
+TEST(ImageTest, ExrRoundTripIsBitIdentical) {
+  test::TempDir dir;
+  const Image original = read_image(test::footage_frame("franck", 1).string());
+  write_image((dir / "copy.exr").string(), original);
+  const Image copy = read_image((dir / "copy.exr").string());
+  EXPECT_EQ(copy.data_window, original.data_window);
+  EXPECT_EQ(copy.display_window, original.display_window);
+  EXPECT_EQ(copy.channels, original.channels);
+  EXPECT_EQ(copy.file_pixel_type, PixelType::half);
+  EXPECT_FLOAT_EQ(copy.pixel_aspect, 1.0f);
+  EXPECT_TRUE(bit_identical(copy.pixels, original.pixels));
+}
+
+TEST(ImageTest, DataWindowOffsetAndPixelAspectSurviveRoundTrip) {
+  test::TempDir dir;
+  const Image frame = read_image(test::footage_frame("franck", 1).string());
+  Image crop;
+  crop.data_window = {100, 40, 120, 90};
+  crop.display_window = frame.display_window;
+  crop.channels = frame.channels;
+  crop.pixel_aspect = 2.0f;
+  crop.file_pixel_type = PixelType::float32;
+  crop.pixels.resize(crop.value_count());
+  for (int y = 0; y < 90; ++y)
+    for (int x = 0; x < 120; ++x)
+      for (int c = 0; c < 4; ++c) crop.at(x, y, c) = frame.at(100 + x, 40 + y, c);
+
+  write_image((dir / "crop.exr").string(), crop);
+  const Image back = read_image((dir / "crop.exr").string());
+  EXPECT_EQ(back.data_window, (Rect{100, 40, 120, 90}));
+  EXPECT_EQ(back.display_window, (Rect{0, 0, 360, 288}));
+  EXPECT_FLOAT_EQ(back.pixel_aspect, 2.0f);
+  EXPECT_EQ(back.file_pixel_type, PixelType::float32);
+  EXPECT_TRUE(bit_identical(back.pixels, crop.pixels));
+}
+
+TEST(ImageTest, FailedWriteLeavesExistingFileIntactAndNoTemporary) {
+  test::TempDir dir;
+  const fs::path target = dir / "frame.exr";
+  write_image(target.string(), read_image(test::footage_frame("franck", 1).string()));
+  const std::string before = file_bytes(target);
+
+  Image broken = read_image(target.string());
+  broken.pixels.resize(10);  // does not match the data window: the write must refuse
+  EXPECT_THROW(write_image(target.string(), broken), Error);
+
+  EXPECT_EQ(file_bytes(target), before);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1)
+      << "a temporary file was left behind";
+}
+
+TEST(ImageTest, TruncatedExrIsRefusedNamingTheFile) {
+  test::TempDir dir;
+  const std::string bytes = file_bytes(test::footage_frame("franck", 1));
+  const fs::path truncated = dir / "truncated.exr";
+  std::ofstream(truncated, std::ios::binary).write(bytes.data(), bytes.size() / 2);
+  try {
+    read_image(truncated.string());
+    FAIL() << "a truncated EXR was read without error";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.context().file, truncated.string());
+    EXPECT_NE(std::string(error.what()).find("truncated.exr"), std::string::npos);
+  }
+}
+
+TEST(ImageTest, MissingFileIsRefusedNamingTheFile) {
+  EXPECT_THROW(
+      {
+        try {
+          read_image("/nonexistent/shot.0001.exr");
+        } catch (const Error& error) {
+          EXPECT_EQ(error.context().file, "/nonexistent/shot.0001.exr");
+          throw;
+        }
+      },
+      Error);
+}
+
+}  // namespace
+}  // namespace mien

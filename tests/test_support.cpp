@@ -1,0 +1,35 @@
+#include "test_support.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <random>
+
+namespace mien::test {
+
+namespace fs = std::filesystem;
+
+fs::path data_cache() {
+  if (const char* cache = std::getenv("MIEN_CACHE"); cache && *cache) return cache;
+  if (const char* fallback = std::getenv("MIEN_CACHE_DEFAULT"); fallback && *fallback)
+    return fallback;
+  return fs::path(std::getenv("HOME")) / ".cache/mien";
+}
+
+fs::path footage_frame(const std::string& clip, int frame) {
+  char name[256];
+  std::snprintf(name, sizeof name, "%s.%04d.exr", clip.c_str(), frame);
+  return data_cache() / "footage" / clip / name;
+}
+
+TempDir::TempDir() {
+  std::random_device seed;
+  path_ = fs::temp_directory_path() / ("mien-test-" + std::to_string(seed()));
+  fs::create_directories(path_);
+}
+
+TempDir::~TempDir() {
+  std::error_code ignored;
+  fs::remove_all(path_, ignored);
+}
+
+}  // namespace mien::test

@@ -1,0 +1,29 @@
+// Helpers shared by the test suites: a scratch folder and the paths of the prepared data.
+#pragma once
+
+#include <filesystem>
+#include <string>
+
+namespace mien::test {
+
+// The cache folder scripts/fetch-data.sh filled: $MIEN_CACHE, else the build's default.
+std::filesystem::path data_cache();
+
+// Path of frame `frame` of a footage clip ("franck" or "cap12_edit"), e.g. franck.0001.exr.
+std::filesystem::path footage_frame(const std::string& clip, int frame);
+
+// A fresh empty folder, removed with everything in it when the object goes.
+class TempDir {
+ public:
+  TempDir();
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  std::filesystem::path operator/(const std::string& name) const { return path_ / name; }
+
+ private:
+  std::filesystem::path path_;
+};
+
+}  // namespace mien::test

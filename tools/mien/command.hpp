@@ -1,0 +1,19 @@
+// A `mien` subcommand: one per pipeline stage (track, fit, retime, flow, blend, ...).
+// Each lives in a file of its own and only parses arguments, reports progress and calls core/.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace mien::cli {
+
+struct Command {
+  const char* name;                                  // what the user types: `mien <name> ...`
+  const char* summary;                               // one line for `mien help`
+  int (*run)(const std::vector<std::string>& args);  // args after the name; returns exit code
+};
+
+// Every subcommand, in the order `mien help` lists them.
+const std::vector<Command>& commands();
+
+}  // namespace mien::cli

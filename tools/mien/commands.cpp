@@ -1,0 +1,22 @@
+#include <iostream>
+
+#include "command.hpp"
+
+namespace mien::cli {
+namespace {
+
+int run_version(const std::vector<std::string>&) {
+  std::cout << "mien " << MIEN_VERSION << "\n";
+  return 0;
+}
+
+}  // namespace
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> table = {
+      {"version", "print the version", run_version},
+  };
+  return table;
+}
+
+}  // namespace mien::cli
