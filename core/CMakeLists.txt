@@ -1,12 +1,24 @@
 # libmien: all of the mathematics and I/O. Never includes an OFX header.
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
+
 add_library(mien_core
   src/atomic_file.cpp
+  src/deformation_transfer.cpp
   src/error.cpp
+  src/face_model.cpp
+  src/hosvd.cpp
+  src/ict_facekit.cpp
   src/image.cpp
+  src/model_builder.cpp
+  src/mesh_render.cpp
+  src/model_file.cpp
+  src/obj.cpp
+  src/rasterizer.cpp
 )
 add_library(mien::core ALIAS mien_core)
 target_include_directories(mien_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mien_core
   PUBLIC Eigen3::Eigen
-  PRIVATE mien_warnings OpenImageIO::OpenImageIO)
+  PRIVATE mien_warnings OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json ZLIB::ZLIB Threads::Threads)
 set_target_properties(mien_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -14,6 +14,7 @@ start=$SECONDS
 bash "$repo_root/scripts/setup-deps.sh"
 bash "$repo_root/scripts/fetch-data.sh" --frames "$frames"
 bash "$repo_root/scripts/build.sh"
+bash "$repo_root/scripts/build-model.sh"
 
 cache=${MIEN_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/mien}
 mien="${MIEN_BUILD_DIR:-$repo_root/build}/tools/mien"
@@ -38,6 +39,7 @@ rm -f "$out"/.before.*.png
 echo
 echo "franck_smile: report ($((SECONDS - start)) s)"
 echo "  source:      $source_frames, frames $frames (360x288, linear half-float RGBA)"
+echo "  model:       $cache/models/default.mienmodel ($("$mien" model info "$cache/models/default.mienmodel" | awk '/^modes/ {print $3,$4,$5,$6,$7,$8,$9}'))"
 echo "  preview:     $out/before.mp4 (source, sRGB)"
 echo "  stages run:  ${built[*]:-none}"
 if ((${#missing[@]})); then

@@ -9,6 +9,7 @@ bash "$repo_root/scripts/setup-deps.sh"
 # The tests need the first 300 frames of the footage only; that keeps CI fast.
 bash "$repo_root/scripts/fetch-data.sh" --frames 1-300
 bash "$repo_root/scripts/build.sh"
+bash "$repo_root/scripts/build-model.sh"
 
 cd "${MIEN_BUILD_DIR:-$repo_root/build}"
 ctest --output-on-failure -j "${MIEN_JOBS:-$(nproc)}"

@@ -6,11 +6,12 @@ set(MIEN_TEST_ENV "MIEN_CACHE_DEFAULT=${MIEN_DATA_DIR}")
 
 function(mien_test name)
   add_executable(${name} ${name}.cpp test_support.cpp)
-  target_link_libraries(${name} PRIVATE mien_core mien_warnings GTest::gtest GTest::gtest_main ${ARGN})
+  target_link_libraries(${name} PRIVATE mien_core mien_warnings GTest::gtest GTest::gmock GTest::gtest_main ${ARGN})
   gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
 mien_test(image_test)
+mien_test(model_test nlohmann_json::nlohmann_json)
 
 # The data script refuses corrupted inputs (runs the real script against a doctored cache).
 add_test(NAME data_checksum_test

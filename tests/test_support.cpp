@@ -21,6 +21,12 @@ fs::path footage_frame(const std::string& clip, int frame) {
   return data_cache() / "footage" / clip / name;
 }
 
+fs::path facekit_dir() { return data_cache() / "ict-facekit" / "FaceXModel"; }
+
+fs::path model_path(const std::string& name) {
+  return data_cache() / "models" / (name + ".mienmodel");
+}
+
 TempDir::TempDir() {
   std::random_device seed;
   path_ = fs::temp_directory_path() / ("mien-test-" + std::to_string(seed()));

@@ -12,6 +12,12 @@ std::filesystem::path data_cache();
 // Path of frame `frame` of a footage clip ("franck" or "cap12_edit"), e.g. franck.0001.exr.
 std::filesystem::path footage_frame(const std::string& clip, int frame);
 
+// The ICT-FaceKit FaceXModel folder of the cache.
+std::filesystem::path facekit_dir();
+
+// A model file scripts/build-model.sh wrote: "default" (bilinear) or "additive".
+std::filesystem::path model_path(const std::string& name);
+
 // A fresh empty folder, removed with everything in it when the object goes.
 class TempDir {
  public:

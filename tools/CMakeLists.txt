@@ -1,3 +1,8 @@
-add_executable(mien mien/main.cpp mien/commands.cpp)
+add_executable(mien
+  mien/arguments.cpp
+  mien/commands.cpp
+  mien/main.cpp
+  mien/model_command.cpp
+)
 target_compile_definitions(mien PRIVATE MIEN_VERSION="${PROJECT_VERSION}")
-target_link_libraries(mien PRIVATE mien_core mien_warnings)
+target_link_libraries(mien PRIVATE mien_core mien_warnings nlohmann_json::nlohmann_json)

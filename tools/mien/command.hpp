@@ -13,6 +13,8 @@ struct Command {
   int (*run)(const std::vector<std::string>& args);  // args after the name; returns exit code
 };
 
+Command model_command();
+
 // Every subcommand, in the order `mien help` lists them.
 const std::vector<Command>& commands();
 

@@ -1,0 +1,66 @@
+// Builds the face models of face_model.hpp from the ICT-FaceKit data.
+//
+// Bilinear (the default): draw identities from ICT's identity PCA (the mean identity first,
+// then weights ~ N(0, 1) with a fixed seed), transfer the 53 ICT expressions onto each by
+// deformation transfer, stack the 3N × (1 + 53) × I_train tensor (neutral first), centre it
+// on its mean shape s̄ and truncate it by HOSVD to E × I modes. The coefficients are scaled
+// so that the training expressions and identities have unit mean square: β_k = √54 U_e(k,:),
+// γ_i = √I_train U_i(i,:), V = core / (√54 √I_train), so the unit-Gaussian priors of the
+// paper's Eq. 4-5 sit on the training data's spread.
+//
+// Additive: ICT's own linear model embedded exactly (see face_model.hpp).
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "mien/face_model.hpp"
+#include "mien/ict_facekit.hpp"
+
+namespace mien {
+
+struct ModelBuildOptions {
+  int training_identities = 50;  // the mean identity plus 49 drawn from ICT's identity PCA
+  int expression_modes = 40;     // E kept of 54
+  int identity_modes = 14;       // I kept of training_identities
+  uint32_t seed = 2012;          // for the identity draws
+  int held_out_identities = 8;   // drawn with another seed, for the reported generalisation error
+};
+
+struct ModelBuildReport {
+  Eigen::VectorXd expression_energy;  // fraction of the centred tensor's energy per mode
+  Eigen::VectorXd identity_energy;
+  double kept_expression_energy = 0;  // sum of the kept modes' fractions
+  double kept_identity_energy = 0;
+  double training_rms_mm = 0;  // RMS over vertices of the truncation error, training tensor
+  double held_out_rms_mm = 0;  // the same for held-out identities (γ fitted, β of the table)
+  double transfer_self_error_mm = 0;  // max vertex error of transferring onto ICT's own neutral
+  // The 53 expressions on the mean identity (ICT's own neutral, training identity 0): RMS
+  // over vertices and expressions of the model's expression delta (named β minus neutral β)
+  // against ICT's delta, in mm and relative to the RMS of ICT's deltas.
+  double expression_delta_rms_mm = 0;
+  double expression_delta_relative = 0;
+};
+
+// ICT identity weights: row 0 zero (the mean identity), then rows ~ N(0, 1), reproducible.
+Eigen::MatrixXd sample_identity_weights(int count, int modes, uint32_t seed);
+
+// The neutral and the 53 expressions of the identity with ICT weights w, made by deformation
+// transfer from ICT's generic neutral: 54 shapes, 3 × N each.
+std::vector<Eigen::Matrix3Xd> transfer_expressions(const IctFaceKit& kit,
+                                                   const Eigen::VectorXd& identity_weights);
+
+FaceModel build_bilinear_model(const IctFaceKit& kit, const ModelBuildOptions& options,
+                               ModelBuildReport* report = nullptr);
+
+// The exact additive embedding with the first `identity_modes` ICT identity modes.
+FaceModel build_additive_model(const IctFaceKit& kit, int identity_modes);
+
+// RMS over vertices (mm) of the best reconstruction of one identity's 54 shapes (neutral
+// and the named expressions, in the model's order): γ fitted by least squares, β taken
+// from the model's neutral and named-expression table.
+double reconstruction_rms_mm(const FaceModel& model, const std::vector<Eigen::Matrix3Xd>& shapes);
+
+}  // namespace mien

@@ -1,0 +1,37 @@
+#!/usr/bin/env bash
+# Builds the face models from the prepared ICT-FaceKit into $MIEN_CACHE/models/:
+#   default.mienmodel   the bilinear model (HOSVD of transferred expressions), used by default
+#   additive.mienmodel  the exact additive embedding of ICT's linear model (a check)
+# Each is rebuilt only when its inputs change: the ICT-FaceKit manifest, the builder's
+# source files, or the build options (recorded in a stamp beside the model).
+# Needs the `mien` binary (scripts/build.sh) and the data (scripts/fetch-data.sh).
+set -euo pipefail
+repo_root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cache=${MIEN_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/mien}
+mien="${MIEN_BUILD_DIR:-$repo_root/build}/tools/mien"
+facekit="$cache/ict-facekit/FaceXModel"
+models="$cache/models"
+mkdir -p "$models"
+[[ -x "$mien" ]] || { echo "build-model: error: $mien not built (run scripts/build.sh)" >&2; exit 1; }
+[[ -f "$facekit/.verified" ]] || { echo "build-model: error: no verified ICT-FaceKit in $facekit (run scripts/fetch-data.sh)" >&2; exit 1; }
+
+builder_sources=(core/src/model_builder.cpp core/src/deformation_transfer.cpp core/src/hosvd.cpp
+  core/src/ict_facekit.cpp core/src/obj.cpp core/src/model_file.cpp core/src/face_model.cpp
+  core/include/mien/model_builder.hpp tools/mien/model_command.cpp)
+
+build_model() { # name, then the options of `mien model build`
+  local name=$1; shift
+  local file="$models/$name.mienmodel" stamp="$models/$name.stamp" inputs
+  inputs=$( (cat "$repo_root/data/FaceXModel.sha256"; (cd "$repo_root" && cat "${builder_sources[@]}"); echo "$*") |
+    sha256sum | cut -d' ' -f1)
+  if [[ -f "$file" && -f "$stamp" && "$(cat "$stamp")" == "$inputs" ]]; then
+    echo "build-model: $name model up to date: $file"
+    return
+  fi
+  echo "build-model: building the $name model ($*)"
+  "$mien" model build --facekit "$facekit" -o "$file" "$@"
+  echo "$inputs" >"$stamp"
+}
+
+build_model default --layout bilinear
+build_model additive --layout additive --identity-modes 100

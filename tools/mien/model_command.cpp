@@ -1,0 +1,206 @@
+// `mien model build | info | obj`: builds the face model file from ICT-FaceKit, describes a
+// model file, and exports a shape of any identity and expression mix as OBJ.
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+
+#include "arguments.hpp"
+#include "command.hpp"
+#include "mien/error.hpp"
+#include "mien/ict_facekit.hpp"
+#include "mien/image.hpp"
+#include "mien/mesh_render.hpp"
+#include "mien/model_builder.hpp"
+#include "mien/model_file.hpp"
+#include "mien/obj.hpp"
+
+namespace mien::cli {
+namespace {
+
+const char* kUsage =
+    "usage: mien model build --facekit DIR -o MODEL [--layout bilinear|additive] [--region "
+    "full|narrow]\n"
+    "                        [--training-identities 50] [--expression-modes 40] [--identity-modes "
+    "14]\n"
+    "                        [--seed 2012] [--held-out 8]\n"
+    "       mien model info MODEL\n"
+    "       mien model obj MODEL -o FILE.obj [--identity mean|N] [--expression NAME=WEIGHT ...]\n"
+    "       mien model render MODEL -o FILE.png [--identity mean|N] [--expression NAME=WEIGHT "
+    "...]\n"
+    "                         [--width 320] [--height 400] [--yaw DEGREES]\n";
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+std::string percent_list(const nlohmann::json& fractions, int count) {
+  std::string text;
+  char item[32];
+  for (int k = 0; k < count && k < static_cast<int>(fractions.size()); ++k) {
+    std::snprintf(item, sizeof item, "%s%.2f", k ? " " : "", 100.0 * fractions[k].get<double>());
+    text += item;
+  }
+  return text;
+}
+
+int build(const std::vector<std::string>& args) {
+  const Arguments a(args, {"facekit", "out", "layout", "region", "training-identities",
+                           "expression-modes", "identity-modes", "seed", "held-out"});
+  const std::string layout = a.get("layout", "bilinear");
+  const std::string region_text = a.get("region", "full");
+  if (region_text != "full" && region_text != "narrow")
+    throw Error({{}, {}, "--region"}, "must be full or narrow");
+  const FaceRegion region = region_text == "full" ? FaceRegion::full : FaceRegion::narrow;
+  const auto start = std::chrono::steady_clock::now();
+
+  FaceModel model;
+  if (layout == "additive") {
+    const int modes = a.get_int("identity-modes", 100);
+    const IctFaceKit kit = read_ict_facekit(a.require("facekit"), region, modes);
+    std::cerr << "read ICT-FaceKit (" << kit.neutral.cols() << " vertices) in "
+              << seconds_since(start) << " s\n";
+    model = build_additive_model(kit, modes);
+  } else if (layout == "bilinear") {
+    ModelBuildOptions options;
+    options.training_identities = a.get_int("training-identities", options.training_identities);
+    options.expression_modes = a.get_int("expression-modes", options.expression_modes);
+    options.identity_modes = a.get_int("identity-modes", options.identity_modes);
+    options.seed = static_cast<uint32_t>(a.get_int("seed", static_cast<int>(options.seed)));
+    options.held_out_identities = a.get_int("held-out", options.held_out_identities);
+    const IctFaceKit kit = read_ict_facekit(a.require("facekit"), region);
+    std::cerr << "read ICT-FaceKit (" << kit.neutral.cols() << " vertices) in "
+              << seconds_since(start) << " s\n";
+    ModelBuildReport report;
+    model = build_bilinear_model(kit, options, &report);
+    std::printf("expression modes kept %d of 54: %.4f%% of the energy\n", options.expression_modes,
+                100 * report.kept_expression_energy);
+    std::printf("identity modes kept %d of %d: %.4f%% of the energy\n", options.identity_modes,
+                options.training_identities, 100 * report.kept_identity_energy);
+    std::printf("reconstruction RMS over vertices: training %.4f mm, held-out identities %.4f mm\n",
+                report.training_rms_mm, report.held_out_rms_mm);
+    std::printf(
+        "expressions on the mean identity: delta RMS error %.4f mm (%.2f%% of ICT's deltas)\n",
+        report.expression_delta_rms_mm, 100 * report.expression_delta_relative);
+    std::printf("deformation transfer onto ICT's own neutral: max vertex error %.2e mm\n",
+                report.transfer_self_error_mm);
+  } else {
+    throw Error({{}, {}, "--layout"}, "must be bilinear or additive");
+  }
+  const std::string out = a.require("out");
+  write_face_model(out, model);
+  std::printf("wrote %s (%s, N=%d, E=%d, I=%d) in %.1f s\n", out.c_str(), layout.c_str(),
+              model.vertex_count(), model.expression_modes(), model.identity_modes(),
+              seconds_since(start));
+  return 0;
+}
+
+int info(const std::vector<std::string>& args) {
+  const Arguments a(args, {});
+  if (a.positional().size() != 1) throw Error({{}, {}, "model"}, "give one model file");
+  const auto start = std::chrono::steady_clock::now();
+  const FaceModel model = read_face_model(a.positional()[0]);
+  const double load_seconds = seconds_since(start);
+  const auto meta = nlohmann::json::parse(model.metadata_json());
+  std::printf("model        %s\n", a.positional()[0].c_str());
+  std::printf("name         %s (%s layout)\n", meta.value("name", "?").c_str(),
+              meta.value("layout", "?").c_str());
+  std::printf("checksum     crc32 %08x\n", model.checksum());
+  std::printf("units        %s\n", meta.value("units", "cm").c_str());
+  std::printf("vertices     %d (3N = %d rows), %d triangles\n", model.vertex_count(),
+              3 * model.vertex_count(), static_cast<int>(model.triangles().cols()));
+  std::printf("modes        E = %d expression, I = %d identity\n", model.expression_modes(),
+              model.identity_modes());
+  std::printf("expressions  %zu named (%s, ...)\n", model.expression_names().size(),
+              model.expression_names().empty() ? "" : model.expression_names().front().c_str());
+  std::printf("identities   %d training\n", model.training_identity_count());
+  std::printf(
+      "landmarks    %zu (iBUG-68), 66-point map available; contour chains %zu right, %zu left\n",
+      model.landmarks_ibug68().size(), model.contour_right().size(), model.contour_left().size());
+  if (meta.contains("expression_energy")) {
+    std::printf("energy %%     expression modes: %s\n",
+                percent_list(meta["expression_energy"], model.expression_modes()).c_str());
+    std::printf("energy %%     identity modes:   %s\n",
+                percent_list(meta["identity_energy"], model.identity_modes()).c_str());
+    std::printf("kept         %.4f%% expression, %.4f%% identity energy\n",
+                100 * meta["kept_expression_energy"].get<double>(),
+                100 * meta["kept_identity_energy"].get<double>());
+    std::printf("error        training %.4f mm RMS, held-out identities %.4f mm RMS\n",
+                meta["training_rms_mm"].get<double>(), meta["held_out_rms_mm"].get<double>());
+    std::printf(
+        "expressions  delta RMS error on the mean identity %.4f mm (%.2f%% of ICT's deltas)\n",
+        meta.value("expression_delta_rms_mm", 0.0),
+        100 * meta.value("expression_delta_relative", 0.0));
+  }
+  std::printf("loaded in    %.3f s\n", load_seconds);
+  return 0;
+}
+
+// "NAME=WEIGHT" pairs of --expression.
+std::vector<std::pair<std::string, double>> expression_weights(const Arguments& a) {
+  std::vector<std::pair<std::string, double>> weights;
+  for (const std::string& item : a.all("expression")) {
+    const size_t equals = item.find('=');
+    if (equals == std::string::npos)
+      throw Error({{}, {}, "--expression"}, "'" + item + "' is not NAME=WEIGHT");
+    char* end = nullptr;
+    const double weight = std::strtod(item.c_str() + equals + 1, &end);
+    if (*end != '\0')
+      throw Error({{}, {}, "--expression"}, "'" + item + "': the weight is not a number");
+    weights.emplace_back(item.substr(0, equals), weight);
+  }
+  return weights;
+}
+
+// The shape that --identity and --expression describe.
+Eigen::Matrix3Xd chosen_shape(const FaceModel& model, const Arguments& a) {
+  const Eigen::VectorXd gamma = a.get("identity", "mean") == "mean"
+                                    ? model.mean_identity()
+                                    : model.training_identity(a.get_int("identity", 0));
+  return model.shape(model.mix_expressions(expression_weights(a)), gamma);
+}
+
+int obj(const std::vector<std::string>& args) {
+  const Arguments a(args, {"out", "identity", "expression"});
+  if (a.positional().size() != 1) throw Error({{}, {}, "model"}, "give one model file");
+  const FaceModel model = read_face_model(a.positional()[0]);
+  const Eigen::Matrix3Xd shape = chosen_shape(model, a);
+  write_obj(a.require("out"), shape, model.triangles(), model.vertex_normals(shape));
+  return 0;
+}
+
+int render(const std::vector<std::string>& args) {
+  const Arguments a(args, {"out", "identity", "expression", "width", "height", "yaw"});
+  if (a.positional().size() != 1) throw Error({{}, {}, "model"}, "give one model file");
+  const FaceModel model = read_face_model(a.positional()[0]);
+  const Eigen::Matrix3Xd shape = chosen_shape(model, a);
+  // Framed on the mean neutral face, so that pictures of one model share one scale.
+  MeshView view = frame_mesh(model.shape(model.neutral_expression(), model.mean_identity()),
+                             a.get_int("width", 320), a.get_int("height", 400));
+  view.yaw_degrees = a.get_double("yaw", 0);
+  write_image(a.require("out"),
+              render_mesh(shape, model.triangles(), model.vertex_normals(shape), view));
+  return 0;
+}
+
+int run_model(const std::vector<std::string>& args) {
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    std::cout << kUsage;
+    return args.empty() ? 2 : 0;
+  }
+  const std::vector<std::string> rest(args.begin() + 1, args.end());
+  if (args[0] == "build") return build(rest);
+  if (args[0] == "info") return info(rest);
+  if (args[0] == "obj") return obj(rest);
+  if (args[0] == "render") return render(rest);
+  throw Error({{}, {}, "model"}, "unknown subcommand '" + args[0] + "'\n" + kUsage);
+}
+
+}  // namespace
+
+Command model_command() {
+  return {"model", "build, describe and export the face model", run_model};
+}
+
+}  // namespace mien::cli
