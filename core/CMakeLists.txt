@@ -4,21 +4,27 @@ find_package(Threads REQUIRED)
 
 add_library(mien_core
   src/atomic_file.cpp
+  src/checksum.cpp
   src/deformation_transfer.cpp
   src/error.cpp
   src/face_model.cpp
+  src/fit_sidecar.cpp
+  src/frame_sequence.cpp
   src/hosvd.cpp
   src/ict_facekit.cpp
   src/image.cpp
+  src/landmark_pts.cpp
+  src/landmark_track.cpp
   src/model_builder.cpp
   src/mesh_render.cpp
   src/model_file.cpp
   src/obj.cpp
   src/rasterizer.cpp
+  src/retime_sidecar.cpp
 )
 add_library(mien::core ALIAS mien_core)
 target_include_directories(mien_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mien_core
-  PUBLIC Eigen3::Eigen
-  PRIVATE mien_warnings OpenImageIO::OpenImageIO nlohmann_json::nlohmann_json ZLIB::ZLIB Threads::Threads)
+  PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+  PRIVATE mien_warnings OpenImageIO::OpenImageIO ZLIB::ZLIB Threads::Threads)
 set_target_properties(mien_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -10,7 +10,11 @@ function(mien_test name)
   gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 endfunction()
 
+mien_test(atomic_file_test)
+mien_test(frame_sequence_test)
 mien_test(image_test)
+mien_test(landmark_track_test)
+mien_test(sidecar_test)
 mien_test(model_test nlohmann_json::nlohmann_json)
 
 # The data script refuses corrupted inputs (runs the real script against a doctored cache).

@@ -1,8 +1,10 @@
 add_executable(mien
   mien/arguments.cpp
   mien/commands.cpp
+  mien/landmarks_command.cpp
   mien/main.cpp
   mien/model_command.cpp
+  mien/seq_command.cpp
 )
 target_compile_definitions(mien PRIVATE MIEN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mien PRIVATE mien_core mien_warnings nlohmann_json::nlohmann_json)

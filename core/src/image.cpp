@@ -29,22 +29,56 @@ OIIO::TypeDesc type_desc_of(PixelType type) {
   return OIIO::TypeDesc::FLOAT;
 }
 
+ImageHeader header_of(const OIIO::ImageInput& input) {
+  const OIIO::ImageSpec& spec = input.spec();
+  ImageHeader header;
+  header.data_window = {spec.x, spec.y, spec.width, spec.height};
+  header.display_window = {spec.full_x, spec.full_y, spec.full_width, spec.full_height};
+  header.channels = spec.channelnames;
+  header.pixel_aspect = spec.get_float_attribute("PixelAspectRatio", 1.0f);
+  header.pixel_type = pixel_type_of(spec.format);
+  header.format = input.format_name();
+  return header;
+}
+
+std::unique_ptr<OIIO::ImageInput> open_image(const std::string& path) {
+  auto input = OIIO::ImageInput::open(path);
+  if (!input) throw Error({path, {}, {}}, "cannot read image: " + OIIO::geterror());
+  const OIIO::ImageSpec& spec = input->spec();
+  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
+    throw Error({path, {}, {}}, "image has no pixels");
+  return input;
+}
+
 }  // namespace
+
+const char* pixel_type_name(PixelType type) {
+  switch (type) {
+    case PixelType::half:
+      return "half";
+    case PixelType::uint8:
+      return "uint8";
+    case PixelType::uint16:
+      return "uint16";
+    case PixelType::float32:
+      break;
+  }
+  return "float";
+}
+
+ImageHeader read_image_header(const std::string& path) { return header_of(*open_image(path)); }
 
 Image read_image(const std::string& path) {
   const ErrorContext where{path, {}, {}};
-  auto input = OIIO::ImageInput::open(path);
-  if (!input) throw Error(where, "cannot read image: " + OIIO::geterror());
-
+  auto input = open_image(path);
   const OIIO::ImageSpec& spec = input->spec();
+  const ImageHeader header = header_of(*input);
   Image image;
-  image.data_window = {spec.x, spec.y, spec.width, spec.height};
-  image.display_window = {spec.full_x, spec.full_y, spec.full_width, spec.full_height};
-  image.channels = spec.channelnames;
-  image.pixel_aspect = spec.get_float_attribute("PixelAspectRatio", 1.0f);
-  image.file_pixel_type = pixel_type_of(spec.format);
-  if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0)
-    throw Error(where, "image has no pixels");
+  image.data_window = header.data_window;
+  image.display_window = header.display_window;
+  image.channels = header.channels;
+  image.pixel_aspect = header.pixel_aspect;
+  image.file_pixel_type = header.pixel_type;
 
   image.pixels.resize(image.value_count());
   if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data()))

@@ -1,12 +1,12 @@
 #include "mien/model_file.hpp"
 
-#include <zlib.h>
 #include <nlohmann/json.hpp>
 
 #include <cstring>
 #include <fstream>
 
 #include "mien/atomic_file.hpp"
+#include "mien/checksum.hpp"
 #include "mien/error.hpp"
 
 namespace mien {
@@ -159,8 +159,7 @@ void write_face_model(const std::string& path, const FaceModel& model) {
   std::string& buffer = w.buffer();
   Header* header = reinterpret_cast<Header*>(buffer.data());
   header->payload_bytes = buffer.size() - sizeof(Header);
-  header->payload_crc32 = static_cast<uint32_t>(crc32_z(
-      0, reinterpret_cast<const Bytef*>(buffer.data() + sizeof(Header)), header->payload_bytes));
+  header->payload_crc32 = crc32_of(buffer.data() + sizeof(Header), header->payload_bytes);
   write_file_atomic(path, buffer);
 }
 
@@ -200,8 +199,7 @@ FaceModel read_face_model(const std::string& path) {
     throw Error({path, {}, "header"},
                 "sizes do not add up: they need " + std::to_string(expected_payload(h)) +
                     " payload bytes, the file holds " + std::to_string(payload));
-  const uint32_t crc = static_cast<uint32_t>(
-      crc32_z(0, reinterpret_cast<const Bytef*>(buffer.data() + sizeof h), payload));
+  const uint32_t crc = crc32_of(buffer.data() + sizeof h, payload);
   if (crc != h.payload_crc32)
     throw Error({path, {}, "payload_crc32"}, "checksum mismatch: the file is corrupted");
 

@@ -14,6 +14,8 @@ struct Command {
 };
 
 Command model_command();
+Command seq_command();
+Command landmarks_command();
 
 // Every subcommand, in the order `mien help` lists them.
 const std::vector<Command>& commands();

@@ -15,6 +15,8 @@ int run_version(const std::vector<std::string>&) {
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"version", "print the version", run_version},
+      seq_command(),
+      landmarks_command(),
       model_command(),
   };
   return table;

@@ -42,6 +42,25 @@ struct Image {
   }
 };
 
+// What a file's header says, without its pixels.
+struct ImageHeader {
+  Rect data_window;
+  Rect display_window;
+  std::vector<std::string> channels;
+  PixelType pixel_type = PixelType::float32;
+  float pixel_aspect = 1.0f;
+  std::string format;  // OIIO's format name: "openexr", "png", ...
+  // Same frame layout: windows, channels, pixel type and aspect (the format may differ).
+  bool same_layout(const ImageHeader& other) const {
+    return data_window == other.data_window && display_window == other.display_window &&
+           channels == other.channels && pixel_type == other.pixel_type &&
+           pixel_aspect == other.pixel_aspect;
+  }
+};
+
+// Reads the header of the first subimage only. Throws mien::Error naming the file.
+ImageHeader read_image_header(const std::string& path);
+
 // Reads the first subimage. Throws mien::Error naming the file when it cannot be opened,
 // is not an image, or is truncated.
 Image read_image(const std::string& path);
@@ -50,5 +69,8 @@ Image read_image(const std::string& path);
 // an interrupted or failed write never leaves a partial file and never damages an existing
 // one. EXR output uses ZIP compression.
 void write_image(const std::string& path, const Image& image);
+
+// "half", "float", "uint8", "uint16".
+const char* pixel_type_name(PixelType type);
 
 }  // namespace mien

@@ -1,0 +1,74 @@
+// The fit sidecar (JSON, schema "mien.fit", version 1; docs/formats.md): what the joint
+// fit (Algorithm 1) found for a shot — one identity γ, per frame the expression β_t and
+// the weak-perspective pose — with what it was made from and how the energy went down.
+#pragma once
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "mien/face_model.hpp"
+
+namespace mien {
+
+// Weak-perspective pose of §3.1.1: the rotation R = Rz(roll) Ry(yaw) Rx(pitch), the first
+// two rows scaled by `scale` (pixels per cm), plus a translation in image coordinates.
+struct Pose {
+  double pitch_degrees = 0;
+  double yaw_degrees = 0;
+  double roll_degrees = 0;
+  double scale = 1;
+  Eigen::Vector2d translation = Eigen::Vector2d::Zero();
+};
+
+struct FitFrame {
+  int frame = 0;
+  Eigen::VectorXd beta;  // E expression coefficients
+  Pose pose;
+  double residual_px = 0;          // RMS reprojection error of the frame's weighted landmarks
+  bool pose_interpolated = false;  // no landmarks in this frame: the pose comes from its neighbours
+};
+
+// The energies of Eq. 3-7 after one step of one iteration.
+struct EnergyRecord {
+  int iteration = 0;
+  std::string step;  // "pose", "contour", "identity", "expression", ...
+  double total = 0;
+  double fitting = 0;           // E_f
+  double identity_prior = 0;    // λγ E_γ
+  double expression_prior = 0;  // λβ E_β
+  double temporal = 0;          // E_e
+};
+
+struct FitSidecar {
+  std::string model_name;
+  uint32_t model_checksum = 0;
+  int expression_modes = 0;
+  int identity_modes = 0;
+  std::string landmarks_file;       // as given to the fitter
+  uint32_t landmarks_checksum = 0;  // CRC-32 of that file's bytes
+  int first_frame = 0;
+  int last_frame = 0;
+  int image_width = 0;
+  int image_height = 0;
+  nlohmann::json options =
+      nlohmann::json::object();  // the fit's options (λ's, weights, iterations)
+  Eigen::VectorXd gamma;
+  std::vector<FitFrame> frames;  // one per frame of [first_frame, last_frame], ascending
+  std::vector<EnergyRecord> energies;
+  std::string stop_reason;
+};
+
+// Throw mien::Error naming the file, the frame and the field: wrong schema or version,
+// missing field, non-finite number, coefficient counts that differ from the declared
+// modes, frames missing, repeated or outside [first_frame, last_frame].
+FitSidecar read_fit_sidecar(const std::string& path);
+void write_fit_sidecar(const std::string& path, const FitSidecar& fit);  // atomic
+
+// Refuses a sidecar made with another model than `model` (checksum or sizes differ).
+void check_fit_matches_model(const FitSidecar& fit, const FaceModel& model,
+                             const std::string& path);
+
+}  // namespace mien

@@ -1,0 +1,56 @@
+// A landmark track: per frame, the 68 (iBUG) or 66 (the paper's) facial points of one face
+// in image coordinates (image_coordinates.hpp), with optional per-point confidences.
+// Frames may be missing; a frame whose face was lost has no points.
+//
+// Stored as one JSON file (schema "mien.landmarks", version 1; docs/formats.md) or as
+// per-frame iBUG .pts files named by a frame pattern (shot.####.pts).
+#pragma once
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mien/frame_sequence.hpp"
+
+namespace mien {
+
+enum class TrackState { detected, tracked, lost };
+const char* track_state_name(TrackState state);
+
+struct LandmarkFrame {
+  int frame = 0;
+  Eigen::Matrix2Xd points;                    // 2 × point_count, or 2 × 0 when the face was lost
+  std::optional<Eigen::VectorXd> confidence;  // per point in [0, 1]; absent: not given
+  std::optional<double> face_confidence;      // the detector's or tracker's score for the face
+  std::optional<TrackState> state;            // how the tracker got the points
+};
+
+struct LandmarkTrack {
+  int point_count = 68;  // 68 or 66
+  int image_width = 0;   // of the full-resolution frame the coordinates refer to
+  int image_height = 0;
+  std::string source;                 // free text: tracker and model, or "pts" for imported files
+  std::vector<LandmarkFrame> frames;  // ascending frame numbers, no repeats
+
+  // The record of a frame, or nullptr when the track has none.
+  const LandmarkFrame* find(int frame) const;
+};
+
+// Throw mien::Error naming the file, the frame and the field on any fault: wrong schema
+// or version, missing field, non-finite number, wrong point count, repeated or unordered
+// frames, confidence outside [0, 1].
+LandmarkTrack read_landmark_track(const std::string& path);
+void write_landmark_track(const std::string& path, const LandmarkTrack& track);  // atomic
+
+// One .pts file ("version: 1", "n_points: N", "{", N lines "x y", "}"), 1-based
+// coordinates converted to image coordinates.
+Eigen::Matrix2Xd read_pts(const std::string& path);
+void write_pts(const std::string& path, const Eigen::Matrix2Xd& points);  // atomic
+
+// All frames of a .pts sequence found on disk; the image size must come from elsewhere.
+LandmarkTrack read_pts_sequence(const FrameSequence& sequence, int image_width, int image_height);
+// One .pts per frame that has points; frames without points get no file.
+void write_pts_sequence(const FrameSequence& sequence, const LandmarkTrack& track);
+
+}  // namespace mien

@@ -1,0 +1,120 @@
+// iBUG .pts landmark files (the 300-W / Multi-PIE annotation format).
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+#include "mien/atomic_file.hpp"
+#include "mien/error.hpp"
+#include "mien/image_coordinates.hpp"
+#include "mien/landmark_track.hpp"
+
+namespace mien {
+namespace {
+
+// The next line that is not blank, with surrounding spaces removed; false at the end.
+bool next_line(std::istream& in, std::string& line, int& number) {
+  while (std::getline(in, line)) {
+    ++number;
+    const size_t first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos) continue;
+    line = line.substr(first, line.find_last_not_of(" \t\r") - first + 1);
+    return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+Eigen::Matrix2Xd read_pts(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw Error({path, {}, {}}, "cannot open .pts file");
+  std::string line;
+  int number = 0;
+  auto fail = [&](const std::string& message) -> void {
+    throw Error({path, {}, "line " + std::to_string(number)}, message);
+  };
+  if (!next_line(in, line, number) || line != "version: 1") fail("expected 'version: 1'");
+  if (!next_line(in, line, number) || line.rfind("n_points:", 0) != 0)
+    fail("expected 'n_points: N'");
+  int count = 0;
+  char extra = 0;
+  if (std::sscanf(line.c_str(), "n_points: %d %c", &count, &extra) != 1 || count <= 0 ||
+      count > 100000)
+    fail("expected 'n_points: N' with N a positive number");
+  if (!next_line(in, line, number) || line != "{") fail("expected '{'");
+  Eigen::Matrix2Xd points(2, count);
+  for (int k = 0; k < count; ++k) {
+    if (!next_line(in, line, number))
+      fail("file ends after " + std::to_string(k) + " of " + std::to_string(count) + " points");
+    if (line == "}")
+      fail("'}' after " + std::to_string(k) + " of " + std::to_string(count) + " points");
+    // strtod, not a stream: it reads "nan" and "inf" too, so they get their own message.
+    char* end = nullptr;
+    const double x = std::strtod(line.c_str(), &end);
+    const char* after_x = end;
+    const double y = std::strtod(after_x, &end);
+    while (*end == ' ' || *end == '\t') ++end;
+    if (after_x == line.c_str() || end == after_x || *end != '\0')
+      fail("expected two numbers 'x y'");
+    if (!std::isfinite(x) || !std::isfinite(y)) fail("coordinate is not finite");
+    points.col(k) = from_pts_coordinates({x, y});
+  }
+  if (!next_line(in, line, number) || line != "}")
+    fail("expected '}' after " + std::to_string(count) + " points");
+  if (next_line(in, line, number)) fail("unexpected text after '}'");
+  return points;
+}
+
+void write_pts(const std::string& path, const Eigen::Matrix2Xd& points) {
+  if (!points.allFinite()) throw Error({path, {}, "points"}, "holds a NaN or infinite coordinate");
+  std::ostringstream out;
+  out << "version: 1\nn_points: " << points.cols() << "\n{\n";
+  char line[96];
+  for (Eigen::Index k = 0; k < points.cols(); ++k) {
+    const Eigen::Vector2d p = to_pts_coordinates(points.col(k));
+    // %.17g: the shortest text that reads back to the same double in every case.
+    std::snprintf(line, sizeof line, "%.17g %.17g\n", p.x(), p.y());
+    out << line;
+  }
+  out << "}\n";
+  write_file_atomic(path, out.str());
+}
+
+LandmarkTrack read_pts_sequence(const FrameSequence& sequence, int image_width, int image_height) {
+  LandmarkTrack track;
+  track.image_width = image_width;
+  track.image_height = image_height;
+  track.source = "pts:" + sequence.pattern();
+  const std::vector<int> frames = sequence.discover();
+  if (frames.empty()) throw Error({sequence.pattern(), {}, {}}, "no .pts files match this pattern");
+  for (int frame : frames) {
+    LandmarkFrame record;
+    record.frame = frame;
+    try {
+      record.points = read_pts(sequence.path(frame));
+    } catch (const Error& error) {
+      throw Error({error.context().file, frame, error.context().field}, error.message());
+    }
+    if (track.frames.empty()) {
+      track.point_count = static_cast<int>(record.points.cols());
+      if (track.point_count != 68 && track.point_count != 66)
+        throw Error({sequence.path(frame), frame, "n_points"},
+                    std::to_string(track.point_count) + " points; a track has 68 or 66");
+    } else if (record.points.cols() != track.point_count) {
+      throw Error({sequence.path(frame), frame, "n_points"}, std::to_string(record.points.cols()) +
+                                                                 " points, earlier frames have " +
+                                                                 std::to_string(track.point_count));
+    }
+    track.frames.push_back(std::move(record));
+  }
+  return track;
+}
+
+void write_pts_sequence(const FrameSequence& sequence, const LandmarkTrack& track) {
+  for (const LandmarkFrame& frame : track.frames)
+    if (frame.points.cols() > 0) write_pts(sequence.path(frame.frame), frame.points);
+}
+
+}  // namespace mien

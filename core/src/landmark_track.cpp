@@ -1,0 +1,145 @@
+#include "mien/landmark_track.hpp"
+
+#include "json_fields.hpp"
+#include "mien/atomic_file.hpp"
+#include "mien/error.hpp"
+
+namespace mien {
+namespace {
+
+using json_fields::Fields;
+using json_fields::Json;
+
+constexpr const char* kSchema = "mien.landmarks";
+constexpr int kVersion = 1;
+
+TrackState parse_state(const std::string& text, const Fields& fields, const std::string& path) {
+  if (text == "detected") return TrackState::detected;
+  if (text == "tracked") return TrackState::tracked;
+  if (text == "lost") return TrackState::lost;
+  fields.fail(path, "'" + text + "' is not one of detected, tracked, lost");
+}
+
+LandmarkFrame parse_frame(const Json& record, const LandmarkTrack& track, const Fields& file_fields,
+                          size_t index) {
+  const std::string path = Fields::index("frames", index);
+  LandmarkFrame frame;
+  frame.frame = file_fields.integer(record, "frame", path);
+  const Fields fields = file_fields.at_frame(frame.frame);
+  if (fields.has(record, "state"))
+    frame.state = parse_state(fields.text(record, "state", path), fields, path + ".state");
+  if (fields.has(record, "face_confidence")) {
+    frame.face_confidence = fields.number(record, "face_confidence", path);
+    if (*frame.face_confidence < 0 || *frame.face_confidence > 1)
+      fields.fail(path + ".face_confidence", "must lie in [0, 1]");
+  }
+
+  const bool lost = frame.state == TrackState::lost;
+  if (lost) {
+    if (fields.has(record, "points") || fields.has(record, "confidence"))
+      fields.fail(path, "a lost frame carries no points or confidence");
+    frame.points.resize(2, 0);
+    return frame;
+  }
+  const Json& points = fields.array(record, "points", path);
+  if (static_cast<int>(points.size()) != track.point_count)
+    fields.fail(path + ".points", "has " + std::to_string(points.size()) +
+                                      " points, the track has " +
+                                      std::to_string(track.point_count) + " per frame");
+  frame.points.resize(2, track.point_count);
+  for (size_t k = 0; k < points.size(); ++k) {
+    const std::string point_path = Fields::index(path + ".points", k);
+    if (!points[k].is_array() || points[k].size() != 2) fields.fail(point_path, "expected [x, y]");
+    frame.points(0, k) = fields.number(points[k][0], point_path + "[0]");
+    frame.points(1, k) = fields.number(points[k][1], point_path + "[1]");
+  }
+  if (fields.has(record, "confidence")) {
+    frame.confidence = fields.vector(record, "confidence", path, track.point_count);
+    for (int k = 0; k < track.point_count; ++k)
+      if ((*frame.confidence)(k) < 0 || (*frame.confidence)(k) > 1)
+        fields.fail(Fields::index(path + ".confidence", k), "must lie in [0, 1]");
+  }
+  return frame;
+}
+
+}  // namespace
+
+const char* track_state_name(TrackState state) {
+  switch (state) {
+    case TrackState::detected:
+      return "detected";
+    case TrackState::tracked:
+      return "tracked";
+    case TrackState::lost:
+      break;
+  }
+  return "lost";
+}
+
+const LandmarkFrame* LandmarkTrack::find(int frame) const {
+  const auto it = std::lower_bound(frames.begin(), frames.end(), frame,
+                                   [](const LandmarkFrame& f, int n) { return f.frame < n; });
+  return it != frames.end() && it->frame == frame ? &*it : nullptr;
+}
+
+LandmarkTrack read_landmark_track(const std::string& path) {
+  const Json root = json_fields::parse_file(path);
+  const Fields fields(path);
+  fields.expect_schema(root, kSchema, kVersion);
+  LandmarkTrack track;
+  track.point_count = fields.integer(root, "point_count", "");
+  if (track.point_count != 68 && track.point_count != 66)
+    fields.fail("point_count", "must be 68 or 66");
+  const Eigen::VectorXd size = fields.vector(root, "image_size", "", 2);
+  if (size(0) < 1 || size(1) < 1 || size(0) != std::floor(size(0)) ||
+      size(1) != std::floor(size(1)))
+    fields.fail("image_size", "must be two positive whole numbers [width, height]");
+  track.image_width = static_cast<int>(size(0));
+  track.image_height = static_cast<int>(size(1));
+  track.source = fields.text(root, "source", "");
+  const Json& frames = fields.array(root, "frames", "");
+  for (size_t i = 0; i < frames.size(); ++i) {
+    LandmarkFrame frame = parse_frame(frames[i], track, fields, i);
+    if (!track.frames.empty() && frame.frame <= track.frames.back().frame)
+      fields.at_frame(frame.frame)
+          .fail(Fields::index("frames", i) + ".frame",
+                frame.frame == track.frames.back().frame ? "appears twice"
+                                                         : "is out of order (frames must ascend)");
+    track.frames.push_back(std::move(frame));
+  }
+  return track;
+}
+
+void write_landmark_track(const std::string& path, const LandmarkTrack& track) {
+  Json frames = Json::array();
+  for (const LandmarkFrame& frame : track.frames) {
+    Json record = {{"frame", frame.frame}};
+    if (frame.state) record["state"] = track_state_name(*frame.state);
+    if (frame.face_confidence) record["face_confidence"] = *frame.face_confidence;
+    if (frame.state != TrackState::lost) {
+      if (frame.points.cols() != track.point_count)
+        throw Error({path, frame.frame, "points"}, "has " + std::to_string(frame.points.cols()) +
+                                                       " points, the track has " +
+                                                       std::to_string(track.point_count));
+      if (!frame.points.allFinite())
+        throw Error({path, frame.frame, "points"}, "holds a NaN or infinite coordinate");
+      if (frame.confidence && !frame.confidence->allFinite())
+        throw Error({path, frame.frame, "confidence"}, "holds a NaN or infinite value");
+      Json points = Json::array();
+      for (Eigen::Index k = 0; k < frame.points.cols(); ++k)
+        points.push_back({frame.points(0, k), frame.points(1, k)});
+      record["points"] = points;
+      if (frame.confidence) record["confidence"] = json_fields::vector_json(*frame.confidence);
+    }
+    frames.push_back(record);
+  }
+  const Json root = {{"schema", kSchema},
+                     {"version", kVersion},
+                     {"point_count", track.point_count},
+                     {"image_size", {track.image_width, track.image_height}},
+                     {"source", track.source},
+                     {"frames", frames}};
+  write_file_atomic(path, root.dump(1) + "\n");
+}
+
+}  // namespace mien

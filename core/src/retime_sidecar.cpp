@@ -1,0 +1,87 @@
+#include "mien/retime_sidecar.hpp"
+
+#include "json_fields.hpp"
+#include "mien/atomic_file.hpp"
+#include "mien/checksum.hpp"
+#include "mien/error.hpp"
+
+namespace mien {
+namespace {
+
+using json_fields::Fields;
+using json_fields::Json;
+
+constexpr const char* kSchema = "mien.retime";
+constexpr int kVersion = 1;
+
+}  // namespace
+
+RetimeSidecar read_retime_sidecar(const std::string& path) {
+  const Json root = json_fields::parse_file(path);
+  const Fields fields(path);
+  fields.expect_schema(root, kSchema, kVersion);
+  RetimeSidecar retime;
+  const Json& model = fields.member(root, "model", "");
+  retime.model_name = fields.text(model, "name", "model");
+  retime.model_checksum =
+      parse_hex32(fields.text(model, "checksum", "model"), path, "model.checksum");
+  retime.expression_modes = fields.integer(model, "expression_modes", "model");
+  if (retime.expression_modes < 1) fields.fail("model.expression_modes", "must be positive");
+  const Json& fit = fields.member(root, "fit", "");
+  retime.fit_file = fields.text(fit, "file", "fit");
+  retime.fit_checksum = parse_hex32(fields.text(fit, "checksum", "fit"), path, "fit.checksum");
+  retime.edit = fields.member(root, "edit", "");
+  if (!retime.edit.is_object()) fields.fail("edit", "expected an object");
+  const Eigen::VectorXd range = fields.vector(root, "source_range", "", 2);
+  if (range(0) != std::floor(range(0)) || range(1) != std::floor(range(1)) || range(1) < range(0))
+    fields.fail("source_range", "must be [first, last] whole frame numbers, first <= last");
+  retime.source_first = static_cast<int>(range(0));
+  retime.source_last = static_cast<int>(range(1));
+  retime.cost = fields.number(root, "cost", "");
+
+  const Json& frames = fields.array(root, "frames", "");
+  for (size_t i = 0; i < frames.size(); ++i) {
+    const std::string at = Fields::index("frames", i);
+    RetimeFrame frame;
+    frame.frame = fields.integer(frames[i], "frame", at);
+    const Fields in_frame = fields.at_frame(frame.frame);
+    if (!retime.frames.empty() && frame.frame <= retime.frames.back().frame)
+      in_frame.fail(at + ".frame", frame.frame == retime.frames.back().frame ? "appears twice"
+                                                                             : "is out of order");
+    frame.source_frame = in_frame.integer(frames[i], "source_frame", at);
+    if (frame.source_frame < retime.source_first || frame.source_frame > retime.source_last)
+      in_frame.fail(at + ".source_frame", std::to_string(frame.source_frame) +
+                                              " lies outside source_range " +
+                                              std::to_string(retime.source_first) + "-" +
+                                              std::to_string(retime.source_last));
+    frame.target_beta = in_frame.vector(frames[i], "target_beta", at, retime.expression_modes);
+    retime.frames.push_back(std::move(frame));
+  }
+  return retime;
+}
+
+void write_retime_sidecar(const std::string& path, const RetimeSidecar& retime) {
+  if (!std::isfinite(retime.cost)) throw Error({path, {}, "cost"}, "is not finite");
+  Json frames = Json::array();
+  for (const RetimeFrame& f : retime.frames) {
+    if (!f.target_beta.allFinite())
+      throw Error({path, f.frame, "target_beta"}, "holds a NaN or infinite value");
+    frames.push_back({{"frame", f.frame},
+                      {"source_frame", f.source_frame},
+                      {"target_beta", json_fields::vector_json(f.target_beta)}});
+  }
+  const Json root = {{"schema", kSchema},
+                     {"version", kVersion},
+                     {"model",
+                      {{"name", retime.model_name},
+                       {"checksum", hex32(retime.model_checksum)},
+                       {"expression_modes", retime.expression_modes}}},
+                     {"fit", {{"file", retime.fit_file}, {"checksum", hex32(retime.fit_checksum)}}},
+                     {"edit", retime.edit},
+                     {"source_range", {retime.source_first, retime.source_last}},
+                     {"cost", retime.cost},
+                     {"frames", frames}};
+  write_file_atomic(path, root.dump(1) + "\n");
+}
+
+}  // namespace mien

@@ -1,0 +1,83 @@
+// `mien landmarks convert IN -o OUT`: landmark tracks between per-frame .pts files and the
+// JSON track.
+#include <iostream>
+
+#include "arguments.hpp"
+#include "command.hpp"
+#include "mien/error.hpp"
+#include "mien/frame_sequence.hpp"
+#include "mien/image.hpp"
+#include "mien/landmark_track.hpp"
+
+namespace mien::cli {
+namespace {
+
+const char* kUsage =
+    "usage: mien landmarks convert IN -o OUT [--size WxH | --image PATTERN]\n"
+    "  IN, OUT   a JSON track (*.json) or a .pts sequence pattern (shot.####.pts)\n"
+    "  --size    frame size in pixels, needed when reading .pts files (they do not record it)\n"
+    "  --image   or take the size from the first frame of this image sequence\n";
+
+bool is_json(const std::string& path) {
+  return path.size() > 5 && path.compare(path.size() - 5, 5, ".json") == 0;
+}
+
+// The frame size for .pts input: --size WxH, or the display window of --image's first frame.
+std::pair<int, int> frame_size(const Arguments& a) {
+  if (a.has("size")) {
+    int width = 0, height = 0;
+    char extra = 0;
+    if (std::sscanf(a.get("size", "").c_str(), "%dx%d%c", &width, &height, &extra) != 2 ||
+        width < 1 || height < 1)
+      throw Error({{}, {}, "--size"}, "expected WIDTHxHEIGHT, e.g. 360x288");
+    return {width, height};
+  }
+  if (a.has("image")) {
+    const FrameSequence images(a.get("image", ""));
+    const auto frames = images.discover();
+    if (frames.empty())
+      throw Error({images.pattern(), {}, {}}, "no frames on disk match this pattern");
+    const ImageHeader header = read_image_header(images.path(frames.front()));
+    return {header.display_window.width, header.display_window.height};
+  }
+  throw Error({{}, {}, "--size"},
+              ".pts files do not record the frame size: give --size WxH or --image PATTERN");
+}
+
+int convert(const std::vector<std::string>& args) {
+  const Arguments a(args, {"out", "size", "image"});
+  if (a.positional().size() != 1)
+    throw Error({{}, {}, "landmarks convert"}, std::string("give one input\n") + kUsage);
+  const std::string in = a.positional()[0], out = a.require("out");
+  LandmarkTrack track;
+  if (is_json(in)) {
+    track = read_landmark_track(in);
+  } else {
+    const auto [width, height] = frame_size(a);
+    track = read_pts_sequence(FrameSequence(in), width, height);
+  }
+  if (is_json(out))
+    write_landmark_track(out, track);
+  else
+    write_pts_sequence(FrameSequence(out), track);
+  std::cerr << "converted " << track.frames.size() << " frames of " << track.point_count
+            << " points: " << in << " -> " << out << "\n";
+  return 0;
+}
+
+int run_landmarks(const std::vector<std::string>& args) {
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    std::cout << kUsage;
+    return args.empty() ? 2 : 0;
+  }
+  if (args[0] == "convert") return convert({args.begin() + 1, args.end()});
+  throw Error({{}, {}, "landmarks"}, "unknown subcommand '" + args[0] + "'\n" + kUsage);
+}
+
+}  // namespace
+
+Command landmarks_command() {
+  return {"landmarks", "convert landmark tracks (.pts <-> JSON)", run_landmarks};
+}
+
+}  // namespace mien::cli
