@@ -21,6 +21,7 @@ add_library(mien_core
   src/obj.cpp
   src/rasterizer.cpp
   src/retime_sidecar.cpp
+  src/text_file.cpp
 )
 add_library(mien::core ALIAS mien_core)
 target_include_directories(mien_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

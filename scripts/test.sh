@@ -11,6 +11,10 @@ bash "$repo_root/scripts/fetch-data.sh" --frames 1-300
 bash "$repo_root/scripts/build.sh"
 bash "$repo_root/scripts/build-model.sh"
 
+# Every parser's libFuzzer target, for a bounded time each (MIEN_FUZZ_SECONDS).
+bash "$repo_root/scripts/fuzz.sh" "${MIEN_FUZZ_SECONDS:-60}"
+echo "test.sh: setup, build and fuzzing took $((SECONDS - start)) s; now the test suites"
+
+# Last, so that ctest's summary line closes the output.
 cd "${MIEN_BUILD_DIR:-$repo_root/build}"
-ctest --output-on-failure -j "${MIEN_JOBS:-$(nproc)}"
-echo "test.sh: setup, build and tests took $((SECONDS - start)) s"
+exec ctest --output-on-failure -j "${MIEN_JOBS:-$(nproc)}"

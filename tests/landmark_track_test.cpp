@@ -229,6 +229,16 @@ TEST(LandmarkTrackTest, InvalidJsonSyntaxNamesTheFile) {
   }
 }
 
+TEST(LandmarkTrackTest, NumberTooLargeForADoubleIsInvalidJsonNotACrash) {
+  // Found by the landmarks fuzzer: nlohmann reports 1e999 as out_of_range, not parse_error.
+  try {
+    parse_landmark_track("{\"schema\": 1e999}", "big.json");
+    FAIL();
+  } catch (const Error& error) {
+    EXPECT_THAT(error.what(), HasSubstr("big.json: not valid JSON"));
+  }
+}
+
 TEST(LandmarkTrackTest, NonFiniteValuesAreRefusedOnWrite) {
   test::TempDir dir;
   LandmarkTrack track = example_track();

@@ -4,6 +4,7 @@
 #include "mien/atomic_file.hpp"
 #include "mien/checksum.hpp"
 #include "mien/error.hpp"
+#include "mien/text_file.hpp"
 
 namespace mien {
 namespace {
@@ -34,7 +35,11 @@ void check_options(const Json& value, const Fields& fields, const std::string& p
 }  // namespace
 
 FitSidecar read_fit_sidecar(const std::string& path) {
-  const Json root = json_fields::parse_file(path);
+  return parse_fit_sidecar(read_text_file(path), path);
+}
+
+FitSidecar parse_fit_sidecar(const std::string& text, const std::string& path) {
+  const Json root = json_fields::parse_text(text, path);
   const Fields fields(path);
   fields.expect_schema(root, kSchema, kVersion);
   FitSidecar fit;

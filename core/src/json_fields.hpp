@@ -8,7 +8,6 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
-#include <fstream>
 #include <optional>
 #include <string>
 
@@ -113,14 +112,12 @@ class Fields {
   std::optional<int> frame_;
 };
 
-// Parses a whole file; a syntax error names the file and the byte offset.
-inline Json parse_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error({path, {}, {}}, "cannot open");
+// Parses a whole document; a syntax error names the file (`name`) and the byte offset.
+inline Json parse_text(const std::string& text, const std::string& name) {
   try {
-    return Json::parse(in);
-  } catch (const Json::parse_error& error) {
-    throw Error({path, {}, {}}, std::string("not valid JSON: ") + error.what());
+    return Json::parse(text);
+  } catch (const Json::exception& error) {  // parse_error, and out_of_range for numbers like 1e999
+    throw Error({name, {}, {}}, std::string("not valid JSON: ") + error.what());
   }
 }
 

@@ -9,6 +9,7 @@
 #include "mien/error.hpp"
 #include "mien/image_coordinates.hpp"
 #include "mien/landmark_track.hpp"
+#include "mien/text_file.hpp"
 
 namespace mien {
 namespace {
@@ -27,9 +28,10 @@ bool next_line(std::istream& in, std::string& line, int& number) {
 
 }  // namespace
 
-Eigen::Matrix2Xd read_pts(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw Error({path, {}, {}}, "cannot open .pts file");
+Eigen::Matrix2Xd read_pts(const std::string& path) { return parse_pts(read_text_file(path), path); }
+
+Eigen::Matrix2Xd parse_pts(const std::string& text, const std::string& path) {
+  std::istringstream in(text);
   std::string line;
   int number = 0;
   auto fail = [&](const std::string& message) -> void {

@@ -3,6 +3,7 @@
 #include "json_fields.hpp"
 #include "mien/atomic_file.hpp"
 #include "mien/error.hpp"
+#include "mien/text_file.hpp"
 
 namespace mien {
 namespace {
@@ -83,7 +84,11 @@ const LandmarkFrame* LandmarkTrack::find(int frame) const {
 }
 
 LandmarkTrack read_landmark_track(const std::string& path) {
-  const Json root = json_fields::parse_file(path);
+  return parse_landmark_track(read_text_file(path), path);
+}
+
+LandmarkTrack parse_landmark_track(const std::string& text, const std::string& path) {
+  const Json root = json_fields::parse_text(text, path);
   const Fields fields(path);
   fields.expect_schema(root, kSchema, kVersion);
   LandmarkTrack track;

@@ -4,6 +4,7 @@
 #include "mien/atomic_file.hpp"
 #include "mien/checksum.hpp"
 #include "mien/error.hpp"
+#include "mien/text_file.hpp"
 
 namespace mien {
 namespace {
@@ -17,7 +18,11 @@ constexpr int kVersion = 1;
 }  // namespace
 
 RetimeSidecar read_retime_sidecar(const std::string& path) {
-  const Json root = json_fields::parse_file(path);
+  return parse_retime_sidecar(read_text_file(path), path);
+}
+
+RetimeSidecar parse_retime_sidecar(const std::string& text, const std::string& path) {
+  const Json root = json_fields::parse_text(text, path);
   const Fields fields(path);
   fields.expect_schema(root, kSchema, kVersion);
   RetimeSidecar retime;

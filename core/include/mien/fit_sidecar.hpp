@@ -65,6 +65,8 @@ struct FitSidecar {
 // missing field, non-finite number, coefficient counts that differ from the declared
 // modes, frames missing, repeated or outside [first_frame, last_frame].
 FitSidecar read_fit_sidecar(const std::string& path);
+// The same from text in memory; `name` stands for the file in error messages.
+FitSidecar parse_fit_sidecar(const std::string& text, const std::string& name);
 void write_fit_sidecar(const std::string& path, const FitSidecar& fit);  // atomic
 
 // Refuses a sidecar made with another model than `model` (checksum or sizes differ).

@@ -41,11 +41,14 @@ struct LandmarkTrack {
 // or version, missing field, non-finite number, wrong point count, repeated or unordered
 // frames, confidence outside [0, 1].
 LandmarkTrack read_landmark_track(const std::string& path);
+// The same from text in memory; `name` stands for the file in error messages.
+LandmarkTrack parse_landmark_track(const std::string& text, const std::string& name);
 void write_landmark_track(const std::string& path, const LandmarkTrack& track);  // atomic
 
 // One .pts file ("version: 1", "n_points: N", "{", N lines "x y", "}"), 1-based
 // coordinates converted to image coordinates.
 Eigen::Matrix2Xd read_pts(const std::string& path);
+Eigen::Matrix2Xd parse_pts(const std::string& text, const std::string& name);
 void write_pts(const std::string& path, const Eigen::Matrix2Xd& points);  // atomic
 
 // All frames of a .pts sequence found on disk; the image size must come from elsewhere.

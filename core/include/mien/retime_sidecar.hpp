@@ -34,6 +34,8 @@ struct RetimeSidecar {
 // missing field, non-finite number, β' of the wrong length, source frames outside the
 // source range, repeated or unordered frames.
 RetimeSidecar read_retime_sidecar(const std::string& path);
+// The same from text in memory; `name` stands for the file in error messages.
+RetimeSidecar parse_retime_sidecar(const std::string& text, const std::string& name);
 void write_retime_sidecar(const std::string& path, const RetimeSidecar& retime);  // atomic
 
 }  // namespace mien
