@@ -14,6 +14,7 @@ add_library(mien_core
   src/ict_facekit.cpp
   src/image.cpp
   src/landmark_pts.cpp
+  src/landmark_tracker.cpp
   src/landmark_track.cpp
   src/model_builder.cpp
   src/mesh_render.cpp
@@ -27,5 +28,5 @@ add_library(mien::core ALIAS mien_core)
 target_include_directories(mien_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mien_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE mien_warnings OpenImageIO::OpenImageIO ZLIB::ZLIB Threads::Threads)
+  PRIVATE mien_warnings OpenImageIO::OpenImageIO dlib::dlib ZLIB::ZLIB Threads::Threads)
 set_target_properties(mien_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -15,6 +15,7 @@ bash "$repo_root/scripts/setup-deps.sh"
 bash "$repo_root/scripts/fetch-data.sh" --frames "$frames"
 bash "$repo_root/scripts/build.sh"
 bash "$repo_root/scripts/build-model.sh"
+bash "$repo_root/scripts/track-footage.sh" --frames "$frames"
 
 cache=${MIEN_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/mien}
 mien="${MIEN_BUILD_DIR:-$repo_root/build}/tools/mien"
@@ -40,6 +41,7 @@ echo
 echo "franck_smile: report ($((SECONDS - start)) s)"
 echo "  source:      $source_frames, frames $frames (360x288, linear half-float RGBA)"
 echo "  model:       $cache/models/default.mienmodel ($("$mien" model info "$cache/models/default.mienmodel" | awk '/^modes/ {print $3,$4,$5,$6,$7,$8,$9}'))"
+echo "  landmarks:   $cache/tracks/franck.landmarks.json ($(grep -c '"frame"' "$cache/tracks/franck.landmarks.json") frames, dlib 68 points)"
 echo "  preview:     $out/before.mp4 (source, sRGB)"
 echo "  stages run:  ${built[*]:-none}"
 if ((${#missing[@]})); then

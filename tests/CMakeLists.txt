@@ -14,6 +14,7 @@ mien_test(atomic_file_test)
 mien_test(frame_sequence_test)
 mien_test(image_test)
 mien_test(landmark_track_test)
+mien_test(landmark_tracker_test)
 mien_test(sidecar_test)
 mien_test(model_test nlohmann_json::nlohmann_json)
 

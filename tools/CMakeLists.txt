@@ -4,7 +4,9 @@ add_executable(mien
   mien/landmarks_command.cpp
   mien/main.cpp
   mien/model_command.cpp
+  mien/progress.cpp
   mien/seq_command.cpp
+  mien/track_command.cpp
 )
 target_compile_definitions(mien PRIVATE MIEN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mien PRIVATE mien_core mien_warnings nlohmann_json::nlohmann_json)

@@ -16,6 +16,7 @@ struct Command {
 Command model_command();
 Command seq_command();
 Command landmarks_command();
+Command track_command();
 
 // Every subcommand, in the order `mien help` lists them.
 const std::vector<Command>& commands();

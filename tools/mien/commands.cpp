@@ -18,6 +18,7 @@ const std::vector<Command>& commands() {
       seq_command(),
       landmarks_command(),
       model_command(),
+      track_command(),
   };
   return table;
 }

@@ -1,0 +1,83 @@
+// 68-point facial landmarks through a frame sequence, with dlib: its frontal face detector
+// (HOG) finds the face, its shape predictor (Kazemi & Sullivan 2014, the iBUG-300W model of
+// libdlib-data) places the points. Detection runs on the first frame and whenever the track
+// is lost; other frames start the predictor from the box the previous frame's points give,
+// so most frames skip the detector.
+//
+// Confidence of a tracked frame: the predictor is run a second time from the box of its
+// own first answer; a face it follows well barely moves (self-consistency), a drifting or
+// vanished face moves a lot. confidence = exp(-(shift / (0.04 · face size))²); below
+// `lost_confidence` the frame is detected afresh, and with no face found it is lost
+// (confidence 0, no points).
+#pragma once
+
+#include <Eigen/Core>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "mien/frame_sequence.hpp"
+#include "mien/image.hpp"
+#include "mien/landmark_track.hpp"
+
+namespace mien {
+
+struct TrackerOptions {
+  std::string predictor_path = "/usr/share/dlib/shape_predictor_68_face_landmarks.dat";
+  // The detector finds faces from about 80 px across; frames whose shorter side is below
+  // this are upsampled (×2 per step) for detection and prediction (which also halves the
+  // predictor's integer rounding). 0 never upsamples. 360×288 franck becomes 720×576.
+  int detection_min_side = 400;
+  bool detect_every_frame = false;  // the baseline of the benchmark, and a fallback
+  double lost_confidence = 0.3;
+  // Which face to follow when the first frame holds several: nearest this point (image
+  // coordinates), or else the largest.
+  std::optional<Eigen::Vector2d> follow_point;
+};
+
+// How the frame's numbers encode colour: the detector and predictor were trained on
+// display-referred 8-bit pictures, so linear frames are sRGB-encoded before use.
+enum class PixelEncoding { linear, srgb };
+// Half/float files are linear (EXR); 8/16-bit integer files are display-encoded.
+PixelEncoding encoding_of(const Image& image);
+
+class LandmarkTracker {
+ public:
+  // Loads the predictor; throws mien::Error naming the file when it cannot be read.
+  explicit LandmarkTracker(TrackerOptions options = {});
+  ~LandmarkTracker();
+  LandmarkTracker(LandmarkTracker&&) noexcept;
+  LandmarkTracker& operator=(LandmarkTracker&&) noexcept;
+
+  // The next frame of the sequence (frames must come in order; a jump resets nothing, the
+  // previous box is still the best guess). Never throws for a frame without a face.
+  LandmarkFrame track(const Image& frame, int frame_number);
+  // Forget the followed face (the next frame is detected as a first frame).
+  void reset();
+
+  // Detect faces in a single picture and return the landmarks of the face whose box
+  // (x0, y0, x1, y1, image coordinates) overlaps `near_box` most, accepting detector scores
+  // down to -0.5 there; without a box, the tracker's usual choice at the usual threshold.
+  LandmarkFrame detect(const Image& frame, int frame_number,
+                       const std::optional<Eigen::Vector4d>& near_box = {});
+
+ private:
+  struct State;
+  std::unique_ptr<State> state_;
+};
+
+// Progress of a long run: frames done of total; return false to cancel.
+using TrackProgress = std::function<bool(int done, int total)>;
+
+// Tracks `frames` of `sequence` in order. Throws mien::Error for unreadable frames (naming
+// file and frame); returns the frames tracked so far when cancelled.
+LandmarkTrack track_sequence(const FrameSequence& sequence, const std::vector<int>& frames,
+                             const TrackerOptions& options, const TrackProgress& progress = {});
+
+// The frame with its landmarks drawn (display-encoded RGB, 8-bit when written): green
+// for detected, yellow for tracked frames; a lost frame gets a red border.
+Image draw_landmarks(const Image& frame, const LandmarkFrame& landmarks);
+
+}  // namespace mien
