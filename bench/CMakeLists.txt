@@ -11,3 +11,8 @@ target_compile_definitions(model_bench PRIVATE MIEN_DATA_DIR="${MIEN_DATA_DIR}")
 add_executable(tracker_bench tracker_bench.cpp)
 target_link_libraries(tracker_bench PRIVATE mien_core mien_warnings benchmark::benchmark)
 target_compile_definitions(tracker_bench PRIVATE MIEN_DATA_DIR="${MIEN_DATA_DIR}")
+
+# Fit quality on synthetic shots for every method (figures, not timings): fit_quality [model noise outliers missing iterations λγ λβ λ1 λ2]
+add_executable(fit_quality fit_quality.cpp ${PROJECT_SOURCE_DIR}/tests/synthetic_shot.cpp ${PROJECT_SOURCE_DIR}/tests/test_support.cpp)
+target_include_directories(fit_quality PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(fit_quality PRIVATE mien_core mien_warnings)

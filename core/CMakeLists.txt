@@ -4,11 +4,16 @@ find_package(Threads REQUIRED)
 
 add_library(mien_core
   src/atomic_file.cpp
+  src/banded_solver.cpp
   src/checksum.cpp
   src/deformation_transfer.cpp
   src/error.cpp
   src/face_model.cpp
+  src/fit.cpp
+  src/fit_energy.cpp
+  src/fit_joint.cpp
   src/fit_sidecar.cpp
+  src/fit_steps.cpp
   src/frame_sequence.cpp
   src/hosvd.cpp
   src/ict_facekit.cpp
@@ -20,6 +25,7 @@ add_library(mien_core
   src/mesh_render.cpp
   src/model_file.cpp
   src/obj.cpp
+  src/pose.cpp
   src/rasterizer.cpp
   src/retime_sidecar.cpp
   src/text_file.cpp
@@ -28,5 +34,5 @@ add_library(mien::core ALIAS mien_core)
 target_include_directories(mien_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mien_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE mien_warnings OpenImageIO::OpenImageIO dlib::dlib ZLIB::ZLIB Threads::Threads)
+  PRIVATE mien_warnings Ceres::ceres OpenImageIO::OpenImageIO dlib::dlib ZLIB::ZLIB Threads::Threads)
 set_target_properties(mien_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

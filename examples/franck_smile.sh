@@ -29,6 +29,11 @@ for stage in track fit retime flow blend; do
   if has_stage "$stage"; then built+=("$stage"); else missing+=("$stage"); fi
 done
 
+# The stages that exist, in pipeline order.
+if has_stage fit; then
+  "$mien" fit --landmarks "$cache/tracks/franck.landmarks.json" --model default --out "$out/franck.fit.json" --quiet
+fi
+
 # Preview of the source: linear EXR -> sRGB, so that the before/after can be watched.
 first=${frames%-*} last=${frames#*-}
 oiiotool --frames "$first-$last" "$cache/footage/franck/franck.%04d.exr" --ch R,G,B \
@@ -42,6 +47,7 @@ echo "franck_smile: report ($((SECONDS - start)) s)"
 echo "  source:      $source_frames, frames $frames (360x288, linear half-float RGBA)"
 echo "  model:       $cache/models/default.mienmodel ($("$mien" model info "$cache/models/default.mienmodel" | awk '/^modes/ {print $3,$4,$5,$6,$7,$8,$9}'))"
 echo "  landmarks:   $cache/tracks/franck.landmarks.json ($(grep -c '"frame"' "$cache/tracks/franck.landmarks.json") frames, dlib 68 points)"
+[[ -f "$out/franck.fit.json" ]] && echo "  fit:         $out/franck.fit.json (identity, per-frame expression and pose)"
 echo "  preview:     $out/before.mp4 (source, sRGB)"
 echo "  stages run:  ${built[*]:-none}"
 if ((${#missing[@]})); then

@@ -2,6 +2,7 @@
 # Builds the face models from the prepared ICT-FaceKit into $MIEN_CACHE/models/:
 #   default.mienmodel   the bilinear model (HOSVD of transferred expressions), used by default
 #   additive.mienmodel  the exact additive embedding of ICT's linear model (a check)
+#   additive50.mienmodel  the same with 50 identity modes (the fitting tests)
 # Each is rebuilt only when its inputs change: the ICT-FaceKit manifest, the builder's
 # source files, or the build options (recorded in a stamp beside the model).
 # Needs the `mien` binary (scripts/build.sh) and the data (scripts/fetch-data.sh).
@@ -35,3 +36,5 @@ build_model() { # name, then the options of `mien model build`
 
 build_model default --layout bilinear
 build_model additive --layout additive --identity-modes 100
+# The exact model of the fitting tests: ICT with its first 50 identity modes.
+build_model additive50 --layout additive --identity-modes 50

@@ -182,6 +182,9 @@ TEST(ModelTest, LandmarkMapsFollowTheStatedConventions) {
   ASSERT_EQ(ibug.size(), 68u);
   EXPECT_EQ(ibug[30], 4857);  // nose tip (1-based iBUG 31), from the ICT README list
   EXPECT_EQ(ibug[8], 966);    // chin
+  EXPECT_EQ(ibug[0],
+            1278);  // jaw points: ICT's jawline vertices for fitting, not its markup vertices
+  EXPECT_EQ(ibug[16], 3496);
   const auto points66 = model.landmarks_66();
   ASSERT_EQ(points66.size(), 66u);
   EXPECT_EQ(points66[59], ibug[59]);

@@ -1,6 +1,7 @@
 add_executable(mien
   mien/arguments.cpp
   mien/commands.cpp
+  mien/fit_command.cpp
   mien/landmarks_command.cpp
   mien/main.cpp
   mien/model_command.cpp

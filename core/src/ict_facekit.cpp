@@ -23,6 +23,12 @@ const std::vector<int> kExtendedJawRight = {1280, 1278, 1275, 1272, 1248, 12,  8
 const std::vector<int> kExtendedJawLeft = {3041, 3661, 3042, 4390, 3880, 3022, 3085, 2484, 4102,
                                            4036, 3061, 2253, 3466, 3490, 3493, 3496, 3498};
 
+// ICT README: "Right jawline (substitutes 0-7 in Multi PIE)" and "Left jawline (substitutes
+// 9-16)": the jaw-line vertices a fit should start its contour landmarks from (they lie on
+// the extended chains, so the contour re-matching of §3.1.2 moves them along the chain).
+const int kJawlineRight[8] = {1278, 1272, 12, 1834, 243, 781, 2199, 1447};
+const int kJawlineLeft[8] = {3661, 4390, 3022, 2484, 4036, 2253, 3490, 3496};
+
 std::vector<int> read_index_list(const nlohmann::json& json, const std::string& key,
                                  const std::string& path) {
   if (!json.contains(key) || !json[key].is_array())
@@ -85,6 +91,8 @@ IctFaceKit read_ict_facekit(const std::string& folder, FaceRegion region, int id
   kit.landmarks_ibug68 = read_index_list(indices, "idx_to_landmark_verts", indices_path);
   if (kit.landmarks_ibug68.size() != 68)
     throw Error({indices_path, {}, "idx_to_landmark_verts"}, "expected 68 landmarks");
+  for (int k = 0; k < 8; ++k)
+    kit.landmarks_ibug68[k] = kJawlineRight[k], kit.landmarks_ibug68[9 + k] = kJawlineLeft[k];
   for (int v : read_index_list(indices, "idx_to_rigid_verts", indices_path))
     if (v < n) kit.rigid_vertices.push_back(v);
   kit.contour_right = kExtendedJawRight;

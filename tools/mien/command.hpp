@@ -17,6 +17,7 @@ Command model_command();
 Command seq_command();
 Command landmarks_command();
 Command track_command();
+Command fit_command();
 
 // Every subcommand, in the order `mien help` lists them.
 const std::vector<Command>& commands();

@@ -19,6 +19,7 @@ const std::vector<Command>& commands() {
       landmarks_command(),
       model_command(),
       track_command(),
+      fit_command(),
   };
   return table;
 }

@@ -10,18 +10,9 @@
 #include <vector>
 
 #include "mien/face_model.hpp"
+#include "mien/pose.hpp"
 
 namespace mien {
-
-// Weak-perspective pose of §3.1.1: the rotation R = Rz(roll) Ry(yaw) Rx(pitch), the first
-// two rows scaled by `scale` (pixels per cm), plus a translation in image coordinates.
-struct Pose {
-  double pitch_degrees = 0;
-  double yaw_degrees = 0;
-  double roll_degrees = 0;
-  double scale = 1;
-  Eigen::Vector2d translation = Eigen::Vector2d::Zero();
-};
 
 struct FitFrame {
   int frame = 0;

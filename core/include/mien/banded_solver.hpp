@@ -1,0 +1,55 @@
+// Block-banded symmetric positive definite systems: T × T blocks of size n × n, non-zero
+// only within `bandwidth` blocks of the diagonal. The expression step of the joint fit
+// (Eq. 17-23) is one with bandwidth 2: diag(A_t) + λβ I + λ1 H1 + λ2 H2, H2 coupling each
+// frame with the two before and after it. A banded block Cholesky factorises it in
+// O(T · bandwidth² · n³) time and O(T · bandwidth · n²) memory: linear in the number of
+// frames, where the dense TE × TE solve is cubic.
+#pragma once
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <vector>
+
+namespace mien {
+
+class BlockBandedMatrix {
+ public:
+  BlockBandedMatrix(int blocks, int block_size, int bandwidth);
+
+  int blocks() const { return blocks_; }
+  int block_size() const { return block_size_; }
+  int bandwidth() const { return bandwidth_; }
+
+  // Block (row, column) for column ≤ row ≤ column + bandwidth (the lower band); the upper
+  // band is its transpose.
+  Eigen::MatrixXd& block(int row, int column);
+  const Eigen::MatrixXd& block(int row, int column) const;
+  // Adds value · I to diagonal block t, or to off-diagonal block (t + d, t).
+  void add_identity(int row, int column, double value);
+
+  // The same matrix, dense (TE × TE): the test oracle.
+  Eigen::MatrixXd dense() const;
+
+ private:
+  int blocks_, block_size_, bandwidth_;
+  std::vector<Eigen::MatrixXd>
+      lower_;  // (bandwidth + 1) blocks per block row: row t holds (t, t−d), d = 0..bandwidth
+};
+
+// Banded block Cholesky A = L Lᵀ, L block lower-banded with A's bandwidth; factorised once,
+// then any number of right-hand sides. Throws mien::Error if A is not positive definite.
+class BlockBandedCholesky {
+ public:
+  explicit BlockBandedCholesky(const BlockBandedMatrix& a);
+  // x with A x = b; `b` and x stacked per block.
+  Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+
+ private:
+  BlockBandedMatrix l_;
+  std::vector<Eigen::LLT<Eigen::MatrixXd>> diagonal_;
+};
+
+// Solves A x = b once (factorise, then solve).
+Eigen::VectorXd solve_block_banded(const BlockBandedMatrix& a, const Eigen::VectorXd& b);
+
+}  // namespace mien

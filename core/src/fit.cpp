@@ -1,0 +1,340 @@
+// Algorithm 1: coordinate descent over pose, contour, identity and expression, with the
+// energy recorded after every step; and the two baselines of §5.5 built from the same steps.
+#include "mien/fit.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <sstream>
+
+#include "fit_problem.hpp"
+#include "mien/error.hpp"
+
+namespace mien {
+namespace {
+
+using fitting::Problem;
+using fitting::State;
+
+// Where iBUG-68 point k sits in a track of `point_count` points (-1: not in it). The 66-point
+// markup is the 68 without 0-based 60 and 64.
+int track_index(int ibug68, int point_count) {
+  if (point_count == 68) return ibug68;
+  if (ibug68 == 60 || ibug68 == 64) return -1;
+  return ibug68 < 60 ? ibug68 : ibug68 < 64 ? ibug68 - 1 : ibug68 - 2;
+}
+
+double group_weight(int ibug68, const LandmarkWeights& w) {
+  if (ibug68 <= 16) return w.contour;
+  if (ibug68 <= 26) return w.brows;
+  return w.other;
+}
+
+// The problem over the track's whole frame range (every frame, observed or not).
+Problem make_problem(const FaceModel& model, const LandmarkTrack& track,
+                     const FitOptions& options) {
+  if (track.point_count != 68 && track.point_count != 66)
+    throw Error({{}, {}, "landmarks"}, "the fit needs 68- or 66-point landmarks");
+  Problem problem;
+  problem.model = &model;
+  const double variance = options.landmark_sigma_px * options.landmark_sigma_px;
+  problem.lambda_identity = options.lambda_identity * variance;
+  problem.lambda_expression = options.lambda_expression * variance;
+  problem.lambda_velocity = options.lambda_velocity * variance;
+  problem.lambda_acceleration = options.lambda_acceleration * variance;
+  problem.huber_px = options.huber_sigmas * options.landmark_sigma_px;
+  problem.free_begin = model.layout() == ModelLayout::additive ? 1 : 0;
+  problem.update_contours = options.update_contours;
+
+  // Landmarks in the track's order: the model vertex and group weight of each.
+  std::vector<int> ibug_of;
+  for (int k = 0; k < 68; ++k)
+    if (track_index(k, track.point_count) >= 0) ibug_of.push_back(k);
+  const std::vector<int>& vertices = model.landmarks_ibug68();
+  for (size_t i = 0; i < ibug_of.size(); ++i) {
+    const int k = ibug_of[i];
+    problem.initial_vertices.push_back(vertices[k]);
+    if (k <= 7) problem.contour_right.push_back(static_cast<int>(i));
+    if (k >= 9 && k <= 16) problem.contour_left.push_back(static_cast<int>(i));
+  }
+  Eigen::VectorXd group(static_cast<Eigen::Index>(ibug_of.size()));
+  for (size_t i = 0; i < ibug_of.size(); ++i)
+    group(static_cast<Eigen::Index>(i)) = group_weight(ibug_of[i], options.weights);
+
+  if (track.frames.empty()) throw Error({{}, {}, "landmarks"}, "the track has no frames");
+  const int first = track.frames.front().frame, last = track.frames.back().frame;
+  bool any = false;
+  for (int frame = first; frame <= last; ++frame) {
+    fitting::FrameLandmarks f;
+    f.frame = frame;
+    f.points = Eigen::Matrix2Xd::Zero(2, group.size());
+    f.weights = Eigen::VectorXd::Zero(group.size());
+    if (const LandmarkFrame* record = track.find(frame);
+        record && record->points.cols() == group.size()) {
+      f.points = record->points;
+      f.weights = group;
+      if (record->confidence) f.weights.array() *= record->confidence->array();
+      f.observed = (f.weights.array() > 0).any();
+    }
+    any = any || f.observed;
+    problem.frames.push_back(std::move(f));
+  }
+  if (!any) throw Error({{}, {}, "landmarks"}, "no frame of the track has landmarks");
+  return problem;
+}
+
+using Clock = std::chrono::steady_clock;
+
+struct Descent {
+  std::vector<EnergyRecord> energies;
+  std::map<std::string, double> seconds;
+  int iterations = 0;
+  std::string stop_reason;
+};
+
+void record(Descent& d, int iteration, const std::string& step, const fitting::Energy& e) {
+  d.energies.push_back(
+      {iteration, step, e.total(), e.fitting, e.identity_prior, e.expression_prior, e.temporal});
+}
+
+// Algorithm 1 on `problem` from `state`.
+Descent coordinate_descent(const Problem& problem, State& state, const FitOptions& options) {
+  Descent d;
+  double previous = fitting::energy(problem, state).total();
+  record(d, 0, "initial", fitting::energy(problem, state));
+  const std::vector<std::pair<const char*, std::function<void()>>> steps = {
+      {"pose", [&] { fitting::fit_poses(problem, state); }},
+      {"contour", [&] { fitting::update_contours(problem, state); }},
+      {"identity", [&] { fitting::fit_identity(problem, state); }},
+      {"expression", [&] { fitting::fit_expressions(problem, state); }},
+  };
+  double damping = 1e-3;
+  bool stalled = false;
+  const std::vector<std::pair<const char*, std::function<void()>>> joint_steps = {
+      {"contour", [&] { fitting::update_contours(problem, state); }},
+      {"joint", [&] { stalled = !fitting::joint_levenberg_marquardt(problem, state, damping); }},
+  };
+  for (int iteration = 1; iteration <= options.max_iterations; ++iteration) {
+    for (const auto& [name, step] :
+         iteration <= options.coordinate_iterations ? steps : joint_steps) {
+      const auto start = Clock::now();
+      step();
+      d.seconds[name] += std::chrono::duration<double>(Clock::now() - start).count();
+      record(d, iteration, name, fitting::energy(problem, state));
+    }
+    d.iterations = iteration;
+    if (stalled) {
+      d.stop_reason = "converged: no Levenberg-Marquardt step lowers the energy";
+      return d;
+    }
+    const double total = d.energies.back().total;
+    const double decrease = (previous - total) / std::max(previous, 1e-300);
+    previous = total;
+    if (decrease < options.relative_tolerance) {
+      char reason[128];
+      std::snprintf(reason, sizeof reason, "relative decrease %.2g < tolerance %.2g", decrease,
+                    options.relative_tolerance);
+      d.stop_reason = reason;
+      return d;
+    }
+  }
+  d.stop_reason = "iteration cap " + std::to_string(options.max_iterations) + " reached";
+  return d;
+}
+
+double rms_residual(const Problem& problem, const State& state, int t) {
+  const fitting::FrameLandmarks& f = problem.frames[t];
+  if (!f.observed) return 0;
+  const Eigen::VectorXd r2 =
+      fitting::residuals(problem, state, t).colwise().squaredNorm().transpose();
+  return std::sqrt((r2.array() * f.weights.array()).sum() / f.weights.sum());
+}
+
+void write_frames(const Problem& problem, const State& state, FitResult& result) {
+  for (int t = 0; t < problem.frame_count(); ++t) {
+    FitFrame frame;
+    frame.frame = problem.frames[t].frame;
+    frame.beta = state.beta[t];
+    frame.pose = state.pose[t];
+    frame.residual_px = rms_residual(problem, state, t);
+    frame.pose_interpolated = state.pose_interpolated[t];
+    result.frames.push_back(frame);
+    result.landmark_vertices.push_back(state.vertices[t]);
+  }
+}
+
+// The sub-problem of frames [begin, end) of `whole`.
+Problem slice(const Problem& whole, int begin, int end) {
+  Problem part = whole;
+  part.frames.assign(whole.frames.begin() + begin, whole.frames.begin() + end);
+  return part;
+}
+
+}  // namespace
+
+const char* fit_method_name(FitMethod method) {
+  switch (method) {
+    case FitMethod::joint:
+      return "joint";
+    case FitMethod::per_frame:
+      return "per_frame";
+    case FitMethod::first_frame_identity:
+      break;
+  }
+  return "first_frame_identity";
+}
+
+FitOptions default_fit_options(FitMethod method) {
+  FitOptions options;
+  options.method = method;
+  if (method == FitMethod::per_frame) {
+    options.lambda_identity = 1.0;
+    options.lambda_expression = 10.0;
+    options.lambda_velocity = options.lambda_acceleration = 0.0;
+  } else if (method == FitMethod::first_frame_identity) {
+    options.lambda_identity = 0.3;
+    options.lambda_expression = 30.0;
+  }
+  return options;
+}
+
+FitResult fit_shot(const FaceModel& model, const LandmarkTrack& track, const FitOptions& options) {
+  const Problem problem = make_problem(model, track, options);
+  FitResult result;
+  result.method = options.method;
+
+  if (options.method == FitMethod::joint) {
+    State state = fitting::initial_state(problem, model.mean_identity());
+    Descent d = coordinate_descent(problem, state, options);
+    result.gamma = state.gamma;
+    write_frames(problem, state, result);
+    result.energies = std::move(d.energies);
+    result.step_seconds = std::move(d.seconds);
+    result.iterations = d.iterations;
+    result.stop_reason = d.stop_reason;
+    return result;
+  }
+
+  if (options.method == FitMethod::per_frame) {
+    // Each frame on its own: its own γ, no temporal terms. Unobserved frames keep the pose
+    // interpolated from their neighbours and the neutral expression.
+    Problem single = problem;
+    single.lambda_velocity = single.lambda_acceleration = 0;
+    State all = fitting::initial_state(problem, model.mean_identity());
+    int worst_iterations = 0;
+    for (int t = 0; t < problem.frame_count(); ++t) {
+      if (!problem.frames[t].observed) continue;
+      Problem one = slice(single, t, t + 1);
+      State state = fitting::initial_state(one, model.mean_identity());
+      const Descent d = coordinate_descent(one, state, options);
+      worst_iterations = std::max(worst_iterations, d.iterations);
+      for (const auto& [step, s] : d.seconds) result.step_seconds[step] += s;
+      all.beta[t] = state.beta[0];
+      all.pose[t] = state.pose[0];
+      all.vertices[t] = state.vertices[0];
+      result.frame_gammas.push_back(state.gamma);
+    }
+    fitting::interpolate_unobserved_poses(problem, all);
+    // Residuals of each frame with its own identity.
+    for (int t = 0, g = 0; t < problem.frame_count(); ++t) {
+      all.gamma = problem.frames[t].observed ? result.frame_gammas[g++] : model.mean_identity();
+      FitResult one;
+      write_frames(
+          slice(problem, t, t + 1),
+          {all.gamma, {all.beta[t]}, {all.pose[t]}, {all.pose_interpolated[t]}, {all.vertices[t]}},
+          one);
+      result.frames.push_back(one.frames[0]);
+      result.landmark_vertices.push_back(one.landmark_vertices[0]);
+    }
+    result.gamma = result.frame_gammas.front();
+    result.iterations = worst_iterations;
+    result.stop_reason =
+        "each frame fitted alone (at most " + std::to_string(worst_iterations) + " iterations)";
+    return result;
+  }
+
+  // First-frame identity (Dale et al.): γ from the first observed frame alone, then fixed
+  // while the whole shot is fitted with the temporal terms.
+  int first = 0;
+  while (!problem.frames[first].observed) ++first;
+  Problem one = slice(problem, first, first + 1);
+  one.lambda_velocity = one.lambda_acceleration = 0;
+  State first_state = fitting::initial_state(one, model.mean_identity());
+  coordinate_descent(one, first_state, options);
+  Problem rest = problem;
+  rest.fit_identity = false;
+  State state = fitting::initial_state(rest, first_state.gamma);
+  Descent d = coordinate_descent(rest, state, options);
+  result.gamma = state.gamma;
+  write_frames(rest, state, result);
+  result.energies = std::move(d.energies);
+  result.step_seconds = std::move(d.seconds);
+  result.iterations = d.iterations;
+  result.stop_reason = d.stop_reason;
+  return result;
+}
+
+std::string FitResult::brief_report() const {
+  char text[256];
+  const double first = energies.empty() ? 0 : energies.front().total,
+               last = energies.empty() ? 0 : energies.back().total;
+  std::snprintf(text, sizeof text, "%s fit: %d iterations, E %.6g -> %.6g, stopped: %s",
+                fit_method_name(method), iterations, first, last, stop_reason.c_str());
+  return text;
+}
+
+std::string FitResult::full_report() const {
+  std::ostringstream out;
+  out << brief_report() << "\n";
+  char line[256];
+  std::snprintf(line, sizeof line, "%4s  %-10s %14s %14s %12s %12s %12s\n", "iter", "step", "total",
+                "fitting", "identity", "expression", "temporal");
+  out << line;
+  for (const EnergyRecord& e : energies) {
+    std::snprintf(line, sizeof line, "%4d  %-10s %14.6f %14.6f %12.6f %12.6f %12.6f\n", e.iteration,
+                  e.step.c_str(), e.total, e.fitting, e.identity_prior, e.expression_prior,
+                  e.temporal);
+    out << line;
+  }
+  out << "time per step:";
+  for (const auto& [step, seconds] : step_seconds) {
+    std::snprintf(line, sizeof line, " %s %.3f s", step.c_str(), seconds);
+    out << line;
+  }
+  out << "\n";
+  return out.str();
+}
+
+FitSidecar to_sidecar(const FitResult& result, const FaceModel& model, const LandmarkTrack& track,
+                      const FitOptions& options) {
+  FitSidecar fit;
+  fit.model_checksum = model.checksum();
+  fit.expression_modes = model.expression_modes();
+  fit.identity_modes = model.identity_modes();
+  fit.first_frame = result.frames.front().frame;
+  fit.last_frame = result.frames.back().frame;
+  fit.image_width = track.image_width;
+  fit.image_height = track.image_height;
+  fit.options = {{"method", fit_method_name(options.method)},
+                 {"lambda_identity", options.lambda_identity},
+                 {"lambda_expression", options.lambda_expression},
+                 {"lambda_velocity", options.lambda_velocity},
+                 {"lambda_acceleration", options.lambda_acceleration},
+                 {"landmark_sigma_px", options.landmark_sigma_px},
+                 {"weights",
+                  {{"brows", options.weights.brows},
+                   {"contour", options.weights.contour},
+                   {"other", options.weights.other}}},
+                 {"huber_sigmas", options.huber_sigmas},
+                 {"update_contours", options.update_contours},
+                 {"max_iterations", options.max_iterations},
+                 {"relative_tolerance", options.relative_tolerance}};
+  fit.gamma = result.gamma;
+  fit.frames = result.frames;
+  fit.energies = result.energies;
+  fit.stop_reason = result.stop_reason;
+  return fit;
+}
+
+}  // namespace mien

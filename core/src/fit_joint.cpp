@@ -1,0 +1,177 @@
+// The joint Levenberg–Marquardt refinement that follows the coordinate descent. The plain
+// descent of Algorithm 1 crawls along a valley: weak perspective cannot tell the face's size
+// from the camera's scale (and the first identity modes nearly scale the face), and in the
+// bilinear model β and γ trade a common factor; each step alone can only move across that
+// valley. A step in all unknowns together follows it.
+#include <Eigen/Cholesky>
+#include <cmath>
+
+#include "fit_problem.hpp"
+#include "mien/banded_solver.hpp"
+
+namespace mien::fitting {
+namespace {
+
+constexpr double kRadian = M_PI / 180.0;
+
+// d(R X)/d(angle) for R = Rz(roll) Ry(yaw) Rx(pitch), angles in radians.
+void rotation_derivatives(const Pose& pose, Eigen::Matrix3d& d_pitch, Eigen::Matrix3d& d_yaw,
+                          Eigen::Matrix3d& d_roll) {
+  const double p = pose.pitch_degrees * kRadian, y = pose.yaw_degrees * kRadian,
+               r = pose.roll_degrees * kRadian;
+  Eigen::Matrix3d rx, ry, rz, dx, dy, dz;
+  rx << 1, 0, 0, 0, std::cos(p), -std::sin(p), 0, std::sin(p), std::cos(p);
+  ry << std::cos(y), 0, std::sin(y), 0, 1, 0, -std::sin(y), 0, std::cos(y);
+  rz << std::cos(r), -std::sin(r), 0, std::sin(r), std::cos(r), 0, 0, 0, 1;
+  dx << 0, 0, 0, 0, -std::sin(p), -std::cos(p), 0, std::cos(p), -std::sin(p);
+  dy << -std::sin(y), 0, std::cos(y), 0, 0, 0, -std::cos(y), 0, -std::sin(y);
+  dz << -std::sin(r), -std::cos(r), 0, std::cos(r), -std::sin(r), 0, 0, 0, 0;
+  d_pitch = rz * ry * dx;
+  d_yaw = rz * dy * rx;
+  d_roll = dz * ry * rx;
+}
+
+Pose moved(const Pose& pose, const Eigen::Ref<const Eigen::VectorXd>& step) {
+  Pose p = pose;
+  p.pitch_degrees += step(0) / kRadian;
+  p.yaw_degrees += step(1) / kRadian;
+  p.roll_degrees += step(2) / kRadian;
+  p.scale += step(3);
+  p.translation += step.segment<2>(4);
+  return p;
+}
+
+}  // namespace
+
+bool joint_levenberg_marquardt(const Problem& problem, State& state, double& damping) {
+  const FaceModel& model = *problem.model;
+  const int f = problem.free_begin;
+  const int e_free = model.expression_modes() - f;
+  const int i_free = model.identity_modes() - f;
+  const int n = 6 + e_free;  // unknowns per frame: pose, then the free β
+  const int count = problem.frame_count();
+  const int k_count = problem.landmark_count();
+  const bool temporal = problem.lambda_velocity > 0 || problem.lambda_acceleration > 0;
+  const auto weights = effective_weights(problem, state);
+
+  // Gauss–Newton system of the energy that majorises the robust one at the current point:
+  // frame blocks A (banded), border B (frames × γ), corner C (γ × γ); gradients a, c.
+  BlockBandedMatrix a(count, n, temporal ? 2 : 0);
+  Eigen::MatrixXd border = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(count) * n, i_free);
+  Eigen::MatrixXd corner = problem.lambda_identity * Eigen::MatrixXd::Identity(i_free, i_free);
+  Eigen::VectorXd grad_frames = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(count) * n);
+  Eigen::VectorXd grad_gamma = problem.lambda_identity * state.gamma.tail(i_free);
+
+  Eigen::MatrixXd jacobian(2, n + i_free);
+  for (int t = 0; t < count; ++t) {
+    const Eigen::Index row = static_cast<Eigen::Index>(t) * n;
+    Eigen::MatrixXd& diagonal = a.block(t, t);
+    diagonal.bottomRightCorner(e_free, e_free).diagonal().array() += problem.lambda_expression;
+    grad_frames.segment(row + 6, e_free) += problem.lambda_expression * state.beta[t].tail(e_free);
+    if (!problem.frames[t].observed) {
+      diagonal.topLeftCorner<6, 6>().diagonal().array() += 1.0;  // no data: the pose step stays 0
+      continue;
+    }
+    const Pose& pose = state.pose[t];
+    const Eigen::Matrix<double, 2, 3> p = projection_matrix(pose);
+    Eigen::Matrix3d d_pitch, d_yaw, d_roll;
+    rotation_derivatives(pose, d_pitch, d_yaw, d_roll);
+    const Eigen::MatrixXd expression =
+        model.expression_basis(state.gamma, state.vertices[t]);  // 3K × E
+    const Eigen::MatrixXd identity =
+        model.identity_basis(state.beta[t], state.vertices[t]);  // 3K × I
+    const Eigen::VectorXd mean = model.mean_rows(state.vertices[t]);
+    const Eigen::VectorXd shape = mean + expression * state.beta[t];
+    for (int k = 0; k < k_count; ++k) {
+      const double w = weights[t](k);
+      if (w <= 0) continue;
+      const Eigen::Vector3d x = shape.segment<3>(3 * k);
+      const Eigen::Vector2d residual = p * x + pose.translation - problem.frames[t].points.col(k);
+      const auto flip_scale = [&](const Eigen::Vector3d& v) {
+        return Eigen::Vector2d(pose.scale * v.x(), -pose.scale * v.y());
+      };
+      jacobian.col(0) = flip_scale(d_pitch * x);
+      jacobian.col(1) = flip_scale(d_yaw * x);
+      jacobian.col(2) = flip_scale(d_roll * x);
+      jacobian.col(3) = (p * x) / pose.scale;
+      jacobian.col(4) = Eigen::Vector2d(1, 0);
+      jacobian.col(5) = Eigen::Vector2d(0, 1);
+      jacobian.middleCols(6, e_free) = p * expression.block(3 * k, f, 3, e_free);
+      jacobian.rightCols(i_free) = p * identity.block(3 * k, f, 3, i_free);
+      const auto frame_part = jacobian.leftCols(n);
+      const auto gamma_part = jacobian.rightCols(i_free);
+      diagonal.noalias() += w * frame_part.transpose() * frame_part;
+      border.middleRows(row, n).noalias() += w * frame_part.transpose() * gamma_part;
+      corner.noalias() += w * gamma_part.transpose() * gamma_part;
+      grad_frames.segment(row, n).noalias() += w * frame_part.transpose() * residual;
+      grad_gamma.noalias() += w * gamma_part.transpose() * residual;
+    }
+  }
+  if (temporal) {  // exact second derivatives of E_e, and its gradient
+    auto add_difference = [&](int first, const std::vector<double>& c, double lambda) {
+      Eigen::VectorXd difference = Eigen::VectorXd::Zero(e_free);
+      for (size_t i = 0; i < c.size(); ++i) difference += c[i] * state.beta[first + i].tail(e_free);
+      for (size_t i = 0; i < c.size(); ++i) {
+        grad_frames.segment(static_cast<Eigen::Index>(first + i) * n + 6, e_free) +=
+            lambda * c[i] * difference;
+        for (size_t j = 0; j <= i; ++j)
+          a.block(first + static_cast<int>(i), first + static_cast<int>(j))
+              .bottomRightCorner(e_free, e_free)
+              .diagonal()
+              .array() += lambda * c[i] * c[j];
+      }
+    };
+    for (int t = 0; t + 1 < count; ++t) add_difference(t, {-1, 1}, problem.lambda_velocity);
+    for (int t = 0; t + 2 < count; ++t) add_difference(t, {-1, 2, -1}, problem.lambda_acceleration);
+  }
+
+  const double before = energy(problem, state).total();
+  for (int attempt = 0; attempt < 12; ++attempt) {
+    // Marquardt's scaling: damping × the diagonal.
+    BlockBandedMatrix damped = a;
+    Eigen::MatrixXd damped_corner = corner;
+    for (int t = 0; t < count; ++t) damped.block(t, t).diagonal() *= 1.0 + damping;
+    damped_corner.diagonal() *= 1.0 + damping;
+    Eigen::VectorXd step_frames, step_gamma;
+    try {
+      // Schur complement on γ: (C − Bᵀ A⁻¹ B) δγ = −c + Bᵀ A⁻¹ a, then A δx = −a − B δγ.
+      const BlockBandedCholesky factor(damped);
+      Eigen::MatrixXd a_inv_b = Eigen::MatrixXd::Zero(border.rows(), i_free);
+      if (problem.fit_identity)
+        for (int j = 0; j < i_free; ++j) a_inv_b.col(j) = factor.solve(border.col(j));
+      const Eigen::VectorXd a_inv_g = factor.solve(grad_frames);
+      if (problem.fit_identity) {
+        const Eigen::MatrixXd schur = damped_corner - border.transpose() * a_inv_b;
+        step_gamma = schur.ldlt().solve(-grad_gamma + border.transpose() * a_inv_g);
+      } else {
+        step_gamma = Eigen::VectorXd::Zero(i_free);  // γ is given (the first-frame baseline)
+      }
+      step_frames = -a_inv_g - a_inv_b * step_gamma;
+    } catch (const std::exception&) {
+      damping *= 4;
+      continue;
+    }
+    State trial = state;
+    trial.gamma.tail(i_free) += step_gamma;
+    bool valid = true;
+    for (int t = 0; t < count; ++t) {
+      const Eigen::Index row = static_cast<Eigen::Index>(t) * n;
+      trial.beta[t].tail(e_free) += step_frames.segment(row + 6, e_free);
+      if (problem.frames[t].observed)
+        trial.pose[t] = moved(state.pose[t], step_frames.segment(row, 6));
+      valid = valid && trial.pose[t].scale > 0;
+    }
+    if (valid) {
+      interpolate_unobserved_poses(problem, trial);
+      if (energy(problem, trial).total() < before) {
+        state = std::move(trial);
+        damping = std::max(damping / 3.0, 1e-9);
+        return true;
+      }
+    }
+    damping *= 4;
+  }
+  return false;
+}
+
+}  // namespace mien::fitting

@@ -1,0 +1,86 @@
+// The pieces of Algorithm 1 the joint fit and its baselines share: the problem (landmarks,
+// weights, λ's), the state (γ, β_t, poses, landmark vertices), the energy of Eq. 3-7 and
+// one function per step. Private to core/.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "mien/face_model.hpp"
+#include "mien/pose.hpp"
+
+namespace mien::fitting {
+
+struct FrameLandmarks {
+  int frame = 0;
+  Eigen::Matrix2Xd points;  // 2 × K, image coordinates
+  Eigen::VectorXd weights;  // K: group weight × confidence; 0 where there is no landmark
+  bool observed = false;    // any weight > 0
+};
+
+struct Problem {
+  const FaceModel* model = nullptr;
+  std::vector<FrameLandmarks> frames;  // consecutive frames, in order
+  std::vector<int> initial_vertices;   // K model vertices, one per landmark
+  std::vector<int> contour_right;      // landmark indices matched on the right chain
+  std::vector<int> contour_left;       // and on the left chain
+  double lambda_identity = 0;          // λγ, λβ, λ1, λ2 already scaled by σ²
+  double lambda_expression = 0;
+  double lambda_velocity = 0;
+  double lambda_acceleration = 0;
+  double huber_px = 0;       // 0: least squares
+  int free_begin = 0;        // additive layout: β0 = γ0 = 1 are fixed, the rest is free
+  bool fit_identity = true;  // false: γ stays as given (the first-frame baseline)
+  bool update_contours = true;
+
+  int frame_count() const { return static_cast<int>(frames.size()); }
+  int landmark_count() const { return static_cast<int>(initial_vertices.size()); }
+};
+
+struct State {
+  Eigen::VectorXd gamma;
+  std::vector<Eigen::VectorXd> beta;
+  std::vector<Pose> pose;
+  std::vector<bool> pose_interpolated;
+  std::vector<std::vector<int>> vertices;  // per frame, K landmark vertices
+};
+
+struct Energy {
+  double fitting = 0;           // E_f (robust)
+  double identity_prior = 0;    // λγ E_γ
+  double expression_prior = 0;  // λβ E_β
+  double temporal = 0;          // E_e
+  double total() const { return fitting + identity_prior + expression_prior + temporal; }
+};
+
+// Huber's ρ of a residual length r (ρ = r² inside δ), so E_f = ½ Σ w ρ(r); and the IRLS
+// weight ρ'(r) / 2r. With δ = 0, plain least squares.
+double robust_rho(double r, double huber_px);
+double robust_weight(double r, double huber_px);
+
+State initial_state(const Problem& problem, const Eigen::VectorXd& gamma);
+Energy energy(const Problem& problem, const State& state);
+// Projected landmarks of frame t minus the observed ones (2 × K).
+Eigen::Matrix2Xd residuals(const Problem& problem, const State& state, int t);
+// w_k · IRLS weight at the current residuals, per frame.
+std::vector<Eigen::VectorXd> effective_weights(const Problem& problem, const State& state);
+
+void fit_poses(const Problem& problem, State& state);  // §3.1.1
+void interpolate_unobserved_poses(const Problem& problem, State& state);
+void update_contours(const Problem& problem, State& state);  // §3.1.2
+void fit_identity(const Problem& problem, State& state);     // §3.1.3, Eq. 8-14
+void fit_expressions(const Problem& problem, State& state);  // §3.1.4, Eq. 15-23
+
+}  // namespace mien::fitting
+
+namespace mien::fitting {
+
+// One Levenberg–Marquardt iteration over every unknown at once: all poses, all β_t and γ
+// (contour correspondences held). The normal equations are block-banded over frames (the
+// temporal terms couple β_t with β_t±1, β_t±2) with γ bordering every frame; they are
+// solved by the banded block Cholesky and a Schur complement on γ, so the cost is linear
+// in the number of frames. A step is taken only if it lowers the (robust) energy; `damping`
+// adapts across calls. Returns false when no step lowering the energy was found.
+bool joint_levenberg_marquardt(const Problem& problem, State& state, double& damping);
+
+}  // namespace mien::fitting

@@ -1,0 +1,162 @@
+// The four steps of Algorithm 1. Each lowers the energy of fit_energy.cpp or leaves it:
+// the pose by Levenberg–Marquardt, the contour by choosing, per landmark, the best of its
+// candidates (the current vertex among them), γ and β by exact minimisation of the
+// quadratic that majorises the robust energy at the current residuals.
+#include <Eigen/Cholesky>
+
+#include "fit_problem.hpp"
+#include "mien/banded_solver.hpp"
+
+namespace mien::fitting {
+namespace {
+
+// For frame t: the 2K × n matrix M (projection of `basis`, 3K × n) and the 2K vector of
+// what is fixed (projected mean + translation − observation), so residual = M c + offset.
+void projected_system(const Problem& problem, const State& state, int t,
+                      const Eigen::MatrixXd& basis, Eigen::MatrixXd& m, Eigen::VectorXd& offset) {
+  const int k_count = problem.landmark_count();
+  const Eigen::Matrix<double, 2, 3> p = projection_matrix(state.pose[t]);
+  const Eigen::VectorXd mean = problem.model->mean_rows(state.vertices[t]);
+  m.resize(2 * k_count, basis.cols());
+  offset.resize(2 * k_count);
+  for (int k = 0; k < k_count; ++k) {
+    m.middleRows(2 * k, 2).noalias() = p * basis.middleRows(3 * k, 3);
+    offset.segment<2>(2 * k) =
+        p * mean.segment<3>(3 * k) + state.pose[t].translation - problem.frames[t].points.col(k);
+  }
+}
+
+// Adds the frame's weighted normal equations for the free coefficients (fixed ones move to
+// the right-hand side): A += Mfᵀ Ω Mf, b −= Mfᵀ Ω (offset + Mc c_fixed).
+void accumulate(const Eigen::MatrixXd& m, const Eigen::VectorXd& offset,
+                const Eigen::VectorXd& weights, const Eigen::VectorXd& coefficients, int free_begin,
+                Eigen::Ref<Eigen::MatrixXd> a, Eigen::Ref<Eigen::VectorXd> b) {
+  const Eigen::Index free = m.cols() - free_begin;
+  Eigen::VectorXd fixed = offset;
+  if (free_begin > 0) fixed.noalias() += m.leftCols(free_begin) * coefficients.head(free_begin);
+  Eigen::VectorXd omega(m.rows());
+  for (Eigen::Index k = 0; k < weights.size(); ++k) omega(2 * k) = omega(2 * k + 1) = weights(k);
+  const Eigen::MatrixXd weighted = omega.asDiagonal() * m.rightCols(free);
+  a.noalias() += m.rightCols(free).transpose() * weighted;
+  b.noalias() -= weighted.transpose() * fixed;
+}
+
+}  // namespace
+
+void fit_poses(const Problem& problem, State& state) {
+  const auto weights = effective_weights(problem, state);
+  for (int t = 0; t < problem.frame_count(); ++t) {
+    if (!problem.frames[t].observed) continue;
+    const Eigen::Matrix3Xd points =
+        problem.model->vertices(state.beta[t], state.gamma, state.vertices[t]);
+    state.pose[t] = fit_pose(points, problem.frames[t].points, weights[t], state.pose[t]);
+  }
+  interpolate_unobserved_poses(problem, state);
+}
+
+void interpolate_unobserved_poses(const Problem& problem, State& state) {
+  const int count = problem.frame_count();
+  std::vector<int> observed;
+  for (int t = 0; t < count; ++t)
+    if (problem.frames[t].observed) observed.push_back(t);
+  if (observed.empty()) return;
+  size_t next = 0;
+  for (int t = 0; t < count; ++t) {
+    state.pose_interpolated[t] = !problem.frames[t].observed;
+    if (problem.frames[t].observed) {
+      ++next;
+      continue;
+    }
+    const int after = next < observed.size() ? observed[next] : observed.back();
+    const int before = next > 0 ? observed[next - 1] : observed.front();
+    const double u = after == before ? 0.0 : static_cast<double>(t - before) / (after - before);
+    const Pose &a = state.pose[before], &b = state.pose[after];
+    Pose& p = state.pose[t];
+    p.pitch_degrees = (1 - u) * a.pitch_degrees + u * b.pitch_degrees;
+    p.yaw_degrees = (1 - u) * a.yaw_degrees + u * b.yaw_degrees;
+    p.roll_degrees = (1 - u) * a.roll_degrees + u * b.roll_degrees;
+    p.scale = (1 - u) * a.scale + u * b.scale;
+    p.translation = (1 - u) * a.translation + u * b.translation;
+  }
+}
+
+void update_contours(const Problem& problem, State& state) {
+  if (!problem.update_contours) return;
+  const FaceModel& model = *problem.model;
+  for (int t = 0; t < problem.frame_count(); ++t) {
+    const FrameLandmarks& frame = problem.frames[t];
+    if (!frame.observed) continue;
+    for (const auto& [landmarks, chain] :
+         {std::pair{&problem.contour_right, &model.contour_right()},
+          std::pair{&problem.contour_left, &model.contour_left()}}) {
+      const Eigen::Matrix2Xd candidates =
+          project(state.pose[t], model.vertices(state.beta[t], state.gamma, *chain));
+      for (int k : *landmarks) {
+        if (frame.weights(k) <= 0) continue;
+        // The current vertex competes too: re-matching can only lower this landmark's term.
+        const Eigen::Matrix2Xd current = project(
+            state.pose[t], model.vertices(state.beta[t], state.gamma, {state.vertices[t][k]}));
+        double best = robust_rho((current.col(0) - frame.points.col(k)).norm(), problem.huber_px);
+        for (Eigen::Index c = 0; c < candidates.cols(); ++c) {
+          const double cost =
+              robust_rho((candidates.col(c) - frame.points.col(k)).norm(), problem.huber_px);
+          if (cost < best) best = cost, state.vertices[t][k] = (*chain)[c];
+        }
+      }
+    }
+  }
+}
+
+void fit_identity(const Problem& problem, State& state) {
+  if (!problem.fit_identity) return;
+  const int f = problem.free_begin;
+  const int free = static_cast<int>(state.gamma.size()) - f;
+  Eigen::MatrixXd a = problem.lambda_identity * Eigen::MatrixXd::Identity(free, free);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(free);
+  const auto weights = effective_weights(problem, state);
+  Eigen::MatrixXd m;
+  Eigen::VectorXd offset;
+  for (int t = 0; t < problem.frame_count(); ++t) {
+    if (!problem.frames[t].observed) continue;
+    projected_system(problem, state, t,
+                     problem.model->identity_basis(state.beta[t], state.vertices[t]), m, offset);
+    accumulate(m, offset, weights[t], state.gamma, f, a, b);
+  }
+  state.gamma.tail(free) = a.ldlt().solve(b);
+}
+
+void fit_expressions(const Problem& problem, State& state) {
+  const int f = problem.free_begin;
+  const int free = problem.model->expression_modes() - f;
+  const int count = problem.frame_count();
+  const bool temporal = problem.lambda_velocity > 0 || problem.lambda_acceleration > 0;
+  BlockBandedMatrix a(count, free, temporal ? 2 : 0);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(count) * free);
+  const auto weights = effective_weights(problem, state);
+  Eigen::MatrixXd m;
+  Eigen::VectorXd offset;
+  for (int t = 0; t < count; ++t) {
+    a.add_identity(t, t, problem.lambda_expression);
+    if (!problem.frames[t].observed) continue;
+    projected_system(problem, state, t,
+                     problem.model->expression_basis(state.gamma, state.vertices[t]), m, offset);
+    accumulate(m, offset, weights[t], state.beta[t], f, a.block(t, t),
+               b.segment(static_cast<Eigen::Index>(t) * free, free));
+  }
+  // λ1 K1ᵀK1 ⊗ I and λ2 K2ᵀK2 ⊗ I (Eq. 20-23), row by row of K1 and K2.
+  auto add_difference = [&](int first, const std::vector<double>& c, double lambda) {
+    for (size_t i = 0; i < c.size(); ++i)
+      for (size_t j = 0; j <= i; ++j)
+        a.add_identity(first + static_cast<int>(i), first + static_cast<int>(j),
+                       lambda * c[i] * c[j]);
+  };
+  if (temporal) {
+    for (int t = 0; t + 1 < count; ++t) add_difference(t, {-1, 1}, problem.lambda_velocity);
+    for (int t = 0; t + 2 < count; ++t) add_difference(t, {-1, 2, -1}, problem.lambda_acceleration);
+  }
+  const Eigen::VectorXd solution = solve_block_banded(a, b);
+  for (int t = 0; t < count; ++t)
+    state.beta[t].tail(free) = solution.segment(static_cast<Eigen::Index>(t) * free, free);
+}
+
+}  // namespace mien::fitting

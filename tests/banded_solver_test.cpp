@@ -1,0 +1,66 @@
+// The banded block Cholesky against the dense oracle.
+#include "mien/banded_solver.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Cholesky>
+#include <random>
+
+#include "mien/error.hpp"
+
+namespace mien {
+namespace {
+
+BlockBandedMatrix random_spd(int blocks, int n, int bandwidth, unsigned seed) {
+  std::mt19937 random(seed);
+  std::normal_distribution<double> normal(0, 1);
+  BlockBandedMatrix a(blocks, n, bandwidth);
+  for (int i = 0; i < blocks; ++i)
+    for (int j = std::max(0, i - bandwidth); j <= i; ++j)
+      for (int r = 0; r < n; ++r)
+        for (int c = 0; c < n; ++c) a.block(i, j)(r, c) = 0.3 * normal(random);
+  for (int i = 0; i < blocks; ++i) {
+    a.block(i, i) = 0.5 * (a.block(i, i) + a.block(i, i).transpose()).eval();
+    a.add_identity(i, i, 2.0 * n * (bandwidth + 1));  // diagonally dominant: SPD
+  }
+  return a;
+}
+
+TEST(BandedSolverTest, EqualsTheDenseOracle) {
+  for (const auto& [blocks, n, bandwidth] :
+       {std::tuple{40, 7, 2}, std::tuple{25, 3, 1}, std::tuple{10, 5, 0}, std::tuple{1, 4, 2}}) {
+    const BlockBandedMatrix a = random_spd(blocks, n, bandwidth, 17u + blocks);
+    std::mt19937 random(5);
+    std::normal_distribution<double> normal(0, 1);
+    Eigen::VectorXd b(blocks * n);
+    for (Eigen::Index i = 0; i < b.size(); ++i) b(i) = normal(random);
+    const Eigen::VectorXd banded = solve_block_banded(a, b);
+    const Eigen::VectorXd dense = a.dense().ldlt().solve(b);
+    EXPECT_LT((banded - dense).norm() / dense.norm(), 1e-8)
+        << blocks << "x" << n << " bandwidth " << bandwidth;
+    EXPECT_LT((a.dense() * banded - b).norm() / b.norm(), 1e-10);
+  }
+}
+
+TEST(BandedSolverTest, OneFactorisationServesManyRightHandSides) {
+  const BlockBandedMatrix a = random_spd(30, 6, 2, 3);
+  const BlockBandedCholesky factor(a);
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(180, -1.0 + k, 2.0 * k);
+    EXPECT_LT((a.dense() * factor.solve(b) - b).norm() / b.norm(), 1e-10);
+  }
+}
+
+TEST(BandedSolverTest, IndefiniteSystemIsRefusedNamingTheBlock) {
+  BlockBandedMatrix a = random_spd(5, 2, 1, 9);
+  a.block(3, 3) = -Eigen::MatrixXd::Identity(2, 2);
+  try {
+    solve_block_banded(a, Eigen::VectorXd::Ones(10));
+    FAIL();
+  } catch (const Error& error) {
+    EXPECT_EQ(error.context().frame, 3);
+  }
+}
+
+}  // namespace
+}  // namespace mien

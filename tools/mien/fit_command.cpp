@@ -1,0 +1,106 @@
+// `mien fit --landmarks shot.landmarks.json --model default --out shot.fit.json`: the joint
+// fit of Algorithm 1 (or a baseline) with a Ceres-style summary.
+#include <nlohmann/json.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+
+#include "arguments.hpp"
+#include "command.hpp"
+#include "mien/checksum.hpp"
+#include "mien/error.hpp"
+#include "mien/fit.hpp"
+#include "mien/model_file.hpp"
+
+namespace mien::cli {
+namespace {
+
+const char* kUsage =
+    "usage: mien fit --landmarks TRACK.json --out FIT.json [--model default|FILE]\n"
+    "                [--method joint|per_frame|first_frame_identity] [--sigma PX] [--iterations "
+    "N]\n"
+    "                [--lambda-identity X] [--lambda-expression X] [--lambda-velocity X] "
+    "[--lambda-acceleration X]\n"
+    "                [--huber-sigmas X] [--quiet]\n"
+    "  --model   a .mienmodel file, or 'default' for $MIEN_CACHE/models/default.mienmodel\n"
+    "  --sigma   the landmarks' noise in pixels (the λ's scale with σ²; default 1)\n";
+
+std::string model_path(const std::string& name) {
+  if (name != "default" && name != "additive") return name;
+  const char* cache = std::getenv("MIEN_CACHE");
+  const char* xdg = std::getenv("XDG_CACHE_HOME");
+  const char* home = std::getenv("HOME");
+  const std::filesystem::path root = cache && *cache ? std::filesystem::path(cache)
+                                     : xdg && *xdg
+                                         ? std::filesystem::path(xdg) / "mien"
+                                         : std::filesystem::path(home ? home : ".") / ".cache/mien";
+  return (root / "models" / (name + ".mienmodel")).string();
+}
+
+FitMethod parse_method(const std::string& text) {
+  if (text == "joint") return FitMethod::joint;
+  if (text == "per_frame") return FitMethod::per_frame;
+  if (text == "first_frame_identity") return FitMethod::first_frame_identity;
+  throw Error({{}, {}, "--method"}, "must be joint, per_frame or first_frame_identity");
+}
+
+int run_fit(const std::vector<std::string>& args) {
+  if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
+    std::cout << kUsage;
+    return 0;
+  }
+  const Arguments a(
+      args,
+      {"landmarks", "out", "model", "method", "sigma", "iterations", "lambda-identity",
+       "lambda-expression", "lambda-velocity", "lambda-acceleration", "huber-sigmas"},
+      {"quiet"});
+  const std::string landmarks_path = a.require("landmarks"), out = a.require("out");
+  const std::string model_file = model_path(a.get("model", "default"));
+  const FaceModel model = read_face_model(model_file);
+  const LandmarkTrack track = read_landmark_track(landmarks_path);
+
+  FitOptions options = default_fit_options(parse_method(a.get("method", "joint")));
+  options.landmark_sigma_px = a.get_double("sigma", options.landmark_sigma_px);
+  options.max_iterations = a.get_int("iterations", options.max_iterations);
+  options.lambda_identity = a.get_double("lambda-identity", options.lambda_identity);
+  options.lambda_expression = a.get_double("lambda-expression", options.lambda_expression);
+  options.lambda_velocity = a.get_double("lambda-velocity", options.lambda_velocity);
+  options.lambda_acceleration = a.get_double("lambda-acceleration", options.lambda_acceleration);
+  options.huber_sigmas = a.get_double("huber-sigmas", options.huber_sigmas);
+  if (options.landmark_sigma_px <= 0) throw Error({{}, {}, "--sigma"}, "must be positive");
+
+  const FitResult result = fit_shot(model, track, options);
+  FitSidecar sidecar = to_sidecar(result, model, track, options);
+  sidecar.model_name = nlohmann::json::parse(model.metadata_json()).value("name", model_file);
+  sidecar.landmarks_file = landmarks_path;
+  sidecar.landmarks_checksum = crc32_of_file(landmarks_path);
+  write_fit_sidecar(out, sidecar);
+
+  std::cout << (a.has("quiet") ? result.brief_report() + "\n" : result.full_report());
+  double squared = 0;
+  int observed = 0, interpolated = 0;
+  for (const FitFrame& frame : result.frames) {
+    if (frame.pose_interpolated) {
+      ++interpolated;
+      continue;
+    }
+    squared += frame.residual_px * frame.residual_px;
+    ++observed;
+  }
+  std::printf(
+      "frames %d-%d: %d fitted, %d without landmarks (pose interpolated); reprojection RMS %.3f "
+      "px\n",
+      sidecar.first_frame, sidecar.last_frame, observed, interpolated,
+      observed ? std::sqrt(squared / observed) : 0.0);
+  std::printf("wrote %s\n", out.c_str());
+  return 0;
+}
+
+}  // namespace
+
+Command fit_command() {
+  return {"fit", "joint fit of identity, expressions and poses (Algorithm 1)", run_fit};
+}
+
+}  // namespace mien::cli
