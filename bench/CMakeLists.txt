@@ -16,3 +16,8 @@ target_compile_definitions(tracker_bench PRIVATE MIEN_DATA_DIR="${MIEN_DATA_DIR}
 add_executable(fit_quality fit_quality.cpp ${PROJECT_SOURCE_DIR}/tests/synthetic_shot.cpp ${PROJECT_SOURCE_DIR}/tests/test_support.cpp)
 target_include_directories(fit_quality PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(fit_quality PRIVATE mien_core mien_warnings)
+
+add_executable(fit_bench fit_bench.cpp ${PROJECT_SOURCE_DIR}/tests/synthetic_shot.cpp)
+target_include_directories(fit_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(fit_bench PRIVATE mien_core mien_warnings benchmark::benchmark)
+target_compile_definitions(fit_bench PRIVATE MIEN_DATA_DIR="${MIEN_DATA_DIR}")

@@ -29,6 +29,7 @@ add_library(mien_core
   src/rasterizer.cpp
   src/retime_sidecar.cpp
   src/text_file.cpp
+  src/trajectory_pca.cpp
 )
 add_library(mien::core ALIAS mien_core)
 target_include_directories(mien_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

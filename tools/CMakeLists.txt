@@ -2,6 +2,7 @@ add_executable(mien
   mien/arguments.cpp
   mien/commands.cpp
   mien/fit_command.cpp
+  mien/fit_plot.cpp
   mien/landmarks_command.cpp
   mien/main.cpp
   mien/model_command.cpp
@@ -10,4 +11,4 @@ add_executable(mien
   mien/track_command.cpp
 )
 target_compile_definitions(mien PRIVATE MIEN_VERSION="${PROJECT_VERSION}")
-target_link_libraries(mien PRIVATE mien_core mien_warnings nlohmann_json::nlohmann_json)
+target_link_libraries(mien PRIVATE mien_core mien_warnings nlohmann_json::nlohmann_json opencv_core opencv_imgproc)

@@ -8,6 +8,7 @@
 
 #include "arguments.hpp"
 #include "command.hpp"
+#include "fit_plot.hpp"
 #include "mien/checksum.hpp"
 #include "mien/error.hpp"
 #include "mien/fit.hpp"
@@ -22,7 +23,7 @@ const char* kUsage =
     "N]\n"
     "                [--lambda-identity X] [--lambda-expression X] [--lambda-velocity X] "
     "[--lambda-acceleration X]\n"
-    "                [--huber-sigmas X] [--quiet]\n"
+    "                [--huber-sigmas X] [--plot ENERGIES.png] [--quiet]\n"
     "  --model   a .mienmodel file, or 'default' for $MIEN_CACHE/models/default.mienmodel\n"
     "  --sigma   the landmarks' noise in pixels (the λ's scale with σ²; default 1)\n";
 
@@ -53,7 +54,7 @@ int run_fit(const std::vector<std::string>& args) {
   const Arguments a(
       args,
       {"landmarks", "out", "model", "method", "sigma", "iterations", "lambda-identity",
-       "lambda-expression", "lambda-velocity", "lambda-acceleration", "huber-sigmas"},
+       "lambda-expression", "lambda-velocity", "lambda-acceleration", "huber-sigmas", "plot"},
       {"quiet"});
   const std::string landmarks_path = a.require("landmarks"), out = a.require("out");
   const std::string model_file = model_path(a.get("model", "default"));
@@ -94,6 +95,11 @@ int run_fit(const std::vector<std::string>& args) {
       sidecar.first_frame, sidecar.last_frame, observed, interpolated,
       observed ? std::sqrt(squared / observed) : 0.0);
   std::printf("wrote %s\n", out.c_str());
+  if (a.has("plot")) {
+    write_fit_plot(a.get("plot", ""), result);
+    std::printf("wrote %s (expression trajectory and energies, the paper's Fig. 3)\n",
+                a.get("plot", "").c_str());
+  }
   return 0;
 }
 
