@@ -21,3 +21,6 @@ add_executable(fit_bench fit_bench.cpp ${PROJECT_SOURCE_DIR}/tests/synthetic_sho
 target_include_directories(fit_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(fit_bench PRIVATE mien_core mien_warnings benchmark::benchmark)
 target_compile_definitions(fit_bench PRIVATE MIEN_DATA_DIR="${MIEN_DATA_DIR}")
+
+add_executable(dtw_bench dtw_bench.cpp)
+target_link_libraries(dtw_bench PRIVATE mien_core mien_warnings benchmark::benchmark)

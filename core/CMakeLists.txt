@@ -7,7 +7,9 @@ add_library(mien_core
   src/banded_solver.cpp
   src/checksum.cpp
   src/deformation_transfer.cpp
+  src/dtw.cpp
   src/error.cpp
+  src/expression_edit.cpp
   src/face_model.cpp
   src/fit.cpp
   src/fit_energy.cpp
@@ -27,6 +29,7 @@ add_library(mien_core
   src/obj.cpp
   src/pose.cpp
   src/rasterizer.cpp
+  src/retime.cpp
   src/retime_sidecar.cpp
   src/text_file.cpp
   src/trajectory_pca.cpp

@@ -34,6 +34,12 @@ if has_stage fit; then
   "$mien" fit --landmarks "$cache/tracks/franck.landmarks.json" --model default --out "$out/franck.fit.json" --quiet
 fi
 
+if has_stage retime && [[ -f "$out/franck.fit.json" ]]; then
+  # Suppress the smile by half (Eq. 25) about the first frame's expression.
+  "$mien" retime --fit "$out/franck.fit.json" --alpha 0.5 --neutral-frame "${frames%-*}" \
+    -o "$out/franck.retime.json" --plot "$out/franck.retime.png"
+fi
+
 # Preview of the source: linear EXR -> sRGB, so that the before/after can be watched.
 first=${frames%-*} last=${frames#*-}
 oiiotool --frames "$first-$last" "$cache/footage/franck/franck.%04d.exr" --ch R,G,B \
@@ -48,6 +54,7 @@ echo "  source:      $source_frames, frames $frames (360x288, linear half-float 
 echo "  model:       $cache/models/default.mienmodel ($("$mien" model info "$cache/models/default.mienmodel" | awk '/^modes/ {print $3,$4,$5,$6,$7,$8,$9}'))"
 echo "  landmarks:   $cache/tracks/franck.landmarks.json ($(grep -c '"frame"' "$cache/tracks/franck.landmarks.json") frames, dlib 68 points)"
 [[ -f "$out/franck.fit.json" ]] && echo "  fit:         $out/franck.fit.json (identity, per-frame expression and pose)"
+[[ -f "$out/franck.retime.json" ]] && echo "  retime:      $out/franck.retime.json (alpha 0.5, DTW map; plot $out/franck.retime.png)"
 echo "  preview:     $out/before.mp4 (source, sRGB)"
 echo "  stages run:  ${built[*]:-none}"
 if ((${#missing[@]})); then

@@ -22,6 +22,8 @@ endfunction()
 
 mien_test(atomic_file_test)
 mien_test(banded_solver_test)
+mien_test(dtw_test)
+mien_test(expression_edit_test)
 mien_test(frame_sequence_test)
 mien_test(fit_test synthetic_shot.cpp)
 mien_test(image_test)

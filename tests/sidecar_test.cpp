@@ -72,6 +72,8 @@ RetimeSidecar example_retime() {
   retime.model_name = "mien-bilinear";
   retime.model_checksum = 0x727e5071;
   retime.expression_modes = 40;
+  retime.identity_modes = 14;
+  retime.target_gamma = random_vector(random, 14);
   retime.fit_file = "shot.fit.json";
   retime.fit_checksum = 0x12345678;
   retime.edit = {{"magnitude", {{"alpha", 0.5}, {"frames", "1001-1005"}}}};
@@ -245,6 +247,7 @@ TEST(SidecarTest, RetimeRoundTripIsBitForBit) {
   write_retime_sidecar((dir / "a.json").string(), retime);
   const RetimeSidecar back = read_retime_sidecar((dir / "a.json").string());
   EXPECT_EQ(back.cost, retime.cost);
+  EXPECT_EQ(back.target_gamma, retime.target_gamma);
   EXPECT_EQ(back.edit, retime.edit);
   ASSERT_EQ(back.frames.size(), 5u);
   for (size_t i = 0; i < 5; ++i) {

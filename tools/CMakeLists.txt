@@ -7,6 +7,8 @@ add_executable(mien
   mien/main.cpp
   mien/model_command.cpp
   mien/progress.cpp
+  mien/retime_command.cpp
+  mien/retime_plot.cpp
   mien/seq_command.cpp
   mien/track_command.cpp
 )

@@ -32,6 +32,8 @@ RetimeSidecar parse_retime_sidecar(const std::string& text, const std::string& p
       parse_hex32(fields.text(model, "checksum", "model"), path, "model.checksum");
   retime.expression_modes = fields.integer(model, "expression_modes", "model");
   if (retime.expression_modes < 1) fields.fail("model.expression_modes", "must be positive");
+  retime.identity_modes = fields.integer(model, "identity_modes", "model");
+  if (retime.identity_modes < 1) fields.fail("model.identity_modes", "must be positive");
   const Json& fit = fields.member(root, "fit", "");
   retime.fit_file = fields.text(fit, "file", "fit");
   retime.fit_checksum = parse_hex32(fields.text(fit, "checksum", "fit"), path, "fit.checksum");
@@ -43,6 +45,7 @@ RetimeSidecar parse_retime_sidecar(const std::string& text, const std::string& p
   retime.source_first = static_cast<int>(range(0));
   retime.source_last = static_cast<int>(range(1));
   retime.cost = fields.number(root, "cost", "");
+  retime.target_gamma = fields.vector(root, "target_gamma", "", retime.identity_modes);
 
   const Json& frames = fields.array(root, "frames", "");
   for (size_t i = 0; i < frames.size(); ++i) {
@@ -67,6 +70,8 @@ RetimeSidecar parse_retime_sidecar(const std::string& text, const std::string& p
 
 void write_retime_sidecar(const std::string& path, const RetimeSidecar& retime) {
   if (!std::isfinite(retime.cost)) throw Error({path, {}, "cost"}, "is not finite");
+  if (!retime.target_gamma.allFinite())
+    throw Error({path, {}, "target_gamma"}, "holds a NaN or infinite value");
   Json frames = Json::array();
   for (const RetimeFrame& f : retime.frames) {
     if (!f.target_beta.allFinite())
@@ -80,11 +85,13 @@ void write_retime_sidecar(const std::string& path, const RetimeSidecar& retime) 
                      {"model",
                       {{"name", retime.model_name},
                        {"checksum", hex32(retime.model_checksum)},
-                       {"expression_modes", retime.expression_modes}}},
+                       {"expression_modes", retime.expression_modes},
+                       {"identity_modes", retime.identity_modes}}},
                      {"fit", {{"file", retime.fit_file}, {"checksum", hex32(retime.fit_checksum)}}},
                      {"edit", retime.edit},
                      {"source_range", {retime.source_first, retime.source_last}},
                      {"cost", retime.cost},
+                     {"target_gamma", json_fields::vector_json(retime.target_gamma)},
                      {"frames", frames}};
   write_file_atomic(path, root.dump(1) + "\n");
 }

@@ -18,6 +18,7 @@ Command seq_command();
 Command landmarks_command();
 Command track_command();
 Command fit_command();
+Command retime_command();
 
 // Every subcommand, in the order `mien help` lists them.
 const std::vector<Command>& commands();

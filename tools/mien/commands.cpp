@@ -20,6 +20,7 @@ const std::vector<Command>& commands() {
       model_command(),
       track_command(),
       fit_command(),
+      retime_command(),
   };
   return table;
 }

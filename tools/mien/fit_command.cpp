@@ -27,7 +27,10 @@ const char* kUsage =
     "  --model   a .mienmodel file, or 'default' for $MIEN_CACHE/models/default.mienmodel\n"
     "  --sigma   the landmarks' noise in pixels (the λ's scale with σ²; default 1)\n";
 
-std::string model_path(const std::string& name) {
+}  // namespace
+
+// A model given as 'default' or 'additive' lives in the cache; anything else is a path.
+std::string resolve_model_path(const std::string& name) {
   if (name != "default" && name != "additive") return name;
   const char* cache = std::getenv("MIEN_CACHE");
   const char* xdg = std::getenv("XDG_CACHE_HOME");
@@ -38,6 +41,8 @@ std::string model_path(const std::string& name) {
                                          : std::filesystem::path(home ? home : ".") / ".cache/mien";
   return (root / "models" / (name + ".mienmodel")).string();
 }
+
+namespace {
 
 FitMethod parse_method(const std::string& text) {
   if (text == "joint") return FitMethod::joint;
@@ -57,7 +62,7 @@ int run_fit(const std::vector<std::string>& args) {
        "lambda-expression", "lambda-velocity", "lambda-acceleration", "huber-sigmas", "plot"},
       {"quiet"});
   const std::string landmarks_path = a.require("landmarks"), out = a.require("out");
-  const std::string model_file = model_path(a.get("model", "default"));
+  const std::string model_file = resolve_model_path(a.get("model", "default"));
   const FaceModel model = read_face_model(model_file);
   const LandmarkTrack track = read_landmark_track(landmarks_path);
 

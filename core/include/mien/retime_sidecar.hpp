@@ -21,12 +21,14 @@ struct RetimeSidecar {
   std::string model_name;
   uint32_t model_checksum = 0;
   int expression_modes = 0;
+  int identity_modes = 0;
   std::string fit_file;
   uint32_t fit_checksum = 0;                       // CRC-32 of the fit sidecar's bytes
   nlohmann::json edit = nlohmann::json::object();  // the edit spec, as the user gave it
   int source_first = 0;                            // frames the map may draw from
   int source_last = 0;
   double cost = 0;                  // DTW cost of the map
+  Eigen::VectorXd target_gamma;     // γ' (the fit's γ unless the edit changes the identity)
   std::vector<RetimeFrame> frames;  // ascending, no repeats
 };
 

@@ -1,0 +1,45 @@
+// Dynamic time warping of a target expression sequence β'_t onto a shot's expressions β_j
+// (§4, Fig. 5; Sakoe & Chiba 1978): for every output frame t a source frame j = map(t), so
+// that the chosen faces are close to the targets and play in order.
+//
+// The map is monotone with steps map(t+1) − map(t) in [0, max_step] (a slope constraint:
+// 0 holds a frame, at most max_hold times in a row; above 1 skips frames), stays inside a
+// Sakoe–Chiba band |j − t·(J−1)/(T−1)| ≤ band, and starts and ends on the sequences' ends.
+// Its cost is Σ_t ‖β'_t − β_map(t)‖₂ + bias · |map(t) − t'| / band, t' = t on the source's
+// time scale: the bias prefers source frames near t (§5.4: copying from a close
+// neighbourhood works best). Time and memory O(T × band × max_step × max_hold).
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+namespace mien {
+
+struct DtwOptions {
+  int band = 50;       // frames either side of the diagonal
+  int max_step = 2;    // largest forward step of the map (slope limit)
+  int max_hold = 2;    // most consecutive repeats of one source frame
+  double bias = 0.05;  // cost of being a whole band away from the diagonal, in β units
+};
+
+struct DtwResult {
+  std::vector<int> map;  // map[t] = source index j
+  double cost = 0;
+};
+
+// Throws mien::Error when no path satisfies the constraints (band too narrow for the
+// lengths, or steps too short to reach the end).
+DtwResult dynamic_time_warp(const std::vector<Eigen::VectorXd>& target,
+                            const std::vector<Eigen::VectorXd>& source,
+                            const DtwOptions& options = {});
+
+// D(i, j) = ‖β'_i − β_j‖₂ over whole sequences (T × J), for figures such as Fig. 5.
+Eigen::MatrixXd distance_matrix(const std::vector<Eigen::VectorXd>& target,
+                                const std::vector<Eigen::VectorXd>& source);
+
+// The cost of a given map under the same terms (for tests and reports).
+double dtw_path_cost(const std::vector<Eigen::VectorXd>& target,
+                     const std::vector<Eigen::VectorXd>& source, const std::vector<int>& map,
+                     const DtwOptions& options);
+
+}  // namespace mien

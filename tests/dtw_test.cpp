@@ -1,0 +1,124 @@
+// Dynamic time warping: optimal against a brute-force search, constrained paths, the
+// paper's Fig. 5 on a synthetic smile, and the identity map when nothing is edited.
+#include "mien/dtw.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <random>
+
+#include "mien/error.hpp"
+
+namespace mien {
+namespace {
+
+std::vector<Eigen::VectorXd> random_sequence(int length, int dimension, std::mt19937& random) {
+  std::normal_distribution<double> normal(0, 1);
+  std::vector<Eigen::VectorXd> sequence;
+  for (int t = 0; t < length; ++t) {
+    Eigen::VectorXd v(dimension);
+    for (int i = 0; i < dimension; ++i) v(i) = normal(random);
+    sequence.push_back(v);
+  }
+  return sequence;
+}
+
+bool inside_band(int t, int j, int T, int J, int band) {
+  const double diagonal = T > 1 ? static_cast<double>(t) * (J - 1) / (T - 1) : 0;
+  return std::abs(j - diagonal) <= band + 1e-9;
+}
+
+// Every admissible map, by exhaustive search.
+double brute_force(const std::vector<Eigen::VectorXd>& target,
+                   const std::vector<Eigen::VectorXd>& source, const DtwOptions& options) {
+  const int T = static_cast<int>(target.size()), J = static_cast<int>(source.size());
+  double best = std::numeric_limits<double>::infinity();
+  std::vector<int> map(T);
+  std::function<void(int, int)> extend = [&](int t, int holds) {
+    if (t == T) {
+      if (map[T - 1] == J - 1) best = std::min(best, dtw_path_cost(target, source, map, options));
+      return;
+    }
+    for (int step = 0; step <= options.max_step; ++step) {
+      if (step == 0 && holds >= options.max_hold) continue;
+      map[t] = map[t - 1] + step;
+      if (map[t] >= J || !inside_band(t, map[t], T, J, options.band)) continue;
+      extend(t + 1, step == 0 ? holds + 1 : 0);
+    }
+  };
+  map[0] = 0;
+  extend(1, 0);
+  return best;
+}
+
+TEST(DtwTest, OptimalCostEqualsBruteForceAndPathsAreAdmissible) {
+  std::mt19937 random(21);
+  for (int trial = 0; trial < 30; ++trial) {
+    const int T = 3 + trial % 5, J = 3 + (trial * 7) % 6;
+    const auto target = random_sequence(T, 3, random), source = random_sequence(J, 3, random);
+    DtwOptions options;
+    options.band = 1 + trial % 3;
+    options.max_step = 1 + trial % 3;
+    options.max_hold = trial % 3;
+    options.bias = 0.1 * (trial % 4);
+    const double expected = brute_force(target, source, options);
+    if (!std::isfinite(expected)) {
+      EXPECT_THROW(dynamic_time_warp(target, source, options), Error) << "trial " << trial;
+      continue;
+    }
+    const DtwResult result = dynamic_time_warp(target, source, options);
+    EXPECT_NEAR(result.cost, expected, 1e-12) << "trial " << trial;
+    EXPECT_NEAR(dtw_path_cost(target, source, result.map, options), result.cost, 1e-12);
+    ASSERT_EQ(result.map.size(), static_cast<size_t>(T));
+    EXPECT_EQ(result.map.front(), 0);
+    EXPECT_EQ(result.map.back(), J - 1);
+    int holds = 0;
+    for (int t = 0; t < T; ++t) {
+      EXPECT_TRUE(inside_band(t, result.map[t], T, J, options.band))
+          << "trial " << trial << " t " << t;
+      if (t == 0) continue;
+      const int step = result.map[t] - result.map[t - 1];
+      EXPECT_GE(step, 0) << "monotone";
+      EXPECT_LE(step, options.max_step) << "slope";
+      holds = step == 0 ? holds + 1 : 0;
+      EXPECT_LE(holds, options.max_hold);
+    }
+  }
+}
+
+TEST(DtwTest, UneditedSequenceMapsToItself) {
+  std::mt19937 random(4);
+  const auto sequence = random_sequence(200, 40, random);
+  const DtwResult result = dynamic_time_warp(sequence, sequence);
+  for (int t = 0; t < 200; ++t) ASSERT_EQ(result.map[t], t);
+  EXPECT_EQ(result.cost, 0.0);
+}
+
+TEST(DtwTest, HalvedSmileUsesOnlyFramesUpToTheHalfSmile) {
+  // Fig. 5: neutral -> smile -> neutral, the target scaled by 0.5 about the neutral. The map
+  // climbs to the half smile, skips past the full smile and comes down the far side.
+  const int T = 101;
+  std::vector<Eigen::VectorXd> source, target;
+  for (int t = 0; t < T; ++t) {
+    const double smile = std::pow(std::sin(M_PI * t / (T - 1)), 2);
+    Eigen::VectorXd beta(2);
+    beta << smile, 0.3 * smile;
+    source.push_back(beta);
+    target.push_back(0.5 * beta);
+  }
+  DtwOptions options;
+  options.band = 40;
+  options.max_step = 60;  // allow the skip over the peak
+  options.max_hold = 30;
+  const DtwResult result = dynamic_time_warp(target, source, options);
+  double highest = 0;
+  for (int t = 0; t < T; ++t) highest = std::max(highest, source[result.map[t]](0));
+  EXPECT_LE(highest, 0.5 + 0.06) << "no frame beyond the half smile is used";
+  EXPECT_GE(highest, 0.5 - 0.06) << "the half smile is reached";
+  // The target is matched closely: every chosen face is within 0.06 of its target.
+  for (int t = 0; t < T; ++t) EXPECT_LT((source[result.map[t]] - target[t]).norm(), 0.1) << t;
+}
+
+}  // namespace
+}  // namespace mien

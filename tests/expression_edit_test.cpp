@@ -1,0 +1,184 @@
+// The edits of §5 on a fitted shot: Eq. 25 with and without named components, replacement
+// by interpolation and through a key frame, identity change, easing, and edit files.
+#include "mien/expression_edit.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include "mien/error.hpp"
+#include "mien/model_file.hpp"
+#include "mien/retime.hpp"
+#include "test_support.hpp"
+
+namespace mien {
+namespace {
+
+using ::testing::HasSubstr;
+
+const FaceModel& model() {
+  static const FaceModel m = read_face_model(test::model_path("default").string());
+  return m;
+}
+
+// A fit of 60 frames: a smile rising and falling, made from the model's named expressions.
+FitSidecar smile_fit() {
+  FitSidecar fit;
+  fit.model_checksum = model().checksum();
+  fit.expression_modes = model().expression_modes();
+  fit.identity_modes = model().identity_modes();
+  fit.first_frame = 1001;
+  fit.last_frame = 1060;
+  fit.gamma = model().training_identity(2);
+  for (int f = fit.first_frame; f <= fit.last_frame; ++f) {
+    const double smile = std::pow(std::sin(M_PI * (f - fit.first_frame) / 59.0), 2);
+    FitFrame frame;
+    frame.frame = f;
+    frame.beta = model().mix_expressions(
+        {{"mouthSmile_L", smile}, {"mouthSmile_R", smile}, {"eyeBlink_L", 0.3 * smile}});
+    fit.frames.push_back(frame);
+  }
+  return fit;
+}
+
+EditSpec spec(const std::string& edits, int ease = 4) {
+  return parse_edit_spec(R"({"schema": "mien.edit", "version": 1, "ease_frames": )" +
+                             std::to_string(ease) + R"(, "edits": )" + edits + "}",
+                         "edit.json");
+}
+
+TEST(ExpressionEditTest, AlphaOneChangesNothingExactly) {
+  const FitSidecar fit = smile_fit();
+  const EditedShot edited =
+      apply_edits(spec(R"([{"type": "magnitude", "alpha": 1.0}])"), fit, model());
+  for (size_t t = 0; t < fit.frames.size(); ++t)
+    ASSERT_EQ(edited.target_beta[t], fit.frames[t].beta) << t;
+  EXPECT_EQ(edited.target_gamma, fit.gamma);
+  const RetimeSidecar retime =
+      retime_shot(fit, model(), spec(R"([{"type": "magnitude", "alpha": 1.0}])"));
+  for (const RetimeFrame& frame : retime.frames) ASSERT_EQ(frame.source_frame, frame.frame);
+}
+
+TEST(ExpressionEditTest, MagnitudeFollowsEquation25) {
+  const FitSidecar fit = smile_fit();
+  const EditedShot edited = apply_edits(
+      spec(R"([{"type": "magnitude", "alpha": 0.5, "neutral_frame": 1001}])"), fit, model());
+  const Eigen::VectorXd& neutral = fit.frames[0].beta;
+  for (size_t t = 0; t < fit.frames.size(); ++t)
+    EXPECT_LT((edited.target_beta[t] - (neutral + 0.5 * (fit.frames[t].beta - neutral))).norm(),
+              1e-12)
+        << t;
+}
+
+TEST(ExpressionEditTest, NamedComponentsScaleOnlyThemselves) {
+  // On the additive model the named expressions are its coordinates, so removing the smile
+  // must leave exactly the blink. (On the bilinear model 53 names span 40 modes and the
+  // split is the minimum-norm one: approximate.)
+  const FaceModel additive = read_face_model(test::model_path("additive50").string());
+  FitSidecar fit;
+  fit.model_checksum = additive.checksum();
+  fit.expression_modes = additive.expression_modes();
+  fit.identity_modes = additive.identity_modes();
+  fit.first_frame = fit.last_frame = 1;
+  fit.gamma = additive.mean_identity();
+  FitFrame frame;
+  frame.frame = 1;
+  frame.beta =
+      additive.mix_expressions({{"mouthSmile_L", 0.8}, {"mouthSmile_R", 0.7}, {"eyeBlink_L", 0.3}});
+  fit.frames.push_back(frame);
+  const EditedShot edited = apply_edits(
+      spec(
+          R"([{"type": "magnitude", "alpha": 0.0, "components": ["mouthSmile_L", "mouthSmile_R"]}])"),
+      fit, additive);
+  EXPECT_LT((edited.target_beta[0] - additive.mix_expressions({{"eyeBlink_L", 0.3}})).norm(), 1e-9);
+  const EditedShot doubled =
+      apply_edits(spec(R"([{"type": "magnitude", "alpha": 2.0, "components": ["eyeBlink_L"]}])"),
+                  fit, additive);
+  EXPECT_LT((doubled.target_beta[0] -
+             additive.mix_expressions(
+                 {{"mouthSmile_L", 0.8}, {"mouthSmile_R", 0.7}, {"eyeBlink_L", 0.6}}))
+                .norm(),
+            1e-9);
+}
+
+TEST(ExpressionEditTest, EaseInAndOutIsContinuousInsideTheShot) {
+  const FitSidecar fit = smile_fit();
+  const EditedShot edited = apply_edits(
+      spec(R"([{"type": "magnitude", "alpha": 2.0, "frames": "1020-1040"}])", 5), fit, model());
+  EXPECT_EQ(edited.target_beta[1019 - 1001], fit.frames[1019 - 1001].beta);  // outside: untouched
+  EXPECT_EQ(edited.target_beta[1041 - 1001], fit.frames[1041 - 1001].beta);
+  // An eased edit never pops: from frame to frame it changes by at most the original motion
+  // plus the edit's full size times the ramp's steepest slope (smoothstep: 1.5 / (ease + 1)).
+  double largest_jump = 0, largest_original = 0, largest_edit = 0;
+  for (size_t t = 1; t < fit.frames.size(); ++t) {
+    largest_jump =
+        std::max(largest_jump, (edited.target_beta[t] - edited.target_beta[t - 1]).norm());
+    largest_original =
+        std::max(largest_original, (fit.frames[t].beta - fit.frames[t - 1].beta).norm());
+    largest_edit = std::max(
+        largest_edit, (fit.frames[t].beta - model().neutral_expression()).norm());  // (α − 1) = 1
+  }
+  EXPECT_LE(largest_jump, largest_original + 1.5 / 6.0 * largest_edit + 1e-9);
+  for (int f = 1015; f <= 1045; ++f) {
+    const double w = ease_weight(f, 1020, 1040, 5, 1001, 1060);
+    EXPECT_GE(w, 0.0);
+    EXPECT_LE(w, 1.0);
+    if (f > 1015) {
+      EXPECT_LE(std::abs(w - ease_weight(f - 1, 1020, 1040, 5, 1001, 1060)), 0.35) << f;
+    }
+  }
+  EXPECT_EQ(ease_weight(1030, 1020, 1040, 5, 1001, 1060), 1.0);
+  EXPECT_EQ(ease_weight(1001, 1001, 1060, 5, 1001, 1060), 1.0) << "no ease at the shot's own ends";
+}
+
+TEST(ExpressionEditTest, ReplacementReachesTheBoundariesAndTheKeyFrame) {
+  const FitSidecar fit = smile_fit();
+  const auto beta = [&](int frame) { return fit.frames[frame - 1001].beta; };
+  const EditedShot plain =
+      apply_edits(spec(R"([{"type": "replace", "frames": "1021-1039"}])"), fit, model());
+  // Linear from frame 1020 to frame 1040: at the ends one step in, at the middle halfway.
+  EXPECT_LT((plain.target_beta[1030 - 1001] - 0.5 * (beta(1020) + beta(1040))).norm(), 1e-12);
+  EXPECT_EQ(plain.target_beta[1020 - 1001], beta(1020));
+  EXPECT_EQ(plain.target_beta[1040 - 1001], beta(1040));
+  const EditedShot keyed = apply_edits(
+      spec(R"([{"type": "replace", "frames": "1021-1039", "key_frame": 1005}])"), fit, model());
+  EXPECT_LT((keyed.target_beta[1030 - 1001] - beta(1005)).norm(), 1e-12)
+      << "the key frame's β sits at the centre";
+}
+
+TEST(ExpressionEditTest, IdentityMovesTowardTheTrainingIdentity) {
+  const FitSidecar fit = smile_fit();
+  const EditedShot edited = apply_edits(
+      spec(R"([{"type": "identity", "alpha": 0.5, "training_identity": 7}])"), fit, model());
+  EXPECT_LT(
+      (edited.target_gamma - (fit.gamma + 0.5 * (model().training_identity(7) - fit.gamma))).norm(),
+      1e-12);
+}
+
+TEST(ExpressionEditTest, MalformedEditFilesAreRefusedNamingTheField) {
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {R"([{"type": "squint", "alpha": 1}])", "edits[0].type"},
+      {R"([{"type": "magnitude"}])", "edits[0].alpha"},
+      {R"([{"type": "replace"}])", "edits[0].frames"},
+      {R"([{"type": "magnitude", "alpha": 1, "frames": "5-2"}])", "edits[0].frames"},
+      {R"([{"type": "identity", "alpha": 1}])", "edits[0]"},
+      {R"([])", "edits"},
+  };
+  for (const auto& [edits, field] : cases) {
+    try {
+      spec(edits);
+      ADD_FAILURE() << "accepted " << edits;
+    } catch (const Error& error) {
+      EXPECT_EQ(error.context().field, field) << edits;
+      EXPECT_EQ(error.context().file, "edit.json");
+    }
+  }
+  EXPECT_THROW(apply_edits(spec(R"([{"type": "magnitude", "alpha": 1, "frames": "900-1010"}])"),
+                           smile_fit(), model()),
+               Error);
+  EXPECT_THROW(apply_edits(spec(R"([{"type": "magnitude", "alpha": 1, "components": ["smirk"]}])"),
+                           smile_fit(), model()),
+               Error);
+}
+
+}  // namespace
+}  // namespace mien

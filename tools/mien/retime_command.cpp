@@ -1,0 +1,104 @@
+// `mien retime --fit shot.fit.json --edit edit.json -o shot.retime.json`: target
+// expressions from an edit, and the DTW frame map that realises them.
+#include <nlohmann/json.hpp>
+
+#include <iostream>
+
+#include "arguments.hpp"
+#include "command.hpp"
+#include "mien/checksum.hpp"
+#include "mien/error.hpp"
+#include "mien/model_file.hpp"
+#include "mien/retime.hpp"
+#include "mien/text_file.hpp"
+#include "retime_plot.hpp"
+
+namespace mien::cli {
+
+std::string resolve_model_path(const std::string& name);  // fit_command.cpp
+
+namespace {
+
+const char* kUsage =
+    "usage: mien retime --fit FIT.json (--edit EDIT.json | --alpha A [--frames F-L] [--components "
+    "a,b] [--neutral-frame N])\n"
+    "                   -o RETIME.json [--model default|FILE] [--band 50] [--max-step 2] "
+    "[--max-hold 2] [--bias 0.05]\n"
+    "                   [--ease 4] [--plot RETIME.png]\n"
+    "  --alpha etc.  a magnitude edit (Eq. 25) without writing an edit file: A < 1 suppresses, A > "
+    "1 exaggerates\n";
+
+// The edit file's JSON for the flags of a single magnitude edit.
+std::string edit_from_flags(const Arguments& a) {
+  nlohmann::json edit = {{"type", "magnitude"}, {"alpha", a.get_double("alpha", 1.0)}};
+  if (a.has("frames")) edit["frames"] = a.get("frames", "");
+  if (a.has("neutral-frame")) edit["neutral_frame"] = a.get_int("neutral-frame", 0);
+  if (a.has("components")) {
+    std::vector<std::string> names;
+    const std::string list = a.get("components", "");
+    for (size_t start = 0; start <= list.size();) {
+      const size_t comma = std::min(list.find(',', start), list.size());
+      names.push_back(list.substr(start, comma - start));
+      start = comma + 1;
+    }
+    edit["components"] = names;
+  }
+  return nlohmann::json{{"schema", "mien.edit"},
+                        {"version", 1},
+                        {"ease_frames", a.get_int("ease", 4)},
+                        {"edits", {edit}}}
+      .dump();
+}
+
+int run_retime(const std::vector<std::string>& args) {
+  if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
+    std::cout << kUsage;
+    return 0;
+  }
+  const Arguments a(
+      args, {"fit", "edit", "out", "model", "alpha", "frames", "components", "neutral-frame",
+             "band", "max-step", "max-hold", "bias", "ease", "plot"});
+  const std::string fit_path = a.require("fit"), out = a.require("out");
+  if (a.has("edit") == a.has("alpha"))
+    throw Error({{}, {}, "--edit"}, "give either --edit FILE or --alpha A");
+  const FaceModel model = read_face_model(resolve_model_path(a.get("model", "default")));
+  const FitSidecar fit = read_fit_sidecar(fit_path);
+  check_fit_matches_model(fit, model, fit_path);
+  const EditSpec spec = a.has("edit") ? read_edit_spec(a.get("edit", ""))
+                                      : parse_edit_spec(edit_from_flags(a), "--alpha");
+
+  DtwOptions dtw;
+  dtw.band = a.get_int("band", dtw.band);
+  dtw.max_step = a.get_int("max-step", dtw.max_step);
+  dtw.max_hold = a.get_int("max-hold", dtw.max_hold);
+  dtw.bias = a.get_double("bias", dtw.bias);
+  RetimeSidecar retime = retime_shot(fit, model, spec, dtw);
+  retime.fit_file = fit_path;
+  retime.fit_checksum = crc32_of_file(fit_path);
+  write_retime_sidecar(out, retime);
+
+  int moved = 0, largest = 0;
+  for (const RetimeFrame& frame : retime.frames) {
+    moved += frame.source_frame != frame.frame;
+    largest = std::max(largest, std::abs(frame.source_frame - frame.frame));
+  }
+  std::printf(
+      "retimed frames %d-%d: %d of %zu take another source frame (at most %d frames away), DTW "
+      "cost %.4g\n",
+      retime.source_first, retime.source_last, moved, retime.frames.size(), largest, retime.cost);
+  std::printf("wrote %s\n", out.c_str());
+  if (a.has("plot")) {
+    write_retime_plot(a.get("plot", ""), model, fit, retime);
+    std::printf("wrote %s (smile strength and the DTW map, the paper's Fig. 5)\n",
+                a.get("plot", "").c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+Command retime_command() {
+  return {"retime", "edit expressions and retime by DTW (Eq. 25, §4, §5)", run_retime};
+}
+
+}  // namespace mien::cli
