@@ -43,10 +43,7 @@ double rms_mm(const Eigen::Matrix3Xd& a, const Eigen::Matrix3Xd& b) {
   return 10.0 * std::sqrt((a - b).colwise().squaredNorm().mean());
 }
 
-std::string file_bytes(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using test::file_bytes;
 
 TEST(ModelTest, AdditiveEmbeddingEqualsIctLinearModelFromTheObjFiles) {
   // ICT's model evaluated independently of the loader: neutral + Σ w·ID + Σ b·EX, each

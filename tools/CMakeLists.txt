@@ -1,5 +1,6 @@
 add_executable(mien
   mien/arguments.cpp
+  mien/canvas.cpp
   mien/commands.cpp
   mien/fit_command.cpp
   mien/fit_plot.cpp

@@ -118,7 +118,8 @@ DtwResult dynamic_time_warp(const std::vector<Eigen::VectorXd>& target,
         const size_t previous_cell = index(t - 1, j, 0);
         for (int h = 1; h < holds; ++h)
           if (cost[previous_cell + h - 1] + here < cost[cell + h])
-            cost[cell + h] = cost[previous_cell + h - 1] + here, from[cell + h] = static_cast<int>(previous_cell + h - 1);
+            cost[cell + h] = cost[previous_cell + h - 1] + here,
+                        from[cell + h] = static_cast<int>(previous_cell + h - 1);
       }
       // Advance by 1..max_step from the best repeat state of the cell it comes from.
       for (int step = 1; step <= options.max_step; ++step) {
@@ -126,7 +127,9 @@ DtwResult dynamic_time_warp(const std::vector<Eigen::VectorXd>& target,
         if (i < previous_first) break;
         if (i > previous_last) continue;
         const double candidate = best_previous[i - previous_first] + here;
-        if (candidate < cost[cell]) cost[cell] = candidate, from[cell] = static_cast<int>(best_previous_state[i - previous_first]);
+        if (candidate < cost[cell])
+          cost[cell] = candidate,
+          from[cell] = static_cast<int>(best_previous_state[i - previous_first]);
       }
     }
     summarise_row(t, best_here, best_here_state);

@@ -199,79 +199,77 @@ FitOptions default_fit_options(FitMethod method) {
   return options;
 }
 
+// The result of one descent over `problem`.
+FitResult descent_result(FitMethod method, const Problem& problem, const State& state,
+                         Descent&& descent) {
+  FitResult result;
+  result.method = method;
+  result.gamma = state.gamma;
+  write_frames(problem, state, result);
+  result.energies = std::move(descent.energies);
+  result.step_seconds = std::move(descent.seconds);
+  result.iterations = descent.iterations;
+  result.stop_reason = std::move(descent.stop_reason);
+  return result;
+}
+
 FitResult fit_shot(const FaceModel& model, const LandmarkTrack& track, const FitOptions& options) {
   const Problem problem = make_problem(model, track, options);
-  FitResult result;
-  result.method = options.method;
 
   if (options.method == FitMethod::joint) {
     State state = fitting::initial_state(problem, model.mean_identity());
-    Descent d = coordinate_descent(problem, state, options);
-    result.gamma = state.gamma;
-    write_frames(problem, state, result);
-    result.energies = std::move(d.energies);
-    result.step_seconds = std::move(d.seconds);
-    result.iterations = d.iterations;
-    result.stop_reason = d.stop_reason;
-    return result;
+    Descent descent = coordinate_descent(problem, state, options);
+    return descent_result(options.method, problem, state, std::move(descent));
   }
 
-  if (options.method == FitMethod::per_frame) {
-    // Each frame on its own: its own γ, no temporal terms. Unobserved frames keep the pose
-    // interpolated from their neighbours and the neutral expression.
-    Problem single = problem;
-    single.lambda_velocity = single.lambda_acceleration = 0;
-    State all = fitting::initial_state(problem, model.mean_identity());
-    int worst_iterations = 0;
-    for (int t = 0; t < problem.frame_count(); ++t) {
-      if (!problem.frames[t].observed) continue;
-      Problem one = slice(single, t, t + 1);
-      State state = fitting::initial_state(one, model.mean_identity());
-      const Descent d = coordinate_descent(one, state, options);
-      worst_iterations = std::max(worst_iterations, d.iterations);
-      for (const auto& [step, s] : d.seconds) result.step_seconds[step] += s;
-      all.beta[t] = state.beta[0];
-      all.pose[t] = state.pose[0];
-      all.vertices[t] = state.vertices[0];
-      result.frame_gammas.push_back(state.gamma);
-    }
-    fitting::interpolate_unobserved_poses(problem, all);
-    // Residuals of each frame with its own identity.
-    for (int t = 0, g = 0; t < problem.frame_count(); ++t) {
-      all.gamma = problem.frames[t].observed ? result.frame_gammas[g++] : model.mean_identity();
-      FitResult one;
-      write_frames(
-          slice(problem, t, t + 1),
-          {all.gamma, {all.beta[t]}, {all.pose[t]}, {all.pose_interpolated[t]}, {all.vertices[t]}},
-          one);
-      result.frames.push_back(one.frames[0]);
-      result.landmark_vertices.push_back(one.landmark_vertices[0]);
-    }
-    result.gamma = result.frame_gammas.front();
-    result.iterations = worst_iterations;
-    result.stop_reason =
-        "each frame fitted alone (at most " + std::to_string(worst_iterations) + " iterations)";
-    return result;
+  if (options.method == FitMethod::first_frame_identity) {
+    // Dale et al.: γ from the first observed frame alone, then fixed while the whole shot
+    // is fitted with the temporal terms.
+    int first = 0;
+    while (!problem.frames[first].observed) ++first;
+    Problem one = slice(problem, first, first + 1);
+    one.lambda_velocity = one.lambda_acceleration = 0;
+    State first_state = fitting::initial_state(one, model.mean_identity());
+    coordinate_descent(one, first_state, options);
+    Problem rest = problem;
+    rest.fit_identity = false;
+    State state = fitting::initial_state(rest, first_state.gamma);
+    Descent descent = coordinate_descent(rest, state, options);
+    return descent_result(options.method, rest, state, std::move(descent));
   }
 
-  // First-frame identity (Dale et al.): γ from the first observed frame alone, then fixed
-  // while the whole shot is fitted with the temporal terms.
-  int first = 0;
-  while (!problem.frames[first].observed) ++first;
-  Problem one = slice(problem, first, first + 1);
-  one.lambda_velocity = one.lambda_acceleration = 0;
-  State first_state = fitting::initial_state(one, model.mean_identity());
-  coordinate_descent(one, first_state, options);
-  Problem rest = problem;
-  rest.fit_identity = false;
-  State state = fitting::initial_state(rest, first_state.gamma);
-  Descent d = coordinate_descent(rest, state, options);
-  result.gamma = state.gamma;
-  write_frames(rest, state, result);
-  result.energies = std::move(d.energies);
-  result.step_seconds = std::move(d.seconds);
-  result.iterations = d.iterations;
-  result.stop_reason = d.stop_reason;
+  // Per frame ([22]): each observed frame alone, with its own γ and no temporal terms.
+  // Frames without landmarks get the neutral expression and a pose interpolated from their
+  // neighbours' fits.
+  FitResult result;
+  result.method = options.method;
+  Problem single = problem;
+  single.lambda_velocity = single.lambda_acceleration = 0;
+  State poses = fitting::initial_state(problem, model.mean_identity());
+  result.frames.resize(problem.frame_count());
+  result.landmark_vertices.assign(problem.frame_count(), problem.initial_vertices);
+  for (int t = 0; t < problem.frame_count(); ++t) {
+    if (!problem.frames[t].observed) continue;
+    const Problem one = slice(single, t, t + 1);
+    State state = fitting::initial_state(one, model.mean_identity());
+    const Descent descent = coordinate_descent(one, state, options);
+    result.iterations = std::max(result.iterations, descent.iterations);
+    for (const auto& [step, seconds] : descent.seconds) result.step_seconds[step] += seconds;
+    FitResult part;
+    write_frames(one, state, part);
+    result.frames[t] = part.frames[0];
+    result.landmark_vertices[t] = part.landmark_vertices[0];
+    result.frame_gammas.push_back(state.gamma);
+    poses.pose[t] = state.pose[0];
+  }
+  fitting::interpolate_unobserved_poses(problem, poses);
+  for (int t = 0; t < problem.frame_count(); ++t)
+    if (!problem.frames[t].observed)
+      result.frames[t] = {problem.frames[t].frame, model.neutral_expression(), poses.pose[t], 0.0,
+                          true};
+  result.gamma = result.frame_gammas.front();
+  result.stop_reason =
+      "each frame fitted alone (at most " + std::to_string(result.iterations) + " iterations)";
   return result;
 }
 

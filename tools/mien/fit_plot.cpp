@@ -2,10 +2,11 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "canvas.hpp"
+
 #include <algorithm>
 #include <cmath>
 
-#include "mien/image.hpp"
 #include "mien/trajectory_pca.hpp"
 
 namespace mien::cli {
@@ -95,17 +96,7 @@ void write_fit_plot(const std::string& path, const FitResult& result) {
   cv::Mat canvas(kPanel, 2 * kPanel, CV_8UC3, cv::Scalar(255, 255, 255));
   draw_trajectory(canvas, result);
   draw_energies(canvas, result);
-  Image image;
-  image.data_window = image.display_window = {0, 0, canvas.cols, canvas.rows};
-  image.channels = {"R", "G", "B"};
-  image.file_pixel_type = PixelType::uint8;
-  image.pixels.resize(image.value_count());
-  for (int y = 0; y < canvas.rows; ++y)
-    for (int x = 0; x < canvas.cols; ++x) {
-      const cv::Vec3b bgr = canvas.at<cv::Vec3b>(y, x);
-      for (int c = 0; c < 3; ++c) image.at(x, y, c) = bgr[2 - c] / 255.0f;
-    }
-  write_image(path, image);
+  write_canvas(path, canvas);
 }
 
 }  // namespace mien::cli

@@ -2,10 +2,11 @@
 
 #include <opencv2/imgproc.hpp>
 
+#include "canvas.hpp"
+
 #include <algorithm>
 
 #include "mien/dtw.hpp"
-#include "mien/image.hpp"
 
 namespace mien::cli {
 namespace {
@@ -84,17 +85,7 @@ void write_retime_plot(const std::string& path, const FaceModel& model, const Fi
   cv::putText(canvas, "source frame j ->", {left, top + size + 22}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
               {60, 60, 60}, 1, cv::LINE_AA);
 
-  Image image;
-  image.data_window = image.display_window = {0, 0, canvas.cols, canvas.rows};
-  image.channels = {"R", "G", "B"};
-  image.file_pixel_type = PixelType::uint8;
-  image.pixels.resize(image.value_count());
-  for (int y = 0; y < canvas.rows; ++y)
-    for (int x = 0; x < canvas.cols; ++x) {
-      const cv::Vec3b bgr = canvas.at<cv::Vec3b>(y, x);
-      for (int c = 0; c < 3; ++c) image.at(x, y, c) = bgr[2 - c] / 255.0f;
-    }
-  write_image(path, image);
+  write_canvas(path, canvas);
 }
 
 }  // namespace mien::cli
