@@ -51,7 +51,7 @@ rm -f "$out"/.before.*.png
 echo
 echo "franck_smile: report ($((SECONDS - start)) s)"
 echo "  source:      $source_frames, frames $frames (360x288, linear half-float RGBA)"
-echo "  model:       $cache/models/default.mienmodel ($("$mien" model info "$cache/models/default.mienmodel" | awk '/^modes/ {print $3,$4,$5,$6,$7,$8,$9}'))"
+echo "  model:       $cache/models/default.mienmodel ($("$mien" model info "$cache/models/default.mienmodel" | awk '/^modes/ {$1=""; print substr($0, 2)}'))"
 echo "  landmarks:   $cache/tracks/franck.landmarks.json ($(grep -c '"frame"' "$cache/tracks/franck.landmarks.json") frames, dlib 68 points)"
 [[ -f "$out/franck.fit.json" ]] && echo "  fit:         $out/franck.fit.json (identity, per-frame expression and pose)"
 [[ -f "$out/franck.retime.json" ]] && echo "  retime:      $out/franck.retime.json (alpha 0.5, DTW map; plot $out/franck.retime.png)"
