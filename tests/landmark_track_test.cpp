@@ -47,19 +47,8 @@ LandmarkTrack example_track() {
   return track;
 }
 
-// Writes `json`, reads it as a track and returns the refusal.
 Error refusal(const Json& json) {
-  test::TempDir dir;
-  const std::string path = (dir / "shot.landmarks.json").string();
-  std::ofstream(path) << json.dump();
-  try {
-    read_landmark_track(path);
-  } catch (const Error& error) {
-    EXPECT_EQ(error.context().file, path);
-    return error;
-  }
-  ADD_FAILURE() << "accepted: " << json.dump().substr(0, 200);
-  return Error({}, "accepted");
+  return test::refusal(json.dump(), [](const std::string& path) { read_landmark_track(path); });
 }
 
 Json example_json() {

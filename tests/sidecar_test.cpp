@@ -92,17 +92,7 @@ Json as_json(const Sidecar& sidecar, Write write) {
 
 template <typename Read>
 Error refusal(const Json& json, Read read) {
-  test::TempDir dir;
-  const std::string path = (dir / "shot.sidecar.json").string();
-  std::ofstream(path) << json.dump();
-  try {
-    read(path);
-  } catch (const Error& error) {
-    EXPECT_EQ(error.context().file, path);
-    return error;
-  }
-  ADD_FAILURE() << "accepted";
-  return Error({}, "accepted");
+  return test::refusal(json.dump(), [&](const std::string& path) { read(path); });
 }
 
 struct Case {

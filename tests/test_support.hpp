@@ -1,8 +1,13 @@
 // Helpers shared by the test suites: a scratch folder and the paths of the prepared data.
 #pragma once
 
+#include <gtest/gtest.h>
+
 #include <filesystem>
+#include <fstream>
 #include <string>
+
+#include "mien/error.hpp"
 
 namespace mien::test {
 
@@ -37,5 +42,22 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
+
+// Writes `text` to a scratch file, hands its path to `read` and returns the mien::Error it
+// throws (checking that the error names that file); an accepted input fails the test.
+template <typename Read>
+Error refusal(const std::string& text, Read read) {
+  TempDir dir;
+  const std::string path = (dir / "input.json").string();
+  std::ofstream(path) << text;
+  try {
+    read(path);
+  } catch (const Error& error) {
+    EXPECT_EQ(error.context().file, path);
+    return error;
+  }
+  ADD_FAILURE() << "accepted: " << text.substr(0, 200);
+  return Error({}, "accepted");
+}
 
 }  // namespace mien::test
