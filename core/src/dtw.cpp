@@ -64,16 +64,20 @@ DtwResult dynamic_time_warp(const std::vector<Eigen::VectorXd>& target,
   const int holds =
       options.max_hold + 1;  // state: how many times the current j repeats (0..max_hold)
   // Rows of the band only: row t covers j in [first(t), last(t)].
-  std::vector<int> offset(T + 1, 0);
-  for (int t = 0; t < T; ++t)
-    offset[t + 1] = offset[t] + std::max(0, band.last(t) - band.first(t) + 1);
+  // Computed once per row: first(t) and last(t) cost a division and a rounding each.
+  std::vector<int> row_first(T), row_last(T), offset(T + 1, 0);
+  for (int t = 0; t < T; ++t) {
+    row_first[t] = band.first(t);
+    row_last[t] = band.last(t);
+    offset[t + 1] = offset[t] + std::max(0, row_last[t] - row_first[t] + 1);
+  }
   std::vector<double> cost(static_cast<size_t>(offset[T]) * holds, kInfinity);
   std::vector<int> from(cost.size(), -1);  // index of the predecessor state
   auto index = [&](int t, int j, int h) {
-    return (static_cast<size_t>(offset[t]) + (j - band.first(t))) * holds + h;
+    return (static_cast<size_t>(offset[t]) + (j - row_first[t])) * holds + h;
   };
 
-  if (band.first(0) != 0) throw Error({{}, {}, "dtw"}, "the band excludes the first frame");
+  if (row_first[0] != 0) throw Error({{}, {}, "dtw"}, "the band excludes the first frame");
   // The sequences as contiguous columns, so that a band row's distances are one
   // vectorised expression rather than a walk over separately allocated vectors.
   const Eigen::Index dimension = source.front().size();
@@ -81,7 +85,7 @@ DtwResult dynamic_time_warp(const std::vector<Eigen::VectorXd>& target,
   for (int j = 0; j < J; ++j) source_columns.col(j) = source[j];
   Eigen::VectorXd row_cost;
   auto band_row_cost = [&](int t) {
-    const int first = band.first(t), width = band.last(t) - first + 1;
+    const int first = row_first[t], width = row_last[t] - first + 1;
     row_cost = (source_columns.middleCols(first, width).colwise() - target[t])
                    .colwise()
                    .norm()
@@ -97,21 +101,21 @@ DtwResult dynamic_time_warp(const std::vector<Eigen::VectorXd>& target,
   std::vector<double> best_previous, best_here;
   std::vector<size_t> best_previous_state, best_here_state;
   auto summarise_row = [&](int t, std::vector<double>& best, std::vector<size_t>& state) {
-    const int width = band.last(t) - band.first(t) + 1;
+    const int width = row_last[t] - row_first[t] + 1;
     best.assign(width, kInfinity);
     state.assign(width, 0);
     for (int k = 0; k < width; ++k)
       for (int h = 0; h < holds; ++h) {
-        const size_t i = index(t, band.first(t) + k, h);
+        const size_t i = index(t, row_first[t] + k, h);
         if (cost[i] < best[k]) best[k] = cost[i], state[k] = i;
       }
   };
   summarise_row(0, best_previous, best_previous_state);
   for (int t = 1; t < T; ++t) {
     band_row_cost(t);
-    const int previous_first = band.first(t - 1), previous_last = band.last(t - 1);
-    for (int j = band.first(t); j <= band.last(t); ++j) {
-      const double here = row_cost(j - band.first(t));
+    const int previous_first = row_first[t - 1], previous_last = row_last[t - 1];
+    for (int j = row_first[t]; j <= row_last[t]; ++j) {
+      const double here = row_cost(j - row_first[t]);
       const size_t cell = index(t, j, 0);
       // Hold: the same j as frame t−1, one more repeat.
       if (j >= previous_first && j <= previous_last) {
@@ -136,7 +140,7 @@ DtwResult dynamic_time_warp(const std::vector<Eigen::VectorXd>& target,
     std::swap(best_previous, best_here);
     std::swap(best_previous_state, best_here_state);
   }
-  if (band.last(T - 1) != J - 1) throw Error({{}, {}, "dtw"}, "the band excludes the last frame");
+  if (row_last[T - 1] != J - 1) throw Error({{}, {}, "dtw"}, "the band excludes the last frame");
   size_t best = 0;
   double best_cost = kInfinity;
   for (int h = 0; h < holds; ++h)
@@ -152,7 +156,7 @@ DtwResult dynamic_time_warp(const std::vector<Eigen::VectorXd>& target,
   size_t state = best;
   for (int t = T - 1; t >= 0; --t) {
     const size_t cell = state / holds;
-    result.map[t] = static_cast<int>(cell - offset[t]) + band.first(t);
+    result.map[t] = static_cast<int>(cell - offset[t]) + row_first[t];
     if (t > 0) state = static_cast<size_t>(from[state]);
   }
   return result;
