@@ -181,6 +181,17 @@ TEST(SidecarTest, EveryMalformedFitClassGetsItsOwnMessage) {
        {},
        "energies[3].total",
        "expected a number"},
+      // Found by the fit fuzzer: a size beyond int's range was cast to int (undefined behaviour).
+      {"huge size",
+       [](Json& j) { j["image_size"][1] = 2.88e90; },
+       {},
+       "image_size[1]",
+       "expected an integer"},
+      {"fractional range",
+       [](Json& j) { j["frame_range"][0] = 1000.5; },
+       {},
+       "frame_range[0]",
+       "expected an integer"},
       {"flag type", [](Json& j) { j["frames"][0]["pose_interpolated"] = 1; }, 1001,
        "frames[0].pose_interpolated", "expected true or false"},
   };
@@ -260,6 +271,11 @@ TEST(SidecarTest, EveryMalformedRetimeClassGetsItsOwnMessage) {
       {"repeated frame", [](Json& j) { j["frames"][3]["frame"] = 1003; }, 1003, "frames[3].frame",
        "appears twice"},
       {"NaN cost", [](Json& j) { j["cost"] = nullptr; }, {}, "cost", "is null"},
+      {"huge range",
+       [](Json& j) { j["source_range"][1] = 1e40; },
+       {},
+       "source_range[1]",
+       "expected an integer"},
       {"range backwards",
        [](Json& j) {
          j["source_range"] = {10, 1};

@@ -54,19 +54,14 @@ FitSidecar parse_fit_sidecar(const std::string& text, const std::string& path) {
   fit.landmarks_file = fields.text(landmarks, "file", "landmarks");
   fit.landmarks_checksum =
       parse_hex32(fields.text(landmarks, "checksum", "landmarks"), path, "landmarks.checksum");
-  const Eigen::VectorXd range = fields.vector(root, "frame_range", "", 2);
-  const Eigen::VectorXd size = fields.vector(root, "image_size", "", 2);
-  for (int k = 0; k < 2; ++k) {
-    if (range(k) != std::floor(range(k)))
-      fields.fail("frame_range", "must hold whole frame numbers");
-    if (size(k) < 1 || size(k) != std::floor(size(k)))
-      fields.fail("image_size", "must be two positive whole numbers");
-  }
-  fit.first_frame = static_cast<int>(range(0));
-  fit.last_frame = static_cast<int>(range(1));
+  const std::vector<int> range = fields.integers(root, "frame_range", "", 2);
+  const std::vector<int> size = fields.integers(root, "image_size", "", 2);
+  if (size[0] < 1 || size[1] < 1) fields.fail("image_size", "must be two positive whole numbers");
+  fit.first_frame = range[0];
+  fit.last_frame = range[1];
+  fit.image_width = size[0];
+  fit.image_height = size[1];
   if (fit.last_frame < fit.first_frame) fields.fail("frame_range", "runs backwards");
-  fit.image_width = static_cast<int>(size(0));
-  fit.image_height = static_cast<int>(size(1));
   fit.options = fields.member(root, "options", "");
   if (!fit.options.is_object()) fields.fail("options", "expected an object");
   check_options(fit.options, fields, "options");

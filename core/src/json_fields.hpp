@@ -76,6 +76,18 @@ class Fields {
       fail(join(path, key), "expected a list, found " + std::string(value.type_name()));
     return value;
   }
+  // A list of `size` integers (in int's range), e.g. [first, last] or [width, height].
+  std::vector<int> integers(const Json& object, const std::string& key, const std::string& path,
+                            int size) const {
+    const Json& list = array(object, key, path);
+    const std::string where = join(path, key);
+    if (static_cast<int>(list.size()) != size)
+      fail(where,
+           "has " + std::to_string(list.size()) + " values, expected " + std::to_string(size));
+    std::vector<int> values;
+    for (size_t i = 0; i < list.size(); ++i) values.push_back(integer(list[i], index(where, i)));
+    return values;
+  }
   // A list of `size` finite numbers (size < 0: any length).
   Eigen::VectorXd vector(const Json& object, const std::string& key, const std::string& path,
                          int size) const {

@@ -95,12 +95,11 @@ LandmarkTrack parse_landmark_track(const std::string& text, const std::string& p
   track.point_count = fields.integer(root, "point_count", "");
   if (track.point_count != 68 && track.point_count != 66)
     fields.fail("point_count", "must be 68 or 66");
-  const Eigen::VectorXd size = fields.vector(root, "image_size", "", 2);
-  if (size(0) < 1 || size(1) < 1 || size(0) != std::floor(size(0)) ||
-      size(1) != std::floor(size(1)))
+  const std::vector<int> size = fields.integers(root, "image_size", "", 2);
+  if (size[0] < 1 || size[1] < 1)
     fields.fail("image_size", "must be two positive whole numbers [width, height]");
-  track.image_width = static_cast<int>(size(0));
-  track.image_height = static_cast<int>(size(1));
+  track.image_width = size[0];
+  track.image_height = size[1];
   track.source = fields.text(root, "source", "");
   const Json& frames = fields.array(root, "frames", "");
   for (size_t i = 0; i < frames.size(); ++i) {

@@ -39,11 +39,11 @@ RetimeSidecar parse_retime_sidecar(const std::string& text, const std::string& p
   retime.fit_checksum = parse_hex32(fields.text(fit, "checksum", "fit"), path, "fit.checksum");
   retime.edit = fields.member(root, "edit", "");
   if (!retime.edit.is_object()) fields.fail("edit", "expected an object");
-  const Eigen::VectorXd range = fields.vector(root, "source_range", "", 2);
-  if (range(0) != std::floor(range(0)) || range(1) != std::floor(range(1)) || range(1) < range(0))
+  const std::vector<int> range = fields.integers(root, "source_range", "", 2);
+  if (range[1] < range[0])
     fields.fail("source_range", "must be [first, last] whole frame numbers, first <= last");
-  retime.source_first = static_cast<int>(range(0));
-  retime.source_last = static_cast<int>(range(1));
+  retime.source_first = range[0];
+  retime.source_last = range[1];
   retime.cost = fields.number(root, "cost", "");
   retime.target_gamma = fields.vector(root, "target_gamma", "", retime.identity_modes);
 
