@@ -69,7 +69,8 @@ FitSidecar parse_fit_sidecar(const std::string& text, const std::string& path) {
   fit.stop_reason = fields.text(root, "stop_reason", "");
 
   const Json& frames = fields.array(root, "frames", "");
-  const size_t expected = static_cast<size_t>(fit.last_frame - fit.first_frame + 1);
+  // In 64 bits: frame numbers span ±2e9, so their difference can leave int.
+  const int64_t expected = static_cast<int64_t>(fit.last_frame) - fit.first_frame + 1;
   for (size_t i = 0; i < frames.size(); ++i) {
     const std::string at = Fields::index("frames", i);
     FitFrame frame;
@@ -97,7 +98,7 @@ FitSidecar parse_fit_sidecar(const std::string& text, const std::string& path) {
     frame.pose_interpolated = in_frame.boolean(frames[i], "pose_interpolated", at);
     fit.frames.push_back(std::move(frame));
   }
-  if (fit.frames.size() != expected)
+  if (static_cast<int64_t>(fit.frames.size()) != expected)
     fields.fail("frames", "holds " + std::to_string(fit.frames.size()) +
                               " frames, frame_range needs " + std::to_string(expected));
 
