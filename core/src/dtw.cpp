@@ -86,13 +86,11 @@ DtwResult dynamic_time_warp(const std::vector<Eigen::VectorXd>& target,
   Eigen::VectorXd row_cost;
   auto band_row_cost = [&](int t) {
     const int first = row_first[t], width = row_last[t] - first + 1;
-    row_cost = (source_columns.middleCols(first, width).colwise() - target[t])
-                   .colwise()
-                   .norm()
-                   .transpose();
+    row_cost.resize(width);
     for (int k = 0; k < width; ++k)
-      row_cost(k) +=
-          options.bias * std::abs(first + k - band.diagonal(t)) / std::max(1, band.width);
+      row_cost(k) = (source_columns.col(first + k) - target[t]).norm();
+    const double diagonal = band.diagonal(t), bias = options.bias / std::max(1, band.width);
+    for (int k = 0; k < width; ++k) row_cost(k) += bias * std::abs(first + k - diagonal);
   };
   band_row_cost(0);
   cost[index(0, 0, 0)] = row_cost(0);
@@ -102,13 +100,15 @@ DtwResult dynamic_time_warp(const std::vector<Eigen::VectorXd>& target,
   std::vector<size_t> best_previous_state, best_here_state;
   auto summarise_row = [&](int t, std::vector<double>& best, std::vector<size_t>& state) {
     const int width = row_last[t] - row_first[t] + 1;
-    best.assign(width, kInfinity);
-    state.assign(width, 0);
-    for (int k = 0; k < width; ++k)
-      for (int h = 0; h < holds; ++h) {
-        const size_t i = index(t, row_first[t] + k, h);
-        if (cost[i] < best[k]) best[k] = cost[i], state[k] = i;
-      }
+    best.resize(width);
+    state.resize(width);
+    for (int k = 0; k < width; ++k) {
+      const size_t base = (static_cast<size_t>(offset[t]) + k) * holds;  // the cell's repeat states
+      best[k] = cost[base];
+      state[k] = base;
+      for (int h = 1; h < holds; ++h)
+        if (cost[base + h] < best[k]) best[k] = cost[base + h], state[k] = base + h;
+    }
   };
   summarise_row(0, best_previous, best_previous_state);
   for (int t = 1; t < T; ++t) {
