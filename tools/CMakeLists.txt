@@ -7,6 +7,7 @@ add_executable(mien
   mien/landmarks_command.cpp
   mien/main.cpp
   mien/model_command.cpp
+  mien/model_path.cpp
   mien/progress.cpp
   mien/retime_command.cpp
   mien/retime_plot.cpp

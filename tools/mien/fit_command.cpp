@@ -2,8 +2,6 @@
 // fit of Algorithm 1 (or a baseline) with a Ceres-style summary.
 #include <nlohmann/json.hpp>
 
-#include <cstdlib>
-#include <filesystem>
 #include <iostream>
 
 #include "arguments.hpp"
@@ -13,6 +11,7 @@
 #include "mien/error.hpp"
 #include "mien/fit.hpp"
 #include "mien/model_file.hpp"
+#include "model_path.hpp"
 
 namespace mien::cli {
 namespace {
@@ -26,23 +25,6 @@ const char* kUsage =
     "                [--huber-sigmas X] [--plot ENERGIES.png] [--quiet]\n"
     "  --model   a .mienmodel file, or 'default' for $MIEN_CACHE/models/default.mienmodel\n"
     "  --sigma   the landmarks' noise in pixels (the λ's scale with σ²; default 1)\n";
-
-}  // namespace
-
-// A model given as 'default' or 'additive' lives in the cache; anything else is a path.
-std::string resolve_model_path(const std::string& name) {
-  if (name != "default" && name != "additive") return name;
-  const char* cache = std::getenv("MIEN_CACHE");
-  const char* xdg = std::getenv("XDG_CACHE_HOME");
-  const char* home = std::getenv("HOME");
-  const std::filesystem::path root = cache && *cache ? std::filesystem::path(cache)
-                                     : xdg && *xdg
-                                         ? std::filesystem::path(xdg) / "mien"
-                                         : std::filesystem::path(home ? home : ".") / ".cache/mien";
-  return (root / "models" / (name + ".mienmodel")).string();
-}
-
-namespace {
 
 FitMethod parse_method(const std::string& text) {
   if (text == "joint") return FitMethod::joint;

@@ -11,11 +11,10 @@
 #include "mien/model_file.hpp"
 #include "mien/retime.hpp"
 #include "mien/text_file.hpp"
+#include "model_path.hpp"
 #include "retime_plot.hpp"
 
 namespace mien::cli {
-
-std::string resolve_model_path(const std::string& name);  // fit_command.cpp
 
 namespace {
 
