@@ -47,10 +47,6 @@ LandmarkTrack example_track() {
   return track;
 }
 
-Error refusal(const Json& json) {
-  return test::refusal(json.dump(), [](const std::string& path) { read_landmark_track(path); });
-}
-
 Json example_json() {
   test::TempDir dir;
   write_landmark_track((dir / "t.json").string(), example_track());
@@ -148,14 +144,7 @@ TEST(LandmarkTrackTest, PtsSequenceWithAPointCountChangeNamesTheFrame) {
 }
 
 TEST(LandmarkTrackTest, EveryMalformedJsonClassGetsItsOwnMessage) {
-  struct Case {
-    const char* what;
-    std::function<void(Json&)> damage;
-    std::optional<int> frame;
-    std::string field;
-    std::string message;
-  };
-  const std::vector<Case> cases = {
+  const std::vector<test::JsonDamage> cases = {
       {"wrong schema",
        [](Json& j) { j["schema"] = "mien.fit"; },
        {},
@@ -197,14 +186,8 @@ TEST(LandmarkTrackTest, EveryMalformedJsonClassGetsItsOwnMessage) {
        "point_count",
        "must be 68 or 66"},
   };
-  for (const Case& c : cases) {
-    Json json = example_json();
-    c.damage(json);
-    const Error error = refusal(json);
-    EXPECT_EQ(error.context().frame, c.frame) << c.what;
-    EXPECT_EQ(error.context().field, c.field) << c.what;
-    EXPECT_THAT(error.message(), HasSubstr(c.message)) << c.what;
-  }
+  test::expect_each_refused(example_json(), cases,
+                            [](const std::string& path) { read_landmark_track(path); });
 }
 
 TEST(LandmarkTrackTest, InvalidJsonSyntaxNamesTheFile) {

@@ -90,18 +90,7 @@ Json as_json(const Sidecar& sidecar, Write write) {
   return Json::parse(in);
 }
 
-template <typename Read>
-Error refusal(const Json& json, Read read) {
-  return test::refusal(json.dump(), [&](const std::string& path) { read(path); });
-}
-
-struct Case {
-  const char* what;
-  std::function<void(Json&)> damage;
-  std::optional<int> frame;
-  std::string field;
-  std::string message;
-};
+using Case = test::JsonDamage;
 
 TEST(SidecarTest, FitRoundTripIsBitForBit) {
   test::TempDir dir;
@@ -195,14 +184,7 @@ TEST(SidecarTest, EveryMalformedFitClassGetsItsOwnMessage) {
       {"flag type", [](Json& j) { j["frames"][0]["pose_interpolated"] = 1; }, 1001,
        "frames[0].pose_interpolated", "expected true or false"},
   };
-  for (const Case& c : cases) {
-    Json json = as_json(example_fit(), write_fit_sidecar);
-    c.damage(json);
-    const Error error = refusal(json, read_fit_sidecar);
-    EXPECT_EQ(error.context().frame, c.frame) << c.what;
-    EXPECT_EQ(error.context().field, c.field) << c.what;
-    EXPECT_THAT(error.message(), HasSubstr(c.message)) << c.what;
-  }
+  test::expect_each_refused(as_json(example_fit(), write_fit_sidecar), cases, read_fit_sidecar);
 }
 
 TEST(SidecarTest, FitFromAnotherModelIsRefused) {
@@ -284,14 +266,8 @@ TEST(SidecarTest, EveryMalformedRetimeClassGetsItsOwnMessage) {
        "source_range",
        "first <= last"},
   };
-  for (const Case& c : cases) {
-    Json json = as_json(example_retime(), write_retime_sidecar);
-    c.damage(json);
-    const Error error = refusal(json, read_retime_sidecar);
-    EXPECT_EQ(error.context().frame, c.frame) << c.what;
-    EXPECT_EQ(error.context().field, c.field) << c.what;
-    EXPECT_THAT(error.message(), HasSubstr(c.message)) << c.what;
-  }
+  test::expect_each_refused(as_json(example_retime(), write_retime_sidecar), cases,
+                            read_retime_sidecar);
 }
 
 }  // namespace

@@ -5,7 +5,11 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "mien/error.hpp"
 
@@ -58,6 +62,31 @@ Error refusal(const std::string& text, Read read) {
   }
   ADD_FAILURE() << "accepted: " << text.substr(0, 200);
   return Error({}, "accepted");
+}
+
+// One malformed-input class: how a valid document is damaged, and where and how the refusal
+// must point (frame, field path, a part of the message).
+struct JsonDamage {
+  const char* what;
+  std::function<void(nlohmann::json&)> damage;
+  std::optional<int> frame;
+  std::string field;
+  std::string message;
+};
+
+// Damages a copy of `valid` for each case and checks the reader's refusal.
+template <typename Read>
+void expect_each_refused(const nlohmann::json& valid, const std::vector<JsonDamage>& cases,
+                         Read read) {
+  for (const JsonDamage& c : cases) {
+    nlohmann::json json = valid;
+    c.damage(json);
+    const Error error = refusal(json.dump(), [&](const std::string& path) { read(path); });
+    EXPECT_EQ(error.context().frame, c.frame) << c.what;
+    EXPECT_EQ(error.context().field, c.field) << c.what;
+    EXPECT_NE(error.message().find(c.message), std::string::npos)
+        << c.what << ": '" << error.message() << "' lacks '" << c.message << "'";
+  }
 }
 
 }  // namespace mien::test

@@ -29,41 +29,43 @@ Eigen::Matrix3Xd FaceModel::shape(const Eigen::VectorXd& beta, const Eigen::Vect
   return vertices(beta, gamma, all);
 }
 
-Eigen::VectorXd FaceModel::mean_rows(const std::vector<int>& vertex_ids) const {
-  Eigen::VectorXd rows(3 * vertex_ids.size());
+namespace {
+
+// Calls row(r, out) for each shape row r of the chosen vertices (x, y, z of each) with
+// `out` its row in the result, after checking every vertex id.
+template <typename Row>
+void for_each_shape_row(const std::vector<int>& vertex_ids, int vertex_count, Row row) {
   for (size_t k = 0; k < vertex_ids.size(); ++k) {
-    check_vertex(vertex_ids[k], vertex_count());
-    for (int c = 0; c < 3; ++c) rows(3 * k + c) = mean_(3 * vertex_ids[k] + c);
+    check_vertex(vertex_ids[k], vertex_count);
+    for (int c = 0; c < 3; ++c)
+      row(3 * static_cast<size_t>(vertex_ids[k]) + c, static_cast<Eigen::Index>(3 * k + c));
   }
-  return rows;
 }
+
+using RowMajorSlab =
+    Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>;
+
+}  // namespace
 
 Eigen::MatrixXd FaceModel::expression_basis(const Eigen::VectorXd& gamma,
                                             const std::vector<int>& vertex_ids) const {
   check_length(gamma, identity_modes_, "gamma");
   const int E = expression_modes_, I = identity_modes_;
-  const size_t rows3N = mean_.size();
   Eigen::MatrixXd basis(3 * vertex_ids.size(), E);
-  for (size_t k = 0; k < vertex_ids.size(); ++k) {
-    check_vertex(vertex_ids[k], vertex_count());
-    for (int c = 0; c < 3; ++c) {
-      const size_t r = 3 * vertex_ids[k] + c;
-      const Eigen::Index out = static_cast<Eigen::Index>(3 * k + c);
-      if (layout_ == ModelLayout::bilinear) {
-        // V_r is E × I (row-major); (V ×γ γ)_r = V_r γ.
-        Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>
-            slab(core_.data() + r * E * I, E, I);
-        basis.row(out) = (slab.cast<double>() * gamma).transpose();
-      } else {
-        const float* ex = core_.data() + r * (E - 1);
-        const float* id = core_.data() + rows3N * (E - 1) + r * (I - 1);
-        double identity_part = 0;
-        for (int j = 1; j < I; ++j) identity_part += gamma(j) * id[j - 1];
-        basis(out, 0) = identity_part;
-        for (int e = 1; e < E; ++e) basis(out, e) = gamma(0) * ex[e - 1];
-      }
+  for_each_shape_row(vertex_ids, vertex_count(), [&](size_t r, Eigen::Index out) {
+    if (layout_ == ModelLayout::bilinear) {
+      // V_r is E × I (row-major); (V ×γ γ)_r = V_r γ.
+      basis.row(out) =
+          (RowMajorSlab(core_.data() + r * E * I, E, I).cast<double>() * gamma).transpose();
+      return;
     }
-  }
+    const float* ex = core_.data() + r * (E - 1);
+    const float* id = core_.data() + mean_.size() * (E - 1) + r * (I - 1);
+    double identity_part = 0;
+    for (int j = 1; j < I; ++j) identity_part += gamma(j) * id[j - 1];
+    basis(out, 0) = identity_part;
+    for (int e = 1; e < E; ++e) basis(out, e) = gamma(0) * ex[e - 1];
+  });
   return basis;
 }
 
@@ -71,28 +73,29 @@ Eigen::MatrixXd FaceModel::identity_basis(const Eigen::VectorXd& beta,
                                           const std::vector<int>& vertex_ids) const {
   check_length(beta, expression_modes_, "beta");
   const int E = expression_modes_, I = identity_modes_;
-  const size_t rows3N = mean_.size();
   Eigen::MatrixXd basis(3 * vertex_ids.size(), I);
-  for (size_t k = 0; k < vertex_ids.size(); ++k) {
-    check_vertex(vertex_ids[k], vertex_count());
-    for (int c = 0; c < 3; ++c) {
-      const size_t r = 3 * vertex_ids[k] + c;
-      const Eigen::Index out = static_cast<Eigen::Index>(3 * k + c);
-      if (layout_ == ModelLayout::bilinear) {
-        Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>
-            slab(core_.data() + r * E * I, E, I);
-        basis.row(out) = beta.transpose() * slab.cast<double>();
-      } else {
-        const float* ex = core_.data() + r * (E - 1);
-        const float* id = core_.data() + rows3N * (E - 1) + r * (I - 1);
-        double expression_part = 0;
-        for (int e = 1; e < E; ++e) expression_part += beta(e) * ex[e - 1];
-        basis(out, 0) = expression_part;
-        for (int j = 1; j < I; ++j) basis(out, j) = beta(0) * id[j - 1];
-      }
+  for_each_shape_row(vertex_ids, vertex_count(), [&](size_t r, Eigen::Index out) {
+    if (layout_ == ModelLayout::bilinear) {
+      // (V ×β β)_r = βᵀ V_r.
+      basis.row(out) =
+          beta.transpose() * RowMajorSlab(core_.data() + r * E * I, E, I).cast<double>();
+      return;
     }
-  }
+    const float* ex = core_.data() + r * (E - 1);
+    const float* id = core_.data() + mean_.size() * (E - 1) + r * (I - 1);
+    double expression_part = 0;
+    for (int e = 1; e < E; ++e) expression_part += beta(e) * ex[e - 1];
+    basis(out, 0) = expression_part;
+    for (int j = 1; j < I; ++j) basis(out, j) = beta(0) * id[j - 1];
+  });
   return basis;
+}
+
+Eigen::VectorXd FaceModel::mean_rows(const std::vector<int>& vertex_ids) const {
+  Eigen::VectorXd rows(3 * vertex_ids.size());
+  for_each_shape_row(vertex_ids, vertex_count(),
+                     [&](size_t r, Eigen::Index out) { rows(out) = mean_(r); });
+  return rows;
 }
 
 Eigen::Matrix3Xd FaceModel::vertices(const Eigen::VectorXd& beta, const Eigen::VectorXd& gamma,
