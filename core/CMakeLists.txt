@@ -40,3 +40,6 @@ target_link_libraries(mien_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE mien_warnings Ceres::ceres OpenImageIO::OpenImageIO dlib::dlib ZLIB::ZLIB Threads::Threads)
 set_target_properties(mien_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+# The DTW's row kernels take square roots in vector registers only when sqrt may skip errno
+# (the roots are of sums of squares, never negative; nothing reads errno).
+set_source_files_properties(src/dtw.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)

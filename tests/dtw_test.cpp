@@ -87,6 +87,56 @@ TEST(DtwTest, OptimalCostEqualsBruteForceAndPathsAreAdmissible) {
   }
 }
 
+// The same program over the whole T × J × (max_hold + 1) grid, written as plainly as
+// possible: the oracle for sizes beyond the brute force (wide band rows, long vectors).
+double full_grid_cost(const std::vector<Eigen::VectorXd>& target,
+                      const std::vector<Eigen::VectorXd>& source, const DtwOptions& options) {
+  const int T = static_cast<int>(target.size()), J = static_cast<int>(source.size());
+  const int holds = options.max_hold + 1;
+  const double infinity = std::numeric_limits<double>::infinity();
+  std::vector<double> cost(static_cast<size_t>(T) * J * holds, infinity);
+  auto at = [&](int t, int j, int h) -> double& {
+    return cost[(static_cast<size_t>(t) * J + j) * holds + h];
+  };
+  auto bias = [&](int t, int j) {
+    const double diagonal = T > 1 ? static_cast<double>(t) * (J - 1) / (T - 1) : 0;
+    return options.bias * std::abs(j - diagonal) / std::max(1, options.band);
+  };
+  at(0, 0, 0) = (target[0] - source[0]).norm();
+  for (int t = 1; t < T; ++t)
+    for (int j = 0; j < J; ++j) {
+      if (!inside_band(t, j, T, J, options.band)) continue;
+      const double here = (target[t] - source[j]).norm() + bias(t, j);
+      for (int h = 1; h < holds; ++h) at(t, j, h) = at(t - 1, j, h - 1) + here;
+      for (int step = 1; step <= options.max_step && j - step >= 0; ++step)
+        for (int h = 0; h < holds; ++h)
+          at(t, j, 0) = std::min(at(t, j, 0), at(t - 1, j - step, h) + here);
+    }
+  double best = infinity;
+  for (int h = 0; h < holds; ++h) best = std::min(best, at(T - 1, J - 1, h));
+  return best;
+}
+
+TEST(DtwTest, WideBandsOfLongVectorsMatchTheFullGrid) {
+  // Rows of up to 81 cells and 40-dimensional expressions: every block size of the
+  // distance kernel and the band's movement across the two row buffers are exercised.
+  std::mt19937 random(1978);
+  for (int trial = 0; trial < 6; ++trial) {
+    const int T = 90 + 7 * trial, J = 100 + 11 * trial;
+    const auto target = random_sequence(T, 40, random), source = random_sequence(J, 40, random);
+    DtwOptions options;
+    options.band = 20 + 4 * trial;
+    options.max_step = 2 + trial % 3;  // J > T: some steps of 2
+    options.max_hold = trial % 4;
+    options.bias = 0.3 * trial;
+    const double expected = full_grid_cost(target, source, options);
+    ASSERT_TRUE(std::isfinite(expected)) << "trial " << trial;
+    const DtwResult result = dynamic_time_warp(target, source, options);
+    EXPECT_NEAR(result.cost, expected, 1e-9 * expected) << "trial " << trial;
+    EXPECT_NEAR(dtw_path_cost(target, source, result.map, options), result.cost, 1e-9 * expected);
+  }
+}
+
 TEST(DtwTest, UneditedSequenceMapsToItself) {
   std::mt19937 random(4);
   const auto sequence = random_sequence(200, 40, random);

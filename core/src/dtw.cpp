@@ -1,6 +1,9 @@
 #include "mien/dtw.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 
 #include "mien/error.hpp"
@@ -29,6 +32,160 @@ double local_cost(const std::vector<Eigen::VectorXd>& target,
                   const DtwOptions& options, int t, int j) {
   return (target[t] - source[j]).norm() +
          options.bias * std::abs(j - band.diagonal(t)) / std::max(1, band.width);
+}
+
+using Choice = std::uint16_t;  // per cell: step · holds + repeat state of the cell advanced from
+
+// The local costs of one band row, out[k] = ‖β'_t − β_{first+k}‖₂ + bias · |first + k − diagonal|
+// for k < width, with `source` pointing at frame `first` of J × dimension column-major
+// storage (each dimension contiguous over frames).
+// Blocks of 8 frames keep their sums in registers over all dimensions. The function is
+// compiled for AVX-512, AVX2 and baseline x86-64 and the loader picks what the CPU has: the
+// distances are most of the DTW's time, and farm machines differ.
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+void band_costs(const double* source, Eigen::Index length, Eigen::Index dimension,
+                const double* target, int first, int width, double diagonal, double bias,
+                double* out) {
+  typedef double Block __attribute__((vector_size(64)));  // 8 frames
+  constexpr int kBlock = 8;
+  // An unaligned load (by reference: returning a vector type would change the ABI).
+  auto load = [](Block& block, const double* p) { std::memcpy(&block, p, sizeof block); };
+  Block column;
+  int k = 0;
+  // Four blocks at a time: four independent sums hide the latency of the multiply-adds.
+  for (; k + 4 * kBlock <= width; k += 4 * kBlock) {
+    Block sum[4] = {};
+    for (Eigen::Index d = 0; d < dimension; ++d) {
+      const double* column = source + d * length + k;
+      for (int b = 0; b < 4; ++b) {
+        Block column_block;
+        load(column_block, column + b * kBlock);
+        const Block difference = column_block - target[d];
+        sum[b] += difference * difference;
+      }
+    }
+    std::memcpy(out + k, sum, sizeof sum);
+  }
+  for (; k + kBlock <= width; k += kBlock) {
+    Block sum = {};
+    for (Eigen::Index d = 0; d < dimension; ++d) {
+      load(column, source + d * length + k);
+      const Block difference = column - target[d];
+      sum += difference * difference;
+    }
+    std::memcpy(out + k, &sum, sizeof sum);
+  }
+  for (; k < width; ++k) {
+    double sum = 0;
+    for (Eigen::Index d = 0; d < dimension; ++d) {
+      const double difference = source[d * length + k] - target[d];
+      sum += difference * difference;
+    }
+    out[k] = sum;
+  }
+  // Vectorised: dtw.cpp is built with -fno-math-errno (sqrt of a sum of squares never fails).
+  for (k = 0; k < width; ++k) out[k] = std::sqrt(out[k]) + bias * std::abs(first + k - diagonal);
+}
+
+// Local costs of one band row: ‖β'_t − β_j‖₂ plus the bias toward the diagonal. The source
+// is stored with each expression dimension contiguous over j, so a row is `dimension`
+// passes of straight array arithmetic across the band (no per-cell reductions).
+class BandRowDistances {
+ public:
+  BandRowDistances(const std::vector<Eigen::VectorXd>& source, const Band& band, double bias)
+      : band_(band), bias_per_frame_(bias / std::max(1, band.width)) {
+    by_dimension_.resize(static_cast<Eigen::Index>(source.size()), source.front().size());
+    for (size_t j = 0; j < source.size(); ++j)
+      by_dimension_.row(static_cast<Eigen::Index>(j)) = source[j].transpose();
+  }
+  void row(const Eigen::VectorXd& target, int t, Eigen::ArrayXd& out) const {
+    const int first = band_.first(t), width = band_.last(t) - first + 1;
+    const Eigen::Index length = by_dimension_.rows(), dimension = by_dimension_.cols();
+    const double* source = by_dimension_.data() + first;
+    band_costs(source, length, dimension, target.data(), first, width, band_.diagonal(t),
+               bias_per_frame_, out.data());
+  }
+
+ private:
+  Band band_;
+  double bias_per_frame_;
+  Eigen::MatrixXd by_dimension_;  // J × dimension
+};
+
+// The DP's state after one frame t, indexed by source frame j: cost(h)[j] of reaching j in
+// repeat state h, best[j] and best_state[j] the cheapest state (what an advance out of j
+// starts from). Infinite outside the row's band. Arrays begin `padding` cells before j = 0,
+// so that j − step needs no bounds check. States are doubles so that the row kernel's
+// compare-and-select runs in one vector width.
+struct DtwRow {
+  DtwRow(int holds, int length, int padding)
+      : storage(static_cast<size_t>(holds + 2) * (length + padding), kInfinity),
+        stride(length + padding),
+        padding(padding),
+        holds(holds) {}
+  double* cost(int h) { return storage.data() + static_cast<size_t>(h) * stride + padding; }
+  double* best() { return cost(holds); }
+  double* best_state() { return cost(holds + 1); }
+  // Sets cells [begin, end) of every array back to infinity (no longer in the band).
+  void clear(int begin, int end) {
+    for (int a = 0; a < holds + 2; ++a) std::fill(cost(a) + begin, cost(a) + end, kInfinity);
+  }
+  std::vector<double> storage;
+  int stride, padding, holds;
+};
+
+// One frame of the DP: the row of cells j = first .. first + width − 1 from the previous
+// row, given each cell's local cost `here`. Writes, per cell, the code of the advance that
+// reached its state 0 (step · holds + repeat state it left). Plain loops over contiguous
+// cells, compiled per instruction set like band_costs.
+#if defined(__x86_64__) && defined(__GNUC__)
+__attribute__((target_clones("avx512f", "avx2", "default")))
+#endif
+void dtw_row(DtwRow& previous, DtwRow& current, const double* here, int first, int width,
+             int steps, Choice* advance) {
+  const int holds = current.holds;
+  // Hold: state h of j comes from state h − 1 of the same j.
+  for (int h = 1; h < holds; ++h) {
+    const double* from = previous.cost(h - 1) + first;
+    double* to = current.cost(h) + first;
+    for (int k = 0; k < width; ++k) to[k] = from[k] + here[k];
+  }
+  // Advance by 1..max_step from the cheapest state of the cell it leaves; ties go to the
+  // shortest step. `code` lives in best_state until the summary below.
+  const double *best_from = previous.best() + first, *state_from = previous.best_state() + first;
+  double *to = current.cost(0) + first, *code = current.best_state() + first;
+  for (int k = 0; k < width; ++k) {
+    to[k] = best_from[k - 1];
+    code[k] = holds + state_from[k - 1];
+  }
+  for (int step = 2; step <= steps; ++step) {
+    const double step_code = step * holds;  // a double: the loop stays in one vector width
+    for (int k = 0; k < width; ++k) {
+      const double candidate = best_from[k - step];
+      const bool cheaper = candidate < to[k];
+      code[k] = cheaper ? step_code + state_from[k - step] : code[k];
+      to[k] = cheaper ? candidate : to[k];
+    }
+  }
+  for (int k = 0; k < width; ++k) {
+    to[k] += here[k];
+    advance[k] = static_cast<Choice>(code[k]);
+  }
+  // The cheapest state per cell; ties go to the fewest repeats.
+  double *best = current.best() + first, *state = current.best_state() + first;
+  std::copy_n(to, width, best);
+  std::fill_n(state, width, 0.0);
+  for (int h = 1; h < holds; ++h) {
+    const double* cost = current.cost(h) + first;
+    const double repeats = h;
+    for (int k = 0; k < width; ++k) {
+      const bool cheaper = cost[k] < best[k];
+      state[k] = cheaper ? repeats : state[k];
+      best[k] = cheaper ? cost[k] : best[k];
+    }
+  }
 }
 
 }  // namespace
@@ -60,92 +217,55 @@ DtwResult dynamic_time_warp(const std::vector<Eigen::VectorXd>& target,
   if (T == 0 || J == 0) throw Error({{}, {}, "dtw"}, "needs non-empty target and source sequences");
   if (options.band < 0 || options.max_step < 1 || options.max_hold < 0)
     throw Error({{}, {}, "dtw"}, "band must be >= 0, max_step >= 1, max_hold >= 0");
+  for (const auto* sequence : {&target, &source})
+    for (const Eigen::VectorXd& v : *sequence)
+      if (v.size() != source.front().size())
+        throw Error({{}, {}, "dtw"}, "target and source expressions differ in length (" +
+                                         std::to_string(v.size()) + " and " +
+                                         std::to_string(source.front().size()) + ")");
+  const int holds = options.max_hold + 1;  // state: how often the current j repeats (0..max_hold)
+  const int steps = options.max_step;
+  if ((steps + 1) * holds > std::numeric_limits<Choice>::max())
+    throw Error({{}, {}, "dtw"}, "max_step and max_hold too large (at most " +
+                                     std::to_string(std::numeric_limits<Choice>::max()) +
+                                     " step and repeat combinations)");
   const Band band{J, T, options.band};
-  const int holds =
-      options.max_hold + 1;  // state: how many times the current j repeats (0..max_hold)
-  // Rows of the band only: row t covers j in [first(t), last(t)].
-  // Computed once per row: first(t) and last(t) cost a division and a rounding each.
   std::vector<int> row_first(T), row_last(T), offset(T + 1, 0);
   for (int t = 0; t < T; ++t) {
     row_first[t] = band.first(t);
     row_last[t] = band.last(t);
     offset[t + 1] = offset[t] + std::max(0, row_last[t] - row_first[t] + 1);
   }
-  std::vector<double> cost(static_cast<size_t>(offset[T]) * holds, kInfinity);
-  std::vector<int> from(cost.size(), -1);  // index of the predecessor state
-  auto index = [&](int t, int j, int h) {
-    return (static_cast<size_t>(offset[t]) + (j - row_first[t])) * holds + h;
-  };
-
   if (row_first[0] != 0) throw Error({{}, {}, "dtw"}, "the band excludes the first frame");
-  // The sequences as contiguous columns, so that a band row's distances are one
-  // vectorised expression rather than a walk over separately allocated vectors.
-  const Eigen::Index dimension = source.front().size();
-  Eigen::MatrixXd source_columns(dimension, J);
-  for (int j = 0; j < J; ++j) source_columns.col(j) = source[j];
-  Eigen::VectorXd row_cost;
-  auto band_row_cost = [&](int t) {
-    const int first = row_first[t], width = row_last[t] - first + 1;
-    row_cost.resize(width);
-    for (int k = 0; k < width; ++k)
-      row_cost(k) = (source_columns.col(first + k) - target[t]).norm();
-    const double diagonal = band.diagonal(t), bias = options.bias / std::max(1, band.width);
-    for (int k = 0; k < width; ++k) row_cost(k) += bias * std::abs(first + k - diagonal);
-  };
-  band_row_cost(0);
-  cost[index(0, 0, 0)] = row_cost(0);
-  // Per cell of the previous row: the cheapest of its repeat states, so that an advance
-  // looks at one state per predecessor cell instead of max_hold + 1.
-  std::vector<double> best_previous, best_here;
-  std::vector<size_t> best_previous_state, best_here_state;
-  auto summarise_row = [&](int t, std::vector<double>& best, std::vector<size_t>& state) {
-    const int width = row_last[t] - row_first[t] + 1;
-    best.resize(width);
-    state.resize(width);
-    for (int k = 0; k < width; ++k) {
-      const size_t base = (static_cast<size_t>(offset[t]) + k) * holds;  // the cell's repeat states
-      best[k] = cost[base];
-      state[k] = base;
-      for (int h = 1; h < holds; ++h)
-        if (cost[base + h] < best[k]) best[k] = cost[base + h], state[k] = base + h;
-    }
-  };
-  summarise_row(0, best_previous, best_previous_state);
-  for (int t = 1; t < T; ++t) {
-    band_row_cost(t);
-    const int previous_first = row_first[t - 1], previous_last = row_last[t - 1];
-    for (int j = row_first[t]; j <= row_last[t]; ++j) {
-      const double here = row_cost(j - row_first[t]);
-      const size_t cell = index(t, j, 0);
-      // Hold: the same j as frame t−1, one more repeat.
-      if (j >= previous_first && j <= previous_last) {
-        const size_t previous_cell = index(t - 1, j, 0);
-        for (int h = 1; h < holds; ++h)
-          if (cost[previous_cell + h - 1] + here < cost[cell + h])
-            cost[cell + h] = cost[previous_cell + h - 1] + here,
-                        from[cell + h] = static_cast<int>(previous_cell + h - 1);
-      }
-      // Advance by 1..max_step from the best repeat state of the cell it comes from.
-      for (int step = 1; step <= options.max_step; ++step) {
-        const int i = j - step;
-        if (i < previous_first) break;
-        if (i > previous_last) continue;
-        const double candidate = best_previous[i - previous_first] + here;
-        if (candidate < cost[cell])
-          cost[cell] = candidate,
-          from[cell] = static_cast<int>(best_previous_state[i - previous_first]);
-      }
-    }
-    summarise_row(t, best_here, best_here_state);
-    std::swap(best_previous, best_here);
-    std::swap(best_previous_state, best_here_state);
-  }
   if (row_last[T - 1] != J - 1) throw Error({{}, {}, "dtw"}, "the band excludes the last frame");
-  size_t best = 0;
+  int widest = 0;
+  for (int t = 0; t < T; ++t) widest = std::max(widest, row_last[t] - row_first[t] + 1);
+
+  const BandRowDistances distances(source, band, options.bias);
+  // Only two rows of costs live at a time; the path is recovered from one small code per
+  // cell: which advance (and from which repeat state) reached its state 0. A repeat state
+  // h > 0 always comes from state h − 1 of the same j one frame earlier, so it needs none.
+  std::vector<Choice> advance(static_cast<size_t>(offset[T]), 0);
+  DtwRow previous(holds, J, steps), current(holds, J, steps);
+  Eigen::ArrayXd here(widest);
+
+  distances.row(target[0], 0, here);
+  previous.cost(0)[0] = here(0);
+  previous.best()[0] = here(0);
+  previous.best_state()[0] = 0;
+  for (int t = 1; t < T; ++t) {
+    const int first = row_first[t], width = row_last[t] - first + 1;
+    // `current` holds frame t − 2: cells left of this row are no longer in the band.
+    if (t >= 2) current.clear(row_first[t - 2], first);
+    distances.row(target[t], t, here);
+    dtw_row(previous, current, here.data(), first, width, steps, advance.data() + offset[t]);
+    std::swap(previous, current);
+  }
+  // `previous` now holds the last row; its last cell is j = J − 1.
+  int state = 0;
   double best_cost = kInfinity;
   for (int h = 0; h < holds; ++h)
-    if (cost[index(T - 1, J - 1, h)] < best_cost)
-      best_cost = cost[index(T - 1, J - 1, h)], best = index(T - 1, J - 1, h);
+    if (previous.cost(h)[J - 1] < best_cost) best_cost = previous.cost(h)[J - 1], state = h;
   if (!std::isfinite(best_cost))
     throw Error({{}, {}, "dtw"}, "no map reaches the last frame within the band and step limits (" +
                                      std::to_string(T) + " target frames, " + std::to_string(J) +
@@ -153,11 +273,17 @@ DtwResult dynamic_time_warp(const std::vector<Eigen::VectorXd>& target,
   DtwResult result;
   result.cost = best_cost;
   result.map.assign(T, 0);
-  size_t state = best;
+  int j = J - 1;
   for (int t = T - 1; t >= 0; --t) {
-    const size_t cell = state / holds;
-    result.map[t] = static_cast<int>(cell - offset[t]) + row_first[t];
-    if (t > 0) state = static_cast<size_t>(from[state]);
+    result.map[t] = j;
+    if (t == 0) break;
+    if (state > 0) {
+      --state;  // a hold: same j, one repeat fewer
+    } else {
+      const Choice choice = advance[static_cast<size_t>(offset[t]) + (j - row_first[t])];
+      j -= choice / holds;
+      state = choice % holds;
+    }
   }
   return result;
 }

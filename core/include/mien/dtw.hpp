@@ -7,7 +7,8 @@
 // Sakoe–Chiba band |j − t·(J−1)/(T−1)| ≤ band, and starts and ends on the sequences' ends.
 // Its cost is Σ_t ‖β'_t − β_map(t)‖₂ + bias · |map(t) − t'| / band, t' = t on the source's
 // time scale: the bias prefers source frames near t (§5.4: copying from a close
-// neighbourhood works best). Time and memory O(T × band × max_step × max_hold).
+// neighbourhood works best). Time O(T × band × (max_step + max_hold)); memory 2 bytes per
+// band cell (the path) plus two rows of DP state.
 #pragma once
 
 #include <Eigen/Core>
