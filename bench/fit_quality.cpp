@@ -1,4 +1,5 @@
-// Temporary driver: prints the fit's figures on synthetic shots.
+// Prints the fit's figures on synthetic shots, every method at its own default λ's unless
+// given: fit_quality [model noise outliers missing iterations λγ λβ λ1 λ2]
 #include <cstdio>
 #include <cstdlib>
 
@@ -18,8 +19,7 @@ int main(int argc, char** argv) {
   so.missing_fraction = argc > 4 ? atof(argv[4]) : 0.0;
   const auto shot = test::make_synthetic_shot(model, so);
   for (FitMethod m : {FitMethod::joint, FitMethod::per_frame, FitMethod::first_frame_identity}) {
-    FitOptions o;
-    o.method = m;
+    FitOptions o = default_fit_options(m);
     o.landmark_sigma_px = so.noise_px;
     o.max_iterations = argc > 5 ? atoi(argv[5]) : 20;
     if (argc > 6) o.lambda_identity = atof(argv[6]);
@@ -66,6 +66,10 @@ int main(int argc, char** argv) {
         std::sqrt(beta / (r.frames.size() * model.expression_modes())), test::jitter(b),
         test::jitter(shot.beta), r.iterations, r.energies.empty() ? 0.0 : r.energies.back().total,
         mono, r.stop_reason.c_str());
+    if (getenv("GAUGE"))
+      printf("   |gamma| fit %.3f truth %.3f; |beta_60| fit %.3f truth %.3f; |beta_0| fit %.3f truth %.3f\n",
+             r.gamma.norm(), shot.gamma.norm(), r.frames[60].beta.norm(), shot.beta[60].norm(),
+             r.frames[0].beta.norm(), shot.beta[0].norm());
     double secs = 0;
     for (auto& [k, v] : r.step_seconds) secs += v;
     printf("   time %.2f s\n", secs);

@@ -177,12 +177,21 @@ TEST(FitTest, ThreePixelNoiseDegradesGracefully) {
   EXPECT_LE(f.landmark_rms_px, 1.5);      // measured 1.33 (reference: 1.38)
 }
 
-TEST(FitTest, DefaultBilinearModelFitsTheLandmarks) {
-  // Reported for the default model; its β and γ trade a common scale (the model is
-  // bilinear), so identity figures are looser than on the exact model.
-  const Scenario s = run(default_model(), {}, FitMethod::joint);
-  expect_monotone(s.fit);
-  EXPECT_LE(s.figures.landmark_rms_px, 0.6);  // measured 0.43
+TEST(FitTest, DefaultBilinearModelMeetsTheSameFigures) {
+  // The figures on the default model as well. Its gauge is fixed by β0 = γ0 = 1
+  // (model_builder.hpp) and its expression λ's count whole named expressions (fit.cpp); before
+  // both, its fitted β shrank by about T^¼ and the identity was 3.8 mm off.
+  const Scenario joint = run(default_model(), {}, FitMethod::joint);
+  expect_monotone(joint.fit);
+  const Figures& f = joint.figures;
+  EXPECT_LE(f.identity_aligned_mm, 0.7);                  // measured 0.17
+  EXPECT_LE(f.landmark_rms_px, 0.5);                      // measured 0.37
+  EXPECT_GE(f.jitter, 0.5 * f.truth_jitter) << "frozen";  // measured 0.97× the truth's
+  EXPECT_LE(f.jitter, 2.0 * f.truth_jitter) << "noisy";
+  const Figures per_frame = run(default_model(), {}, FitMethod::per_frame).figures;
+  const Figures first_frame = run(default_model(), {}, FitMethod::first_frame_identity).figures;
+  EXPECT_LT(f.identity_aligned_mm, 0.7 * per_frame.identity_aligned_mm);     // 0.17 vs 1.25
+  EXPECT_LT(f.identity_aligned_mm, 0.35 * first_frame.identity_aligned_mm);  // 0.17 vs 1.35
 }
 
 }  // namespace

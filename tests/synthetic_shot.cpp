@@ -11,10 +11,9 @@ SyntheticShot make_synthetic_shot(const FaceModel& model, const SyntheticShotOpt
   std::normal_distribution<double> normal(0.0, 1.0);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   SyntheticShot shot;
-  const int f = model.layout() == ModelLayout::additive ? 1 : 0;
+  // The mean identity plus N(0, 1) on every coordinate but the gauge γ0 = 1 (both layouts).
   shot.gamma = model.mean_identity();
-  for (Eigen::Index i = f; i < shot.gamma.size(); ++i)
-    shot.gamma(i) = (f ? 0.0 : shot.gamma(i)) + normal(random);
+  for (Eigen::Index i = 1; i < shot.gamma.size(); ++i) shot.gamma(i) += normal(random);
   shot.landmark_vertices = model.landmarks_ibug68();
 
   const int T = options.frames;

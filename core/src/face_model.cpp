@@ -138,6 +138,14 @@ Eigen::VectorXd FaceModel::mix_expressions(
   return beta;
 }
 
+double FaceModel::mean_squared_expression_delta() const {
+  if (named_expressions_.rows() == 0) return 1.0;
+  return (named_expressions_.rowwise() - neutral_expression_.transpose())
+      .rowwise()
+      .squaredNorm()
+      .mean();
+}
+
 std::vector<int> FaceModel::landmarks_66() const {
   std::vector<int> points;
   for (int k = 0; k < static_cast<int>(landmarks_.size()); ++k)

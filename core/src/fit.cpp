@@ -39,12 +39,19 @@ Problem make_problem(const FaceModel& model, const LandmarkTrack& track,
   Problem problem;
   problem.model = &model;
   const double variance = options.landmark_sigma_px * options.landmark_sigma_px;
+  // The expression terms count β in units of a whole named expression, so that one set of
+  // λ's means the same on every model: 1 in the additive layout (blendshape weights), about
+  // 1/55 in the default bilinear model (whitened coefficients, a full smile ≈ 7.4 units).
+  const double expression_unit = 1.0 / model.mean_squared_expression_delta();
   problem.lambda_identity = options.lambda_identity * variance;
-  problem.lambda_expression = options.lambda_expression * variance;
-  problem.lambda_velocity = options.lambda_velocity * variance;
-  problem.lambda_acceleration = options.lambda_acceleration * variance;
+  problem.lambda_expression = options.lambda_expression * variance * expression_unit;
+  problem.lambda_velocity = options.lambda_velocity * variance * expression_unit;
+  problem.lambda_acceleration = options.lambda_acceleration * variance * expression_unit;
   problem.huber_px = options.huber_sigmas * options.landmark_sigma_px;
-  problem.free_begin = model.layout() == ModelLayout::additive ? 1 : 0;
+  problem.free_begin = 1;  // β0 = γ0 = 1 in both layouts (face_model.hpp)
+  problem.expression_centre =
+      model.neutral_expression().tail(model.expression_modes() - problem.free_begin);
+  problem.identity_centre = model.mean_identity().tail(model.identity_modes() - problem.free_begin);
   problem.update_contours = options.update_contours;
 
   // Landmarks in the track's order: the model vertex and group weight of each.

@@ -66,7 +66,8 @@ Energy energy(const Problem& problem, const State& state) {
           e.fitting += 0.5 * frame.weights(k) * robust_rho(r(k), problem.huber_px);
     }
     const auto free_beta = [&](int s) { return state.beta[s].tail(state.beta[s].size() - f); };
-    e.expression_prior += 0.5 * problem.lambda_expression * free_beta(t).squaredNorm();
+    e.expression_prior +=
+        0.5 * problem.lambda_expression * (free_beta(t) - problem.expression_centre).squaredNorm();
     if (t >= 1)
       e.temporal += 0.5 * problem.lambda_velocity * (free_beta(t) - free_beta(t - 1)).squaredNorm();
     if (t >= 2)
@@ -74,7 +75,8 @@ Energy energy(const Problem& problem, const State& state) {
                     (free_beta(t) - 2 * free_beta(t - 1) + free_beta(t - 2)).squaredNorm();
   }
   e.identity_prior =
-      0.5 * problem.lambda_identity * state.gamma.tail(state.gamma.size() - f).squaredNorm();
+      0.5 * problem.lambda_identity *
+      (state.gamma.tail(state.gamma.size() - f) - problem.identity_centre).squaredNorm();
   return e;
 }
 

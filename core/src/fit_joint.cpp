@@ -60,14 +60,16 @@ bool joint_levenberg_marquardt(const Problem& problem, State& state, double& dam
   Eigen::MatrixXd border = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(count) * n, i_free);
   Eigen::MatrixXd corner = problem.lambda_identity * Eigen::MatrixXd::Identity(i_free, i_free);
   Eigen::VectorXd grad_frames = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(count) * n);
-  Eigen::VectorXd grad_gamma = problem.lambda_identity * state.gamma.tail(i_free);
+  Eigen::VectorXd grad_gamma =
+      problem.lambda_identity * (state.gamma.tail(i_free) - problem.identity_centre);
 
   Eigen::MatrixXd jacobian(2, n + i_free);
   for (int t = 0; t < count; ++t) {
     const Eigen::Index row = static_cast<Eigen::Index>(t) * n;
     Eigen::MatrixXd& diagonal = a.block(t, t);
     diagonal.bottomRightCorner(e_free, e_free).diagonal().array() += problem.lambda_expression;
-    grad_frames.segment(row + 6, e_free) += problem.lambda_expression * state.beta[t].tail(e_free);
+    grad_frames.segment(row + 6, e_free) +=
+        problem.lambda_expression * (state.beta[t].tail(e_free) - problem.expression_centre);
     if (!problem.frames[t].observed) {
       diagonal.topLeftCorner<6, 6>().diagonal().array() += 1.0;  // no data: the pose step stays 0
       continue;

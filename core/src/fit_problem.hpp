@@ -28,6 +28,14 @@ struct Problem {
   double lambda_expression = 0;
   double lambda_velocity = 0;
   double lambda_acceleration = 0;
+  // Where the priors E_β and E_γ are centred: the free parts of the model's neutral
+  // expression and mean identity. In the bilinear model s̄ + V ×β β ×γ γ is unchanged by
+  // (cβ, γ/c); priors centred at 0 would fix that gauge by balancing Σ_t ‖β_t‖² against
+  // ‖γ‖², shrinking β by about T^¼ (5.6× at T = 1,000) away from the scale of the named
+  // expressions. Centred here, they hold the fit at the model's own scale. (Zero in the
+  // additive layout, whose free parts are the blendshape and identity weights.)
+  Eigen::VectorXd expression_centre;
+  Eigen::VectorXd identity_centre;
   double huber_px = 0;       // 0: least squares
   int free_begin = 0;        // additive layout: β0 = γ0 = 1 are fixed, the rest is free
   bool fit_identity = true;  // false: γ stays as given (the first-frame baseline)

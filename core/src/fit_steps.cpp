@@ -112,7 +112,7 @@ void fit_identity(const Problem& problem, State& state) {
   const int f = problem.free_begin;
   const int free = static_cast<int>(state.gamma.size()) - f;
   Eigen::MatrixXd a = problem.lambda_identity * Eigen::MatrixXd::Identity(free, free);
-  Eigen::VectorXd b = Eigen::VectorXd::Zero(free);
+  Eigen::VectorXd b = problem.lambda_identity * problem.identity_centre;
   const auto weights = effective_weights(problem, state);
   Eigen::MatrixXd m;
   Eigen::VectorXd offset;
@@ -137,6 +137,8 @@ void fit_expressions(const Problem& problem, State& state) {
   Eigen::VectorXd offset;
   for (int t = 0; t < count; ++t) {
     a.add_identity(t, t, problem.lambda_expression);
+    b.segment(static_cast<Eigen::Index>(t) * free, free) =
+        problem.lambda_expression * problem.expression_centre;
     if (!problem.frames[t].observed) continue;
     projected_system(problem, state, t,
                      problem.model->expression_basis(state.gamma, state.vertices[t]), m, offset);

@@ -79,16 +79,9 @@ FaceModel build_bilinear_model(const IctFaceKit& kit, const ModelBuildOptions& o
       for (int r = 0; r < rows; ++r) data(r, k, i) = shapes[k].data()[r];
   }
 
-  // Centre on the mean shape s̄ over all identities and expressions.
-  Eigen::VectorXd mean = Eigen::VectorXd::Zero(rows);
-  for (int r = 0; r < rows; ++r) {
-    double sum = 0;
-    for (int k = 0; k < kShapesPerIdentity; ++k)
-      for (int i = 0; i < identities; ++i) sum += data(r, k, i);
-    mean(r) = sum / (kShapesPerIdentity * identities);
-    for (int k = 0; k < kShapesPerIdentity; ++k)
-      for (int i = 0; i < identities; ++i) data(r, k, i) -= mean(r);
-  }
+  // Not centred (s̄ = 0): the first mode of each factor is then the mean face, on which every
+  // training shape has a first coordinate close to 1 (see the gauge below).
+  const Eigen::VectorXd mean = Eigen::VectorXd::Zero(rows);
   double total_energy = 0;
   for (double value : data.values) total_energy += value * value;
 
@@ -103,26 +96,48 @@ FaceModel build_bilinear_model(const IctFaceKit& kit, const ModelBuildOptions& o
   fields.expression_modes() = options.expression_modes;
   fields.identity_modes() = options.identity_modes;
   fields.mean() = mean.cast<float>();
+  // Gauge: s = V ×β β ×γ γ is unchanged by (cβ, γ/c) and scales with β alone and with γ
+  // alone, and a fit cannot tell any of that from the camera's scale. So the fit keeps
+  // β0 = γ0 = 1 (the mean-face mode), as in the additive layout. To make that the model's
+  // own scale: every training identity's γ is divided by its γ0 (it is then represented up
+  // to a uniform scale within ±6 %, head size being unobservable under weak perspective
+  // anyway), and all β by the neutral's β0. The expressions keep their exact shapes, with β0
+  // within ±1 % of 1 (jawOpen 0.99, cheekPuff 1.01). The core is scaled so that the neutral
+  // mean face keeps its true size.
+  Eigen::MatrixXd betas = expression_scale * hosvd.u2;  // 54 × E: row 0 neutral
+  Eigen::MatrixXd gammas = identity_scale * hosvd.u3;   // I_train × I: row 0 mean
+  const double neutral_beta0 = betas(0, 0);
+  const Eigen::VectorXd gamma0 = gammas.col(0);
+  betas /= neutral_beta0;
+  gammas = gamma0.cwiseInverse().asDiagonal() * gammas;
+  const double core_gauge = neutral_beta0 * gamma0(0);
   fields.core().resize(hosvd.core.values.size());
   double core_energy = 0;
   for (size_t v = 0; v < hosvd.core.values.size(); ++v) {
     core_energy += hosvd.core.values[v] * hosvd.core.values[v];
     fields.core()[v] =
-        static_cast<float>(hosvd.core.values[v] / (expression_scale * identity_scale));
+        static_cast<float>(hosvd.core.values[v] * core_gauge / (expression_scale * identity_scale));
   }
-  const Eigen::MatrixXd betas = expression_scale * hosvd.u2;  // 54 × E: row 0 neutral
   fields.neutral_expression() = betas.row(0).transpose();
   fields.named_expressions() = betas.bottomRows(kShapesPerIdentity - 1);
-  fields.training_identities() = identity_scale * hosvd.u3;  // I_train × I
-  fields.mean_identity() = fields.training_identities().row(0).transpose();
+  fields.training_identities() = gammas;
+  fields.mean_identity() = gammas.row(0).transpose();
   fill_topology(fields, kit);
 
   ModelBuildReport local;
   ModelBuildReport& out = report ? *report : local;
-  out.expression_energy = hosvd.energy2 / hosvd.energy2.sum();
-  out.identity_energy = hosvd.energy3 / hosvd.energy3.sum();
-  out.kept_expression_energy = out.expression_energy.head(options.expression_modes).sum();
-  out.kept_identity_energy = out.identity_energy.head(options.identity_modes).sum();
+  // Energies of the modes after the first (the mean face): the variation the modes hold, as
+  // fractions of all the variation (the uncentred first mode holds over 99.9 % of the energy).
+  const auto variation = [](const Eigen::VectorXd& energy) {
+    return Eigen::VectorXd(energy.tail(energy.size() - 1) / energy.tail(energy.size() - 1).sum());
+  };
+  out.expression_energy = variation(hosvd.energy2);
+  out.identity_energy = variation(hosvd.energy3);
+  out.kept_expression_energy = out.expression_energy.head(options.expression_modes - 1).sum();
+  out.kept_identity_energy = out.identity_energy.head(options.identity_modes - 1).sum();
+  // The uniform scale at which each training identity is represented (1 / γ0, relative to the
+  // mean identity): how far from 1 the gauge moves any of them.
+  out.gauge_scale_spread = (gamma0(0) * gamma0.cwiseInverse().array() - 1.0).abs().maxCoeff();
   // The truncation is an orthogonal projection of the centred tensor, so its squared error
   // is the energy the core does not hold.
   const double shapes = static_cast<double>(kShapesPerIdentity) * identities;
@@ -177,6 +192,7 @@ FaceModel build_bilinear_model(const IctFaceKit& kit, const ModelBuildOptions& o
       {"identity_energy", to_vector(out.identity_energy)},
       {"kept_expression_energy", out.kept_expression_energy},
       {"kept_identity_energy", out.kept_identity_energy},
+      {"gauge_scale_spread", out.gauge_scale_spread},
       {"training_rms_mm", out.training_rms_mm},
       {"held_out_rms_mm", out.held_out_rms_mm},
       {"held_out_identities", options.held_out_identities},

@@ -78,6 +78,8 @@ int build(const std::vector<std::string>& args) {
                 100 * report.kept_expression_energy);
     std::printf("identity modes kept %d of %d: %.4f%% of the energy\n", options.identity_modes,
                 options.training_identities, 100 * report.kept_identity_energy);
+    std::printf("gauge gamma0 = 1: training identities represented within %.2f%% of their scale\n",
+                100 * report.gauge_scale_spread);
     std::printf("reconstruction RMS over vertices: training %.4f mm, held-out identities %.4f mm\n",
                 report.training_rms_mm, report.held_out_rms_mm);
     std::printf(
@@ -112,8 +114,12 @@ int info(const std::vector<std::string>& args) {
               3 * model.vertex_count(), static_cast<int>(model.triangles().cols()));
   std::printf("modes        E = %d expression, I = %d identity\n", model.expression_modes(),
               model.identity_modes());
-  std::printf("expressions  %zu named (%s, ...)\n", model.expression_names().size(),
-              model.expression_names().empty() ? "" : model.expression_names().front().c_str());
+  // Every name, eight to a line: what edits and `mien expressions --strength` refer to.
+  std::printf("expressions  %zu named:", model.expression_names().size());
+  for (size_t k = 0; k < model.expression_names().size(); ++k)
+    std::printf("%s%s", k % 8 == 0 && k > 0 ? "\n             " : " ",
+                model.expression_names()[k].c_str());
+  std::printf("\n");
   std::printf("identities   %d training\n", model.training_identity_count());
   std::printf(
       "landmarks    %zu (iBUG-68), 66-point map available; contour chains %zu right, %zu left\n",

@@ -62,6 +62,9 @@ class FaceModel {
   Eigen::VectorXd named_expression(int index) const;  // throws on an index out of range
   // β0 + Σ w_k (β_k − β0): the neutral plus named expressions at the given strengths.
   Eigen::VectorXd mix_expressions(const std::vector<std::pair<std::string, double>>& weights) const;
+  // Mean over the named expressions of ‖β_name − β_neutral‖²: the size of one whole expression
+  // in β units (1 in the additive layout; the fit's expression λ's are per this unit).
+  double mean_squared_expression_delta() const;
   // γ of the mean identity and of each training identity (§5.3 uses them as targets).
   const Eigen::VectorXd& mean_identity() const { return mean_identity_; }
   int training_identity_count() const { return static_cast<int>(training_identities_.rows()); }

@@ -2,11 +2,15 @@
 //
 // Bilinear (the default): draw identities from ICT's identity PCA (the mean identity first,
 // then weights ~ N(0, 1) with a fixed seed), transfer the 53 ICT expressions onto each by
-// deformation transfer, stack the 3N × (1 + 53) × I_train tensor (neutral first), centre it
-// on its mean shape s̄ and truncate it by HOSVD to E × I modes. The coefficients are scaled
-// so that the training expressions and identities have unit mean square: β_k = √54 U_e(k,:),
-// γ_i = √I_train U_i(i,:), V = core / (√54 √I_train), so the unit-Gaussian priors of the
-// paper's Eq. 4-5 sit on the training data's spread.
+// deformation transfer, stack the 3N × (1 + 53) × I_train tensor (neutral first) and
+// truncate it, uncentred (s̄ = 0), by HOSVD to E × I modes: the first mode of each factor is
+// the mean face. The coefficients are scaled so that the training expressions and identities
+// have unit mean square, β_k = √54 U_e(k,:), γ_i = √I_train U_i(i,:), so that the
+// unit-Gaussian priors of the paper's Eq. 4-5 sit on the training data's spread; then each
+// γ is divided by its first coordinate and all β by the neutral's, so that the fit's
+// β0 = γ0 = 1 fixes the bilinear model's scale gauge as in the additive layout (identities
+// are then represented up to a uniform scale, which the camera absorbs:
+// `gauge_scale_spread`).
 //
 // Additive: ICT's own linear model embedded exactly (see face_model.hpp).
 #pragma once
@@ -30,10 +34,13 @@ struct ModelBuildOptions {
 };
 
 struct ModelBuildReport {
-  Eigen::VectorXd expression_energy;  // fraction of the centred tensor's energy per mode
+  // Per mode after the first (the mean face): its fraction of the tensor's variation.
+  Eigen::VectorXd expression_energy;
   Eigen::VectorXd identity_energy;
   double kept_expression_energy = 0;  // sum of the kept modes' fractions
   double kept_identity_energy = 0;
+  // Largest |scale − 1| at which a training identity is represented once γ0 = 1 (the gauge).
+  double gauge_scale_spread = 0;
   double training_rms_mm = 0;  // RMS over vertices of the truncation error, training tensor
   double held_out_rms_mm = 0;  // the same for held-out identities (γ fitted, β of the table)
   double transfer_self_error_mm = 0;  // max vertex error of transferring onto ICT's own neutral
