@@ -24,3 +24,9 @@ target_compile_definitions(fit_bench PRIVATE MIEN_DATA_DIR="${MIEN_DATA_DIR}")
 
 add_executable(dtw_bench dtw_bench.cpp)
 target_link_libraries(dtw_bench PRIVATE mien_core mien_warnings benchmark::benchmark)
+
+# λ's cross-validated on a real track (mouth points of every k-th frame held out):
+# fit_crossval MODEL TRACK.json [k λγ λβ λ1 λ2]
+add_executable(fit_crossval fit_crossval.cpp ${PROJECT_SOURCE_DIR}/tests/synthetic_shot.cpp ${PROJECT_SOURCE_DIR}/tests/test_support.cpp)
+target_include_directories(fit_crossval PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(fit_crossval PRIVATE mien_core mien_warnings)

@@ -2,6 +2,7 @@ add_executable(mien
   mien/arguments.cpp
   mien/canvas.cpp
   mien/commands.cpp
+  mien/expressions_command.cpp
   mien/fit_command.cpp
   mien/fit_plot.cpp
   mien/landmarks_command.cpp

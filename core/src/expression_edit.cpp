@@ -66,6 +66,14 @@ Eigen::VectorXd named_expression_weights(const FaceModel& model, const Eigen::Ve
       .solve(beta - model.neutral_expression());
 }
 
+double expression_strength(const FaceModel& model, const Eigen::VectorXd& beta,
+                           const std::vector<std::string>& names) {
+  std::vector<std::pair<std::string, double>> mix;
+  for (const std::string& name : names) mix.emplace_back(name, 1.0);
+  const Eigen::VectorXd direction = model.mix_expressions(mix) - model.neutral_expression();
+  return (beta - model.neutral_expression()).dot(direction) / direction.squaredNorm();
+}
+
 double ease_weight(int frame, int first, int last, int ease, int shot_first, int shot_last) {
   if (frame < first || frame > last) return 0.0;
   double w = 1.0;

@@ -19,6 +19,7 @@ Command landmarks_command();
 Command track_command();
 Command fit_command();
 Command retime_command();
+Command expressions_command();
 
 // Every subcommand, in the order `mien help` lists them.
 const std::vector<Command>& commands();

@@ -21,6 +21,7 @@ const std::vector<Command>& commands() {
       track_command(),
       fit_command(),
       retime_command(),
+      expressions_command(),
   };
   return table;
 }

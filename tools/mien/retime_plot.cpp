@@ -7,19 +7,16 @@
 #include <algorithm>
 
 #include "mien/dtw.hpp"
+#include "mien/expression_edit.hpp"
 
 namespace mien::cli {
 namespace {
 
 constexpr int kPanel = 480;
 
-// How far β has gone from the neutral toward the model's full smile (mouthSmile_L + _R at 1):
-// the projection on that direction, 0 at the neutral, 1 at the full smile.
+// The smile strength: 0 at the neutral, 1 at the model's full smile.
 double smile_strength(const FaceModel& model, const Eigen::VectorXd& beta) {
-  const Eigen::VectorXd direction =
-      model.mix_expressions({{"mouthSmile_L", 1.0}, {"mouthSmile_R", 1.0}}) -
-      model.neutral_expression();
-  return (beta - model.neutral_expression()).dot(direction) / direction.squaredNorm();
+  return expression_strength(model, beta, {"mouthSmile_L", "mouthSmile_R"});
 }
 
 }  // namespace

@@ -55,6 +55,12 @@ EditedShot apply_edits(const EditSpec& spec, const FitSidecar& fit, const FaceMo
 // (minimum-norm least squares; exact on the additive model, where the names are the modes).
 Eigen::VectorXd named_expression_weights(const FaceModel& model, const Eigen::VectorXd& beta);
 
+// How far β has gone from the neutral toward the mix of the named expressions, each at 1: the
+// projection on that direction, 0 at the neutral, 1 at the mix (e.g. {"mouthSmile_L",
+// "mouthSmile_R"}: the smile strength). Throws mien::Error on an unknown name.
+double expression_strength(const FaceModel& model, const Eigen::VectorXd& beta,
+                           const std::vector<std::string>& names);
+
 // Weight of an eased edit at `frame` over [first, last]: 0 outside, rising smoothly to 1
 // over `ease` frames at each end that lies inside [shot_first, shot_last].
 double ease_weight(int frame, int first, int last, int ease, int shot_first, int shot_last);

@@ -1,0 +1,94 @@
+// `mien expressions --fit shot.fit.json`: how strongly each frame of a fit shows chosen
+// expressions, as a CSV table, and where each peaks: to find the section of a long shot
+// worth editing (where does he smile?) before writing an edit.
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "arguments.hpp"
+#include "command.hpp"
+#include "mien/atomic_file.hpp"
+#include "mien/error.hpp"
+#include "mien/expression_edit.hpp"
+#include "mien/fit_sidecar.hpp"
+#include "mien/model_file.hpp"
+#include "model_path.hpp"
+
+namespace mien::cli {
+namespace {
+
+const char* kUsage =
+    "usage: mien expressions --fit FIT.json [--model default|FILE] [--strength NAME+NAME ...]\n"
+    "                        [-o TABLE.csv]\n"
+    "  --strength  a column per option: the projection of β − neutral on the sum of the named\n"
+    "              expressions (0 neutral, 1 all of them at full); default\n"
+    "              mouthSmile_L+mouthSmile_R (the smile). `mien model info` lists the names.\n"
+    "  prints, per column, the peak frame and the section around it above half the peak.\n";
+
+std::vector<std::string> split(const std::string& text, char separator) {
+  std::vector<std::string> parts;
+  std::stringstream stream(text);
+  for (std::string part; std::getline(stream, part, separator);) parts.push_back(part);
+  return parts;
+}
+
+// The peak of a column and the frames around it that stay above half of it.
+void print_peak(const std::string& name, const FitSidecar& fit, const std::vector<double>& values) {
+  size_t peak = 0;
+  for (size_t t = 1; t < values.size(); ++t)
+    if (values[t] > values[peak]) peak = t;
+  size_t first = peak, last = peak;
+  while (first > 0 && values[first - 1] > 0.5 * values[peak]) --first;
+  while (last + 1 < values.size() && values[last + 1] > 0.5 * values[peak]) ++last;
+  std::printf("%s: peak %.3f at frame %d; above half of it over frames %d-%d\n", name.c_str(),
+              values[peak], fit.frames[peak].frame, fit.frames[first].frame,
+              fit.frames[last].frame);
+}
+
+int run_expressions(const std::vector<std::string>& args) {
+  if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
+    std::cout << kUsage;
+    return 0;
+  }
+  const Arguments a(args, {"fit", "model", "strength", "out"});
+  const std::string fit_path = a.require("fit");
+  const FaceModel model = read_face_model(resolve_model_path(a.get("model", "default")));
+  const FitSidecar fit = read_fit_sidecar(fit_path);
+  check_fit_matches_model(fit, model, fit_path);
+  std::vector<std::string> columns = a.all("strength");
+  if (columns.empty()) columns = {"mouthSmile_L+mouthSmile_R"};
+
+  std::vector<std::vector<double>> values(columns.size());
+  for (size_t c = 0; c < columns.size(); ++c)
+    for (const FitFrame& frame : fit.frames)
+      values[c].push_back(expression_strength(model, frame.beta, split(columns[c], '+')));
+
+  if (a.has("out")) {
+    std::ostringstream table;
+    table << "frame";
+    for (const std::string& column : columns) table << "," << column;
+    table << "\n";
+    char number[32];
+    for (size_t t = 0; t < fit.frames.size(); ++t) {
+      table << fit.frames[t].frame;
+      for (const auto& column : values) {
+        std::snprintf(number, sizeof number, ",%.6f", column[t]);
+        table << number;
+      }
+      table << "\n";
+    }
+    write_file_atomic(a.get("out", ""), table.str());
+    std::printf("wrote %s (%zu frames)\n", a.get("out", "").c_str(), fit.frames.size());
+  }
+  for (size_t c = 0; c < columns.size(); ++c) print_peak(columns[c], fit, values[c]);
+  return 0;
+}
+
+}  // namespace
+
+Command expressions_command() {
+  return {"expressions", "per-frame strength of named expressions in a fit, and their peaks",
+          run_expressions};
+}
+
+}  // namespace mien::cli
