@@ -7,7 +7,7 @@
 # Stages that are not built yet are reported as such; the job runs every stage that exists.
 set -euo pipefail
 repo_root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
-frames=${MIEN_FRAMES:-1-1000}
+frames=${MIEN_FRAMES:-2376-2535}  # the smile of the FGNet talking face (mien expressions finds it)
 out=${MIEN_OUT:-$repo_root/out/franck_smile}
 start=$SECONDS
 
@@ -15,7 +15,7 @@ bash "$repo_root/scripts/setup-deps.sh"
 bash "$repo_root/scripts/fetch-data.sh" --frames "$frames"
 bash "$repo_root/scripts/build.sh"
 bash "$repo_root/scripts/build-model.sh"
-bash "$repo_root/scripts/track-footage.sh" --frames "$frames"
+bash "$repo_root/scripts/track-footage.sh" --frames "$frames" --clip franck
 
 cache=${MIEN_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/mien}
 mien="${MIEN_BUILD_DIR:-$repo_root/build}/tools/mien"

@@ -1,14 +1,21 @@
 #include "mien/retime.hpp"
 
+#include <cmath>
+
 namespace mien {
 
 RetimeSidecar retime_shot(const FitSidecar& fit, const FaceModel& model, const EditSpec& spec,
                           const DtwOptions& dtw) {
   check_fit_matches_model(fit, model, fit.landmarks_file);
   const EditedShot edited = apply_edits(spec, fit, model);
-  std::vector<Eigen::VectorXd> source;
-  for (const FitFrame& frame : fit.frames) source.push_back(frame.beta);
-  const DtwResult warp = dynamic_time_warp(edited.target_beta, source, dtw);
+  // Distances in units of one whole named expression (as the fit's λ's), so that the bias
+  // and the reported cost mean the same on every model: 1 in the additive layout, ≈ 7.4 β
+  // units in the default bilinear one.
+  const double unit = std::sqrt(model.mean_squared_expression_delta());
+  std::vector<Eigen::VectorXd> source, target;
+  for (const FitFrame& frame : fit.frames) source.push_back(frame.beta / unit);
+  for (const Eigen::VectorXd& beta : edited.target_beta) target.push_back(beta / unit);
+  const DtwResult warp = dynamic_time_warp(target, source, dtw);
 
   RetimeSidecar retime;
   retime.model_name = fit.model_name;

@@ -1,6 +1,7 @@
 // `mien expressions --fit shot.fit.json`: how strongly each frame of a fit shows chosen
 // expressions, as a CSV table, and where each peaks: to find the section of a long shot
 // worth editing (where does he smile?) before writing an edit.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -23,7 +24,8 @@ const char* kUsage =
     "  --strength  a column per option: the projection of β − neutral on the sum of the named\n"
     "              expressions (0 neutral, 1 all of them at full); default\n"
     "              mouthSmile_L+mouthSmile_R (the smile). `mien model info` lists the names.\n"
-    "  prints, per column, the peak frame and the section around it above half the peak.\n";
+    "  prints, per column, the median, the peak frame and the section around the peak that\n"
+    "  stays above half-way from the median to the peak.\n";
 
 std::vector<std::string> split(const std::string& text, char separator) {
   std::vector<std::string> parts;
@@ -32,16 +34,21 @@ std::vector<std::string> split(const std::string& text, char separator) {
   return parts;
 }
 
-// The peak of a column and the frames around it that stay above half of it.
+// The peak of a column and the frames around it that stay above half-way from the shot's
+// median to the peak (the median, not zero: a fit's β also carries the person's resting face).
 void print_peak(const std::string& name, const FitSidecar& fit, const std::vector<double>& values) {
+  std::vector<double> sorted = values;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  const double median = sorted[sorted.size() / 2];
   size_t peak = 0;
   for (size_t t = 1; t < values.size(); ++t)
     if (values[t] > values[peak]) peak = t;
+  const double half_way = 0.5 * (median + values[peak]);
   size_t first = peak, last = peak;
-  while (first > 0 && values[first - 1] > 0.5 * values[peak]) --first;
-  while (last + 1 < values.size() && values[last + 1] > 0.5 * values[peak]) ++last;
-  std::printf("%s: peak %.3f at frame %d; above half of it over frames %d-%d\n", name.c_str(),
-              values[peak], fit.frames[peak].frame, fit.frames[first].frame,
+  while (first > 0 && values[first - 1] > half_way) --first;
+  while (last + 1 < values.size() && values[last + 1] > half_way) ++last;
+  std::printf("%s: median %.3f, peak %.3f at frame %d, above half-way over frames %d-%d\n",
+              name.c_str(), median, values[peak], fit.frames[peak].frame, fit.frames[first].frame,
               fit.frames[last].frame);
 }
 

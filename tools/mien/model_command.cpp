@@ -74,10 +74,14 @@ int build(const std::vector<std::string>& args) {
               << seconds_since(start) << " s\n";
     ModelBuildReport report;
     model = build_bilinear_model(kit, options, &report);
-    std::printf("expression modes kept %d of 54: %.4f%% of the energy\n", options.expression_modes,
-                100 * report.kept_expression_energy);
-    std::printf("identity modes kept %d of %d: %.4f%% of the energy\n", options.identity_modes,
-                options.training_identities, 100 * report.kept_identity_energy);
+    std::printf(
+        "expression modes kept %d of 54 (the mean face and %d more): %.4f%% of the variation\n",
+        options.expression_modes, options.expression_modes - 1,
+        100 * report.kept_expression_energy);
+    std::printf(
+        "identity modes kept %d of %d (the mean face and %d more): %.4f%% of the variation\n",
+        options.identity_modes, options.training_identities, options.identity_modes - 1,
+        100 * report.kept_identity_energy);
     std::printf("gauge gamma0 = 1: training identities represented within %.2f%% of their scale\n",
                 100 * report.gauge_scale_spread);
     std::printf("reconstruction RMS over vertices: training %.4f mm, held-out identities %.4f mm\n",
@@ -125,11 +129,12 @@ int info(const std::vector<std::string>& args) {
       "landmarks    %zu (iBUG-68), 66-point map available; contour chains %zu right, %zu left\n",
       model.landmarks_ibug68().size(), model.contour_right().size(), model.contour_left().size());
   if (meta.contains("expression_energy")) {
-    std::printf("energy %%     expression modes: %s\n",
-                percent_list(meta["expression_energy"], model.expression_modes()).c_str());
-    std::printf("energy %%     identity modes:   %s\n",
-                percent_list(meta["identity_energy"], model.identity_modes()).c_str());
-    std::printf("kept         %.4f%% expression, %.4f%% identity energy\n",
+    // The energies are of the variation modes, after the first (the mean face, β0 = γ0 = 1).
+    std::printf("energy %%     expression modes 2-%d: %s\n", model.expression_modes(),
+                percent_list(meta["expression_energy"], model.expression_modes() - 1).c_str());
+    std::printf("energy %%     identity modes 2-%d:   %s\n", model.identity_modes(),
+                percent_list(meta["identity_energy"], model.identity_modes() - 1).c_str());
+    std::printf("kept         %.4f%% expression, %.4f%% identity variation\n",
                 100 * meta["kept_expression_energy"].get<double>(),
                 100 * meta["kept_identity_energy"].get<double>());
     std::printf("error        training %.4f mm RMS, held-out identities %.4f mm RMS\n",

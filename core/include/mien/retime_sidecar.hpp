@@ -27,7 +27,7 @@ struct RetimeSidecar {
   nlohmann::json edit = nlohmann::json::object();  // the edit spec, as the user gave it
   int source_first = 0;                            // frames the map may draw from
   int source_last = 0;
-  double cost = 0;                  // DTW cost of the map
+  double cost = 0;                  // DTW cost of the map, distances in whole named expressions
   Eigen::VectorXd target_gamma;     // γ' (the fit's γ unless the edit changes the identity)
   std::vector<RetimeFrame> frames;  // ascending, no repeats
 };
