@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "mien/model_file.hpp"
@@ -175,6 +176,65 @@ TEST(FitTest, ThreePixelNoiseDegradesGracefully) {
   const Figures f = run(exact_model(), noisy, FitMethod::joint).figures;
   EXPECT_LE(f.identity_aligned_mm, 1.5);  // measured 1.32 (reference: 1.25)
   EXPECT_LE(f.landmark_rms_px, 1.5);      // measured 1.33 (reference: 1.38)
+}
+
+TEST(FitTest, VisibleOnlyContourMatchingFollowsTheSilhouette) {
+  // §3.1.2: when the head turns, a jaw-line landmark of the far side lies on the silhouette,
+  // as a tracker places it, and its model vertex may face away (hidden behind the cheek).
+  // The shot's far-side landmarks whose vertex is hidden are moved to the nearest visible
+  // vertex of their chain; the re-matching must then take visible vertices only, not the
+  // hidden ones that project close by.
+  const FaceModel& model = exact_model();
+  test::SyntheticShot shot = test::make_synthetic_shot(model, {});
+  const Eigen::Matrix3Xd normals =
+      model.vertex_normals(model.shape(model.neutral_expression(), model.mean_identity()));
+  auto facing = [&](const Pose& pose, int vertex) {
+    return rotation_matrix(pose).row(2).dot(normals.col(vertex));
+  };
+  std::vector<std::pair<int, int>> silhouette_landmarks;  // (frame index, landmark)
+  for (size_t t = 0; t < shot.track.frames.size(); ++t) {
+    for (int k = 0; k <= 16; ++k) {
+      const std::vector<int>& chain = k < 8 ? model.contour_right() : model.contour_left();
+      const int own = model.landmarks_ibug68()[k];
+      if (k == 8 || facing(shot.pose[t], own) >= 0) continue;
+      const auto at = std::find(chain.begin(), chain.end(), own) - chain.begin();
+      int best = -1;
+      for (int c = 0; c < static_cast<int>(chain.size()); ++c)
+        if (facing(shot.pose[t], chain[c]) > 0.05 &&
+            (best < 0 || std::abs(c - at) < std::abs(best - at)))
+          best = c;
+      if (best < 0) continue;
+      shot.track.frames[t].points.col(k) =
+          project(shot.pose[t], model.vertices(shot.beta[t], shot.gamma, {chain[best]}));
+      silhouette_landmarks.emplace_back(static_cast<int>(t), k);
+    }
+  }
+  ASSERT_GT(silhouette_landmarks.size(), 50u) << "the sweep turns some jaw vertices away";
+  struct Outcome {
+    int hidden = 0;  // silhouette landmarks left on a vertex that faces away
+    double identity_mm = 0;
+  };
+  auto fit_with = [&](bool visible_only) {
+    FitOptions options = default_fit_options(FitMethod::joint);
+    options.contour_visible_only = visible_only;
+    const FitResult fit = fit_shot(model, shot.track, options);
+    expect_monotone(fit);
+    Outcome outcome;
+    for (const auto& [t, k] : silhouette_landmarks)
+      outcome.hidden += facing(fit.frames[t].pose, fit.landmark_vertices[t][k]) < -0.05;
+    outcome.identity_mm = test::identity_error_mm(model, fit.gamma, shot.gamma, true);
+    std::printf(
+        "visible only %d: %d of %zu silhouette landmarks on hidden vertices, identity "
+        "%.2f mm\n",
+        visible_only, outcome.hidden, silhouette_landmarks.size(), outcome.identity_mm);
+    return outcome;
+  };
+  const Outcome visible = fit_with(true), any = fit_with(false);
+  // Measured: 362 and 4.2 mm against 504 and 6.1 mm. Hidden matches remain where a landmark
+  // starts on a hidden vertex or its vertex turns away later and no visible one fits better
+  // (leaving it would raise the energy).
+  EXPECT_LT(visible.hidden, 0.8 * any.hidden);
+  EXPECT_LT(visible.identity_mm, 0.8 * any.identity_mm);
 }
 
 TEST(FitTest, DefaultBilinearModelMeetsTheSameFigures) {

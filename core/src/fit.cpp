@@ -53,6 +53,13 @@ Problem make_problem(const FaceModel& model, const LandmarkTrack& track,
       model.neutral_expression().tail(model.expression_modes() - problem.free_begin);
   problem.identity_centre = model.mean_identity().tail(model.identity_modes() - problem.free_begin);
   problem.update_contours = options.update_contours;
+  problem.contour_visible_only = options.contour_visible_only;
+  if (problem.update_contours) {
+    const Eigen::Matrix3Xd normals =
+        model.vertex_normals(model.shape(model.neutral_expression(), model.mean_identity()));
+    problem.contour_right_normals = normals(Eigen::all, model.contour_right());
+    problem.contour_left_normals = normals(Eigen::all, model.contour_left());
+  }
 
   // Landmarks in the track's order: the model vertex and group weight of each.
   std::vector<int> ibug_of;
@@ -333,6 +340,7 @@ FitSidecar to_sidecar(const FitResult& result, const FaceModel& model, const Lan
                    {"other", options.weights.other}}},
                  {"huber_sigmas", options.huber_sigmas},
                  {"update_contours", options.update_contours},
+                 {"contour_visible_only", options.contour_visible_only},
                  {"max_iterations", options.max_iterations},
                  {"relative_tolerance", options.relative_tolerance}};
   fit.gamma = result.gamma;

@@ -24,7 +24,13 @@ struct Problem {
   std::vector<int> initial_vertices;   // K model vertices, one per landmark
   std::vector<int> contour_right;      // landmark indices matched on the right chain
   std::vector<int> contour_left;       // and on the left chain
-  double lambda_identity = 0;          // λγ, λβ, λ1, λ2 already scaled by σ²
+  // Normals of the chains' vertices on the neutral mean face (3 × chain length): which side
+  // of the face a pose turns away, so that a contour landmark is matched only to vertices
+  // facing the camera (the visible silhouette, §3.1.2).
+  Eigen::Matrix3Xd contour_right_normals;
+  Eigen::Matrix3Xd contour_left_normals;
+  bool contour_visible_only = true;
+  double lambda_identity = 0;  // λγ, λβ, λ1, λ2 already scaled by σ²
   double lambda_expression = 0;
   double lambda_velocity = 0;
   double lambda_acceleration = 0;

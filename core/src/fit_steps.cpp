@@ -3,6 +3,7 @@
 // candidates (the current vertex among them), γ and β by exact minimisation of the
 // quadratic that majorises the robust energy at the current residuals.
 #include <Eigen/Cholesky>
+#include <tuple>
 
 #include "fit_problem.hpp"
 #include "mien/banded_solver.hpp"
@@ -86,9 +87,15 @@ void update_contours(const Problem& problem, State& state) {
   for (int t = 0; t < problem.frame_count(); ++t) {
     const FrameLandmarks& frame = problem.frames[t];
     if (!frame.observed) continue;
-    for (const auto& [landmarks, chain] :
-         {std::pair{&problem.contour_right, &model.contour_right()},
-          std::pair{&problem.contour_left, &model.contour_left()}}) {
+    // Model z points at the camera: a chain vertex whose rotated normal points away is on
+    // the far side of the silhouette (hidden) when the head turns, so it is not a candidate.
+    const Eigen::RowVectorXd facing_right =
+        rotation_matrix(state.pose[t]).row(2) * problem.contour_right_normals;
+    const Eigen::RowVectorXd facing_left =
+        rotation_matrix(state.pose[t]).row(2) * problem.contour_left_normals;
+    for (const auto& [landmarks, chain, facing] :
+         {std::tuple{&problem.contour_right, &model.contour_right(), &facing_right},
+          std::tuple{&problem.contour_left, &model.contour_left(), &facing_left}}) {
       const Eigen::Matrix2Xd candidates =
           project(state.pose[t], model.vertices(state.beta[t], state.gamma, *chain));
       for (int k : *landmarks) {
@@ -98,6 +105,7 @@ void update_contours(const Problem& problem, State& state) {
             state.pose[t], model.vertices(state.beta[t], state.gamma, {state.vertices[t][k]}));
         double best = robust_rho((current.col(0) - frame.points.col(k)).norm(), problem.huber_px);
         for (Eigen::Index c = 0; c < candidates.cols(); ++c) {
+          if (problem.contour_visible_only && (*facing)(c) < 0) continue;
           const double cost =
               robust_rho((candidates.col(c) - frame.points.col(k)).norm(), problem.huber_px);
           if (cost < best) best = cost, state.vertices[t][k] = (*chain)[c];

@@ -51,6 +51,10 @@ struct FitOptions {
   // Huber loss on each landmark's 2D residual, at huber_sigmas · σ; 0 for plain least squares.
   double huber_sigmas = 3.0;
   bool update_contours = true;  // §3.1.2; off keeps ICT's fixed jaw-line vertices
+  // Re-match contour landmarks only to chain vertices facing the camera in the frame's pose
+  // (the visible side of the silhouette when the head turns); the current vertex always
+  // competes, so that the step stays monotone.
+  bool contour_visible_only = true;
   // Iterations of Algorithm 1 proper before the joint Levenberg–Marquardt refinement takes
   // over (each later iteration: contour re-matching, then one LM step in all unknowns).
   int coordinate_iterations = 2;
