@@ -66,10 +66,6 @@ int main(int argc, char** argv) {
         std::sqrt(beta / (r.frames.size() * model.expression_modes())), test::jitter(b),
         test::jitter(shot.beta), r.iterations, r.energies.empty() ? 0.0 : r.energies.back().total,
         mono, r.stop_reason.c_str());
-    if (getenv("GAUGE"))
-      printf("   |gamma| fit %.3f truth %.3f; |beta_60| fit %.3f truth %.3f; |beta_0| fit %.3f truth %.3f\n",
-             r.gamma.norm(), shot.gamma.norm(), r.frames[60].beta.norm(), shot.beta[60].norm(),
-             r.frames[0].beta.norm(), shot.beta[0].norm());
     double secs = 0;
     for (auto& [k, v] : r.step_seconds) secs += v;
     printf("   time %.2f s\n", secs);

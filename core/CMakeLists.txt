@@ -12,6 +12,7 @@ add_library(mien_core
   src/expression_edit.cpp
   src/face_model.cpp
   src/fit.cpp
+  src/fit_candidate_rows.cpp
   src/fit_energy.cpp
   src/fit_joint.cpp
   src/fit_sidecar.cpp

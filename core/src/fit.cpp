@@ -72,6 +72,10 @@ Problem make_problem(const FaceModel& model, const LandmarkTrack& track,
     if (k <= 7) problem.contour_right.push_back(static_cast<int>(i));
     if (k >= 9 && k <= 16) problem.contour_left.push_back(static_cast<int>(i));
   }
+  std::vector<int> candidates = problem.initial_vertices;
+  candidates.insert(candidates.end(), model.contour_right().begin(), model.contour_right().end());
+  candidates.insert(candidates.end(), model.contour_left().begin(), model.contour_left().end());
+  problem.candidate_rows = fitting::CandidateRows(model, candidates);
   Eigen::VectorXd group(static_cast<Eigen::Index>(ibug_of.size()));
   for (size_t i = 0; i < ibug_of.size(); ++i)
     group(static_cast<Eigen::Index>(i)) = group_weight(ibug_of[i], options.weights);

@@ -38,7 +38,7 @@ State initial_state(const Problem& problem, const Eigen::VectorXd& gamma) {
 
 Eigen::Matrix2Xd residuals(const Problem& problem, const State& state, int t) {
   const Eigen::Matrix3Xd points =
-      problem.model->vertices(state.beta[t], state.gamma, state.vertices[t]);
+      problem.rows(state.gamma).vertices(state.beta[t], state.vertices[t]);
   return project(state.pose[t], points) - problem.frames[t].points;
 }
 

@@ -63,7 +63,8 @@ bool joint_levenberg_marquardt(const Problem& problem, State& state, double& dam
   Eigen::VectorXd grad_gamma =
       problem.lambda_identity * (state.gamma.tail(i_free) - problem.identity_centre);
 
-  Eigen::MatrixXd jacobian(2, n + i_free);
+  Eigen::MatrixXd stacked(2 * k_count, n + i_free), normal(n + i_free, n + i_free);
+  Eigen::VectorXd stacked_residual(2 * k_count), gradient(n + i_free);
   for (int t = 0; t < count; ++t) {
     const Eigen::Index row = static_cast<Eigen::Index>(t) * n;
     Eigen::MatrixXd& diagonal = a.block(t, t);
@@ -79,35 +80,42 @@ bool joint_levenberg_marquardt(const Problem& problem, State& state, double& dam
     Eigen::Matrix3d d_pitch, d_yaw, d_roll;
     rotation_derivatives(pose, d_pitch, d_yaw, d_roll);
     const Eigen::MatrixXd expression =
-        model.expression_basis(state.gamma, state.vertices[t]);  // 3K × E
+        problem.rows(state.gamma).expression_basis(state.vertices[t]);  // 3K × E
     const Eigen::MatrixXd identity =
         model.identity_basis(state.beta[t], state.vertices[t]);  // 3K × I
-    const Eigen::VectorXd mean = model.mean_rows(state.vertices[t]);
+    const Eigen::VectorXd mean = problem.rows(state.gamma).mean_rows(state.vertices[t]);
     const Eigen::VectorXd shape = mean + expression * state.beta[t];
+    // Every landmark's two rows, scaled by √w, into one matrix: the normal equations of the
+    // frame are then one product (68 rank-2 updates were most of the step's time).
+    stacked.setZero();
+    stacked_residual.setZero();
     for (int k = 0; k < k_count; ++k) {
       const double w = weights[t](k);
       if (w <= 0) continue;
+      const double root = std::sqrt(w);
       const Eigen::Vector3d x = shape.segment<3>(3 * k);
       const Eigen::Vector2d residual = p * x + pose.translation - problem.frames[t].points.col(k);
       const auto flip_scale = [&](const Eigen::Vector3d& v) {
         return Eigen::Vector2d(pose.scale * v.x(), -pose.scale * v.y());
       };
-      jacobian.col(0) = flip_scale(d_pitch * x);
-      jacobian.col(1) = flip_scale(d_yaw * x);
-      jacobian.col(2) = flip_scale(d_roll * x);
-      jacobian.col(3) = (p * x) / pose.scale;
-      jacobian.col(4) = Eigen::Vector2d(1, 0);
-      jacobian.col(5) = Eigen::Vector2d(0, 1);
-      jacobian.middleCols(6, e_free) = p * expression.block(3 * k, f, 3, e_free);
-      jacobian.rightCols(i_free) = p * identity.block(3 * k, f, 3, i_free);
-      const auto frame_part = jacobian.leftCols(n);
-      const auto gamma_part = jacobian.rightCols(i_free);
-      diagonal.noalias() += w * frame_part.transpose() * frame_part;
-      border.middleRows(row, n).noalias() += w * frame_part.transpose() * gamma_part;
-      corner.noalias() += w * gamma_part.transpose() * gamma_part;
-      grad_frames.segment(row, n).noalias() += w * frame_part.transpose() * residual;
-      grad_gamma.noalias() += w * gamma_part.transpose() * residual;
+      auto jacobian = stacked.middleRows<2>(2 * k);
+      jacobian.col(0) = root * flip_scale(d_pitch * x);
+      jacobian.col(1) = root * flip_scale(d_yaw * x);
+      jacobian.col(2) = root * flip_scale(d_roll * x);
+      jacobian.col(3) = root * (p * x) / pose.scale;
+      jacobian.col(4) = Eigen::Vector2d(root, 0);
+      jacobian.col(5) = Eigen::Vector2d(0, root);
+      jacobian.middleCols(6, e_free).noalias() = root * p * expression.block(3 * k, f, 3, e_free);
+      jacobian.rightCols(i_free).noalias() = root * p * identity.block(3 * k, f, 3, i_free);
+      stacked_residual.segment<2>(2 * k) = root * residual;
     }
+    normal.noalias() = stacked.transpose() * stacked;
+    gradient.noalias() = stacked.transpose() * stacked_residual;
+    diagonal += normal.topLeftCorner(n, n);
+    border.middleRows(row, n) += normal.topRightCorner(n, i_free);
+    corner += normal.bottomRightCorner(i_free, i_free);
+    grad_frames.segment(row, n) += gradient.head(n);
+    grad_gamma += gradient.tail(i_free);
   }
   if (temporal) {  // exact second derivatives of E_e, and its gradient
     auto add_difference = [&](int first, const std::vector<double>& c, double lambda) {

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "fit_candidate_rows.hpp"
 #include "mien/face_model.hpp"
 #include "mien/pose.hpp"
 
@@ -46,6 +47,12 @@ struct Problem {
   int free_begin = 0;        // additive layout: β0 = γ0 = 1 are fixed, the rest is free
   bool fit_identity = true;  // false: γ stays as given (the first-frame baseline)
   bool update_contours = true;
+
+  // The model's rows at the candidate vertices for the state's γ (fit_candidate_rows.hpp).
+  CandidateRows candidate_rows;
+  const CandidateRows& rows(const Eigen::VectorXd& gamma) const {
+    return candidate_rows.for_identity(gamma);
+  }
 
   int frame_count() const { return static_cast<int>(frames.size()); }
   int landmark_count() const { return static_cast<int>(initial_vertices.size()); }

@@ -17,7 +17,7 @@ void projected_system(const Problem& problem, const State& state, int t,
                       const Eigen::MatrixXd& basis, Eigen::MatrixXd& m, Eigen::VectorXd& offset) {
   const int k_count = problem.landmark_count();
   const Eigen::Matrix<double, 2, 3> p = projection_matrix(state.pose[t]);
-  const Eigen::VectorXd mean = problem.model->mean_rows(state.vertices[t]);
+  const Eigen::VectorXd mean = problem.rows(state.gamma).mean_rows(state.vertices[t]);
   m.resize(2 * k_count, basis.cols());
   offset.resize(2 * k_count);
   for (int k = 0; k < k_count; ++k) {
@@ -49,7 +49,7 @@ void fit_poses(const Problem& problem, State& state) {
   for (int t = 0; t < problem.frame_count(); ++t) {
     if (!problem.frames[t].observed) continue;
     const Eigen::Matrix3Xd points =
-        problem.model->vertices(state.beta[t], state.gamma, state.vertices[t]);
+        problem.rows(state.gamma).vertices(state.beta[t], state.vertices[t]);
     state.pose[t] = fit_pose(points, problem.frames[t].points, weights[t], state.pose[t]);
   }
   interpolate_unobserved_poses(problem, state);
@@ -97,12 +97,13 @@ void update_contours(const Problem& problem, State& state) {
          {std::tuple{&problem.contour_right, &model.contour_right(), &facing_right},
           std::tuple{&problem.contour_left, &model.contour_left(), &facing_left}}) {
       const Eigen::Matrix2Xd candidates =
-          project(state.pose[t], model.vertices(state.beta[t], state.gamma, *chain));
+          project(state.pose[t], problem.rows(state.gamma).vertices(state.beta[t], *chain));
       for (int k : *landmarks) {
         if (frame.weights(k) <= 0) continue;
         // The current vertex competes too: re-matching can only lower this landmark's term.
-        const Eigen::Matrix2Xd current = project(
-            state.pose[t], model.vertices(state.beta[t], state.gamma, {state.vertices[t][k]}));
+        const Eigen::Matrix2Xd current =
+            project(state.pose[t],
+                    problem.rows(state.gamma).vertices(state.beta[t], {state.vertices[t][k]}));
         double best = robust_rho((current.col(0) - frame.points.col(k)).norm(), problem.huber_px);
         for (Eigen::Index c = 0; c < candidates.cols(); ++c) {
           if (problem.contour_visible_only && (*facing)(c) < 0) continue;
@@ -149,7 +150,7 @@ void fit_expressions(const Problem& problem, State& state) {
         problem.lambda_expression * problem.expression_centre;
     if (!problem.frames[t].observed) continue;
     projected_system(problem, state, t,
-                     problem.model->expression_basis(state.gamma, state.vertices[t]), m, offset);
+                     problem.rows(state.gamma).expression_basis(state.vertices[t]), m, offset);
     accumulate(m, offset, weights[t], state.beta[t], f, a.block(t, t),
                b.segment(static_cast<Eigen::Index>(t) * free, free));
   }

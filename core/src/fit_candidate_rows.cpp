@@ -1,0 +1,61 @@
+#include "fit_candidate_rows.hpp"
+
+#include <algorithm>
+
+namespace mien::fitting {
+
+CandidateRows::CandidateRows(const FaceModel& model, const std::vector<int>& vertices)
+    : model_(&model), index_of_(static_cast<size_t>(model.vertex_count()), -1) {
+  for (int v : vertices)
+    if (v >= 0 && v < model.vertex_count() && index_of_[v] < 0) {
+      index_of_[v] = static_cast<int>(vertices_.size());
+      vertices_.push_back(v);
+    }
+  mean_ = model.mean_rows(vertices_);
+}
+
+const CandidateRows& CandidateRows::for_identity(const Eigen::VectorXd& gamma) const {
+  if (gamma_.size() != gamma.size() || gamma_ != gamma) {
+    basis_ = model_->expression_basis(gamma, vertices_);
+    gamma_ = gamma;
+  }
+  return *this;
+}
+
+bool CandidateRows::covers(const std::vector<int>& vertex_ids) const {
+  return std::all_of(vertex_ids.begin(), vertex_ids.end(), [&](int v) {
+    return v >= 0 && v < static_cast<int>(index_of_.size()) && index_of_[v] >= 0;
+  });
+}
+
+Eigen::MatrixXd CandidateRows::expression_basis(const std::vector<int>& vertex_ids) const {
+  if (!covers(vertex_ids)) return model_->expression_basis(gamma_, vertex_ids);
+  Eigen::MatrixXd rows(3 * static_cast<Eigen::Index>(vertex_ids.size()), basis_.cols());
+  for (size_t k = 0; k < vertex_ids.size(); ++k)
+    rows.middleRows<3>(3 * static_cast<Eigen::Index>(k)) =
+        basis_.middleRows<3>(3 * static_cast<Eigen::Index>(index_of_[vertex_ids[k]]));
+  return rows;
+}
+
+Eigen::VectorXd CandidateRows::mean_rows(const std::vector<int>& vertex_ids) const {
+  if (!covers(vertex_ids)) return model_->mean_rows(vertex_ids);
+  Eigen::VectorXd rows(3 * static_cast<Eigen::Index>(vertex_ids.size()));
+  for (size_t k = 0; k < vertex_ids.size(); ++k)
+    rows.segment<3>(3 * static_cast<Eigen::Index>(k)) =
+        mean_.segment<3>(3 * static_cast<Eigen::Index>(index_of_[vertex_ids[k]]));
+  return rows;
+}
+
+Eigen::Matrix3Xd CandidateRows::vertices(const Eigen::VectorXd& beta,
+                                         const std::vector<int>& vertex_ids) const {
+  if (!covers(vertex_ids)) return model_->vertices(beta, gamma_, vertex_ids);
+  Eigen::Matrix3Xd points(3, static_cast<Eigen::Index>(vertex_ids.size()));
+  for (size_t k = 0; k < vertex_ids.size(); ++k) {
+    const Eigen::Index row = 3 * static_cast<Eigen::Index>(index_of_[vertex_ids[k]]);
+    points.col(static_cast<Eigen::Index>(k)) =
+        mean_.segment<3>(row) + basis_.middleRows<3>(row) * beta;
+  }
+  return points;
+}
+
+}  // namespace mien::fitting

@@ -1,0 +1,40 @@
+// The model's rows at every vertex a landmark can be matched to (the landmarks' starting
+// vertices and both contour chains), contracted with one identity γ: s = s̄ + B β there.
+// Every step of the fit evaluates these rows for every frame with the same γ; contracting
+// the 3N × E × I core once per γ instead of once per frame and step was half of the fit's
+// time. Private to core/.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "mien/face_model.hpp"
+
+namespace mien::fitting {
+
+class CandidateRows {
+ public:
+  CandidateRows() = default;
+  CandidateRows(const FaceModel& model, const std::vector<int>& vertices);
+
+  // The rows for γ, recontracted only when γ differs from the last one asked for. The
+  // cache is mutable: the fit is single-threaded and the steps see the problem as const.
+  const CandidateRows& for_identity(const Eigen::VectorXd& gamma) const;
+
+  // As FaceModel's functions of the same names, for candidate vertices (others fall back to
+  // the model): 3K × E, 3K, and 3 × K.
+  Eigen::MatrixXd expression_basis(const std::vector<int>& vertex_ids) const;
+  Eigen::VectorXd mean_rows(const std::vector<int>& vertex_ids) const;
+  Eigen::Matrix3Xd vertices(const Eigen::VectorXd& beta, const std::vector<int>& vertex_ids) const;
+
+ private:
+  const FaceModel* model_ = nullptr;
+  std::vector<int> vertices_;
+  std::vector<int> index_of_;  // per model vertex: its place in vertices_, or −1
+  Eigen::VectorXd mean_;       // 3U
+  mutable Eigen::VectorXd gamma_;
+  mutable Eigen::MatrixXd basis_;  // 3U × E for gamma_
+  bool covers(const std::vector<int>& vertex_ids) const;
+};
+
+}  // namespace mien::fitting
