@@ -59,21 +59,26 @@ BlockBandedCholesky::BlockBandedCholesky(const BlockBandedMatrix& a)
 }
 
 Eigen::VectorXd BlockBandedCholesky::solve(const Eigen::VectorXd& b) const {
+  return solve(Eigen::MatrixXd(b)).col(0);
+}
+
+Eigen::MatrixXd BlockBandedCholesky::solve(const Eigen::MatrixXd& b) const {
   const int blocks = l_.blocks(), n = l_.block_size(), w = l_.bandwidth();
-  // Forward: L y = b. Backward: Lᵀ x = y.
-  Eigen::VectorXd y(b.size());
+  const auto rows = [n](int i) { return static_cast<Eigen::Index>(i) * n; };
+  // Forward: L Y = B. Backward: Lᵀ X = Y.
+  Eigen::MatrixXd y(b.rows(), b.cols());
   for (int i = 0; i < blocks; ++i) {
-    Eigen::VectorXd s = b.segment(static_cast<Eigen::Index>(i) * n, n);
+    Eigen::MatrixXd s = b.middleRows(rows(i), n);
     for (int k = std::max(0, i - w); k < i; ++k)
-      s.noalias() -= l_.block(i, k) * y.segment(static_cast<Eigen::Index>(k) * n, n);
-    y.segment(static_cast<Eigen::Index>(i) * n, n) = diagonal_[i].matrixL().solve(s);
+      s.noalias() -= l_.block(i, k) * y.middleRows(rows(k), n);
+    y.middleRows(rows(i), n) = diagonal_[i].matrixL().solve(s);
   }
-  Eigen::VectorXd x(b.size());
+  Eigen::MatrixXd x(b.rows(), b.cols());
   for (int i = blocks - 1; i >= 0; --i) {
-    Eigen::VectorXd s = y.segment(static_cast<Eigen::Index>(i) * n, n);
+    Eigen::MatrixXd s = y.middleRows(rows(i), n);
     for (int k = i + 1; k <= std::min(blocks - 1, i + w); ++k)
-      s.noalias() -= l_.block(k, i).transpose() * x.segment(static_cast<Eigen::Index>(k) * n, n);
-    x.segment(static_cast<Eigen::Index>(i) * n, n) = diagonal_[i].matrixU().solve(s);
+      s.noalias() -= l_.block(k, i).transpose() * x.middleRows(rows(k), n);
+    x.middleRows(rows(i), n) = diagonal_[i].matrixU().solve(s);
   }
   return x;
 }

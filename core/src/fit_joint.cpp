@@ -146,10 +146,13 @@ bool joint_levenberg_marquardt(const Problem& problem, State& state, double& dam
     try {
       // Schur complement on γ: (C − Bᵀ A⁻¹ B) δγ = −c + Bᵀ A⁻¹ a, then A δx = −a − B δγ.
       const BlockBandedCholesky factor(damped);
-      Eigen::MatrixXd a_inv_b = Eigen::MatrixXd::Zero(border.rows(), i_free);
-      if (problem.fit_identity)
-        for (int j = 0; j < i_free; ++j) a_inv_b.col(j) = factor.solve(border.col(j));
-      const Eigen::VectorXd a_inv_g = factor.solve(grad_frames);
+      // A⁻¹ [B a] in one pass over the band.
+      Eigen::MatrixXd right_hand_sides(border.rows(), i_free + 1);
+      right_hand_sides << border, grad_frames;
+      if (!problem.fit_identity) right_hand_sides.leftCols(i_free).setZero();
+      const Eigen::MatrixXd solved = factor.solve(right_hand_sides);
+      const Eigen::MatrixXd a_inv_b = solved.leftCols(i_free);
+      const Eigen::VectorXd a_inv_g = solved.col(i_free);
       if (problem.fit_identity) {
         const Eigen::MatrixXd schur = damped_corner - border.transpose() * a_inv_b;
         step_gamma = schur.ldlt().solve(-grad_gamma + border.transpose() * a_inv_g);

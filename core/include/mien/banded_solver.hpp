@@ -43,6 +43,9 @@ class BlockBandedCholesky {
   explicit BlockBandedCholesky(const BlockBandedMatrix& a);
   // x with A x = b; `b` and x stacked per block.
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+  // X with A X = B for several right-hand sides at once (one pass, matrix-matrix products:
+  // the joint fit's Schur complement solves for every identity mode and the gradient).
+  Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const;
 
  private:
   BlockBandedMatrix l_;
