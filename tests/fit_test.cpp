@@ -174,7 +174,7 @@ TEST(FitTest, ThreePixelNoiseDegradesGracefully) {
   test::SyntheticShotOptions noisy;
   noisy.noise_px = 3;
   const Figures f = run(exact_model(), noisy, FitMethod::joint).figures;
-  EXPECT_LE(f.identity_aligned_mm, 1.5);  // measured 1.32 (reference: 1.25)
+  EXPECT_LE(f.identity_aligned_mm, 1.5);  // measured 1.28 (reference: 1.25)
   EXPECT_LE(f.landmark_rms_px, 1.5);      // measured 1.33 (reference: 1.38)
 }
 
