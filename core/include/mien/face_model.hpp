@@ -4,8 +4,9 @@
 // tensor (3N × E × I), β the expression and γ the identity coefficients.
 //
 // Two layouts share this interface:
-//  - bilinear: a dense core from the HOSVD of ICT expressions transferred onto sampled
-//    identities (the default model; see model_builder.hpp);
+//  - bilinear: a dense core from the uncentred HOSVD of ICT expressions transferred onto
+//    sampled identities (the default model; see model_builder.hpp), s̄ = 0, the neutral β
+//    and every training γ scaled to a first coordinate of 1 (the fit's gauge);
 //  - additive: the exact embedding of ICT-FaceKit's own linear model, β = [1, b],
 //    γ = [1, w]: V[:,0,0] = 0, V[:,k,0] = expression delta k, V[:,0,j] = identity mode j,
 //    and zero elsewhere, so that s = neutral + Σ w·ID + Σ b·EX when β0 = γ0 = 1. Stored
