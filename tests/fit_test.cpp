@@ -174,7 +174,7 @@ TEST(FitTest, ThreePixelNoiseDegradesGracefully) {
   test::SyntheticShotOptions noisy;
   noisy.noise_px = 3;
   const Figures f = run(exact_model(), noisy, FitMethod::joint).figures;
-  EXPECT_LE(f.identity_aligned_mm, 1.5);  // measured 1.28 (reference: 1.25)
+  EXPECT_LE(f.identity_aligned_mm, 1.5);  // measured 1.25 (reference: 1.25)
   EXPECT_LE(f.landmark_rms_px, 1.5);      // measured 1.33 (reference: 1.38)
 }
 
@@ -200,7 +200,7 @@ TEST(FitTest, VisibleOnlyContourMatchingFollowsTheSilhouette) {
       const auto at = std::find(chain.begin(), chain.end(), own) - chain.begin();
       int best = -1;
       for (int c = 0; c < static_cast<int>(chain.size()); ++c)
-        if (facing(shot.pose[t], chain[c]) > 0.05 &&
+        if (facing(shot.pose[t], chain[c]) > 0.1 &&
             (best < 0 || std::abs(c - at) < std::abs(best - at)))
           best = c;
       if (best < 0) continue;
@@ -221,7 +221,7 @@ TEST(FitTest, VisibleOnlyContourMatchingFollowsTheSilhouette) {
     expect_monotone(fit);
     Outcome outcome;
     for (const auto& [t, k] : silhouette_landmarks)
-      outcome.hidden += facing(fit.frames[t].pose, fit.landmark_vertices[t][k]) < -0.05;
+      outcome.hidden += facing(fit.frames[t].pose, fit.landmark_vertices[t][k]) < -0.1;
     outcome.identity_mm = test::identity_error_mm(model, fit.gamma, shot.gamma, true);
     std::printf(
         "visible only %d: %d of %zu silhouette landmarks on hidden vertices, identity "
@@ -230,7 +230,7 @@ TEST(FitTest, VisibleOnlyContourMatchingFollowsTheSilhouette) {
     return outcome;
   };
   const Outcome visible = fit_with(true), any = fit_with(false);
-  // Measured: 362 and 4.2 mm against 504 and 6.1 mm. Hidden matches remain where a landmark
+  // Measured: 53 and 4.6 mm against 100 and 6.8 mm. Hidden matches remain where a landmark
   // starts on a hidden vertex or its vertex turns away later and no visible one fits better
   // (leaving it would raise the energy).
   EXPECT_LT(visible.hidden, 0.8 * any.hidden);

@@ -81,6 +81,11 @@ void interpolate_unobserved_poses(const Problem& problem, State& state) {
   }
 }
 
+// A chain vertex counts as visible up to this far behind the silhouette (cos 84°): the normals
+// are the neutral mean face's, not the fitted face's. With 0, a real shot's contour landmarks
+// kept hopping between iterations (40 iterations without converging on franck's smile).
+constexpr double kGrazingCosine = 0.1;
+
 void update_contours(const Problem& problem, State& state) {
   if (!problem.update_contours) return;
   const FaceModel& model = *problem.model;
@@ -106,7 +111,7 @@ void update_contours(const Problem& problem, State& state) {
                     problem.rows(state.gamma).vertices(state.beta[t], {state.vertices[t][k]}));
         double best = robust_rho((current.col(0) - frame.points.col(k)).norm(), problem.huber_px);
         for (Eigen::Index c = 0; c < candidates.cols(); ++c) {
-          if (problem.contour_visible_only && (*facing)(c) < 0) continue;
+          if (problem.contour_visible_only && (*facing)(c) < -kGrazingCosine) continue;
           const double cost =
               robust_rho((candidates.col(c) - frame.points.col(k)).norm(), problem.huber_px);
           if (cost < best) best = cost, state.vertices[t][k] = (*chain)[c];
