@@ -100,9 +100,9 @@ FaceModel build_bilinear_model(const IctFaceKit& kit, const ModelBuildOptions& o
   // alone, and a fit cannot tell any of that from the camera's scale. So the fit keeps
   // β0 = γ0 = 1 (the mean-face mode), as in the additive layout. To make that the model's
   // own scale: every training identity's γ is divided by its γ0 (it is then represented up
-  // to a uniform scale within ±6 %, head size being unobservable under weak perspective
-  // anyway), and all β by the neutral's β0. The expressions keep their exact shapes, with β0
-  // within ±1 % of 1 (jawOpen 0.99, cheekPuff 1.01). The core is scaled so that the neutral
+  // to a uniform scale, within 5 % for the default build, head size being unobservable under weak
+  // perspective anyway), and all β by the neutral's β0. The expressions keep their exact shapes,
+  // with β0 within ±1 % of 1 (jawOpen 0.99, cheekPuff 1.01). The core is scaled so that the neutral
   // mean face keeps its true size.
   Eigen::MatrixXd betas = expression_scale * hosvd.u2;  // 54 × E: row 0 neutral
   Eigen::MatrixXd gammas = identity_scale * hosvd.u3;   // I_train × I: row 0 mean
@@ -111,6 +111,13 @@ FaceModel build_bilinear_model(const IctFaceKit& kit, const ModelBuildOptions& o
   betas /= neutral_beta0;
   gammas = gamma0.cwiseInverse().asDiagonal() * gammas;
   const double core_gauge = neutral_beta0 * gamma0(0);
+  // Dividing by the first coordinate needs the mean face to dominate that mode for every
+  // shape (same sign, comparable size); a tensor where it does not cannot take this gauge.
+  if ((betas.col(0).array() < 0.5).any() || (betas.col(0).array() > 2.0).any() ||
+      (gamma0.array() / gamma0(0) < 0.5).any() || (gamma0.array() / gamma0(0) > 2.0).any())
+    throw Error({{}, {}, "gauge"},
+                "the first HOSVD mode is not the mean face for every training shape "
+                "(first coordinates differ by more than 2x); cannot fix beta0 = gamma0 = 1");
   fields.core().resize(hosvd.core.values.size());
   double core_energy = 0;
   for (size_t v = 0; v < hosvd.core.values.size(); ++v) {
@@ -138,7 +145,7 @@ FaceModel build_bilinear_model(const IctFaceKit& kit, const ModelBuildOptions& o
   // The uniform scale at which each training identity is represented (1 / γ0, relative to the
   // mean identity): how far from 1 the gauge moves any of them.
   out.gauge_scale_spread = (gamma0(0) * gamma0.cwiseInverse().array() - 1.0).abs().maxCoeff();
-  // The truncation is an orthogonal projection of the centred tensor, so its squared error
+  // The truncation is an orthogonal projection of the tensor, so its squared error
   // is the energy the core does not hold.
   const double shapes = static_cast<double>(kShapesPerIdentity) * identities;
   out.training_rms_mm = 10.0 * std::sqrt(std::max(0.0, total_energy - core_energy) / (shapes * n));
