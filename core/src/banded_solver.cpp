@@ -38,6 +38,9 @@ Eigen::MatrixXd BlockBandedMatrix::dense() const {
 }
 
 BlockBandedCholesky::BlockBandedCholesky(const BlockBandedMatrix& a)
+    : BlockBandedCholesky(a, 1.0) {}
+
+BlockBandedCholesky::BlockBandedCholesky(const BlockBandedMatrix& a, double diagonal_factor)
     : l_(a.blocks(), a.block_size(), a.bandwidth()), diagonal_(a.blocks()) {
   const int blocks = a.blocks(), w = a.bandwidth();
   for (int i = 0; i < blocks; ++i) {
@@ -50,6 +53,7 @@ BlockBandedCholesky::BlockBandedCholesky(const BlockBandedMatrix& a)
       l_.block(i, j) = diagonal_[j].matrixL().solve(s.transpose()).transpose();
     }
     Eigen::MatrixXd s = a.block(i, i);
+    s.diagonal() *= diagonal_factor;
     for (int k = std::max(0, i - w); k < i; ++k)
       s.noalias() -= l_.block(i, k) * l_.block(i, k).transpose();
     diagonal_[i].compute(s);

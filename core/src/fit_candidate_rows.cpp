@@ -15,7 +15,13 @@ CandidateRows::CandidateRows(const FaceModel& model, const std::vector<int>& ver
 }
 
 const CandidateRows& CandidateRows::for_identity(const Eigen::VectorXd& gamma) const {
-  if (gamma_.size() != gamma.size() || gamma_ != gamma) {
+  const auto same = [&](const Eigen::VectorXd& g) {
+    return g.size() == gamma.size() && g == gamma;
+  };
+  if (same(gamma_)) return *this;
+  std::swap(gamma_, other_gamma_);
+  std::swap(basis_, other_basis_);
+  if (!same(gamma_)) {
     basis_ = model_->expression_basis(gamma, vertices_);
     gamma_ = gamma;
   }

@@ -17,8 +17,9 @@ class CandidateRows {
   CandidateRows() = default;
   CandidateRows(const FaceModel& model, const std::vector<int>& vertices);
 
-  // The rows for γ, recontracted only when γ differs from the last one asked for. The
-  // cache is mutable: the fit is single-threaded and the steps see the problem as const.
+  // The rows for γ, recontracted only when γ is neither of the last two asked for (a trial
+  // step's γ and the state's alternate). The cache is mutable: the fit is single-threaded
+  // and the steps see the problem as const.
   const CandidateRows& for_identity(const Eigen::VectorXd& gamma) const;
 
   // As FaceModel's functions of the same names, for candidate vertices (others fall back to
@@ -33,7 +34,9 @@ class CandidateRows {
   std::vector<int> index_of_;  // per model vertex: its place in vertices_, or −1
   Eigen::VectorXd mean_;       // 3U
   mutable Eigen::VectorXd gamma_;
-  mutable Eigen::MatrixXd basis_;  // 3U × E for gamma_
+  mutable Eigen::MatrixXd basis_;        // 3U × E for gamma_
+  mutable Eigen::VectorXd other_gamma_;  // the one before, kept for a switch back
+  mutable Eigen::MatrixXd other_basis_;
   bool covers(const std::vector<int>& vertex_ids) const;
 };
 

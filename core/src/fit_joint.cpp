@@ -138,14 +138,12 @@ bool joint_levenberg_marquardt(const Problem& problem, State& state, double& dam
   const double before = energy(problem, state).total();
   for (int attempt = 0; attempt < 12; ++attempt) {
     // Marquardt's scaling: damping × the diagonal.
-    BlockBandedMatrix damped = a;
     Eigen::MatrixXd damped_corner = corner;
-    for (int t = 0; t < count; ++t) damped.block(t, t).diagonal() *= 1.0 + damping;
     damped_corner.diagonal() *= 1.0 + damping;
     Eigen::VectorXd step_frames, step_gamma;
     try {
       // Schur complement on γ: (C − Bᵀ A⁻¹ B) δγ = −c + Bᵀ A⁻¹ a, then A δx = −a − B δγ.
-      const BlockBandedCholesky factor(damped);
+      const BlockBandedCholesky factor(a, 1.0 + damping);
       // A⁻¹ [B a] in one pass over the band.
       Eigen::MatrixXd right_hand_sides(border.rows(), i_free + 1);
       right_hand_sides << border, grad_frames;

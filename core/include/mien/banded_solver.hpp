@@ -41,6 +41,9 @@ class BlockBandedMatrix {
 class BlockBandedCholesky {
  public:
   explicit BlockBandedCholesky(const BlockBandedMatrix& a);
+  // Factorises A with the diagonal of each diagonal block multiplied by `diagonal_factor`
+  // (Marquardt's damping, without a copy of A per trial step).
+  BlockBandedCholesky(const BlockBandedMatrix& a, double diagonal_factor);
   // x with A x = b; `b` and x stacked per block.
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
   // X with A X = B for several right-hand sides at once (one pass, matrix-matrix products:
