@@ -100,6 +100,25 @@ TEST(ExpressionEditTest, NamedComponentsScaleOnlyThemselves) {
             1e-9);
 }
 
+TEST(ExpressionEditTest, StrengthIsZeroAtTheNeutralAndOneAtTheFullMix) {
+  // What `mien expressions` and the retime plot report: the projection of β − neutral on
+  // the direction of the named mix.
+  const std::vector<std::string> smile = {"mouthSmile_L", "mouthSmile_R"};
+  EXPECT_NEAR(expression_strength(model(), model().neutral_expression(), smile), 0.0, 1e-12);
+  for (double w : {0.25, 1.0, 1.5})
+    EXPECT_NEAR(expression_strength(model(),
+                                    model().mix_expressions({{smile[0], w}, {smile[1], w}}), smile),
+                w, 1e-9);
+  // Another expression adds nothing on the additive model, where the names are the modes.
+  static const FaceModel additive = read_face_model(test::model_path("additive").string());
+  EXPECT_NEAR(expression_strength(additive, additive.mix_expressions({{"jawOpen", 1.0}}), smile),
+              0.0, 1e-12);
+  EXPECT_NEAR(expression_strength(additive, additive.mix_expressions({{smile[0], 0.5}}), smile),
+              0.25, 1e-12);  // one side at half: a quarter of the two-sided direction
+  EXPECT_THROW(expression_strength(model(), model().neutral_expression(), {"noSuchExpression"}),
+               Error);
+}
+
 TEST(ExpressionEditTest, EaseInAndOutIsContinuousInsideTheShot) {
   const FitSidecar fit = smile_fit();
   const EditedShot edited = apply_edits(
