@@ -62,6 +62,7 @@ int run_expressions(const std::vector<std::string>& args) {
   const FaceModel model = read_face_model(resolve_model_path(a.get("model", "default")));
   const FitSidecar fit = read_fit_sidecar(fit_path);
   check_fit_matches_model(fit, model, fit_path);
+  if (fit.frames.empty()) throw Error({fit_path, {}, "frames"}, "the fit has no frames");
   std::vector<std::string> columns = a.all("strength");
   if (columns.empty()) columns = {"mouthSmile_L+mouthSmile_R"};
 
