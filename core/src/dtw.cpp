@@ -52,7 +52,6 @@ void band_costs(const double* source, Eigen::Index length, Eigen::Index dimensio
   constexpr int kBlock = 8;
   // An unaligned load (by reference: returning a vector type would change the ABI).
   auto load = [](Block& block, const double* p) { std::memcpy(&block, p, sizeof block); };
-  Block column;
   int k = 0;
   // Four blocks at a time: four independent sums hide the latency of the multiply-adds.
   for (; k + 4 * kBlock <= width; k += 4 * kBlock) {
@@ -71,8 +70,9 @@ void band_costs(const double* source, Eigen::Index length, Eigen::Index dimensio
   for (; k + kBlock <= width; k += kBlock) {
     Block sum = {};
     for (Eigen::Index d = 0; d < dimension; ++d) {
-      load(column, source + d * length + k);
-      const Block difference = column - target[d];
+      Block column_block;
+      load(column_block, source + d * length + k);
+      const Block difference = column_block - target[d];
       sum += difference * difference;
     }
     std::memcpy(out + k, &sum, sizeof sum);
@@ -90,8 +90,7 @@ void band_costs(const double* source, Eigen::Index length, Eigen::Index dimensio
 }
 
 // Local costs of one band row: ‖β'_t − β_j‖₂ plus the bias toward the diagonal. The source
-// is stored with each expression dimension contiguous over j, so a row is `dimension`
-// passes of straight array arithmetic across the band (no per-cell reductions).
+// is stored once with each expression dimension contiguous over j, as band_costs reads it.
 class BandRowDistances {
  public:
   BandRowDistances(const std::vector<Eigen::VectorXd>& source, const Band& band, double bias)
