@@ -119,6 +119,19 @@ TEST(ExpressionEditTest, StrengthIsZeroAtTheNeutralAndOneAtTheFullMix) {
                Error);
 }
 
+TEST(ExpressionEditTest, StrengthPeakIsTheSectionAboveHalfWayFromTheMedian) {
+  // A resting level of −0.4 with one bump to 0.2 at index 7: half-way is −0.1.
+  const std::vector<double> values = {-0.4, -0.4, -0.4, -0.4, -0.3, -0.05, 0.1,
+                                      0.2,  0.0,  -0.2, -0.4, -0.4, -0.4};
+  const StrengthPeak p = find_strength_peak(values);
+  EXPECT_DOUBLE_EQ(p.median, -0.4);
+  EXPECT_DOUBLE_EQ(p.peak, 0.2);
+  EXPECT_EQ(p.peak_index, 7u);
+  EXPECT_EQ(p.first, 5u);  // −0.05 > −0.1, −0.3 is not
+  EXPECT_EQ(p.last, 8u);   // 0.0 > −0.1, −0.2 is not
+  EXPECT_THROW(find_strength_peak({}), Error);
+}
+
 TEST(ExpressionEditTest, EaseInAndOutIsContinuousInsideTheShot) {
   const FitSidecar fit = smile_fit();
   const EditedShot edited = apply_edits(

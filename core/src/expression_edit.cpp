@@ -74,6 +74,22 @@ double expression_strength(const FaceModel& model, const Eigen::VectorXd& beta,
   return (beta - model.neutral_expression()).dot(direction) / direction.squaredNorm();
 }
 
+StrengthPeak find_strength_peak(const std::vector<double>& values) {
+  if (values.empty()) throw Error({{}, {}, "strength"}, "no frames to find a peak in");
+  std::vector<double> sorted = values;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  StrengthPeak p;
+  p.median = sorted[sorted.size() / 2];
+  p.peak_index =
+      static_cast<size_t>(std::max_element(values.begin(), values.end()) - values.begin());
+  p.peak = values[p.peak_index];
+  const double half_way = 0.5 * (p.median + p.peak);
+  p.first = p.last = p.peak_index;
+  while (p.first > 0 && values[p.first - 1] > half_way) --p.first;
+  while (p.last + 1 < values.size() && values[p.last + 1] > half_way) ++p.last;
+  return p;
+}
+
 double ease_weight(int frame, int first, int last, int ease, int shot_first, int shot_last) {
   if (frame < first || frame > last) return 0.0;
   double w = 1.0;

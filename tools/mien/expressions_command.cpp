@@ -1,7 +1,6 @@
 // `mien expressions --fit shot.fit.json`: how strongly each frame of a fit shows chosen
 // expressions, as a CSV table, and where each peaks: to find the section of a long shot
 // worth editing (where does he smile?) before writing an edit.
-#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <sstream>
@@ -34,22 +33,11 @@ std::vector<std::string> split(const std::string& text, char separator) {
   return parts;
 }
 
-// The peak of a column and the frames around it that stay above half-way from the shot's
-// median to the peak (the median, not zero: a fit's β also carries the person's resting face).
 void print_peak(const std::string& name, const FitSidecar& fit, const std::vector<double>& values) {
-  std::vector<double> sorted = values;
-  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
-  const double median = sorted[sorted.size() / 2];
-  size_t peak = 0;
-  for (size_t t = 1; t < values.size(); ++t)
-    if (values[t] > values[peak]) peak = t;
-  const double half_way = 0.5 * (median + values[peak]);
-  size_t first = peak, last = peak;
-  while (first > 0 && values[first - 1] > half_way) --first;
-  while (last + 1 < values.size() && values[last + 1] > half_way) ++last;
+  const StrengthPeak p = find_strength_peak(values);
   std::printf("%s: median %.3f, peak %.3f at frame %d, above half-way over frames %d-%d\n",
-              name.c_str(), median, values[peak], fit.frames[peak].frame, fit.frames[first].frame,
-              fit.frames[last].frame);
+              name.c_str(), p.median, p.peak, fit.frames[p.peak_index].frame,
+              fit.frames[p.first].frame, fit.frames[p.last].frame);
 }
 
 int run_expressions(const std::vector<std::string>& args) {

@@ -61,6 +61,16 @@ Eigen::VectorXd named_expression_weights(const FaceModel& model, const Eigen::Ve
 double expression_strength(const FaceModel& model, const Eigen::VectorXd& beta,
                            const std::vector<std::string>& names);
 
+// Where a per-frame strength peaks: the median over the shot, the index of the largest value
+// and the section around it that stays above half-way from the median to the peak (the
+// median, not zero: a fit's β also carries the person's resting face). Indices into
+// `values`; throws mien::Error when it is empty.
+struct StrengthPeak {
+  double median = 0, peak = 0;
+  size_t peak_index = 0, first = 0, last = 0;
+};
+StrengthPeak find_strength_peak(const std::vector<double>& values);
+
 // Weight of an eased edit at `frame` over [first, last]: 0 outside, rising smoothly to 1
 // over `ease` frames at each end that lies inside [shot_first, shot_last].
 double ease_weight(int frame, int first, int last, int ease, int shot_first, int shot_last);
