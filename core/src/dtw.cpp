@@ -99,8 +99,8 @@ class BandRowDistances {
     for (size_t j = 0; j < source.size(); ++j)
       by_dimension_.row(static_cast<Eigen::Index>(j)) = source[j].transpose();
   }
-  void row(const Eigen::VectorXd& target, int t, Eigen::ArrayXd& out) const {
-    const int first = band_.first(t), width = band_.last(t) - first + 1;
+  // Row t's cells j = first .. first + width − 1 (the caller has the band's limits).
+  void row(const Eigen::VectorXd& target, int t, int first, int width, Eigen::ArrayXd& out) const {
     const Eigen::Index length = by_dimension_.rows(), dimension = by_dimension_.cols();
     const double* source = by_dimension_.data() + first;
     band_costs(source, length, dimension, target.data(), first, width, band_.diagonal(t),
@@ -248,7 +248,7 @@ DtwResult dynamic_time_warp(const std::vector<Eigen::VectorXd>& target,
   DtwRow previous(holds, J, steps), current(holds, J, steps);
   Eigen::ArrayXd here(widest);
 
-  distances.row(target[0], 0, here);
+  distances.row(target[0], 0, 0, row_last[0] + 1, here);
   previous.cost(0)[0] = here(0);
   previous.best()[0] = here(0);
   previous.best_state()[0] = 0;
@@ -256,7 +256,7 @@ DtwResult dynamic_time_warp(const std::vector<Eigen::VectorXd>& target,
     const int first = row_first[t], width = row_last[t] - first + 1;
     // `current` holds frame t − 2: cells left of this row are no longer in the band.
     if (t >= 2) current.clear(row_first[t - 2], first);
-    distances.row(target[t], t, here);
+    distances.row(target[t], t, first, width, here);
     dtw_row(previous, current, here.data(), first, width, steps, advance.data() + offset[t]);
     std::swap(previous, current);
   }

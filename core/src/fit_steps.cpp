@@ -94,10 +94,9 @@ void update_contours(const Problem& problem, State& state) {
     if (!frame.observed) continue;
     // Model z points at the camera: a chain vertex whose rotated normal points away is on
     // the far side of the silhouette (hidden) when the head turns, so it is not a candidate.
-    const Eigen::RowVectorXd facing_right =
-        rotation_matrix(state.pose[t]).row(2) * problem.contour_right_normals;
-    const Eigen::RowVectorXd facing_left =
-        rotation_matrix(state.pose[t]).row(2) * problem.contour_left_normals;
+    const Eigen::RowVector3d toward_camera = rotation_matrix(state.pose[t]).row(2);
+    const Eigen::RowVectorXd facing_right = toward_camera * problem.contour_right_normals;
+    const Eigen::RowVectorXd facing_left = toward_camera * problem.contour_left_normals;
     for (const auto& [landmarks, chain, facing] :
          {std::tuple{&problem.contour_right, &model.contour_right(), &facing_right},
           std::tuple{&problem.contour_left, &model.contour_left(), &facing_left}}) {
