@@ -51,6 +51,39 @@ TEST(BandedSolverTest, OneFactorisationServesManyRightHandSides) {
   }
 }
 
+TEST(BandedSolverTest, ReadsOnlyTheLowerTriangleOfDiagonalBlocks) {
+  const BlockBandedMatrix a = random_spd(12, 5, 2, 21);
+  BlockBandedMatrix scribbled = a;
+  for (int i = 0; i < scribbled.blocks(); ++i)
+    scribbled.block(i, i).triangularView<Eigen::StrictlyUpper>().setConstant(1e6);
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(60, -2.0, 3.0);
+  EXPECT_LT((solve_block_banded(scribbled, b) - solve_block_banded(a, b)).norm(), 1e-12);
+  EXPECT_EQ(scribbled.dense(), a.dense());
+}
+
+TEST(BandedSolverTest, RefactorisingReusesTheObjectWithoutStaleState) {
+  // The joint fit refactorises one object per trial step, with a new damping each time and,
+  // across fits, systems of other sizes.
+  const BlockBandedMatrix first = random_spd(20, 4, 2, 31), second = random_spd(20, 4, 2, 32);
+  const BlockBandedMatrix other_shape = random_spd(7, 3, 1, 33);
+  BlockBandedCholesky factor(first);
+  const double damping = 1.7;
+  factor.factorize(second, damping);
+  Eigen::MatrixXd damped = second.dense();
+  damped.diagonal() *= damping;
+  Eigen::MatrixXd b(80, 3);
+  b.col(0).setLinSpaced(-1.0, 1.0);
+  b.col(1).setOnes();
+  b.col(2).setLinSpaced(4.0, -3.0);
+  Eigen::MatrixXd x = b;
+  factor.solve_in_place(x);
+  EXPECT_LT((damped * x - b).norm() / b.norm(), 1e-10);
+  EXPECT_LT((factor.solve(b) - x).norm(), 1e-12);
+  factor.factorize(other_shape);
+  const Eigen::VectorXd c = Eigen::VectorXd::LinSpaced(21, 0.5, 1.5);
+  EXPECT_LT((other_shape.dense() * factor.solve(c) - c).norm() / c.norm(), 1e-10);
+}
+
 TEST(BandedSolverTest, IndefiniteSystemIsRefusedNamingTheBlock) {
   BlockBandedMatrix a = random_spd(5, 2, 1, 9);
   a.block(3, 3) = -Eigen::MatrixXd::Identity(2, 2);

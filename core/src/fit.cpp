@@ -127,11 +127,11 @@ Descent coordinate_descent(const Problem& problem, State& state, const FitOption
       {"identity", [&] { fitting::fit_identity(problem, state); }},
       {"expression", [&] { fitting::fit_expressions(problem, state); }},
   };
-  double damping = 1e-3;
+  fitting::JointLevenbergMarquardt joint;
   bool stalled = false;
   const std::vector<std::pair<const char*, std::function<void()>>> joint_steps = {
       {"contour", [&] { fitting::update_contours(problem, state); }},
-      {"joint", [&] { stalled = !fitting::joint_levenberg_marquardt(problem, state, damping); }},
+      {"joint", [&] { stalled = !joint.step(problem, state); }},
   };
   for (int iteration = 1; iteration <= options.max_iterations; ++iteration) {
     for (const auto& [name, step] :

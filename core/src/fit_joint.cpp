@@ -43,7 +43,7 @@ Pose moved(const Pose& pose, const Eigen::Ref<const Eigen::VectorXd>& step) {
 
 }  // namespace
 
-bool joint_levenberg_marquardt(const Problem& problem, State& state, double& damping) {
+bool JointLevenbergMarquardt::step(const Problem& problem, State& state) {
   const FaceModel& model = *problem.model;
   const int f = problem.free_begin;
   const int e_free = model.expression_modes() - f;
@@ -56,10 +56,16 @@ bool joint_levenberg_marquardt(const Problem& problem, State& state, double& dam
 
   // Gauss–Newton system of the energy that majorises the robust one at the current point:
   // frame blocks A (banded), border B (frames × γ), corner C (γ × γ); gradients a, c.
-  BlockBandedMatrix a(count, n, temporal ? 2 : 0);
-  Eigen::MatrixXd border = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(count) * n, i_free);
+  BlockBandedMatrix& a = frames_;
+  if (a.blocks() != count || a.block_size() != n || a.bandwidth() != (temporal ? 2 : 0))
+    a = BlockBandedMatrix(count, n, temporal ? 2 : 0);
+  else
+    a.set_zero();
+  Eigen::MatrixXd& border = border_;
+  border.setZero(static_cast<Eigen::Index>(count) * n, i_free);
   Eigen::MatrixXd corner = problem.lambda_identity * Eigen::MatrixXd::Identity(i_free, i_free);
-  Eigen::VectorXd grad_frames = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(count) * n);
+  Eigen::VectorXd& grad_frames = gradient_frames_;
+  grad_frames.setZero(static_cast<Eigen::Index>(count) * n);
   Eigen::VectorXd grad_gamma =
       problem.lambda_identity * (state.gamma.tail(i_free) - problem.identity_centre);
 
@@ -109,11 +115,13 @@ bool joint_levenberg_marquardt(const Problem& problem, State& state, double& dam
       jacobian.rightCols(i_free).noalias() = root * p * identity.block(3 * k, f, 3, i_free);
       stacked_residual.segment<2>(2 * k) = root * residual;
     }
-    normal.noalias() = stacked.transpose() * stacked;
+    // JᵀJ: its lower triangle only (half the flops), which is all the blocks keep.
+    normal.setZero();
+    normal.selfadjointView<Eigen::Lower>().rankUpdate(stacked.transpose());
     gradient.noalias() = stacked.transpose() * stacked_residual;
-    diagonal += normal.topLeftCorner(n, n);
-    border.middleRows(row, n) += normal.topRightCorner(n, i_free);
-    corner += normal.bottomRightCorner(i_free, i_free);
+    diagonal.triangularView<Eigen::Lower>() += normal.topLeftCorner(n, n);
+    border.middleRows(row, n) += normal.bottomLeftCorner(i_free, n).transpose();
+    corner.triangularView<Eigen::Lower>() += normal.bottomRightCorner(i_free, i_free);
     grad_frames.segment(row, n) += gradient.head(n);
     grad_gamma += gradient.tail(i_free);
   }
@@ -135,22 +143,23 @@ bool joint_levenberg_marquardt(const Problem& problem, State& state, double& dam
     for (int t = 0; t + 2 < count; ++t) add_difference(t, {-1, 2, -1}, problem.lambda_acceleration);
   }
 
+  corner.triangularView<Eigen::StrictlyUpper>() = corner.transpose();
   const double before = energy(problem, state).total();
   for (int attempt = 0; attempt < 12; ++attempt) {
     // Marquardt's scaling: damping × the diagonal.
     Eigen::MatrixXd damped_corner = corner;
-    damped_corner.diagonal() *= 1.0 + damping;
+    damped_corner.diagonal() *= 1.0 + damping_;
     Eigen::VectorXd step_frames, step_gamma;
     try {
       // Schur complement on γ: (C − Bᵀ A⁻¹ B) δγ = −c + Bᵀ A⁻¹ a, then A δx = −a − B δγ.
-      const BlockBandedCholesky factor(a, 1.0 + damping);
+      factor_.factorize(a, 1.0 + damping_);
       // A⁻¹ [B a] in one pass over the band.
-      Eigen::MatrixXd right_hand_sides(border.rows(), i_free + 1);
-      right_hand_sides << border, grad_frames;
-      if (!problem.fit_identity) right_hand_sides.leftCols(i_free).setZero();
-      const Eigen::MatrixXd solved = factor.solve(right_hand_sides);
-      const Eigen::MatrixXd a_inv_b = solved.leftCols(i_free);
-      const Eigen::VectorXd a_inv_g = solved.col(i_free);
+      solved_.resize(border.rows(), i_free + 1);
+      solved_ << border, grad_frames;
+      if (!problem.fit_identity) solved_.leftCols(i_free).setZero();
+      factor_.solve_in_place(solved_);
+      const auto a_inv_b = solved_.leftCols(i_free);
+      const auto a_inv_g = solved_.col(i_free);
       if (problem.fit_identity) {
         const Eigen::MatrixXd schur = damped_corner - border.transpose() * a_inv_b;
         step_gamma = schur.ldlt().solve(-grad_gamma + border.transpose() * a_inv_g);
@@ -159,7 +168,7 @@ bool joint_levenberg_marquardt(const Problem& problem, State& state, double& dam
       }
       step_frames = -a_inv_g - a_inv_b * step_gamma;
     } catch (const std::exception&) {
-      damping *= 4;
+      damping_ *= 4;
       continue;
     }
     State trial = state;
@@ -176,11 +185,11 @@ bool joint_levenberg_marquardt(const Problem& problem, State& state, double& dam
       interpolate_unobserved_poses(problem, trial);
       if (energy(problem, trial).total() < before) {
         state = std::move(trial);
-        damping = std::max(damping / 3.0, 1e-9);
+        damping_ = std::max(damping_ / 3.0, 1e-9);
         return true;
       }
     }
-    damping *= 4;
+    damping_ *= 4;
   }
   return false;
 }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "fit_candidate_rows.hpp"
+#include "mien/banded_solver.hpp"
 #include "mien/face_model.hpp"
 #include "mien/pose.hpp"
 
@@ -96,12 +97,25 @@ void fit_expressions(const Problem& problem, State& state);  // §3.1.4, Eq. 15-
 
 namespace mien::fitting {
 
-// One Levenberg–Marquardt iteration over every unknown at once: all poses, all β_t and γ
+// Levenberg–Marquardt iterations over every unknown at once: all poses, all β_t and γ
 // (contour correspondences held). The normal equations are block-banded over frames (the
 // temporal terms couple β_t with β_t±1, β_t±2) with γ bordering every frame; they are
 // solved by the banded block Cholesky and a Schur complement on γ, so the cost is linear
-// in the number of frames. A step is taken only if it lowers the (robust) energy; `damping`
-// adapts across calls. Returns false when no step lowering the energy was found.
-bool joint_levenberg_marquardt(const Problem& problem, State& state, double& damping);
+// in the number of frames. A step is taken only if it lowers the (robust) energy; the
+// damping adapts across iterations, and the system's storage (tens of megabytes at
+// T = 1,000) is kept from one iteration to the next.
+class JointLevenbergMarquardt {
+ public:
+  // One iteration; false when no step lowering the energy was found.
+  bool step(const Problem& problem, State& state);
+
+ private:
+  double damping_ = 1e-3;
+  BlockBandedMatrix frames_{0, 0, 0};  // A: frame blocks (pose, free β) of JᵀJ + priors
+  BlockBandedCholesky factor_;
+  Eigen::MatrixXd border_;  // B: frames × free γ
+  Eigen::MatrixXd solved_;  // A⁻¹ [B  a]
+  Eigen::VectorXd gradient_frames_;
+};
 
 }  // namespace mien::fitting

@@ -21,11 +21,13 @@ class BlockBandedMatrix {
   int bandwidth() const { return bandwidth_; }
 
   // Block (row, column) for column ≤ row ≤ column + bandwidth (the lower band); the upper
-  // band is its transpose.
+  // band is its transpose. Of a diagonal block only the lower triangle is read.
   Eigen::MatrixXd& block(int row, int column);
   const Eigen::MatrixXd& block(int row, int column) const;
   // Adds value · I to diagonal block t, or to off-diagonal block (t + d, t).
   void add_identity(int row, int column, double value);
+  // Every block to zero, keeping the storage.
+  void set_zero();
 
   // The same matrix, dense (TE × TE): the test oracle.
   Eigen::MatrixXd dense() const;
@@ -38,21 +40,27 @@ class BlockBandedMatrix {
 
 // Banded block Cholesky A = L Lᵀ, L block lower-banded with A's bandwidth; factorised once,
 // then any number of right-hand sides. Throws mien::Error if A is not positive definite.
+// Refactorising into the same object reuses its storage: the joint fit factorises a system
+// of tens of megabytes for every trial step, and fresh pages for each were a tenth of its time.
 class BlockBandedCholesky {
  public:
+  BlockBandedCholesky() = default;
   explicit BlockBandedCholesky(const BlockBandedMatrix& a);
   // Factorises A with the diagonal of each diagonal block multiplied by `diagonal_factor`
   // (Marquardt's damping, without a copy of A per trial step).
   BlockBandedCholesky(const BlockBandedMatrix& a, double diagonal_factor);
+  void factorize(const BlockBandedMatrix& a, double diagonal_factor = 1.0);
+
   // x with A x = b; `b` and x stacked per block.
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
   // X with A X = B for several right-hand sides at once (one pass, matrix-matrix products:
   // the joint fit's Schur complement solves for every identity mode and the gradient).
   Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const;
+  // The same, overwriting B with X.
+  void solve_in_place(Eigen::Ref<Eigen::MatrixXd> b) const;
 
  private:
-  BlockBandedMatrix l_;
-  std::vector<Eigen::LLT<Eigen::MatrixXd>> diagonal_;
+  BlockBandedMatrix l_{0, 0, 0};  // diagonal blocks hold their Cholesky factor (lower)
 };
 
 // Solves A x = b once (factorise, then solve).
