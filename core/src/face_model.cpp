@@ -42,9 +42,6 @@ void for_each_shape_row(const std::vector<int>& vertex_ids, int vertex_count, Ro
   }
 }
 
-using RowMajorSlab =
-    Eigen::Map<const Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>;
-
 }  // namespace
 
 Eigen::MatrixXd FaceModel::expression_basis(const Eigen::VectorXd& gamma,
@@ -54,9 +51,12 @@ Eigen::MatrixXd FaceModel::expression_basis(const Eigen::VectorXd& gamma,
   Eigen::MatrixXd basis(3 * vertex_ids.size(), E);
   for_each_shape_row(vertex_ids, vertex_count(), [&](size_t r, Eigen::Index out) {
     if (layout_ == ModelLayout::bilinear) {
-      // V_r is E × I (row-major); (V ×γ γ)_r = V_r γ.
-      basis.row(out) =
-          (RowMajorSlab(core_.data() + r * E * I, E, I).cast<double>() * gamma).transpose();
+      // V_r is E × I (row-major); (V ×γ γ)_r = V_r γ, one dot product per expression mode.
+      // (A product with the cast slab would convert it into a temporary per row.)
+      const float* slab = core_.data() + r * E * I;
+      for (int e = 0; e < E; ++e)
+        basis(out, e) =
+            Eigen::Map<const Eigen::VectorXf>(slab + e * I, I).cast<double>().dot(gamma);
       return;
     }
     const float* ex = core_.data() + r * (E - 1);
@@ -74,11 +74,16 @@ Eigen::MatrixXd FaceModel::identity_basis(const Eigen::VectorXd& beta,
   check_length(beta, expression_modes_, "beta");
   const int E = expression_modes_, I = identity_modes_;
   Eigen::MatrixXd basis(3 * vertex_ids.size(), I);
+  Eigen::VectorXd row(I);
   for_each_shape_row(vertex_ids, vertex_count(), [&](size_t r, Eigen::Index out) {
     if (layout_ == ModelLayout::bilinear) {
-      // (V ×β β)_r = βᵀ V_r.
-      basis.row(out) =
-          beta.transpose() * RowMajorSlab(core_.data() + r * E * I, E, I).cast<double>();
+      // (V ×β β)_r = βᵀ V_r, accumulated over the slab's rows in the order they lie in memory.
+      const float* slab = core_.data() + r * E * I;
+      row.setZero();
+      for (int e = 0; e < E; ++e)
+        row.noalias() +=
+            beta(e) * Eigen::Map<const Eigen::VectorXf>(slab + e * I, I).cast<double>();
+      basis.row(out) = row.transpose();
       return;
     }
     const float* ex = core_.data() + r * (E - 1);

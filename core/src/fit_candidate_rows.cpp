@@ -22,7 +22,7 @@ const CandidateRows& CandidateRows::for_identity(const Eigen::VectorXd& gamma) c
   std::swap(gamma_, other_gamma_);
   std::swap(basis_, other_basis_);
   if (!same(gamma_)) {
-    basis_ = model_->expression_basis(gamma, vertices_);
+    basis_ = model_->expression_basis(gamma, vertices_).transpose();
     gamma_ = gamma;
   }
   return *this;
@@ -36,10 +36,10 @@ bool CandidateRows::covers(const std::vector<int>& vertex_ids) const {
 
 Eigen::MatrixXd CandidateRows::expression_basis(const std::vector<int>& vertex_ids) const {
   if (!covers(vertex_ids)) return model_->expression_basis(gamma_, vertex_ids);
-  Eigen::MatrixXd rows(3 * static_cast<Eigen::Index>(vertex_ids.size()), basis_.cols());
+  Eigen::MatrixXd rows(3 * static_cast<Eigen::Index>(vertex_ids.size()), basis_.rows());
   for (size_t k = 0; k < vertex_ids.size(); ++k)
     rows.middleRows<3>(3 * static_cast<Eigen::Index>(k)) =
-        basis_.middleRows<3>(3 * static_cast<Eigen::Index>(index_of_[vertex_ids[k]]));
+        basis_.middleCols<3>(3 * static_cast<Eigen::Index>(index_of_[vertex_ids[k]])).transpose();
   return rows;
 }
 
@@ -59,7 +59,7 @@ Eigen::Matrix3Xd CandidateRows::vertices(const Eigen::VectorXd& beta,
   for (size_t k = 0; k < vertex_ids.size(); ++k) {
     const Eigen::Index row = 3 * static_cast<Eigen::Index>(index_of_[vertex_ids[k]]);
     points.col(static_cast<Eigen::Index>(k)) =
-        mean_.segment<3>(row) + basis_.middleRows<3>(row) * beta;
+        mean_.segment<3>(row) + basis_.middleCols<3>(row).transpose() * beta;
   }
   return points;
 }

@@ -34,7 +34,9 @@ class CandidateRows {
   std::vector<int> index_of_;  // per model vertex: its place in vertices_, or −1
   Eigen::VectorXd mean_;       // 3U
   mutable Eigen::VectorXd gamma_;
-  mutable Eigen::MatrixXd basis_;        // 3U × E for gamma_
+  // E × 3U for gamma_: transposed, so that a vertex's three rows are contiguous columns
+  // (a vertex's position is three dot products over memory read in order).
+  mutable Eigen::MatrixXd basis_;
   mutable Eigen::VectorXd other_gamma_;  // the one before, kept for a switch back
   mutable Eigen::MatrixXd other_basis_;
   bool covers(const std::vector<int>& vertex_ids) const;

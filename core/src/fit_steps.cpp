@@ -3,6 +3,7 @@
 // candidates (the current vertex among them), γ and β by exact minimisation of the
 // quadratic that majorises the robust energy at the current residuals.
 #include <Eigen/Cholesky>
+#include <cmath>
 #include <tuple>
 
 #include "fit_problem.hpp"
@@ -28,18 +29,20 @@ void projected_system(const Problem& problem, const State& state, int t,
 }
 
 // Adds the frame's weighted normal equations for the free coefficients (fixed ones move to
-// the right-hand side): A += Mfᵀ Ω Mf, b −= Mfᵀ Ω (offset + Mc c_fixed).
+// the right-hand side): A += Mfᵀ Ω Mf, b −= Mfᵀ Ω (offset + Mc c_fixed). Only A's lower
+// triangle is formed (half the flops), which is all the solvers read.
 void accumulate(const Eigen::MatrixXd& m, const Eigen::VectorXd& offset,
                 const Eigen::VectorXd& weights, const Eigen::VectorXd& coefficients, int free_begin,
                 Eigen::Ref<Eigen::MatrixXd> a, Eigen::Ref<Eigen::VectorXd> b) {
   const Eigen::Index free = m.cols() - free_begin;
   Eigen::VectorXd fixed = offset;
   if (free_begin > 0) fixed.noalias() += m.leftCols(free_begin) * coefficients.head(free_begin);
-  Eigen::VectorXd omega(m.rows());
-  for (Eigen::Index k = 0; k < weights.size(); ++k) omega(2 * k) = omega(2 * k + 1) = weights(k);
-  const Eigen::MatrixXd weighted = omega.asDiagonal() * m.rightCols(free);
-  a.noalias() += m.rightCols(free).transpose() * weighted;
-  b.noalias() -= weighted.transpose() * fixed;
+  Eigen::VectorXd root_omega(m.rows());
+  for (Eigen::Index k = 0; k < weights.size(); ++k)
+    root_omega(2 * k) = root_omega(2 * k + 1) = std::sqrt(weights(k));
+  const Eigen::MatrixXd weighted = root_omega.asDiagonal() * m.rightCols(free);  // Ω^½ Mf
+  a.selfadjointView<Eigen::Lower>().rankUpdate(weighted.transpose());
+  b.noalias() -= weighted.transpose() * (root_omega.asDiagonal() * fixed);
 }
 
 }  // namespace
