@@ -16,6 +16,8 @@ set(MIEN_SANITIZE "" CACHE STRING "Sanitizers to build with, e.g. address,undefi
 set(MIEN_DATA_DIR "$ENV{HOME}/.cache/mien" CACHE PATH
     "Cache folder prepared by scripts/fetch-data.sh (tests and benchmarks read footage there)")
 
+include(cmake/CpuLevel.cmake)
+
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${CCACHE_PROGRAM}")

@@ -6,6 +6,7 @@ add_library(mien_core
   src/atomic_file.cpp
   src/banded_solver.cpp
   src/checksum.cpp
+  src/cpu_level.cpp
   src/deformation_transfer.cpp
   src/dtw.cpp
   src/error.cpp
@@ -44,3 +45,7 @@ set_target_properties(mien_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The DTW's row kernels take square roots in vector registers only when sqrt may skip errno
 # (the roots are of sums of squares, never negative; nothing reads errno).
 set_source_files_properties(src/dtw.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+# The CPU check runs on the machines the build's x86-64 level refuses (cmake/CpuLevel.cmake).
+set_source_files_properties(src/cpu_level.cpp PROPERTIES
+  COMPILE_OPTIONS "$<$<BOOL:${MIEN_X86_LEVEL_IN_USE}>:-march=x86-64>"
+  COMPILE_DEFINITIONS "MIEN_X86_LEVEL_NAME=\"${MIEN_X86_LEVEL_IN_USE}\"")

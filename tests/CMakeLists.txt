@@ -22,6 +22,8 @@ endfunction()
 
 mien_test(atomic_file_test)
 mien_test(banded_solver_test)
+mien_test(cpu_level_test)
+target_compile_definitions(cpu_level_test PRIVATE MIEN_EXPECTED_X86_LEVEL="${MIEN_X86_LEVEL_IN_USE}")
 mien_test(dtw_test)
 mien_test(expression_edit_test)
 mien_test(frame_sequence_test)

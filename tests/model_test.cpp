@@ -163,8 +163,12 @@ TEST(ModelTest, RowRestrictedEvaluationEqualsRowsOfTheFullShape) {
     std::vector<int> rows = model->landmarks_ibug68();
     rows.insert(rows.end(), model->contour_left().begin(), model->contour_left().end());
     const Eigen::Matrix3Xd some = model->vertices(beta, gamma, rows);
+    // The same sums in the same order; with FMA, a row's place in Eigen's vector blocks
+    // decides whether a product is rounded before its addition, so equal to a few ulps.
     for (size_t k = 0; k < rows.size(); ++k)
-      for (int c = 0; c < 3; ++c) ASSERT_EQ(some(c, k), full(c, rows[k])) << "vertex " << rows[k];
+      for (int c = 0; c < 3; ++c)
+        ASSERT_NEAR(some(c, k), full(c, rows[k]), 1e-14 * std::max(1.0, std::abs(full(c, rows[k]))))
+            << "vertex " << rows[k];
     // The identity-side contraction gives the same shape (another summation order).
     const Eigen::VectorXd by_identity =
         model->mean_rows(rows) + model->identity_basis(beta, rows) * gamma;

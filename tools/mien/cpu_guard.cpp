@@ -1,0 +1,18 @@
+// Before anything else of `mien` runs (its static initialisers included: priority 101 runs
+// ahead of the default), refuse a CPU that lacks the build's x86-64 level with a message
+// rather than an illegal instruction. Compiled for plain x86-64 (tools/CMakeLists.txt).
+#include <unistd.h>
+#include <cstdio>
+
+#include "mien/cpu_level.hpp"
+
+namespace {
+
+__attribute__((constructor(101))) void refuse_an_unsupported_cpu() {
+  if (const char* problem = mien::cpu_level_problem()) {
+    std::fprintf(stderr, "mien: error: %s\n", problem);
+    _exit(2);
+  }
+}
+
+}  // namespace
