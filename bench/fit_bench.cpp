@@ -1,6 +1,6 @@
-// The joint fit's cost: frames per second of the whole fit (5 iterations) at T = 100, 1,000
-// and 10,000 on the default model (linear in T: time(10,000)/time(1,000) ≈ 10), the cost of
-// each step per frame, and the banded expression solve against the dense TE × TE oracle.
+// The joint fit's cost: frames per second of the fit at 5 iterations and to convergence, at
+// T = 100, 1,000 and 10,000 on the default model (linear in T: time(10,000)/time(1,000) ≈ 10), the
+// cost of each step per frame, and the banded expression solve against the dense TE × TE oracle.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Cholesky>
@@ -42,6 +42,26 @@ void BM_JointFit(benchmark::State& state) {
     state.counters[step + "_us_per_frame"] = 1e6 * seconds / options.frames;
 }
 BENCHMARK(BM_JointFit)
+    ->Arg(100)
+    ->Arg(1000)
+    ->Arg(10000)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+// The whole fit as `mien fit` runs it: default options, until the relative decrease falls
+// below the tolerance (iterations reported).
+void BM_JointFitToConvergence(benchmark::State& state) {
+  mien::test::SyntheticShotOptions options;
+  options.frames = static_cast<int>(state.range(0));
+  const auto shot = mien::test::make_synthetic_shot(model(), options);
+  const mien::FitOptions fit = mien::default_fit_options(mien::FitMethod::joint);
+  int iterations = 0;
+  for (auto _ : state) iterations = mien::fit_shot(model(), shot.track, fit).iterations;
+  state.counters["frames_per_s"] = benchmark::Counter(
+      static_cast<double>(state.iterations()) * options.frames, benchmark::Counter::kIsRate);
+  state.counters["iterations"] = iterations;
+}
+BENCHMARK(BM_JointFitToConvergence)
     ->Arg(100)
     ->Arg(1000)
     ->Arg(10000)

@@ -230,7 +230,7 @@ TEST(FitTest, VisibleOnlyContourMatchingFollowsTheSilhouette) {
     return outcome;
   };
   const Outcome visible = fit_with(true), any = fit_with(false);
-  // Measured: 53 and 4.6 mm against 100 and 6.8 mm. Hidden matches remain where a landmark
+  // Measured: 43 and 4.2 mm against 272 and 5.4 mm. Hidden matches remain where a landmark
   // starts on a hidden vertex or its vertex turns away later and no visible one fits better
   // (leaving it would raise the energy).
   EXPECT_LT(visible.hidden, 0.8 * any.hidden);

@@ -129,9 +129,10 @@ Descent coordinate_descent(const Problem& problem, State& state, const FitOption
   };
   fitting::JointLevenbergMarquardt joint;
   bool stalled = false;
+  int contours_changed = 0;
   const std::vector<std::pair<const char*, std::function<void()>>> joint_steps = {
-      {"contour", [&] { fitting::update_contours(problem, state); }},
-      {"joint", [&] { stalled = !joint.step(problem, state); }},
+      {"contour", [&] { contours_changed = fitting::update_contours(problem, state); }},
+      {"joint", [&] { stalled = !joint.step(problem, state, contours_changed == 0); }},
   };
   for (int iteration = 1; iteration <= options.max_iterations; ++iteration) {
     for (const auto& [name, step] :

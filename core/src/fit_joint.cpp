@@ -5,6 +5,7 @@
 // valley. A step in all unknowns together follows it.
 #include <Eigen/Cholesky>
 #include <cmath>
+#include <cstdio>
 
 #include "fit_problem.hpp"
 #include "mien/banded_solver.hpp"
@@ -43,7 +44,7 @@ Pose moved(const Pose& pose, const Eigen::Ref<const Eigen::VectorXd>& step) {
 
 }  // namespace
 
-bool JointLevenbergMarquardt::step(const Problem& problem, State& state) {
+bool JointLevenbergMarquardt::step(const Problem& problem, State& state, bool settled) {
   const FaceModel& model = *problem.model;
   const int f = problem.free_begin;
   const int e_free = model.expression_modes() - f;
@@ -168,7 +169,7 @@ bool JointLevenbergMarquardt::step(const Problem& problem, State& state) {
       }
       step_frames = -a_inv_g - a_inv_b * step_gamma;
     } catch (const std::exception&) {
-      damping_ *= 4;
+      damping_ *= 10;
       continue;
     }
     State trial = state;
@@ -183,13 +184,15 @@ bool JointLevenbergMarquardt::step(const Problem& problem, State& state) {
     }
     if (valid) {
       interpolate_unobserved_poses(problem, trial);
-      if (energy(problem, trial).total() < before) {
+      const double after = energy(problem, trial).total();
+
+      if (after < before) {
         state = std::move(trial);
-        damping_ = std::max(damping_ / 3.0, 1e-9);
+        damping_ = std::max(damping_ / (settled ? 10.0 : 3.0), 1e-12);
         return true;
       }
     }
-    damping_ *= 4;
+    damping_ *= 10;
   }
   return false;
 }

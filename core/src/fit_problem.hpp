@@ -89,7 +89,8 @@ std::vector<Eigen::VectorXd> effective_weights(const Problem& problem, const Sta
 
 void fit_poses(const Problem& problem, State& state);  // §3.1.1
 void interpolate_unobserved_poses(const Problem& problem, State& state);
-void update_contours(const Problem& problem, State& state);  // §3.1.2
+// §3.1.2; returns how many landmarks changed vertex.
+int update_contours(const Problem& problem, State& state);
 void fit_identity(const Problem& problem, State& state);     // §3.1.3, Eq. 8-14
 void fit_expressions(const Problem& problem, State& state);  // §3.1.4, Eq. 15-23
 
@@ -106,11 +107,12 @@ namespace mien::fitting {
 // T = 1,000) is kept from one iteration to the next.
 class JointLevenbergMarquardt {
  public:
-  // One iteration; false when no step lowering the energy was found.
-  bool step(const Problem& problem, State& state);
+  // One iteration; false when no step lowering the energy was found. `settled`: the contour
+  // correspondences did not change since the last step (the damping may then fall fast).
+  bool step(const Problem& problem, State& state, bool settled);
 
  private:
-  double damping_ = 1e-3;
+  double damping_ = 1e-5;
   BlockBandedMatrix frames_{0, 0, 0};  // A: frame blocks (pose, free β) of JᵀJ + priors
   BlockBandedCholesky factor_;
   Eigen::MatrixXd border_;  // B: frames × free γ

@@ -89,8 +89,9 @@ void interpolate_unobserved_poses(const Problem& problem, State& state) {
 // kept hopping between iterations (40 iterations without converging on franck's smile).
 constexpr double kGrazingCosine = 0.1;
 
-void update_contours(const Problem& problem, State& state) {
-  if (!problem.update_contours) return;
+int update_contours(const Problem& problem, State& state) {
+  if (!problem.update_contours) return 0;
+  int changed = 0;
   const FaceModel& model = *problem.model;
   for (int t = 0; t < problem.frame_count(); ++t) {
     const FrameLandmarks& frame = problem.frames[t];
@@ -108,6 +109,7 @@ void update_contours(const Problem& problem, State& state) {
       for (int k : *landmarks) {
         if (frame.weights(k) <= 0) continue;
         // The current vertex competes too: re-matching can only lower this landmark's term.
+        const int current_vertex = state.vertices[t][k];
         const Eigen::Matrix2Xd current =
             project(state.pose[t],
                     problem.rows(state.gamma).vertices(state.beta[t], {state.vertices[t][k]}));
@@ -118,9 +120,11 @@ void update_contours(const Problem& problem, State& state) {
               robust_rho((candidates.col(c) - frame.points.col(k)).norm(), problem.huber_px);
           if (cost < best) best = cost, state.vertices[t][k] = (*chain)[c];
         }
+        changed += state.vertices[t][k] != current_vertex;
       }
     }
   }
+  return changed;
 }
 
 void fit_identity(const Problem& problem, State& state) {

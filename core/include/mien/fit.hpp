@@ -57,7 +57,7 @@ struct FitOptions {
   bool contour_visible_only = true;
   // Iterations of Algorithm 1 proper before the joint Levenberg–Marquardt refinement takes
   // over (each later iteration: contour re-matching, then one LM step in all unknowns).
-  int coordinate_iterations = 2;
+  int coordinate_iterations = 1;
   int max_iterations = 20;
   double relative_tolerance = 1e-7;  // stop when an iteration lowers E by less than this fraction
 };
