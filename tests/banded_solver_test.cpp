@@ -79,6 +79,13 @@ TEST(BandedSolverTest, RefactorisingReusesTheObjectWithoutStaleState) {
   factor.solve_in_place(x);
   EXPECT_LT((damped * x - b).norm() / b.norm(), 1e-10);
   EXPECT_LT((factor.solve(b) - x).norm(), 1e-12);
+  // The forward half alone gives the Schur complement's product: (L⁻¹B)ᵀ(L⁻¹B) = Bᵀ A⁻¹ B.
+  Eigen::MatrixXd y = b;
+  factor.forward_in_place(y);
+  const Eigen::MatrixXd oracle = b.transpose() * damped.ldlt().solve(b);
+  EXPECT_LT((y.transpose() * y - oracle).norm() / oracle.norm(), 1e-10);
+  factor.backward_in_place(y);
+  EXPECT_LT((y - x).norm() / x.norm(), 1e-12);
   factor.factorize(other_shape);
   const Eigen::VectorXd c = Eigen::VectorXd::LinSpaced(21, 0.5, 1.5);
   EXPECT_LT((other_shape.dense() * factor.solve(c) - c).norm() / c.norm(), 1e-10);

@@ -93,14 +93,23 @@ Eigen::MatrixXd BlockBandedCholesky::solve(const Eigen::MatrixXd& b) const {
 }
 
 void BlockBandedCholesky::solve_in_place(Eigen::Ref<Eigen::MatrixXd> x) const {
+  forward_in_place(x);
+  backward_in_place(x);
+}
+
+void BlockBandedCholesky::forward_in_place(Eigen::Ref<Eigen::MatrixXd> x) const {
   const int blocks = l_.blocks(), n = l_.block_size(), w = l_.bandwidth();
   const auto rows = [&](int i) { return x.middleRows(static_cast<Eigen::Index>(i) * n, n); };
-  // Forward: L Y = B. Backward: Lᵀ X = Y.
   for (int i = 0; i < blocks; ++i) {
     auto xi = rows(i);
     for (int k = std::max(0, i - w); k < i; ++k) xi.noalias() -= l_.block(i, k) * rows(k);
     l_.block(i, i).triangularView<Eigen::Lower>().solveInPlace(xi);
   }
+}
+
+void BlockBandedCholesky::backward_in_place(Eigen::Ref<Eigen::MatrixXd> x) const {
+  const int blocks = l_.blocks(), n = l_.block_size(), w = l_.bandwidth();
+  const auto rows = [&](int i) { return x.middleRows(static_cast<Eigen::Index>(i) * n, n); };
   for (int i = blocks - 1; i >= 0; --i) {
     auto xi = rows(i);
     for (int k = i + 1; k <= std::min(blocks - 1, i + w); ++k)

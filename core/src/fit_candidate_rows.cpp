@@ -12,6 +12,15 @@ CandidateRows::CandidateRows(const FaceModel& model, const std::vector<int>& ver
       vertices_.push_back(v);
     }
   mean_ = model.mean_rows(vertices_);
+  const int E = model.expression_modes(), I = model.identity_modes();
+  const auto U = static_cast<Eigen::Index>(vertices_.size());
+  identity_slabs_.resize(3 * I, E * U);
+  for (int e = 0; e < E; ++e) {
+    const Eigen::MatrixXd rows = model.identity_basis(Eigen::VectorXd::Unit(E, e), vertices_);
+    for (Eigen::Index u = 0; u < U; ++u)
+      for (int c = 0; c < 3; ++c)
+        identity_slabs_.col(u * E + e).segment(c * I, I) = rows.row(3 * u + c).transpose();
+  }
 }
 
 const CandidateRows& CandidateRows::for_identity(const Eigen::VectorXd& gamma) const {
@@ -62,6 +71,22 @@ Eigen::Matrix3Xd CandidateRows::vertices(const Eigen::VectorXd& beta,
         mean_.segment<3>(row) + basis_.middleCols<3>(row).transpose() * beta;
   }
   return points;
+}
+
+Eigen::MatrixXd CandidateRows::identity_basis(const Eigen::VectorXd& beta,
+                                              const std::vector<int>& vertex_ids) const {
+  if (!covers(vertex_ids)) return model_->identity_basis(beta, vertex_ids);
+  const int E = model_->expression_modes(), I = model_->identity_modes();
+  Eigen::MatrixXd basis(3 * static_cast<Eigen::Index>(vertex_ids.size()), I);
+  Eigen::VectorXd rows(3 * I);
+  for (size_t k = 0; k < vertex_ids.size(); ++k) {
+    rows.noalias() =
+        identity_slabs_.middleCols(static_cast<Eigen::Index>(index_of_[vertex_ids[k]]) * E, E) *
+        beta;
+    for (int c = 0; c < 3; ++c)
+      basis.row(3 * static_cast<Eigen::Index>(k) + c) = rows.segment(c * I, I).transpose();
+  }
+  return basis;
 }
 
 }  // namespace mien::fitting

@@ -27,12 +27,21 @@ class CandidateRows {
   Eigen::MatrixXd expression_basis(const std::vector<int>& vertex_ids) const;
   Eigen::VectorXd mean_rows(const std::vector<int>& vertex_ids) const;
   Eigen::Matrix3Xd vertices(const Eigen::VectorXd& beta, const std::vector<int>& vertex_ids) const;
+  // As FaceModel::identity_basis (V ×β β at the vertices, 3K × I), which does not depend
+  // on γ: from a double-precision copy of the core at the candidates, one contiguous
+  // (3I × E) matrix–vector product per vertex. Reading the float core per frame and step
+  // was a fifth of the fit's time.
+  Eigen::MatrixXd identity_basis(const Eigen::VectorXd& beta,
+                                 const std::vector<int>& vertex_ids) const;
 
  private:
   const FaceModel* model_ = nullptr;
   std::vector<int> vertices_;
   std::vector<int> index_of_;  // per model vertex: its place in vertices_, or −1
   Eigen::VectorXd mean_;       // 3U
+  // 3I × E per candidate, side by side (3I × EU): column e of vertex u holds the identity
+  // rows of its x, y, z (I each) at the unit expression e. (Linear in β in both layouts.)
+  Eigen::MatrixXd identity_slabs_;
   mutable Eigen::VectorXd gamma_;
   // E × 3U for gamma_: transposed, so that a vertex's three rows are contiguous columns
   // (a vertex's position is three dot products over memory read in order).

@@ -89,7 +89,7 @@ bool JointLevenbergMarquardt::step(const Problem& problem, State& state, bool se
     const Eigen::MatrixXd expression =
         problem.rows(state.gamma).expression_basis(state.vertices[t]);  // 3K × E
     const Eigen::MatrixXd identity =
-        model.identity_basis(state.beta[t], state.vertices[t]);  // 3K × I
+        problem.candidate_rows.identity_basis(state.beta[t], state.vertices[t]);  // 3K × I
     const Eigen::VectorXd mean = problem.rows(state.gamma).mean_rows(state.vertices[t]);
     const Eigen::VectorXd shape = mean + expression * state.beta[t];
     // Every landmark's two rows, scaled by √w, into one matrix: the normal equations of the
@@ -153,21 +153,25 @@ bool JointLevenbergMarquardt::step(const Problem& problem, State& state, bool se
     Eigen::VectorXd step_frames, step_gamma;
     try {
       // Schur complement on γ: (C − Bᵀ A⁻¹ B) δγ = −c + Bᵀ A⁻¹ a, then A δx = −a − B δγ.
+      // With A = L Lᵀ and [Y y] = L⁻¹ [B a] (forward substitution only), Bᵀ A⁻¹ B = Yᵀ Y
+      // and Bᵀ A⁻¹ a = Yᵀ y; δx = −L⁻ᵀ (y + Y δγ) is then one backward pass with a single
+      // right-hand side, where A⁻¹ [B a] would take one with all of them.
       factor_.factorize(a, 1.0 + damping_);
-      // A⁻¹ [B a] in one pass over the band.
       solved_.resize(border.rows(), i_free + 1);
       solved_ << border, grad_frames;
       if (!problem.fit_identity) solved_.leftCols(i_free).setZero();
-      factor_.solve_in_place(solved_);
-      const auto a_inv_b = solved_.leftCols(i_free);
-      const auto a_inv_g = solved_.col(i_free);
+      factor_.forward_in_place(solved_);
+      const auto y_border = solved_.leftCols(i_free);
+      const auto y_gradient = solved_.col(i_free);
       if (problem.fit_identity) {
-        const Eigen::MatrixXd schur = damped_corner - border.transpose() * a_inv_b;
-        step_gamma = schur.ldlt().solve(-grad_gamma + border.transpose() * a_inv_g);
+        Eigen::MatrixXd schur = damped_corner;
+        schur.selfadjointView<Eigen::Lower>().rankUpdate(y_border.transpose(), -1.0);
+        step_gamma = schur.ldlt().solve(-grad_gamma + y_border.transpose() * y_gradient);
       } else {
         step_gamma = Eigen::VectorXd::Zero(i_free);  // γ is given (the first-frame baseline)
       }
-      step_frames = -a_inv_g - a_inv_b * step_gamma;
+      step_frames = -(y_gradient + y_border * step_gamma);
+      factor_.backward_in_place(step_frames);
     } catch (const std::exception&) {
       damping_ *= 10;
       continue;

@@ -139,7 +139,8 @@ void fit_identity(const Problem& problem, State& state) {
   for (int t = 0; t < problem.frame_count(); ++t) {
     if (!problem.frames[t].observed) continue;
     projected_system(problem, state, t,
-                     problem.model->identity_basis(state.beta[t], state.vertices[t]), m, offset);
+                     problem.candidate_rows.identity_basis(state.beta[t], state.vertices[t]), m,
+                     offset);
     accumulate(m, offset, weights[t], state.gamma, f, a, b);
   }
   state.gamma.tail(free) = a.ldlt().solve(b);

@@ -58,6 +58,10 @@ class BlockBandedCholesky {
   Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const;
   // The same, overwriting B with X.
   void solve_in_place(Eigen::Ref<Eigen::MatrixXd> b) const;
+  // The two halves of a solve: B ← L⁻¹ B and B ← L⁻ᵀ B. (For a Schur complement BᵀA⁻¹B =
+  // (L⁻¹B)ᵀ(L⁻¹B), the forward half is all that is needed.)
+  void forward_in_place(Eigen::Ref<Eigen::MatrixXd> b) const;
+  void backward_in_place(Eigen::Ref<Eigen::MatrixXd> b) const;
 
  private:
   BlockBandedMatrix l_{0, 0, 0};  // diagonal blocks hold their Cholesky factor (lower)

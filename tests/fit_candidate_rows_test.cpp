@@ -1,0 +1,50 @@
+// The fit's cache of model rows at the candidate vertices (core/src/fit_candidate_rows.hpp)
+// against the model's own row-restricted evaluation, in both layouts.
+#include "fit_candidate_rows.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <random>
+
+#include "mien/model_file.hpp"
+#include "test_support.hpp"
+
+namespace mien {
+namespace {
+
+// Relative to b, or absolute where b is 0 (the default model's mean rows: it is uncentred).
+double relative(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+  return (a - b).norm() / std::max(b.norm(), 1.0);
+}
+
+TEST(FitCandidateRowsTest, EqualsTheModelsRowsInBothLayouts) {
+  for (const char* name : {"default", "additive50"}) {
+    const FaceModel model = read_face_model(test::model_path(name).string());
+    std::vector<int> candidates = model.landmarks_ibug68();
+    candidates.insert(candidates.end(), model.contour_right().begin(), model.contour_right().end());
+    const fitting::CandidateRows rows(model, candidates);
+
+    std::mt19937 random(11);
+    std::normal_distribution<double> normal(0, 1);
+    Eigen::VectorXd beta(model.expression_modes()), gamma(model.identity_modes());
+    for (auto* v : {&beta, &gamma})
+      for (Eigen::Index i = 0; i < v->size(); ++i) (*v)(i) = normal(random);
+    // A frame's landmark vertices: some of the landmarks, then chain vertices, out of order.
+    const std::vector<int> frame = {candidates[30], model.contour_right()[3], candidates[0],
+                                    candidates[48], model.contour_right().back()};
+    const fitting::CandidateRows& at = rows.for_identity(gamma);
+    SCOPED_TRACE(name);
+    EXPECT_LT(relative(at.expression_basis(frame), model.expression_basis(gamma, frame)), 1e-12);
+    EXPECT_LT(relative(at.mean_rows(frame), model.mean_rows(frame)), 1e-12);
+    EXPECT_LT(relative(at.vertices(beta, frame), model.vertices(beta, gamma, frame)), 1e-12);
+    EXPECT_LT(relative(at.identity_basis(beta, frame), model.identity_basis(beta, frame)), 1e-12);
+    // A vertex outside the candidates falls back to the model.
+    const std::vector<int> outside = {candidates[30], model.contour_left()[2]};
+    EXPECT_LT(relative(at.identity_basis(beta, outside), model.identity_basis(beta, outside)),
+              1e-12);
+  }
+}
+
+}  // namespace
+}  // namespace mien
