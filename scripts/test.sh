@@ -11,6 +11,11 @@ bash "$repo_root/scripts/fetch-data.sh" --frames 1-300
 bash "$repo_root/scripts/build.sh"
 bash "$repo_root/scripts/build-model.sh"
 
+# The build for older farm nodes (README, "CPU level") must keep compiling: the command line
+# at plain x86-64, without tests, in its own tree.
+MIEN_BUILD_DIR="${MIEN_BUILD_DIR:-$repo_root/build}-x86-64" bash "$repo_root/scripts/build.sh" \
+  -DMIEN_X86_LEVEL=x86-64 -DMIEN_BUILD_TESTS=OFF -DMIEN_BUILD_BENCH=OFF
+
 # Every parser's libFuzzer target, for a bounded time each (MIEN_FUZZ_SECONDS).
 bash "$repo_root/scripts/fuzz.sh" "${MIEN_FUZZ_SECONDS:-60}"
 echo "test.sh: setup, build and fuzzing took $((SECONDS - start)) s; now the test suites"

@@ -78,13 +78,12 @@ Eigen::MatrixXd CandidateRows::identity_basis(const Eigen::VectorXd& beta,
   if (!covers(vertex_ids)) return model_->identity_basis(beta, vertex_ids);
   const int E = model_->expression_modes(), I = model_->identity_modes();
   Eigen::MatrixXd basis(3 * static_cast<Eigen::Index>(vertex_ids.size()), I);
-  Eigen::VectorXd rows(3 * I);
   for (size_t k = 0; k < vertex_ids.size(); ++k) {
-    rows.noalias() =
-        identity_slabs_.middleCols(static_cast<Eigen::Index>(index_of_[vertex_ids[k]]) * E, E) *
-        beta;
+    const auto slab =
+        identity_slabs_.middleCols(static_cast<Eigen::Index>(index_of_[vertex_ids[k]]) * E, E);
     for (int c = 0; c < 3; ++c)
-      basis.row(3 * static_cast<Eigen::Index>(k) + c) = rows.segment(c * I, I).transpose();
+      basis.row(3 * static_cast<Eigen::Index>(k) + c).noalias() =
+          (slab.middleRows(c * I, I) * beta).transpose();
   }
   return basis;
 }
