@@ -174,6 +174,13 @@ TEST(ModelTest, RowRestrictedEvaluationEqualsRowsOfTheFullShape) {
         model->mean_rows(rows) + model->identity_basis(beta, rows) * gamma;
     const Eigen::Map<const Eigen::VectorXd> by_expression(some.data(), some.size());
     EXPECT_LT((by_identity - by_expression).cwiseAbs().maxCoeff(), 1e-9);
+    // The identity rows as a linear map of β at one vertex.
+    const Eigen::MatrixXd at_vertex = model->identity_basis(beta, {rows[5]});
+    const Eigen::VectorXd mapped = model->identity_map(rows[5]) * beta;
+    const auto I = model->identity_modes();
+    for (int c = 0; c < 3; ++c)
+      EXPECT_LT((mapped.segment(c * I, I) - at_vertex.row(c).transpose()).norm(),
+                1e-12 * at_vertex.norm());
   }
 }
 

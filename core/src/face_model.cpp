@@ -96,6 +96,27 @@ Eigen::MatrixXd FaceModel::identity_basis(const Eigen::VectorXd& beta,
   return basis;
 }
 
+Eigen::MatrixXd FaceModel::identity_map(int vertex) const {
+  check_vertex(vertex, vertex_count());
+  const int E = expression_modes_, I = identity_modes_;
+  Eigen::MatrixXd map = Eigen::MatrixXd::Zero(3 * I, E);
+  for (int c = 0; c < 3; ++c) {
+    const size_t r = 3 * static_cast<size_t>(vertex) + c;
+    if (layout_ == ModelLayout::bilinear) {
+      // V_r row-major E × I: column e of the map is row e of V_r.
+      map.middleRows(c * I, I) =
+          Eigen::Map<const Eigen::MatrixXf>(core_.data() + r * E * I, I, E).cast<double>();
+      continue;
+    }
+    // Additive: identity row 0 is Σ_e β_e ΔE_e, rows j ≥ 1 are β0 ΔI_j.
+    const float* ex = core_.data() + r * (E - 1);
+    const float* id = core_.data() + mean_.size() * (E - 1) + r * (I - 1);
+    for (int e = 1; e < E; ++e) map(c * I, e) = ex[e - 1];
+    for (int j = 1; j < I; ++j) map(c * I + j, 0) = id[j - 1];
+  }
+  return map;
+}
+
 Eigen::VectorXd FaceModel::mean_rows(const std::vector<int>& vertex_ids) const {
   Eigen::VectorXd rows(3 * vertex_ids.size());
   for_each_shape_row(vertex_ids, vertex_count(),

@@ -15,12 +15,8 @@ CandidateRows::CandidateRows(const FaceModel& model, const std::vector<int>& ver
   const int E = model.expression_modes(), I = model.identity_modes();
   const auto U = static_cast<Eigen::Index>(vertices_.size());
   identity_slabs_.resize(3 * I, E * U);
-  for (int e = 0; e < E; ++e) {
-    const Eigen::MatrixXd rows = model.identity_basis(Eigen::VectorXd::Unit(E, e), vertices_);
-    for (Eigen::Index u = 0; u < U; ++u)
-      for (int c = 0; c < 3; ++c)
-        identity_slabs_.col(u * E + e).segment(c * I, I) = rows.row(3 * u + c).transpose();
-  }
+  for (Eigen::Index u = 0; u < U; ++u)
+    identity_slabs_.middleCols(u * E, E) = model.identity_map(vertices_[u]);
 }
 
 const CandidateRows& CandidateRows::for_identity(const Eigen::VectorXd& gamma) const {

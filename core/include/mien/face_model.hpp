@@ -51,6 +51,9 @@ class FaceModel {
   // linear map of the identity step (Eq. 9).
   Eigen::MatrixXd identity_basis(const Eigen::VectorXd& beta,
                                  const std::vector<int>& vertex_ids) const;
+  // The same as a linear map of β at one vertex: the 3I × E matrix whose product with β is
+  // the vertex's three identity_basis rows, stacked (x's I, then y's, then z's).
+  Eigen::MatrixXd identity_map(int vertex) const;
 
   // --- coefficients with a meaning ----------------------------------------------------
   // β of the neutral expression (β0 of Eq. 25).
