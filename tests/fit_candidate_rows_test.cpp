@@ -46,5 +46,30 @@ TEST(FitCandidateRowsTest, EqualsTheModelsRowsInBothLayouts) {
   }
 }
 
+TEST(FitCandidateRowsTest, BatchedIdentityRowsEqualThoseOfEachFrame) {
+  const FaceModel model = read_face_model(test::model_path("default").string());
+  std::vector<int> candidates = model.landmarks_ibug68();
+  candidates.insert(candidates.end(), model.contour_right().begin(), model.contour_right().end());
+  const fitting::CandidateRows rows(model, candidates);
+  std::mt19937 random(5);
+  std::normal_distribution<double> normal(0, 1);
+  // Seven frames; landmark 2 moves along the chain in some of them, as contours do.
+  std::vector<Eigen::VectorXd> beta(7, Eigen::VectorXd(model.expression_modes()));
+  std::vector<std::vector<int>> vertices(7, {candidates[30], candidates[8], candidates[0]});
+  for (int t = 0; t < 7; ++t) {
+    for (Eigen::Index i = 0; i < beta[t].size(); ++i) beta[t](i) = normal(random);
+    if (t % 3 == 1) vertices[t][2] = model.contour_right()[t];
+  }
+  std::vector<Eigen::MatrixXd> batch;
+  rows.identity_bases(beta, vertices, 2, 7, batch);  // frames 2..6
+  for (int t = 2; t < 7; ++t)
+    EXPECT_LT(relative(batch[t - 2], model.identity_basis(beta[t], vertices[t])), 1e-12)
+        << "frame " << t;
+  // A frame with a vertex outside the candidates: the whole batch falls back, same rows.
+  vertices[4][1] = model.contour_left()[2];
+  rows.identity_bases(beta, vertices, 2, 7, batch);
+  EXPECT_LT(relative(batch[2], model.identity_basis(beta[4], vertices[4])), 1e-12);
+}
+
 }  // namespace
 }  // namespace mien

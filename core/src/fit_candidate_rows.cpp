@@ -84,4 +84,49 @@ Eigen::MatrixXd CandidateRows::identity_basis(const Eigen::VectorXd& beta,
   return basis;
 }
 
+void CandidateRows::identity_bases(const std::vector<Eigen::VectorXd>& beta,
+                                   const std::vector<std::vector<int>>& vertex_ids, int begin,
+                                   int end, std::vector<Eigen::MatrixXd>& out) const {
+  const int E = model_->expression_modes(), I = model_->identity_modes();
+  const int n = end - begin;
+  out.resize(std::max<size_t>(out.size(), static_cast<size_t>(n)));
+  bool all_covered = true;
+  for (int t = begin; t < end; ++t) all_covered = all_covered && covers(vertex_ids[t]);
+  if (!all_covered || n <= 0) {
+    for (int t = begin; t < end; ++t) out[t - begin] = identity_basis(beta[t], vertex_ids[t]);
+    return;
+  }
+  const auto K = static_cast<Eigen::Index>(vertex_ids[begin].size());
+  for (int j = 0; j < n; ++j) out[j].resize(3 * K, I);
+  Eigen::MatrixXd betas(E, n);
+  for (int j = 0; j < n; ++j) betas.col(j) = beta[begin + j];
+
+  Eigen::MatrixXd gathered, rows;
+  std::vector<int> frames;  // of the current group, relative to begin
+  std::vector<char> done(static_cast<size_t>(n));
+  for (Eigen::Index k = 0; k < K; ++k) {
+    std::fill(done.begin(), done.end(), 0);
+    for (int first = 0; first < n; ++first) {
+      if (done[first]) continue;
+      // The frames from `first` on whose landmark k sits on the same vertex.
+      const int vertex = vertex_ids[begin + first][k];
+      frames.clear();
+      for (int j = first; j < n; ++j)
+        if (!done[j] && vertex_ids[begin + j][k] == vertex) frames.push_back(j), done[j] = 1;
+      const auto slab =
+          identity_slabs_.middleCols(static_cast<Eigen::Index>(index_of_[vertex]) * E, E);
+      if (static_cast<int>(frames.size()) == n) {
+        rows.noalias() = slab * betas;
+      } else {
+        gathered.resize(E, static_cast<Eigen::Index>(frames.size()));
+        for (size_t i = 0; i < frames.size(); ++i) gathered.col(i) = betas.col(frames[i]);
+        rows.noalias() = slab * gathered;
+      }
+      for (size_t i = 0; i < frames.size(); ++i)
+        for (int c = 0; c < 3; ++c)
+          out[frames[i]].row(3 * k + c) = rows.col(i).segment(c * I, I).transpose();
+    }
+  }
+}
+
 }  // namespace mien::fitting

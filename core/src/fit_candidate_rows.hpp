@@ -33,6 +33,12 @@ class CandidateRows {
   // was a fifth of the fit's time.
   Eigen::MatrixXd identity_basis(const Eigen::VectorXd& beta,
                                  const std::vector<int>& vertex_ids) const;
+  // identity_basis for frames [begin, end) of `beta` and `vertex_ids` into out[0 .. end −
+  // begin): the frames that put a landmark on the same vertex share one matrix product,
+  // so each vertex's copy of the core is read once per batch rather than once per frame.
+  void identity_bases(const std::vector<Eigen::VectorXd>& beta,
+                      const std::vector<std::vector<int>>& vertex_ids, int begin, int end,
+                      std::vector<Eigen::MatrixXd>& out) const;
 
  private:
   const FaceModel* model_ = nullptr;

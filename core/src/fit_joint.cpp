@@ -4,6 +4,7 @@
 // bilinear model β and γ trade a common factor; each step alone can only move across that
 // valley. A step in all unknowns together follows it.
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -72,7 +73,11 @@ bool JointLevenbergMarquardt::step(const Problem& problem, State& state, bool se
 
   Eigen::MatrixXd stacked(2 * k_count, n + i_free), normal(n + i_free, n + i_free);
   Eigen::VectorXd stacked_residual(2 * k_count), gradient(n + i_free);
+  constexpr int kBatch = 32;  // frames whose identity rows are contracted together
   for (int t = 0; t < count; ++t) {
+    if (t % kBatch == 0)
+      problem.candidate_rows.identity_bases(state.beta, state.vertices, t,
+                                            std::min(count, t + kBatch), identity_rows_);
     const Eigen::Index row = static_cast<Eigen::Index>(t) * n;
     Eigen::MatrixXd& diagonal = a.block(t, t);
     diagonal.bottomRightCorner(e_free, e_free).diagonal().array() += problem.lambda_expression;
@@ -88,8 +93,7 @@ bool JointLevenbergMarquardt::step(const Problem& problem, State& state, bool se
     rotation_derivatives(pose, d_pitch, d_yaw, d_roll);
     const Eigen::MatrixXd expression =
         problem.rows(state.gamma).expression_basis(state.vertices[t]);  // 3K × E
-    const Eigen::MatrixXd identity =
-        problem.candidate_rows.identity_basis(state.beta[t], state.vertices[t]);  // 3K × I
+    const Eigen::MatrixXd& identity = identity_rows_[t % kBatch];       // 3K × I
     const Eigen::VectorXd mean = problem.rows(state.gamma).mean_rows(state.vertices[t]);
     const Eigen::VectorXd shape = mean + expression * state.beta[t];
     // Every landmark's two rows, scaled by √w, into one matrix: the normal equations of the

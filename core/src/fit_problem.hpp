@@ -118,6 +118,7 @@ class JointLevenbergMarquardt {
   Eigen::MatrixXd border_;  // B: frames × free γ
   Eigen::MatrixXd solved_;  // A⁻¹ [B  a]
   Eigen::VectorXd gradient_frames_;
+  std::vector<Eigen::MatrixXd> identity_rows_;  // V ×β β_t at the landmarks, for a batch of frames
 };
 
 }  // namespace mien::fitting
