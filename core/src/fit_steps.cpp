@@ -3,6 +3,7 @@
 // candidates (the current vertex among them), γ and β by exact minimisation of the
 // quadratic that majorises the robust energy at the current residuals.
 #include <Eigen/Cholesky>
+#include <algorithm>
 #include <cmath>
 #include <tuple>
 
@@ -136,11 +137,15 @@ void fit_identity(const Problem& problem, State& state) {
   const auto weights = effective_weights(problem, state);
   Eigen::MatrixXd m;
   Eigen::VectorXd offset;
-  for (int t = 0; t < problem.frame_count(); ++t) {
+  constexpr int kBatch = 32;  // frames whose identity rows are contracted together
+  std::vector<Eigen::MatrixXd> identity_rows;
+  const int count = problem.frame_count();
+  for (int t = 0; t < count; ++t) {
+    if (t % kBatch == 0)
+      problem.candidate_rows.identity_bases(state.beta, state.vertices, t,
+                                            std::min(count, t + kBatch), identity_rows);
     if (!problem.frames[t].observed) continue;
-    projected_system(problem, state, t,
-                     problem.candidate_rows.identity_basis(state.beta[t], state.vertices[t]), m,
-                     offset);
+    projected_system(problem, state, t, identity_rows[t % kBatch], m, offset);
     accumulate(m, offset, weights[t], state.gamma, f, a, b);
   }
   state.gamma.tail(free) = a.ldlt().solve(b);
