@@ -36,6 +36,7 @@ class CandidateRows {
   // identity_basis for frames [begin, end) of `beta` and `vertex_ids` into out[0 .. end −
   // begin): the frames that put a landmark on the same vertex share one matrix product,
   // so each vertex's copy of the core is read once per batch rather than once per frame.
+  static constexpr int kBatchFrames = 32;  // the batch the steps ask for
   void identity_bases(const std::vector<Eigen::VectorXd>& beta,
                       const std::vector<std::vector<int>>& vertex_ids, int begin, int end,
                       std::vector<Eigen::MatrixXd>& out) const;

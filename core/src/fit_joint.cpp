@@ -6,7 +6,6 @@
 #include <Eigen/Cholesky>
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 
 #include "fit_problem.hpp"
 #include "mien/banded_solver.hpp"
@@ -73,7 +72,7 @@ bool JointLevenbergMarquardt::step(const Problem& problem, State& state, bool se
 
   Eigen::MatrixXd stacked(2 * k_count, n + i_free), normal(n + i_free, n + i_free);
   Eigen::VectorXd stacked_residual(2 * k_count), gradient(n + i_free);
-  constexpr int kBatch = 32;  // frames whose identity rows are contracted together
+  constexpr int kBatch = CandidateRows::kBatchFrames;
   for (int t = 0; t < count; ++t) {
     if (t % kBatch == 0)
       problem.candidate_rows.identity_bases(state.beta, state.vertices, t,
@@ -168,7 +167,7 @@ bool JointLevenbergMarquardt::step(const Problem& problem, State& state, bool se
       const auto y_border = solved_.leftCols(i_free);
       const auto y_gradient = solved_.col(i_free);
       if (problem.fit_identity) {
-        Eigen::MatrixXd schur = damped_corner;
+        Eigen::MatrixXd schur = damped_corner;  // its lower triangle is all LDLT reads
         schur.selfadjointView<Eigen::Lower>().rankUpdate(y_border.transpose(), -1.0);
         step_gamma = schur.ldlt().solve(-grad_gamma + y_border.transpose() * y_gradient);
       } else {
@@ -192,9 +191,7 @@ bool JointLevenbergMarquardt::step(const Problem& problem, State& state, bool se
     }
     if (valid) {
       interpolate_unobserved_poses(problem, trial);
-      const double after = energy(problem, trial).total();
-
-      if (after < before) {
+      if (energy(problem, trial).total() < before) {
         state = std::move(trial);
         damping_ = std::max(damping_ / (settled ? 10.0 : 3.0), 1e-12);
         return true;

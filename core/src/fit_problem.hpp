@@ -116,7 +116,7 @@ class JointLevenbergMarquardt {
   BlockBandedMatrix frames_{0, 0, 0};  // A: frame blocks (pose, free β) of JᵀJ + priors
   BlockBandedCholesky factor_;
   Eigen::MatrixXd border_;  // B: frames × free γ
-  Eigen::MatrixXd solved_;  // A⁻¹ [B  a]
+  Eigen::MatrixXd solved_;  // L⁻¹ [B  a], A = L Lᵀ
   Eigen::VectorXd gradient_frames_;
   std::vector<Eigen::MatrixXd> identity_rows_;  // V ×β β_t at the landmarks, for a batch of frames
 };

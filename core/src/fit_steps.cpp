@@ -111,9 +111,8 @@ int update_contours(const Problem& problem, State& state) {
         if (frame.weights(k) <= 0) continue;
         // The current vertex competes too: re-matching can only lower this landmark's term.
         const int current_vertex = state.vertices[t][k];
-        const Eigen::Matrix2Xd current =
-            project(state.pose[t],
-                    problem.rows(state.gamma).vertices(state.beta[t], {state.vertices[t][k]}));
+        const Eigen::Matrix2Xd current = project(
+            state.pose[t], problem.rows(state.gamma).vertices(state.beta[t], {current_vertex}));
         double best = robust_rho((current.col(0) - frame.points.col(k)).norm(), problem.huber_px);
         for (Eigen::Index c = 0; c < candidates.cols(); ++c) {
           if (problem.contour_visible_only && (*facing)(c) < -kGrazingCosine) continue;
@@ -137,7 +136,7 @@ void fit_identity(const Problem& problem, State& state) {
   const auto weights = effective_weights(problem, state);
   Eigen::MatrixXd m;
   Eigen::VectorXd offset;
-  constexpr int kBatch = 32;  // frames whose identity rows are contracted together
+  constexpr int kBatch = CandidateRows::kBatchFrames;
   std::vector<Eigen::MatrixXd> identity_rows;
   const int count = problem.frame_count();
   for (int t = 0; t < count; ++t) {
