@@ -59,7 +59,10 @@ struct FitOptions {
   // over (each later iteration: contour re-matching, then one LM step in all unknowns).
   int coordinate_iterations = 1;
   int max_iterations = 20;
-  double relative_tolerance = 1e-7;  // stop when an iteration lowers E by less than this fraction
+  // Stop when an iteration lowers E by less than this fraction. On real footage the last
+  // iterations converge linearly (Huber reweighting; franck: each decrease ≈ 0.6× the one
+  // before), so E then lies within about 1.5× this of its limit, far inside the 1e-4 asked.
+  double relative_tolerance = 1e-6;
 };
 
 // The λ's found best for each method by the search documented in docs/fitting.md (synthetic
