@@ -18,7 +18,7 @@ using namespace mien;
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: fit_crossval MODEL TRACK.json [k] [λγ λβ λ1 λ2]\n");
+    std::fprintf(stderr, "usage: fit_crossval MODEL TRACK.json [k] [λγ λβ λ1 λ2] [iterations]\n");
     return 2;
   }
   const FaceModel model = read_face_model(test::model_path(argv[1]).string());
@@ -29,6 +29,7 @@ int main(int argc, char** argv) {
   if (argc > 5) options.lambda_expression = std::atof(argv[5]);
   if (argc > 6) options.lambda_velocity = std::atof(argv[6]);
   if (argc > 7) options.lambda_acceleration = std::atof(argv[7]);
+  if (argc > 8) options.max_iterations = std::atoi(argv[8]);
 
   auto held_out = [&](size_t index, int point) {
     return index % static_cast<size_t>(k) == static_cast<size_t>(k / 2) && point >= 48;
