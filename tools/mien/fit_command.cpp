@@ -22,9 +22,21 @@ const char* kUsage =
     "N]\n"
     "                [--lambda-identity X] [--lambda-expression X] [--lambda-velocity X] "
     "[--lambda-acceleration X]\n"
-    "                [--huber-sigmas X] [--plot ENERGIES.png] [--quiet]\n"
-    "  --model   a .mienmodel file, or 'default' for $MIEN_CACHE/models/default.mienmodel\n"
-    "  --sigma   the landmarks' noise in pixels (the λ's scale with σ²; default 1)\n";
+    "                [--huber-sigmas X] [--contours visible|chain|fixed] [--plot ENERGIES.png] "
+    "[--quiet]\n"
+    "  --model    a .mienmodel file, or 'default' for $MIEN_CACHE/models/default.mienmodel\n"
+    "  --sigma    the landmarks' noise in pixels (the λ's scale with σ²; default 1)\n"
+    "  --contours how jaw landmarks find their vertex each iteration: among the jaw-line\n"
+    "             vertices facing the camera (visible, default), among all of them (chain), or\n"
+    "             not at all, ICT's fixed vertices (fixed); see docs/fitting.md\n";
+
+// --contours: the contour re-matching rule (§3.1.2).
+void parse_contours(const std::string& text, FitOptions& options) {
+  if (text != "visible" && text != "chain" && text != "fixed")
+    throw Error({{}, {}, "--contours"}, "must be visible, chain or fixed");
+  options.update_contours = text != "fixed";
+  options.contour_visible_only = text == "visible";
+}
 
 FitMethod parse_method(const std::string& text) {
   if (text == "joint") return FitMethod::joint;
@@ -38,11 +50,11 @@ int run_fit(const std::vector<std::string>& args) {
     std::cout << kUsage;
     return 0;
   }
-  const Arguments a(
-      args,
-      {"landmarks", "out", "model", "method", "sigma", "iterations", "lambda-identity",
-       "lambda-expression", "lambda-velocity", "lambda-acceleration", "huber-sigmas", "plot"},
-      {"quiet"});
+  const Arguments a(args,
+                    {"landmarks", "out", "model", "method", "sigma", "iterations",
+                     "lambda-identity", "lambda-expression", "lambda-velocity",
+                     "lambda-acceleration", "huber-sigmas", "contours", "plot"},
+                    {"quiet"});
   const std::string landmarks_path = a.require("landmarks"), out = a.require("out");
   const std::string model_file = resolve_model_path(a.get("model", "default"));
   const FaceModel model = read_face_model(model_file);
@@ -56,6 +68,7 @@ int run_fit(const std::vector<std::string>& args) {
   options.lambda_velocity = a.get_double("lambda-velocity", options.lambda_velocity);
   options.lambda_acceleration = a.get_double("lambda-acceleration", options.lambda_acceleration);
   options.huber_sigmas = a.get_double("huber-sigmas", options.huber_sigmas);
+  parse_contours(a.get("contours", "visible"), options);
   if (options.landmark_sigma_px <= 0) throw Error({{}, {}, "--sigma"}, "must be positive");
 
   const FitResult result = fit_shot(model, track, options);
