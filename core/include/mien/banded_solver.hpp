@@ -53,8 +53,8 @@ class BlockBandedCholesky {
 
   // x with A x = b; `b` and x stacked per block.
   Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
-  // X with A X = B for several right-hand sides at once (one pass, matrix-matrix products:
-  // the joint fit's Schur complement solves for every identity mode and the gradient).
+  // X with A X = B for several right-hand sides at once (one pass over the band with
+  // matrix-matrix products).
   Eigen::MatrixXd solve(const Eigen::MatrixXd& b) const;
   // The same, overwriting B with X.
   void solve_in_place(Eigen::Ref<Eigen::MatrixXd> b) const;
