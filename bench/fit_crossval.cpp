@@ -8,6 +8,7 @@
 // joint fit's)
 #include <cstdio>
 #include <cstdlib>
+#include <string>
 
 #include "mien/fit.hpp"
 #include "mien/model_file.hpp"
@@ -18,7 +19,9 @@ using namespace mien;
 
 int main(int argc, char** argv) {
   if (argc < 3) {
-    std::fprintf(stderr, "usage: fit_crossval MODEL TRACK.json [k] [λγ λβ λ1 λ2] [iterations]\n");
+    std::fprintf(stderr,
+                 "usage: fit_crossval MODEL TRACK.json [k] [λγ λβ λ1 λ2] [iterations] [mouth|jaw] "
+                 "[visible|chain|fixed]\n");
     return 2;
   }
   const FaceModel model = read_face_model(test::model_path(argv[1]).string());
@@ -30,9 +33,17 @@ int main(int argc, char** argv) {
   if (argc > 6) options.lambda_velocity = std::atof(argv[6]);
   if (argc > 7) options.lambda_acceleration = std::atof(argv[7]);
   if (argc > 8) options.max_iterations = std::atoi(argv[8]);
+  // Which points are held out: the mouth (tests the temporal λ's) or the jaw line (tests the
+  // contour rule). A held-out jaw point is predicted from the vertex its landmark had in the
+  // frame before (the fit could not match it in its own frame), so every rule is judged alike.
+  const bool jaw = argc > 9 && std::string(argv[9]) == "jaw";
+  const std::string contours = argc > 10 ? argv[10] : "visible";
+  options.update_contours = contours != "fixed";
+  options.contour_visible_only = contours == "visible";
 
   auto held_out = [&](size_t index, int point) {
-    return index % static_cast<size_t>(k) == static_cast<size_t>(k / 2) && point >= 48;
+    return index % static_cast<size_t>(k) == static_cast<size_t>(k / 2) &&
+           (jaw ? point <= 16 : point >= 48);
   };
   LandmarkTrack training = track;
   for (size_t i = 0; i < training.frames.size(); ++i) {
@@ -54,9 +65,12 @@ int main(int argc, char** argv) {
     const size_t t = static_cast<size_t>(frame.frame - track.frames.front().frame);
     betas.push_back(result.frames[t].beta);
     if (frame.points.cols() == 0) continue;
-    const Eigen::Matrix2Xd predicted =
-        project(result.frames[t].pose,
-                model.vertices(result.frames[t].beta, result.gamma, result.landmark_vertices[t]));
+    std::vector<int> vertices = result.landmark_vertices[t];
+    if (jaw && t > 0)
+      for (int p = 0; p <= 16 && p < static_cast<int>(vertices.size()); ++p)
+        vertices[p] = result.landmark_vertices[t - 1][p];
+    const Eigen::Matrix2Xd predicted = project(
+        result.frames[t].pose, model.vertices(result.frames[t].beta, result.gamma, vertices));
     for (int p = 0; p < frame.points.cols(); ++p) {
       const double squared = (predicted.col(p) - frame.points.col(p)).squaredNorm();
       if (held_out(i, p)) {
@@ -68,12 +82,13 @@ int main(int argc, char** argv) {
     }
   }
   std::printf(
-      "lambda %g %g %g %g | held-out mouth %.3f px | kept interior %.3f px, mouth %.3f px | jitter "
+      "lambda %g %g %g %g | %s, contours %s | held-out %.3f px | kept interior %.3f px, mouth %.3f "
+      "px | jitter "
       "%.4f | %d "
       "iterations, %s\n",
       options.lambda_identity, options.lambda_expression, options.lambda_velocity,
-      options.lambda_acceleration, std::sqrt(held_sum / std::max(1, held_count)),
-      std::sqrt(kept_sum / std::max(1, kept_count)),
+      options.lambda_acceleration, jaw ? "jaw" : "mouth", contours.c_str(),
+      std::sqrt(held_sum / std::max(1, held_count)), std::sqrt(kept_sum / std::max(1, kept_count)),
       std::sqrt(mouth_sum / std::max(1, mouth_count)), test::jitter(betas), result.iterations,
       result.stop_reason.c_str());
 }
