@@ -26,9 +26,9 @@ const char* kUsage =
     "[--quiet]\n"
     "  --model    a .mienmodel file, or 'default' for $MIEN_CACHE/models/default.mienmodel\n"
     "  --sigma    the landmarks' noise in pixels (the λ's scale with σ²; default 1)\n"
-    "  --contours how jaw landmarks find their vertex each iteration: among the jaw-line\n"
-    "             vertices facing the camera (visible, default), among all of them (chain), or\n"
-    "             not at all, ICT's fixed vertices (fixed); see docs/fitting.md\n";
+    "  --contours how jaw landmarks find their vertex each iteration: among all jaw-line\n"
+    "             vertices of their side (chain, default), among those facing the camera\n"
+    "             (visible), or not at all, ICT's fixed vertices (fixed); see docs/fitting.md\n";
 
 // --contours: the contour re-matching rule (§3.1.2).
 void parse_contours(const std::string& text, FitOptions& options) {
@@ -68,7 +68,7 @@ int run_fit(const std::vector<std::string>& args) {
   options.lambda_velocity = a.get_double("lambda-velocity", options.lambda_velocity);
   options.lambda_acceleration = a.get_double("lambda-acceleration", options.lambda_acceleration);
   options.huber_sigmas = a.get_double("huber-sigmas", options.huber_sigmas);
-  parse_contours(a.get("contours", "visible"), options);
+  parse_contours(a.get("contours", "chain"), options);
   if (options.landmark_sigma_px <= 0) throw Error({{}, {}, "--sigma"}, "must be positive");
 
   const FitResult result = fit_shot(model, track, options);

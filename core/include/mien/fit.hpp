@@ -53,8 +53,11 @@ struct FitOptions {
   bool update_contours = true;  // §3.1.2; off keeps ICT's fixed jaw-line vertices
   // Re-match contour landmarks only to chain vertices facing the camera in the frame's pose
   // (the visible side of the silhouette when the head turns); the current vertex always
-  // competes, so that the step stays monotone.
-  bool contour_visible_only = true;
+  // competes, so that the step stays monotone. Off by default: on real footage (franck
+  // 1-1000) it predicted held-out jaw and mouth points worse than every chain vertex
+  // competing (3.37 / 1.29 px against 2.96 / 1.15) and took 44 iterations against 31,
+  // though it wins on the synthetic silhouette test (docs/fitting.md).
+  bool contour_visible_only = false;
   // Iterations of Algorithm 1 proper before the joint Levenberg–Marquardt refinement takes
   // over (each later iteration: contour re-matching, then one LM step in all unknowns).
   int coordinate_iterations = 1;
