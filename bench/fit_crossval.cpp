@@ -37,7 +37,10 @@ int main(int argc, char** argv) {
   // contour rule). A held-out jaw point is predicted from the vertex its landmark had in the
   // frame before (the fit could not match it in its own frame), so every rule is judged alike.
   const bool jaw = argc > 9 && std::string(argv[9]) == "jaw";
-  const std::string contours = argc > 10 ? argv[10] : "visible";
+  const std::string contours = argc > 10                      ? argv[10]
+                               : !options.update_contours     ? "fixed"
+                               : options.contour_visible_only ? "visible"
+                                                              : "chain";
   options.update_contours = contours != "fixed";
   options.contour_visible_only = contours == "visible";
 

@@ -68,7 +68,7 @@ int run_fit(const std::vector<std::string>& args) {
   options.lambda_velocity = a.get_double("lambda-velocity", options.lambda_velocity);
   options.lambda_acceleration = a.get_double("lambda-acceleration", options.lambda_acceleration);
   options.huber_sigmas = a.get_double("huber-sigmas", options.huber_sigmas);
-  parse_contours(a.get("contours", "chain"), options);
+  if (a.has("contours")) parse_contours(a.get("contours", ""), options);
   if (options.landmark_sigma_px <= 0) throw Error({{}, {}, "--sigma"}, "must be positive");
 
   const FitResult result = fit_shot(model, track, options);
