@@ -17,11 +17,14 @@ endif()
 
 set(MIEN_X86_LEVEL_IN_USE "${MIEN_X86_LEVEL}")
 if(MIEN_X86_LEVEL_IN_USE STREQUAL "")
+  # Asked with the binaries' own check (core/src/cpu_level.cpp), so the two cannot disagree.
   set(probe "${CMAKE_BINARY_DIR}/cpu_level_probe.cpp")
   file(WRITE "${probe}"
-       "int main() { __builtin_cpu_init(); return __builtin_cpu_supports(\"avx2\") && "
-       "__builtin_cpu_supports(\"fma\") && __builtin_cpu_supports(\"bmi2\") ? 0 : 1; }\n")
-  try_run(probe_exit probe_compiled "${CMAKE_BINARY_DIR}/cpu_level_probe" SOURCES "${probe}")
+       "#include \"mien/cpu_level.hpp\"\n"
+       "int main() { return mien::cpu_runs_level(\"x86-64-v3\") == 1 ? 0 : 1; }\n")
+  try_run(probe_exit probe_compiled "${CMAKE_BINARY_DIR}/cpu_level_probe"
+          SOURCES "${probe}" "${CMAKE_CURRENT_LIST_DIR}/../core/src/cpu_level.cpp"
+          CMAKE_FLAGS "-DINCLUDE_DIRECTORIES=${CMAKE_CURRENT_LIST_DIR}/../core/include")
   if(probe_compiled AND probe_exit EQUAL 0)
     set(MIEN_X86_LEVEL_IN_USE "x86-64-v3")
   else()
