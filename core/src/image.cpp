@@ -38,6 +38,10 @@ ImageHeader header_of(const OIIO::ImageInput& input) {
   header.pixel_aspect = spec.get_float_attribute("PixelAspectRatio", 1.0f);
   header.pixel_type = pixel_type_of(spec.format);
   header.format = input.format_name();
+  for (const OIIO::ParamValue& attribute : spec.extra_attribs)
+    if (attribute.type() == OIIO::TypeDesc::STRING &&
+        attribute.name().string().rfind("mien:", 0) == 0)
+      header.attributes[attribute.name().string()] = attribute.get_string();
   return header;
 }
 
@@ -80,6 +84,8 @@ Image read_image(const std::string& path) {
   image.pixel_aspect = header.pixel_aspect;
   image.file_pixel_type = header.pixel_type;
 
+  image.attributes = header.attributes;
+
   image.pixels.resize(image.value_count());
   if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data()))
     throw Error(where, "cannot read pixels (truncated or corrupt file?): " + input->geterror());
@@ -109,6 +115,7 @@ void write_image(const std::string& path, const Image& image) {
   spec.channelnames = image.channels;
   spec.attribute("PixelAspectRatio", image.pixel_aspect);
   spec.attribute("compression", "zip");
+  for (const auto& [name, value] : image.attributes) spec.attribute(name, value);
 
   if (!output->open(file.temporary_path(), spec))
     throw Error(where, "cannot open for writing: " + output->geterror());

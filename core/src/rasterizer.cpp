@@ -1,42 +1,69 @@
 #include "mien/rasterizer.hpp"
 
 #include <algorithm>
+#include <bitset>
 #include <cmath>
 #include <limits>
 
 namespace mien {
 
-Raster rasterize(const Eigen::Matrix3Xd& screen, const Eigen::Matrix3Xi& triangles, int width,
-                 int height) {
+float Raster::coverage_fraction(int x, int y) const {
+  if (coverage.empty()) return covered(x, y) ? 1.0f : 0.0f;
+  return static_cast<float>(std::bitset<16>(coverage[static_cast<size_t>(y) * width + x]).count()) /
+         16.0f;
+}
+
+Raster rasterize(const Eigen::Matrix3Xd& screen, const Eigen::Matrix3Xi& triangles,
+                 const Rect& region, const RasterOptions& options) {
   Raster raster;
-  raster.width = width;
-  raster.height = height;
-  const size_t pixels = static_cast<size_t>(width) * height;
+  raster.region = region;
+  raster.width = std::max(0, region.width);
+  raster.height = std::max(0, region.height);
+  const size_t pixels = static_cast<size_t>(raster.width) * raster.height;
   raster.triangle.assign(pixels, -1);
   raster.weights.assign(pixels, Eigen::Vector3f::Zero());
   raster.depth.assign(pixels, -std::numeric_limits<float>::infinity());
+  if (options.coverage) raster.coverage.assign(pixels, 0);
+  if (pixels == 0) return raster;
+  const int region_x1 = region.x + raster.width - 1, region_y1 = region.y + raster.height - 1;
 
   for (Eigen::Index t = 0; t < triangles.cols(); ++t) {
     const Eigen::Vector3d a = screen.col(triangles(0, t)), b = screen.col(triangles(1, t)),
                           c = screen.col(triangles(2, t));
     const double area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-    if (std::abs(area) < 1e-12) continue;  // degenerate in projection: seen edge-on
-    const int x0 = std::max(0, static_cast<int>(std::floor(std::min({a.x(), b.x(), c.x()}))));
-    const int x1 =
-        std::min(width - 1, static_cast<int>(std::ceil(std::max({a.x(), b.x(), c.x()}))));
-    const int y0 = std::max(0, static_cast<int>(std::floor(std::min({a.y(), b.y(), c.y()}))));
-    const int y1 =
-        std::min(height - 1, static_cast<int>(std::ceil(std::max({a.y(), b.y(), c.y()}))));
+    if (!(std::abs(area) >= 1e-12)) continue;  // seen edge-on, or not finite
+    const double lowest_x = std::min({a.x(), b.x(), c.x()}), highest_x = std::max({a.x(), b.x(), c.x()});
+    const double lowest_y = std::min({a.y(), b.y(), c.y()}), highest_y = std::max({a.y(), b.y(), c.y()});
+    if (highest_x < region.x || lowest_x > region_x1 + 1.0 || highest_y < region.y ||
+        lowest_y > region_y1 + 1.0)
+      continue;
+    const int x0 = std::max(region.x, static_cast<int>(std::floor(lowest_x)));
+    const int x1 = std::min(region_x1, static_cast<int>(std::ceil(highest_x)));
+    const int y0 = std::max(region.y, static_cast<int>(std::floor(lowest_y)));
+    const int y1 = std::min(region_y1, static_cast<int>(std::ceil(highest_y)));
+    // Barycentric weights from signed sub-areas; all of one sign inside.
+    const auto weights_at = [&](double px, double py, double& wa, double& wb, double& wc) {
+      wa = ((b.x() - px) * (c.y() - py) - (b.y() - py) * (c.x() - px)) / area;
+      wb = ((c.x() - px) * (a.y() - py) - (c.y() - py) * (a.x() - px)) / area;
+      wc = 1.0 - wa - wb;
+      return wa >= 0 && wb >= 0 && wc >= 0;
+    };
     for (int y = y0; y <= y1; ++y) {
       for (int x = x0; x <= x1; ++x) {
-        const double px = x + 0.5, py = y + 0.5;
-        // Barycentric weights from signed sub-areas; all of one sign inside.
-        const double wa = ((b.x() - px) * (c.y() - py) - (b.y() - py) * (c.x() - px)) / area;
-        const double wb = ((c.x() - px) * (a.y() - py) - (c.y() - py) * (a.x() - px)) / area;
-        const double wc = 1.0 - wa - wb;
-        if (wa < 0 || wb < 0 || wc < 0) continue;
+        const size_t index = static_cast<size_t>(y - region.y) * raster.width + (x - region.x);
+        if (options.coverage) {
+          std::uint16_t mask = 0;
+          for (int sy = 0; sy < 4; ++sy)
+            for (int sx = 0; sx < 4; ++sx) {
+              double wa, wb, wc;
+              if (weights_at(x + 0.125 + 0.25 * sx, y + 0.125 + 0.25 * sy, wa, wb, wc))
+                mask |= static_cast<std::uint16_t>(1u << (4 * sy + sx));
+            }
+          raster.coverage[index] |= mask;
+        }
+        double wa, wb, wc;
+        if (!weights_at(x + 0.5, y + 0.5, wa, wb, wc)) continue;
         const double z = wa * a.z() + wb * b.z() + wc * c.z();
-        const size_t index = static_cast<size_t>(y) * width + x;
         if (z <= raster.depth[index]) continue;
         raster.depth[index] = static_cast<float>(z);
         raster.triangle[index] = static_cast<int>(t);

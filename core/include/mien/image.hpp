@@ -3,6 +3,7 @@
 // kept so that a half-float EXR written back is bit-identical.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -28,6 +29,9 @@ struct Image {
   float pixel_aspect = 1.0f;
   PixelType file_pixel_type = PixelType::float32;  // what the file held / what a write stores
   std::vector<float> pixels;  // interleaved channels, rows top to bottom over the data window
+  // The file's string attributes whose names start with "mien:" (provenance of a stage's
+  // output, e.g. which retime sidecar a flow frame was made from). Written as EXR strings.
+  std::map<std::string, std::string> attributes;
 
   int channel_count() const { return static_cast<int>(channels.size()); }
   size_t value_count() const {
@@ -50,6 +54,7 @@ struct ImageHeader {
   PixelType pixel_type = PixelType::float32;
   float pixel_aspect = 1.0f;
   std::string format;  // OIIO's format name: "openexr", "png", ...
+  std::map<std::string, std::string> attributes;  // as Image::attributes
   // Same frame layout: windows, channels, pixel type and aspect (the format may differ).
   bool same_layout(const ImageHeader& other) const {
     return data_window == other.data_window && display_window == other.display_window &&
