@@ -30,3 +30,13 @@ target_link_libraries(dtw_bench PRIVATE mien_core mien_warnings benchmark::bench
 add_executable(fit_crossval fit_crossval.cpp ${PROJECT_SOURCE_DIR}/tests/synthetic_shot.cpp ${PROJECT_SOURCE_DIR}/tests/test_support.cpp)
 target_include_directories(fit_crossval PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(fit_crossval PRIVATE mien_core mien_warnings)
+
+# The pixel stages per frame against an EXR read + write of the same frame (docs/blend.md).
+# It renders its scene with the tests' helpers, so it needs the tests' GoogleTest.
+if(TARGET GTest::gtest)
+  add_executable(pixel_stages_bench pixel_stages_bench.cpp ${PROJECT_SOURCE_DIR}/tests/face_render.cpp
+                                    ${PROJECT_SOURCE_DIR}/tests/test_support.cpp)
+  target_include_directories(pixel_stages_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+  target_link_libraries(pixel_stages_bench PRIVATE mien_core mien_warnings benchmark::benchmark GTest::gtest)
+  target_compile_definitions(pixel_stages_bench PRIVATE MIEN_DATA_DIR="${MIEN_DATA_DIR}")
+endif()

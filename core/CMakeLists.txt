@@ -4,15 +4,20 @@ find_package(Threads REQUIRED)
 
 add_library(mien_core
   src/atomic_file.cpp
+  src/background_flow.cpp
   src/banded_solver.cpp
+  src/boundary_blend.cpp
   src/checksum.cpp
   src/cpu_level.cpp
   src/deformation_transfer.cpp
   src/dtw.cpp
+  src/edit_frames.cpp
   src/error.cpp
   src/expression_edit.cpp
+  src/expression_flow.cpp
   src/face_model.cpp
   src/fit.cpp
+  src/flow_image.cpp
   src/fit_candidate_rows.cpp
   src/fit_energy.cpp
   src/fit_joint.cpp
@@ -27,6 +32,7 @@ add_library(mien_core
   src/landmark_track.cpp
   src/model_builder.cpp
   src/mesh_render.cpp
+  src/mls.cpp
   src/model_file.cpp
   src/obj.cpp
   src/pose.cpp
@@ -35,12 +41,14 @@ add_library(mien_core
   src/retime_sidecar.cpp
   src/text_file.cpp
   src/trajectory_pca.cpp
+  src/warp.cpp
 )
 add_library(mien::core ALIAS mien_core)
 target_include_directories(mien_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(mien_core
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-  PRIVATE mien_warnings Ceres::ceres OpenImageIO::OpenImageIO dlib::dlib ZLIB::ZLIB Threads::Threads)
+  PRIVATE mien_warnings Ceres::ceres OpenImageIO::OpenImageIO dlib::dlib ZLIB::ZLIB Threads::Threads
+          opencv_core opencv_imgproc opencv_video)
 set_target_properties(mien_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # The DTW's row kernels take square roots in vector registers only when sqrt may skip errno
 # (the roots are of sums of squares, never negative; nothing reads errno).

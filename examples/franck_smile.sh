@@ -20,7 +20,7 @@ bash "$repo_root/scripts/track-footage.sh" --frames "$frames" --clip franck
 cache=${MIEN_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/mien}
 mien="${MIEN_BUILD_DIR:-$repo_root/build}/tools/mien"
 source_frames="$cache/footage/franck/franck.####.exr"
-mkdir -p "$out"
+mkdir -p "$out" "$out/flow" "$out/edited"
 
 has_stage() { "$mien" help | awk '{print $1}' | grep -qx "$1"; }
 
@@ -40,13 +40,21 @@ if has_stage retime && [[ -f "$out/franck.fit.json" ]]; then
     -o "$out/franck.retime.json" --plot "$out/franck.retime.png"
 fi
 
-# Preview of the source: linear EXR -> sRGB, so that the before/after can be watched.
+if has_stage flow && [[ -f "$out/franck.retime.json" ]]; then
+  # Expression flow (Eq. 24) of every retimed frame: backward map + face matte.
+  "$mien" flow --fit "$out/franck.fit.json" --retime "$out/franck.retime.json" "$source_frames" \
+    -o "$out/flow/franck_flow.####.exr"
+fi
+if has_stage blend && [[ -f "$out/franck.retime.json" ]]; then
+  "$mien" blend "$source_frames" --retime "$out/franck.retime.json" --flow "$out/flow/franck_flow.####.exr" \
+    -o "$out/edited/franck_edited.####.exr"
+fi
+
 first=${frames%-*} last=${frames#*-}
-oiiotool --frames "$first-$last" "$cache/footage/franck/franck.%04d.exr" --ch R,G,B \
-  --colorconvert linear sRGB -d uint8 -o "$out/.before.%04d.png" >/dev/null
-ffmpeg -v error -nostdin -y -framerate 25 -start_number "$first" -i "$out/.before.%04d.png" \
-  -c:v libx264 -pix_fmt yuv420p -crf 18 "$out/before.mp4"
-rm -f "$out"/.before.*.png
+if [[ -f "$(printf '%s/edited/franck_edited.%04d.exr' "$out" "$last")" ]]; then
+  bash "$repo_root/scripts/make-preview.sh" "$cache/footage/franck/franck.%04d.exr" \
+    "$out/edited/franck_edited.%04d.exr" "$first" "$last" "$out"
+fi
 
 echo
 echo "franck_smile: report ($((SECONDS - start)) s)"
@@ -55,8 +63,10 @@ echo "  model:       $cache/models/default.mienmodel ($("$mien" model info "$cac
 echo "  landmarks:   $cache/tracks/franck.landmarks.json ($(grep -c '"frame"' "$cache/tracks/franck.landmarks.json") frames, dlib 68 points)"
 [[ -f "$out/franck.fit.json" ]] && echo "  fit:         $out/franck.fit.json (identity, per-frame expression and pose)"
 [[ -f "$out/franck.retime.json" ]] && echo "  retime:      $out/franck.retime.json (alpha 0.5, DTW map; plot $out/franck.retime.png)"
-echo "  preview:     $out/before.mp4 (source, sRGB)"
+[[ -f "$out/before_after.mp4" ]] && echo "  flow:        $out/flow/franck_flow.####.exr (backward displacement in R, G; face matte in A)"
+[[ -f "$out/before_after.mp4" ]] && echo "  edited:      $out/edited/franck_edited.####.exr (frames $frames, the smile suppressed by half)"
+[[ -f "$out/before_after.mp4" ]] && echo "  preview:     $out/before_after.mp4 (source | edit, sRGB) and $out/contact_sheet.png"
 echo "  stages run:  ${built[*]:-none}"
 if ((${#missing[@]})); then
-  echo "  not built yet: ${missing[*]} -- so no edited frames and no 'after' preview yet"
+  echo "  not built yet: ${missing[*]}"
 fi

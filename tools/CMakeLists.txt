@@ -1,11 +1,14 @@
 add_executable(mien
   mien/arguments.cpp
+  mien/blend_command.cpp
   mien/canvas.cpp
   mien/commands.cpp
   mien/cpu_guard.cpp
   mien/expressions_command.cpp
   mien/fit_command.cpp
   mien/fit_plot.cpp
+  mien/flow_command.cpp
+  mien/frame_pool.cpp
   mien/landmarks_command.cpp
   mien/main.cpp
   mien/model_command.cpp

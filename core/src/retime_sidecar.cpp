@@ -96,4 +96,13 @@ void write_retime_sidecar(const std::string& path, const RetimeSidecar& retime) 
   write_file_atomic(path, root.dump(1) + "\n");
 }
 
+void check_retime_made_from(const RetimeSidecar& retime, const std::string& retime_path,
+                            const std::string& fit_path) {
+  const uint32_t actual = crc32_of_file(fit_path);
+  if (actual != retime.fit_checksum)
+    throw Error({retime_path, {}, "fit.checksum"},
+                "made from a fit with checksum " + hex32(retime.fit_checksum) + ", but " + fit_path +
+                    " has " + hex32(actual) + " (another fit, or the fit changed since: run `mien retime` again)");
+}
+
 }  // namespace mien

@@ -20,6 +20,8 @@ Command track_command();
 Command fit_command();
 Command retime_command();
 Command expressions_command();
+Command flow_command();
+Command blend_command();
 
 // Every subcommand, in the order `mien help` lists them.
 const std::vector<Command>& commands();

@@ -22,6 +22,8 @@ const std::vector<Command>& commands() {
       fit_command(),
       retime_command(),
       expressions_command(),
+      flow_command(),
+      blend_command(),
   };
   return table;
 }

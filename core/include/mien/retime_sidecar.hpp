@@ -40,4 +40,9 @@ RetimeSidecar read_retime_sidecar(const std::string& path);
 RetimeSidecar parse_retime_sidecar(const std::string& text, const std::string& name);
 void write_retime_sidecar(const std::string& path, const RetimeSidecar& retime);  // atomic
 
+// Refuses a retime sidecar that was not made from the fit file at `fit_path` as it is now
+// (its recorded checksum differs: another fit, or the fit changed since), naming both files.
+void check_retime_made_from(const RetimeSidecar& retime, const std::string& retime_path,
+                            const std::string& fit_path);
+
 }  // namespace mien

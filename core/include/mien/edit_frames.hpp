@@ -1,0 +1,49 @@
+// What each output frame of an edit is made of, from the fit and retime sidecars: the
+// source frame j = map(t), and the two faces the expression flow moves between — frame j's
+// face as fitted (β_j, γ, R_j) and the face frame t should show (β'_t, γ', R_t).
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "mien/expression_flow.hpp"
+#include "mien/face_model.hpp"
+#include "mien/fit_sidecar.hpp"
+#include "mien/retime_sidecar.hpp"
+
+namespace mien {
+
+class EditFrames {
+ public:
+  // Checks that the two sidecars belong together (same model, every retimed frame and its
+  // source frame inside the fit) and that both match `model`; throws mien::Error naming
+  // `retime_path` and the frame otherwise. Keeps references: the arguments must outlive it.
+  EditFrames(const FaceModel& model, const FitSidecar& fit, const RetimeSidecar& retime,
+             const std::string& retime_path);
+
+  // The output frames, ascending.
+  const std::vector<int>& frames() const { return frames_; }
+  bool has_frame(int t) const;
+  int source_frame(int t) const;
+  // True when the edit leaves frame t alone: j = t, β'_t = β_t and γ' = γ exactly. Such a
+  // frame's output is I_t itself, without any flow being computed.
+  bool leaves_alone(int t) const;
+  // The two faces of frame t (3 × N shapes, cm).
+  FlowFaces faces(int t) const;
+
+ private:
+  const RetimeFrame& retime_frame(int t) const;
+  const FitFrame& fit_frame(int frame) const;
+
+  const FaceModel& model_;
+  const FitSidecar& fit_;
+  const RetimeSidecar& retime_;
+  std::string retime_path_;
+  std::vector<int> frames_;
+  // V ×γ γ and V ×γ γ' over every vertex (3N × E): a shape is then one product with β.
+  Eigen::MatrixXd source_basis_, target_basis_;
+  Eigen::VectorXd mean_;
+  bool identity_changed_ = false;
+};
+
+}  // namespace mien

@@ -1,0 +1,182 @@
+#include "mien/boundary_blend.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "mien/error.hpp"
+#include "mien/warp.hpp"
+
+namespace mien {
+namespace {
+
+// 1 at 0, 0 at 1, with zero slope at both ends.
+float fade_out(float t) {
+  if (t <= 0) return 1;
+  if (t >= 1) return 0;
+  return 1 - t * t * (3 - 2 * t);
+}
+
+float matte_at(const ConstImageView& flow, int x, int y) {
+  if (x < flow.bounds.x || y < flow.bounds.y || x >= flow.bounds.x + flow.bounds.width ||
+      y >= flow.bounds.y + flow.bounds.height)
+    return 0;
+  const float matte = flow.pixel(x, y)[3];
+  return std::isfinite(matte) ? std::clamp(matte, 0.0f, 1.0f) : 0.0f;
+}
+
+Eigen::Vector2f face_displacement_at(const ConstImageView& flow, int x, int y) {
+  const float* pixel = flow.pixel(x, y);
+  return {pixel[0], pixel[1]};
+}
+
+// The face matte's bounding box (matte > 0) over the whole flow image.
+Rect face_box(const ConstImageView& flow, double& area) {
+  int x0 = flow.bounds.x + flow.bounds.width, y0 = flow.bounds.y + flow.bounds.height, x1 = -1, y1 = -1;
+  area = 0;
+  for (int y = flow.bounds.y; y < flow.bounds.y + flow.bounds.height; ++y)
+    for (int x = flow.bounds.x; x < flow.bounds.x + flow.bounds.width; ++x) {
+      const float matte = matte_at(flow, x, y);
+      if (matte <= 0) continue;
+      area += matte;
+      x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
+    }
+  if (x1 < 0) return {0, 0, 0, 0};
+  return {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+}
+
+}  // namespace
+
+float BlendPlan::head_matte(int x, int y) const {
+  if (x < work.x || y < work.y || x >= work.x + work.width || y >= work.y + work.height) return 0;
+  const float d = distance[static_cast<size_t>(y - work.y) * work.width + (x - work.x)];
+  if (d <= reach_px) return 1;
+  return fade_out(static_cast<float>((d - reach_px) / std::max(1e-9, feather_px)));
+}
+
+BlendPlan plan_boundary_blend(const BlendFrame& frame, const BoundaryBlendOptions& options) {
+  if (frame.face_flow.channels < 4) throw Error({}, "blend: the face flow needs 4 channels (R, G, B, A)");
+  if (options.warped_channels < 1 || options.warped_channels > 8 ||
+      options.warped_channels > frame.target.channels || options.warped_channels > frame.source.channels)
+    throw Error({}, "blend: warped_channels must be 1 to 8 and no more than the frames hold");
+  if (!(options.correction_reach >= 0) || !(options.feather > 0) || options.mls_grid_step < 1 ||
+      options.max_control_points < 1)
+    throw Error({}, "blend: reach must be >= 0, feather > 0, grid step and control points >= 1");
+
+  BlendPlan plan;
+  double area = 0;
+  const Rect face = face_box(frame.face_flow, area);
+  if (is_empty(face)) return plan;  // no face in this frame: the output is I_t
+  plan.face_size = std::sqrt(area);
+  plan.reach_px = options.correction_reach * plan.face_size;
+  plan.feather_px = options.feather * plan.face_size;
+  const int margin = static_cast<int>(std::ceil(plan.reach_px + plan.feather_px)) + 2;
+  plan.work = intersect(intersect(Rect{face.x - margin, face.y - margin, face.width + 2 * margin,
+                                       face.height + 2 * margin},
+                                  frame.target.bounds),
+                        frame.source.bounds);
+  if (is_empty(plan.work)) return plan;
+  const Rect& work = plan.work;
+
+  // Distance to the face (matte >= 0.5), exact Euclidean.
+  cv::Mat outside(work.height, work.width, CV_8UC1);
+  for (int y = 0; y < work.height; ++y)
+    for (int x = 0; x < work.width; ++x)
+      outside.at<unsigned char>(y, x) = matte_at(frame.face_flow, work.x + x, work.y + y) >= 0.5f ? 0 : 255;
+  cv::Mat distance;
+  cv::distanceTransform(outside, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  plan.distance.assign(distance.begin<float>(), distance.end<float>());
+
+  plan.background.bounds = work;
+  if (frame.same_frame)
+    plan.background.displacement.assign(static_cast<size_t>(work.width) * work.height, Eigen::Vector2f::Zero());
+  else
+    plan.background = background_flow(frame.target, frame.source, work, options.dis_preset);
+
+  // Control points: the face outline, evenly thinned.
+  cv::Mat inside;
+  cv::bitwise_not(outside, inside);
+  std::vector<std::vector<cv::Point>> contours;
+  cv::findContours(inside, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
+  std::vector<cv::Point> outline;
+  for (const auto& contour : contours) outline.insert(outline.end(), contour.begin(), contour.end());
+  const size_t stride = std::max<size_t>(1, (outline.size() + options.max_control_points - 1) /
+                                                static_cast<size_t>(options.max_control_points));
+  std::vector<cv::Point> chosen;
+  for (size_t i = 0; i < outline.size(); i += stride) chosen.push_back(outline[i]);
+  plan.control_points.resize(2, static_cast<Eigen::Index>(chosen.size()));
+  plan.control_correction.resize(2, static_cast<Eigen::Index>(chosen.size()));
+  for (size_t i = 0; i < chosen.size(); ++i) {
+    const int x = work.x + chosen[i].x, y = work.y + chosen[i].y;
+    const Eigen::Vector2f face_flow = face_displacement_at(frame.face_flow, x, y);
+    const Eigen::Vector2f correction = face_flow - plan.background.at(x, y);
+    plan.control_points.col(static_cast<Eigen::Index>(i)) = Eigen::Vector2d(x + 0.5, y + 0.5);
+    plan.control_correction.col(static_cast<Eigen::Index>(i)) =
+        correction.allFinite() ? Eigen::Vector2d(correction.cast<double>()) : Eigen::Vector2d::Zero();
+  }
+
+  plan.correction.assign(static_cast<size_t>(work.width) * work.height, Eigen::Vector2f::Zero());
+  if (chosen.empty() || plan.control_correction.isZero(0)) return plan;
+  const MlsField field(plan.control_points, plan.control_points + plan.control_correction,
+                       options.mls_variant, work, options.mls_grid_step);
+  for (int y = 0; y < work.height; ++y)
+    for (int x = 0; x < work.width; ++x) {
+      const size_t index = static_cast<size_t>(y) * work.width + x;
+      const float fade = plan.reach_px > 0 ? fade_out(static_cast<float>(plan.distance[index] / plan.reach_px))
+                                           : (plan.distance[index] <= 0 ? 1.0f : 0.0f);
+      if (fade <= 0) continue;
+      plan.correction[index] =
+          fade * field.displacement(work.x + x + 0.5, work.y + y + 0.5).cast<float>();
+    }
+  return plan;
+}
+
+void copy_pixels(const ConstImageView& from, const ImageView& out, const Rect& roi) {
+  if (is_empty(roi)) return;
+  if (!contains(from.bounds, roi) || !contains(out.bounds, roi) || from.channels != out.channels)
+    throw Error({}, "copy: the region lies outside an image, or the channels differ");
+  for (int y = roi.y; y < roi.y + roi.height; ++y)
+    std::memcpy(out.pixel(roi.x, y), from.pixel(roi.x, y),
+                sizeof(float) * static_cast<size_t>(roi.width) * from.channels);
+}
+
+void render_boundary_blend(const BlendFrame& frame, const BlendPlan& plan,
+                           const BoundaryBlendOptions& options, const ImageView& out,
+                           const Rect& roi) {
+  if (out.channels != frame.target.channels)
+    throw Error({}, "blend: the output has " + std::to_string(out.channels) + " channels, frame t " +
+                        std::to_string(frame.target.channels));
+  copy_pixels(frame.target, out, roi);  // I_t everywhere the head matte leaves alone
+  const Rect active = intersect(roi, plan.work);
+  if (is_empty(active)) return;
+  const Rect& work = plan.work;
+  const int channels = options.warped_channels;
+  float warped[8];
+  for (int y = active.y; y < active.y + active.height; ++y)
+    for (int x = active.x; x < active.x + active.width; ++x) {
+      const float head = plan.head_matte(x, y);
+      if (head <= 0) continue;
+      const size_t index = static_cast<size_t>(y - work.y) * work.width + (x - work.x);
+      const float face = matte_at(frame.face_flow, x, y);
+      const Eigen::Vector2f around = plan.background.displacement[index] + plan.correction[index];
+      Eigen::Vector2f map = around;
+      if (face > 0) map = face * face_displacement_at(frame.face_flow, x, y) + (1 - face) * around;
+      if (!map.allFinite()) map.setZero();
+      sample_bicubic(frame.source, x + 0.5 + map.x(), y + 0.5 + map.y(), channels, warped);
+      float* pixel = out.pixel(x, y);
+      if (head >= 1) {
+        std::copy(warped, warped + channels, pixel);
+      } else {
+        for (int c = 0; c < channels; ++c) pixel[c] = head * warped[c] + (1 - head) * pixel[c];
+      }
+    }
+}
+
+void boundary_blend(const BlendFrame& frame, const BoundaryBlendOptions& options,
+                    const ImageView& out, const Rect& roi) {
+  render_boundary_blend(frame, plan_boundary_blend(frame, options), options, out, roi);
+}
+
+}  // namespace mien

@@ -1,0 +1,77 @@
+#include "mien/edit_frames.hpp"
+
+#include <algorithm>
+#include <numeric>
+
+#include "mien/checksum.hpp"
+#include "mien/error.hpp"
+
+namespace mien {
+namespace {
+
+Eigen::Matrix3Xd as_shape(const Eigen::VectorXd& rows) {
+  return Eigen::Map<const Eigen::Matrix3Xd>(rows.data(), 3, rows.size() / 3);
+}
+
+}  // namespace
+
+EditFrames::EditFrames(const FaceModel& model, const FitSidecar& fit, const RetimeSidecar& retime,
+                       const std::string& retime_path)
+    : model_(model), fit_(fit), retime_(retime), retime_path_(retime_path) {
+  check_fit_matches_model(fit, model, fit.landmarks_file);
+  if (retime.model_checksum != fit.model_checksum || retime.expression_modes != fit.expression_modes ||
+      retime.identity_modes != fit.identity_modes)
+    throw Error({retime_path, {}, "model"},
+                "made with another model than the fit (" + hex32(retime.model_checksum) + " vs " +
+                    hex32(fit.model_checksum) + ")");
+  for (const RetimeFrame& frame : retime.frames) {
+    for (const int needed : {frame.frame, frame.source_frame})
+      if (needed < fit.first_frame || needed > fit.last_frame)
+        throw Error({retime_path, frame.frame, "frames"},
+                    "frame " + std::to_string(needed) + " lies outside the fit's frames " +
+                        std::to_string(fit.first_frame) + "-" + std::to_string(fit.last_frame));
+    frames_.push_back(frame.frame);
+  }
+  if (retime.target_gamma.size() != fit.gamma.size())
+    throw Error({retime_path, {}, "target_gamma"}, "has the wrong length for the fit");
+  identity_changed_ = retime.target_gamma != fit.gamma;
+
+  std::vector<int> all(static_cast<size_t>(model.vertex_count()));
+  std::iota(all.begin(), all.end(), 0);
+  mean_ = model.mean_rows(all);
+  source_basis_ = model.expression_basis(fit.gamma, all);
+  target_basis_ = identity_changed_ ? model.expression_basis(retime.target_gamma, all) : source_basis_;
+}
+
+bool EditFrames::has_frame(int t) const { return std::binary_search(frames_.begin(), frames_.end(), t); }
+
+const RetimeFrame& EditFrames::retime_frame(int t) const {
+  const auto found = std::lower_bound(frames_.begin(), frames_.end(), t);
+  if (found == frames_.end() || *found != t)
+    throw Error({retime_path_, t, {}}, "the retime sidecar has no such output frame");
+  return retime_.frames[static_cast<size_t>(found - frames_.begin())];
+}
+
+const FitFrame& EditFrames::fit_frame(int frame) const {
+  return fit_.frames[static_cast<size_t>(frame - fit_.first_frame)];
+}
+
+int EditFrames::source_frame(int t) const { return retime_frame(t).source_frame; }
+
+bool EditFrames::leaves_alone(int t) const {
+  const RetimeFrame& frame = retime_frame(t);
+  return frame.source_frame == t && !identity_changed_ && frame.target_beta == fit_frame(t).beta;
+}
+
+FlowFaces EditFrames::faces(int t) const {
+  const RetimeFrame& frame = retime_frame(t);
+  const FitFrame& source = fit_frame(frame.source_frame);
+  FlowFaces faces;
+  faces.source_shape = as_shape(mean_ + source_basis_ * source.beta);
+  faces.source_pose = source.pose;
+  faces.target_shape = as_shape(mean_ + target_basis_ * frame.target_beta);
+  faces.target_pose = fit_frame(t).pose;
+  return faces;
+}
+
+}  // namespace mien

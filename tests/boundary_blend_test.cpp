@@ -1,0 +1,262 @@
+// Boundary Blend: what it must leave alone (outside the head matte, extra channels, the
+// premultiplication), tiling, the seam it leaves, and the edit plan's short circuit.
+#include "mien/boundary_blend.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+
+#include "face_render.hpp"
+#include "mien/edit_frames.hpp"
+#include "mien/expression_flow.hpp"
+#include "mien/model_file.hpp"
+#include "test_support.hpp"
+
+namespace mien {
+namespace {
+
+class BoundaryBlendTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    model_ = new FaceModel(read_face_model(test::model_path("default").string()));
+    topology_ = new FlowTopology(*model_);
+  }
+  static void TearDownTestSuite() {
+    delete topology_;
+    delete model_;
+  }
+  static Eigen::VectorXd smile(double strength, double jaw = 0) {
+    return model_->mix_expressions({{"mouthSmile_L", strength}, {"mouthSmile_R", strength}, {"jawOpen", jaw}});
+  }
+  static Eigen::Matrix3Xd shape(double strength, double jaw = 0) {
+    return model_->shape(smile(strength, jaw), model_->mean_identity());
+  }
+  // The flow image of frame t moving `faces`.
+  static Image flow_of(const FlowFaces& faces, const test::FaceScene& scene) {
+    Image flow;
+    flow.data_window = flow.display_window = {0, 0, scene.width, scene.height};
+    flow.channels = {"R", "G", "B", "A"};
+    flow.pixels.assign(flow.value_count(), 0.0f);
+    render_expression_flow(*topology_, build_flow_mesh(*topology_, faces), view_of(flow), flow.data_window);
+    return flow;
+  }
+  static FaceModel* model_;
+  static FlowTopology* topology_;
+};
+FaceModel* BoundaryBlendTest::model_ = nullptr;
+FlowTopology* BoundaryBlendTest::topology_ = nullptr;
+
+// Luma gradient energy, Σ |∇L|² by central differences, over the pixels of `band`.
+double gradient_energy(const Image& image, const std::vector<bool>& band) {
+  const int w = image.data_window.width, h = image.data_window.height;
+  const auto luma = [&](int x, int y) {
+    return 0.2126 * image.at(x, y, 0) + 0.7152 * image.at(x, y, 1) + 0.0722 * image.at(x, y, 2);
+  };
+  double energy = 0;
+  for (int y = 1; y < h - 1; ++y)
+    for (int x = 1; x < w - 1; ++x)
+      if (band[static_cast<size_t>(y) * w + x]) {
+        const double gx = 0.5 * (luma(x + 1, y) - luma(x - 1, y)), gy = 0.5 * (luma(x, y + 1) - luma(x, y - 1));
+        energy += gx * gx + gy * gy;
+      }
+  return energy;
+}
+
+// The seam bands of docs/blend.md: pixels within 2 px of where the face matte or the head
+// matte is strictly between 0 and 1 (where the edit meets the original and where the face
+// flow meets the corrected background).
+std::vector<bool> seam_band(const BlendPlan& plan, const Image& flow) {
+  const int w = flow.data_window.width, h = flow.data_window.height;
+  std::vector<bool> edge(static_cast<size_t>(w) * h, false), band(edge.size(), false);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const float head = plan.head_matte(x, y), face = flow.at(x, y, 3);
+      edge[static_cast<size_t>(y) * w + x] = (head > 0.02f && head < 0.98f) || (face > 0.02f && face < 0.98f);
+    }
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      for (int dy = -2; dy <= 2; ++dy)
+        for (int dx = -2; dx <= 2; ++dx) {
+          const int sx = x + dx, sy = y + dy;
+          if (sx >= 0 && sy >= 0 && sx < w && sy < h && edge[static_cast<size_t>(sy) * w + sx])
+            band[static_cast<size_t>(y) * w + x] = true;
+        }
+  return band;
+}
+
+TEST_F(BoundaryBlendTest, OutsideTheHeadMatteTheOutputIsFrameTBitForBit) {
+  test::FaceScene scene;
+  scene.width = 640;  // room around the head
+  scene.height = 512;
+  const FlowFaces faces{shape(0.1), test::centred_pose(scene, 4), shape(0.9, 0.2), test::centred_pose(scene)};
+  Image target = test::render_textured_face(*model_, *topology_, shape(0.1), test::centred_pose(scene), scene);
+  target.at(3, 3, 0) = NAN;  // a non-finite value far from the face must pass through as it is
+  target.at(5, 3, 1) = INFINITY;
+  const Image source = test::render_textured_face(*model_, *topology_, faces.source_shape, faces.source_pose, scene);
+  const Image flow = flow_of(faces, scene);
+  BlendFrame frame{view_of(target), view_of(source), false, view_of(flow)};
+  const BlendPlan plan = plan_boundary_blend(frame);
+  Image out = target;
+  std::fill(out.pixels.begin(), out.pixels.end(), 0.0f);
+  render_boundary_blend(frame, plan, {}, view_of(out), out.data_window);
+  int untouched = 0, edited = 0;
+  for (int y = 0; y < scene.height; ++y)
+    for (int x = 0; x < scene.width; ++x) {
+      const bool same = std::memcmp(&out.at(x, y, 0), &target.at(x, y, 0), 4 * sizeof(float)) == 0;
+      if (plan.head_matte(x, y) <= 0) {
+        ASSERT_TRUE(same) << x << "," << y;
+        ++untouched;
+      } else {
+        edited += !same;
+      }
+    }
+  EXPECT_GT(untouched, 20000);
+  EXPECT_GT(edited, 10000);
+}
+
+TEST_F(BoundaryBlendTest, ExtraChannelsArePassedThroughAndPremultipliedAlphaStaysSo) {
+  const test::FaceScene scene;
+  const FlowFaces faces{shape(0.1), test::centred_pose(scene), shape(1.0, 0.3), test::centred_pose(scene)};
+  // RGBA premultiplied by an alpha that varies, plus Z.
+  const Image rgba = test::render_textured_face(*model_, *topology_, faces.source_shape, faces.source_pose, scene);
+  Image target;
+  target.data_window = target.display_window = rgba.data_window;
+  target.channels = {"R", "G", "B", "A", "Z"};
+  target.pixels.resize(target.value_count());
+  for (int y = 0; y < scene.height; ++y)
+    for (int x = 0; x < scene.width; ++x) {
+      const float alpha = 0.3f + 0.7f * static_cast<float>(x) / scene.width;
+      for (int c = 0; c < 3; ++c) target.at(x, y, c) = alpha * rgba.at(x, y, c);
+      target.at(x, y, 3) = alpha;
+      target.at(x, y, 4) = 100.0f + x + 1000.0f * y;
+    }
+  const Image flow = flow_of(faces, scene);
+  BlendFrame frame{view_of(target), view_of(target), true, view_of(flow)};
+  Image out = target;
+  boundary_blend(frame, {}, view_of(out), out.data_window);
+  int moved = 0;
+  for (int y = 0; y < scene.height; ++y)
+    for (int x = 0; x < scene.width; ++x) {
+      ASSERT_EQ(out.at(x, y, 4), target.at(x, y, 4)) << "Z at " << x << "," << y;
+      const float alpha = out.at(x, y, 3);
+      for (int c = 0; c < 3; ++c) ASSERT_LE(out.at(x, y, c), alpha + 1e-6f) << "not premultiplied at " << x << "," << y;
+      moved += out.at(x, y, 0) != target.at(x, y, 0);
+    }
+  EXPECT_GT(moved, 5000);
+}
+
+TEST_F(BoundaryBlendTest, TilesGiveThePixelsOfTheWholeFrame) {
+  const test::FaceScene scene;
+  const FlowFaces faces{shape(0.2), test::centred_pose(scene, 6), shape(0.8, 0.2), test::centred_pose(scene)};
+  test::FaceScene shifted = scene;
+  shifted.background_shift = 3;
+  const Image target = test::render_textured_face(*model_, *topology_, shape(0.2), test::centred_pose(scene), scene);
+  const Image source = test::render_textured_face(*model_, *topology_, faces.source_shape, faces.source_pose, shifted);
+  const Image flow = flow_of(faces, scene);
+  const BlendFrame frame{view_of(target), view_of(source), false, view_of(flow)};
+  Image whole = target, tiled = target;
+  boundary_blend(frame, {}, view_of(whole), whole.data_window);
+  for (int ty = 0; ty < scene.height; ty += 100)
+    for (int tx = 0; tx < scene.width; tx += 70)
+      boundary_blend(frame, {}, view_of(tiled), intersect({tx, ty, 70, 100}, tiled.data_window));
+  EXPECT_EQ(std::memcmp(whole.pixels.data(), tiled.pixels.data(), whole.pixels.size() * sizeof(float)), 0);
+}
+
+TEST_F(BoundaryBlendTest, TheSeamIsNoStrongerThanTheOriginalFramesEdges) {
+  // Exaggerate a smile in place (j = t): frame t is the rendering at smile 0.3, the edit wants
+  // 0.9. The gradient energy along the seams must stay within 1.1 x the original's there.
+  const test::FaceScene scene;
+  for (const double yaw : {0.0, 10.0}) {
+    const Pose pose = test::centred_pose(scene, yaw);
+    const FlowFaces faces{shape(0.3), pose, shape(0.9, 0.2), pose};
+    const Image target = test::render_textured_face(*model_, *topology_, faces.source_shape, pose, scene);
+    const Image flow = flow_of(faces, scene);
+    const BlendFrame frame{view_of(target), view_of(target), true, view_of(flow)};
+    const BlendPlan plan = plan_boundary_blend(frame);
+    Image out = target;
+    render_boundary_blend(frame, plan, {}, view_of(out), out.data_window);
+    const std::vector<bool> band = seam_band(plan, flow);
+    const double ratio = gradient_energy(out, band) / gradient_energy(target, band);
+    std::printf("yaw %.0f: seam gradient energy %.3f x the original's\n", yaw, ratio);
+    EXPECT_LE(ratio, 1.1);
+    EXPECT_GT(ratio, 0.5);  // and not blurred away
+  }
+}
+
+TEST_F(BoundaryBlendTest, AFrameWithoutAFaceIsFrameT) {
+  const test::FaceScene scene;
+  Image target = test::render_textured_face(*model_, *topology_, shape(0), test::centred_pose(scene), scene);
+  Image flow;
+  flow.data_window = flow.display_window = target.data_window;
+  flow.channels = {"R", "G", "B", "A"};
+  flow.pixels.assign(flow.value_count(), 0.0f);
+  Image out = target;
+  std::fill(out.pixels.begin(), out.pixels.end(), 0.5f);
+  boundary_blend({view_of(target), view_of(target), true, view_of(flow)}, {}, view_of(out), out.data_window);
+  EXPECT_EQ(out.pixels, target.pixels);
+}
+
+// A two-frame fit and retime of a made-up shot, for the edit plan.
+struct TwoFrameEdit {
+  FitSidecar fit;
+  RetimeSidecar retime;
+};
+TwoFrameEdit two_frame_edit(const FaceModel& model) {
+  TwoFrameEdit edit;
+  edit.fit.model_checksum = model.checksum();
+  edit.fit.expression_modes = model.expression_modes();
+  edit.fit.identity_modes = model.identity_modes();
+  edit.fit.first_frame = 10;
+  edit.fit.last_frame = 11;
+  edit.fit.image_width = edit.fit.image_height = 384;
+  edit.fit.gamma = model.mean_identity();
+  for (int f = 10; f <= 11; ++f) {
+    FitFrame frame;
+    frame.frame = f;
+    frame.beta = model.mix_expressions({{"mouthSmile_L", 0.1 * f}});
+    frame.pose.scale = 13;
+    edit.fit.frames.push_back(frame);
+  }
+  edit.retime.model_checksum = model.checksum();
+  edit.retime.expression_modes = model.expression_modes();
+  edit.retime.identity_modes = model.identity_modes();
+  edit.retime.target_gamma = edit.fit.gamma;
+  edit.retime.source_first = 10;
+  edit.retime.source_last = 11;
+  for (const FitFrame& frame : edit.fit.frames) edit.retime.frames.push_back({frame.frame, frame.frame, frame.beta});
+  return edit;
+}
+
+TEST_F(BoundaryBlendTest, AnIdentityEditLeavesEveryFrameAloneWithoutComputingAFlow) {
+  TwoFrameEdit edit = two_frame_edit(*model_);
+  {
+    const EditFrames frames(*model_, edit.fit, edit.retime, "r.json");
+    EXPECT_TRUE(frames.leaves_alone(10));
+    EXPECT_TRUE(frames.leaves_alone(11));
+  }
+  edit.retime.frames[1].source_frame = 10;  // retimed: no longer left alone
+  edit.retime.frames[0].target_beta(3) += 1e-9;  // the tiniest edit counts
+  const EditFrames frames(*model_, edit.fit, edit.retime, "r.json");
+  EXPECT_FALSE(frames.leaves_alone(10));
+  EXPECT_FALSE(frames.leaves_alone(11));
+  EXPECT_EQ(frames.source_frame(11), 10);
+}
+
+TEST_F(BoundaryBlendTest, AnEditFromAnotherModelOrOutsideTheFitIsRefused) {
+  TwoFrameEdit edit = two_frame_edit(*model_);
+  edit.retime.frames[1].source_frame = 12;
+  try {
+    EditFrames frames(*model_, edit.fit, edit.retime, "r.json");
+    ADD_FAILURE() << "accepted a source frame outside the fit";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.context().file, "r.json");
+    EXPECT_EQ(error.context().frame, 11);
+  }
+  edit = two_frame_edit(*model_);
+  edit.retime.model_checksum ^= 1;
+  EXPECT_THROW(EditFrames(*model_, edit.fit, edit.retime, "r.json"), Error);
+}
+
+}  // namespace
+}  // namespace mien

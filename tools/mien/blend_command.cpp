@@ -1,0 +1,144 @@
+// `mien blend SOURCE.####.exr --retime R --flow flow.####.exr -o edited.####.exr`: the
+// edited frames (§4): the source frame map(t) warped through the face flow, the background
+// flow and the MLS boundary correction, composited into frame t.
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <mutex>
+
+#include "arguments.hpp"
+#include "command.hpp"
+#include "frame_pool.hpp"
+#include "mien/boundary_blend.hpp"
+#include "mien/checksum.hpp"
+#include "mien/error.hpp"
+#include "mien/flow_image.hpp"
+#include "mien/frame_sequence.hpp"
+#include "mien/image_view.hpp"
+#include "mien/retime_sidecar.hpp"
+
+namespace mien::cli {
+namespace {
+
+const char* kUsage =
+    "usage: mien blend SOURCE.####.exr --retime RETIME.json --flow FLOW.####.exr [RANGE]\n"
+    "                  -o EDITED.####.exr [--dis medium] [--mls rigid] [--reach 0.35]\n"
+    "                  [--feather 0.15] [--grid 8] [--threads N]\n"
+    "  SOURCE     the shot's frames; RANGE the output frames (default: every frame of the retime)\n"
+    "  --flow     `mien flow`'s images for the same retime sidecar\n"
+    "  --dis      DIS optical-flow preset for the background: ultrafast, fast, medium\n"
+    "  --mls      Moving Least Squares variant of the boundary correction: rigid, similarity, affine\n"
+    "  --reach    the correction fades out this far from the face, x the face's size\n"
+    "  --feather  then the edit fades into the original frame over this, x the face's size\n"
+    "  --grid     MLS is exact every N pixels and bilinear between\n"
+    "  --threads  frames rendered at once (default: one per core); the output is the same\n"
+    "Outside the feathered head matte the output is the source frame bit for bit; channels,\n"
+    "windows, pixel type and premultiplication are kept; extra channels (e.g. Z) are frame t's.\n";
+
+// R, G, B and A lead the channels (OpenImageIO orders EXR channels so): how many to warp.
+int colour_channels(const ImageHeader& header, const std::string& path, int frame) {
+  const std::vector<std::string>& c = header.channels;
+  if (c.size() >= 4 && c[0] == "R" && c[1] == "G" && c[2] == "B" && c[3] == "A") return 4;
+  if (c.size() >= 3 && c[0] == "R" && c[1] == "G" && c[2] == "B") return 3;
+  throw Error({path, frame, "channels"}, "needs R, G, B (and A) as its first channels");
+}
+
+int run_blend(const std::vector<std::string>& args) {
+  if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
+    std::cout << kUsage;
+    return 0;
+  }
+  const Arguments a(args, {"retime", "flow", "out", "dis", "mls", "reach", "feather", "grid", "threads"});
+  if (a.positional().empty() || a.positional().size() > 2)
+    throw Error({{}, {}, "blend"}, std::string("\n") + kUsage);
+  const std::string retime_path = a.require("retime");
+  const FrameSequence source(a.positional()[0]);
+  const FrameSequence flow(a.require("flow"));
+  const FrameSequence out(a.require("out"));
+  BoundaryBlendOptions options;
+  options.dis_preset = parse_dis_preset(a.get("dis", dis_preset_name(options.dis_preset)));
+  options.mls_variant = parse_mls_variant(a.get("mls", mls_variant_name(options.mls_variant)));
+  options.correction_reach = a.get_double("reach", options.correction_reach);
+  options.feather = a.get_double("feather", options.feather);
+  options.mls_grid_step = a.get_int("grid", options.mls_grid_step);
+  if (!(options.correction_reach >= 0 && options.correction_reach <= 10))
+    throw Error({{}, {}, "--reach"}, "must lie in [0, 10]");
+  if (!(options.feather > 0 && options.feather <= 10)) throw Error({{}, {}, "--feather"}, "must lie in (0, 10]");
+  if (options.mls_grid_step < 1 || options.mls_grid_step > 256)
+    throw Error({{}, {}, "--grid"}, "must lie in [1, 256]");
+  const int threads = thread_count(a.get_int("threads", 0));
+
+  const RetimeSidecar retime = read_retime_sidecar(retime_path);
+  const uint32_t retime_checksum = crc32_of_file(retime_path);
+  std::map<int, int> source_of;  // t -> j
+  for (const RetimeFrame& frame : retime.frames) source_of[frame.frame] = frame.source_frame;
+  std::vector<int> frames;
+  if (a.positional().size() == 2) {
+    frames = parse_frame_range(a.positional()[1]);
+  } else {
+    for (const auto& [t, j] : source_of) frames.push_back(t);
+  }
+  if (out.pattern() == source.pattern() || out.pattern() == flow.pattern())
+    throw Error({out.pattern(), {}, "-o"}, "the output would overwrite an input sequence");
+
+  // Everything is checked before the first frame is written: every frame t, its source frame
+  // j and its flow exist, agree in size, and the flow was made from this retime sidecar.
+  for (const int t : frames) {
+    const auto found = source_of.find(t);
+    if (found == source_of.end()) throw Error({retime_path, t, {}}, "no such output frame in the retime sidecar");
+    const ImageHeader target = read_image_header(source.path(t));
+    colour_channels(target, source.path(t), t);
+    const ImageHeader from = read_image_header(source.path(found->second));
+    if (!(from.display_window == target.display_window) || !(from.data_window == target.data_window))
+      throw Error({source.path(found->second), found->second, {}},
+                  "its size or windows differ from frame " + std::to_string(t) + "'s, which it is copied into");
+    const ImageHeader face_flow = read_image_header(flow.path(t));
+    if (!(face_flow.display_window == target.display_window))
+      throw Error({flow.path(t), t, {}}, "its display window differs from the source frame's");
+    if (face_flow.channels.size() < 4) throw Error({flow.path(t), t, "channels"}, "a flow image has R, G, B, A");
+    const FlowProvenance provenance = read_flow_provenance(face_flow.attributes, flow.path(t));
+    if (provenance.retime_checksum != retime_checksum)
+      throw Error({flow.path(t), t, "mien:retime_checksum"},
+                  "made from another retime sidecar (" + hex32(provenance.retime_checksum) + ") than " +
+                      retime_path + " (" + hex32(retime_checksum) + "): run `mien flow` again");
+    if (provenance.frame != t || provenance.source_frame != found->second)
+      throw Error({flow.path(t), t, "mien:frame"}, "is the flow of frame " + std::to_string(provenance.frame) +
+                                                      " (from " + std::to_string(provenance.source_frame) + ")");
+  }
+
+  std::mutex mutex;
+  int left_alone = 0;
+  for_each_frame(frames, threads, "blend", [&](int t) {
+    const int j = source_of.at(t);
+    const Image target = read_image(source.path(t));
+    const Image face_flow = read_image(flow.path(t));
+    if (read_flow_provenance(face_flow.attributes, flow.path(t)).leaves_alone) {
+      write_image(out.path(t), target);  // the edit leaves this frame alone: I_t as it is
+      const std::lock_guard<std::mutex> lock(mutex);
+      ++left_alone;
+      return;
+    }
+    const Image source_frame = j == t ? Image{} : read_image(source.path(j));
+    BlendFrame frame;
+    frame.target = view_of(target);
+    frame.source = j == t ? view_of(target) : view_of(source_frame);
+    frame.same_frame = j == t;
+    frame.face_flow = view_of(face_flow);
+    BoundaryBlendOptions frame_options = options;
+    frame_options.warped_channels = target.channels.size() >= 4 && target.channels[3] == "A" ? 4 : 3;
+    Image edited = target;
+    boundary_blend(frame, frame_options, view_of(edited), window_in_image_coordinates(edited));
+    write_image(out.path(t), edited);
+  });
+  std::printf("wrote %s: %zu frames (%d left alone by the edit)\n", out.pattern().c_str(), frames.size(),
+              left_alone);
+  return 0;
+}
+
+}  // namespace
+
+Command blend_command() {
+  return {"blend", "edited frames: face flow, background flow, MLS blend (§4)", run_blend};
+}
+
+}  // namespace mien::cli

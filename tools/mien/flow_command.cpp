@@ -1,0 +1,100 @@
+// `mien flow --fit F --retime R SOURCE.####.exr -o flow.####.exr`: the expression flow of
+// every retimed frame (Eq. 24), as EXR images a compositor's own warp can use too.
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <mutex>
+
+#include "arguments.hpp"
+#include "command.hpp"
+#include "frame_pool.hpp"
+#include "mien/checksum.hpp"
+#include "mien/edit_frames.hpp"
+#include "mien/error.hpp"
+#include "mien/expression_flow.hpp"
+#include "mien/flow_image.hpp"
+#include "mien/frame_sequence.hpp"
+#include "mien/image_view.hpp"
+#include "mien/model_file.hpp"
+#include "model_path.hpp"
+
+namespace mien::cli {
+namespace {
+
+const char* kUsage =
+    "usage: mien flow --fit FIT.json --retime RETIME.json SOURCE.####.exr [RANGE] -o FLOW.####.exr\n"
+    "                 [--model default|FILE] [--max-warp 1.5] [--threads N]\n"
+    "  SOURCE      the shot's frames (their size and windows are the flow's)\n"
+    "  RANGE       output frames to write, e.g. 1001-1100 (default: every frame of the retime)\n"
+    "  --max-warp  limit of the residual expression warp per vertex, cm on the face (§5.4);\n"
+    "              0 for none\n"
+    "  --threads   frames rendered at once (default: one per core); the output is the same\n"
+    "Each output frame: R, G = backward displacement in pixels (output pixel p samples the\n"
+    "source frame map(t) at p + (R, G)), B = 0, A = face matte; float EXR (docs/formats.md).\n";
+
+int run_flow(const std::vector<std::string>& args) {
+  if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
+    std::cout << kUsage;
+    return 0;
+  }
+  const Arguments a(args, {"fit", "retime", "out", "model", "max-warp", "threads"});
+  if (a.positional().empty() || a.positional().size() > 2)
+    throw Error({{}, {}, "flow"}, std::string("\n") + kUsage);
+  const std::string fit_path = a.require("fit"), retime_path = a.require("retime");
+  const FrameSequence source(a.positional()[0]);
+  const FrameSequence out(a.require("out"));
+  ExpressionFlowOptions options;
+  options.max_residual_cm = a.get_double("max-warp", options.max_residual_cm);
+  if (!(options.max_residual_cm >= 0))
+    throw Error({{}, {}, "--max-warp"}, "must be a number of cm >= 0");
+  const int threads = thread_count(a.get_int("threads", 0));
+
+  const FaceModel model = read_face_model(resolve_model_path(a.get("model", "default")));
+  const FitSidecar fit = read_fit_sidecar(fit_path);
+  const RetimeSidecar retime = read_retime_sidecar(retime_path);
+  check_retime_made_from(retime, retime_path, fit_path);
+  const EditFrames edit(model, fit, retime, retime_path);
+  const std::vector<int> frames =
+      a.positional().size() == 2 ? parse_frame_range(a.positional()[1]) : edit.frames();
+
+  // Everything is checked before the first frame is written.
+  if (out.pattern() == source.pattern())
+    throw Error({out.pattern(), {}, "-o"}, "the output would overwrite the source frames");
+  for (const int t : frames) {
+    if (!edit.has_frame(t)) throw Error({retime_path, t, {}}, "no such output frame in the retime sidecar");
+    check_frame_matches_fit(read_image_header(source.path(t)), fit, source.path(t), t);
+  }
+  const FlowTopology topology(model);
+  const uint32_t retime_checksum = crc32_of_file(retime_path);
+
+  std::mutex mutex;
+  double largest = 0;
+  int left_alone = 0;
+  for_each_frame(frames, threads, "flow", [&](int t) {
+    const ImageHeader header = read_image_header(source.path(t));
+    Image flow = make_flow_image(header);
+    const FlowMesh mesh = build_flow_mesh(topology, edit.faces(t), options);
+    render_expression_flow(topology, mesh, view_of(flow), window_in_image_coordinates(flow));
+    const bool alone = edit.leaves_alone(t);
+    flow.attributes = flow_provenance(retime_checksum, t, edit.source_frame(t), alone);
+    write_image(out.path(t), flow);
+    double frame_largest = 0;
+    for (size_t i = 0; i < flow.pixels.size(); i += 4)
+      if (flow.pixels[i + 3] > 0)
+        frame_largest = std::max(frame_largest, std::hypot(double{flow.pixels[i]}, double{flow.pixels[i + 1]}));
+    const std::lock_guard<std::mutex> lock(mutex);
+    largest = std::max(largest, frame_largest);
+    left_alone += alone;
+  });
+  std::printf("wrote %s: %zu frames (%d left alone by the edit), largest displacement %.1f px\n",
+              out.pattern().c_str(), frames.size(), left_alone, largest);
+  return 0;
+}
+
+}  // namespace
+
+Command flow_command() {
+  return {"flow", "expression flow images of a retimed edit (Eq. 24)", run_flow};
+}
+
+}  // namespace mien::cli
