@@ -33,10 +33,19 @@ target_link_libraries(fit_crossval PRIVATE mien_core mien_warnings)
 
 # The pixel stages per frame against an EXR read + write of the same frame (docs/blend.md).
 # It renders its scene with the tests' helpers, so it needs the tests' GoogleTest.
-if(TARGET GTest::gtest)
+if(MIEN_BUILD_TESTS)
+  find_package(GTest 1.12 REQUIRED CONFIG)
   add_executable(pixel_stages_bench pixel_stages_bench.cpp ${PROJECT_SOURCE_DIR}/tests/face_render.cpp
                                     ${PROJECT_SOURCE_DIR}/tests/test_support.cpp)
   target_include_directories(pixel_stages_bench PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_link_libraries(pixel_stages_bench PRIVATE mien_core mien_warnings benchmark::benchmark GTest::gtest)
   target_compile_definitions(pixel_stages_bench PRIVATE MIEN_DATA_DIR="${MIEN_DATA_DIR}")
 endif()
+
+# The closed loop of an edit: closed_loop MODEL SOURCE.fit.json RETIME.json REFIT.fit.json [NAME+NAME]
+add_executable(closed_loop closed_loop.cpp)
+target_link_libraries(closed_loop PRIVATE mien_core mien_warnings)
+
+# Flicker of an edit: temporal_stability SOURCE.####.exr EDITED.####.exr FLOW.####.exr FIRST-LAST
+add_executable(temporal_stability temporal_stability.cpp)
+target_link_libraries(temporal_stability PRIVATE mien_core mien_warnings)

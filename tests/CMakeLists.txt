@@ -45,3 +45,8 @@ add_test(NAME data_checksum_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/data_checksum_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(data_checksum_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}")
 
+
+# mien flow and mien blend on real footage: threads, the identity edit, refusals of bad input.
+add_test(NAME pixel_stages_cli_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pixel_stages_cli_test.sh $<TARGET_FILE:mien>)
+set_tests_properties(pixel_stages_cli_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}")

@@ -1,6 +1,7 @@
 #include "mien/background_flow.hpp"
 
 #include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 
 #include <algorithm>
@@ -10,6 +11,9 @@
 
 namespace mien {
 namespace {
+
+// The largest side DIS matches at (pixels); larger regions are reduced by a whole factor.
+constexpr int kMaxFlowSide = 640;
 
 // Linear light to the sRGB curve, 8 bits: DIS matches patches of 8-bit intensity, and the
 // encoded values spread shadows and highlights the way the eye (and the tracker) sees them.
@@ -68,10 +72,24 @@ FlowField background_flow(const ConstImageView& frame_t, const ConstImageView& f
   // DIS needs a few patches of room; a sliver of a region has no flow to find.
   if (region.width < 16 || region.height < 16) return field;
 
-  const cv::Mat from = luma_of(frame_t, region), to = luma_of(frame_j, region);
+  cv::Mat from = luma_of(frame_t, region), to = luma_of(frame_j, region);
+  // A large region is matched at a reduced size: the background flow only has to line up
+  // the surroundings of the face, which move smoothly, and DIS's cost grows with the pixels.
+  const int reduction = (std::max(region.width, region.height) + kMaxFlowSide - 1) / kMaxFlowSide;
+  if (reduction > 1) {
+    const cv::Size reduced((region.width + reduction - 1) / reduction, (region.height + reduction - 1) / reduction);
+    cv::resize(cv::Mat(from), from, reduced, 0, 0, cv::INTER_AREA);
+    cv::resize(cv::Mat(to), to, reduced, 0, 0, cv::INTER_AREA);
+  }
   cv::Mat flow;
   cv::Ptr<cv::DISOpticalFlow> dis = cv::DISOpticalFlow::create(opencv_preset(preset));
   dis->calc(from, to, flow);  // from(y, x) ~ to(y + flow.y, x + flow.x): a backward map
+  if (reduction > 1) {
+    const cv::Scalar to_full_pixels(static_cast<double>(region.width) / from.cols,
+                                    static_cast<double>(region.height) / from.rows);
+    cv::resize(cv::Mat(flow), flow, cv::Size(region.width, region.height), 0, 0, cv::INTER_LINEAR);
+    cv::multiply(flow, to_full_pixels, flow);
+  }
   for (int y = 0; y < region.height; ++y) {
     const cv::Vec2f* row = flow.ptr<cv::Vec2f>(y);
     for (int x = 0; x < region.width; ++x) {

@@ -119,8 +119,15 @@ BlendPlan plan_boundary_blend(const BlendFrame& frame, const BoundaryBlendOption
 
   plan.correction.assign(static_cast<size_t>(work.width) * work.height, Eigen::Vector2f::Zero());
   if (chosen.empty() || plan.control_correction.isZero(0)) return plan;
+  // Only corners within a grid cell or so of the correction's reach are ever read.
+  const double needed_within = plan.reach_px + 1.5 * options.mls_grid_step;
+  const auto needed = [&](double x, double y) {
+    const int px = std::clamp(static_cast<int>(x) - work.x, 0, work.width - 1);
+    const int py = std::clamp(static_cast<int>(y) - work.y, 0, work.height - 1);
+    return plan.distance[static_cast<size_t>(py) * work.width + px] < needed_within;
+  };
   const MlsField field(plan.control_points, plan.control_points + plan.control_correction,
-                       options.mls_variant, work, options.mls_grid_step);
+                       options.mls_variant, work, options.mls_grid_step, needed);
   for (int y = 0; y < work.height; ++y)
     for (int x = 0; x < work.width; ++x) {
       const size_t index = static_cast<size_t>(y) * work.width + x;

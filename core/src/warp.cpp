@@ -30,11 +30,14 @@ void sample_bicubic(const ConstImageView& image, double x, double y, int channel
   float low[8], high[8], sum[8] = {0, 0, 0, 0, 0, 0, 0, 0};
   std::fill(low, low + 8, INFINITY);
   std::fill(high, high + 8, -INFINITY);
+  // Inside the image (nearly always) the taps need no clamping.
+  const bool inside = ix - 1 >= b.x && iy - 1 >= b.y && ix + 2 < b.x + b.width && iy + 2 < b.y + b.height;
   for (int j = 0; j < 4; ++j) {
-    const int sy = std::clamp(iy - 1 + j, b.y, b.y + b.height - 1);
+    const int sy = inside ? iy - 1 + j : std::clamp(iy - 1 + j, b.y, b.y + b.height - 1);
+    const float* row = inside ? image.pixel(ix - 1, sy) : nullptr;
     for (int i = 0; i < 4; ++i) {
-      const int sx = std::clamp(ix - 1 + i, b.x, b.x + b.width - 1);
-      const float* pixel = image.pixel(sx, sy);
+      const float* pixel =
+          inside ? row + i * image.channels : image.pixel(std::clamp(ix - 1 + i, b.x, b.x + b.width - 1), sy);
       const float weight = wx[i] * wy[j];
       for (int c = 0; c < channels; ++c) {
         const float value = std::isfinite(pixel[c]) ? pixel[c] : 0.0f;

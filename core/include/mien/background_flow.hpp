@@ -32,7 +32,10 @@ struct FlowField {
 
 // The backward flow over `region`: pixel p of frame t looks like pixel p + flow(p) of I_j.
 // Both views must cover `region`. Colours are reduced to display-referred luma (sRGB curve
-// of Rec. 709 luma, 8 bits, as DIS expects); non-finite values count as black.
+// of Rec. 709 luma, 8 bits, as DIS expects); non-finite values count as black. A region
+// wider or taller than 640 px is matched reduced by a whole factor (area filter) and the
+// flow brought back bilinearly: the surroundings of a face move smoothly, and at 1080p this
+// quarters DIS's cost.
 FlowField background_flow(const ConstImageView& frame_t, const ConstImageView& frame_j,
                           const Rect& region, DisPreset preset);
 

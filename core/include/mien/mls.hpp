@@ -8,6 +8,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -32,8 +33,11 @@ Eigen::Vector2d mls_deform(const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& q,
 // O(controls) per point, which at 1080p would take seconds for every pixel.
 class MlsField {
  public:
+  // `needed(x, y)`, when given, says which grid corners are ever read; the others are left
+  // at 0 displacement without evaluating MLS (the blend reads the field only near the face).
   MlsField(const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& q, MlsVariant variant,
-           const Rect& region, int step);
+           const Rect& region, int step,
+           const std::function<bool(double x, double y)>& needed = nullptr);
   // At a point in image coordinates inside the region (clamped to it outside).
   Eigen::Vector2d displacement(double x, double y) const;
 

@@ -21,7 +21,9 @@ struct Raster {
   std::vector<Eigen::Vector3f> weights;  // barycentric weights of that triangle's corners
   std::vector<float> depth;              // interpolated depth (larger is nearer)
   // With RasterOptions::coverage: which of the pixel's 4 × 4 sub-sample points any triangle
-  // covers (bit 4·row + column), whatever its depth; empty otherwise.
+  // covers (bit 4·row + column), whatever its depth, tested along the silhouette only: a
+  // pixel whose 3 × 3 neighbourhood of centres is all covered (all uncovered) counts as
+  // wholly covered (uncovered). Empty without the option.
   std::vector<std::uint16_t> coverage;
 
   bool covered(int x, int y) const { return triangle[static_cast<size_t>(y) * width + x] >= 0; }
