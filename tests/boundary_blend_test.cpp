@@ -47,44 +47,6 @@ class BoundaryBlendTest : public ::testing::Test {
 FaceModel* BoundaryBlendTest::model_ = nullptr;
 FlowTopology* BoundaryBlendTest::topology_ = nullptr;
 
-// Luma gradient energy, Σ |∇L|² by central differences, over the pixels of `band`.
-double gradient_energy(const Image& image, const std::vector<bool>& band) {
-  const int w = image.data_window.width, h = image.data_window.height;
-  const auto luma = [&](int x, int y) {
-    return 0.2126 * image.at(x, y, 0) + 0.7152 * image.at(x, y, 1) + 0.0722 * image.at(x, y, 2);
-  };
-  double energy = 0;
-  for (int y = 1; y < h - 1; ++y)
-    for (int x = 1; x < w - 1; ++x)
-      if (band[static_cast<size_t>(y) * w + x]) {
-        const double gx = 0.5 * (luma(x + 1, y) - luma(x - 1, y)), gy = 0.5 * (luma(x, y + 1) - luma(x, y - 1));
-        energy += gx * gx + gy * gy;
-      }
-  return energy;
-}
-
-// The seam bands of docs/blend.md: pixels within 2 px of where the face matte or the head
-// matte is strictly between 0 and 1 (where the edit meets the original and where the face
-// flow meets the corrected background).
-std::vector<bool> seam_band(const BlendPlan& plan, const Image& flow) {
-  const int w = flow.data_window.width, h = flow.data_window.height;
-  std::vector<bool> edge(static_cast<size_t>(w) * h, false), band(edge.size(), false);
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x) {
-      const float head = plan.head_matte(x, y), face = flow.at(x, y, 3);
-      edge[static_cast<size_t>(y) * w + x] = (head > 0.02f && head < 0.98f) || (face > 0.02f && face < 0.98f);
-    }
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      for (int dy = -2; dy <= 2; ++dy)
-        for (int dx = -2; dx <= 2; ++dx) {
-          const int sx = x + dx, sy = y + dy;
-          if (sx >= 0 && sy >= 0 && sx < w && sy < h && edge[static_cast<size_t>(sy) * w + sx])
-            band[static_cast<size_t>(y) * w + x] = true;
-        }
-  return band;
-}
-
 TEST_F(BoundaryBlendTest, OutsideTheHeadMatteTheOutputIsFrameTBitForBit) {
   test::FaceScene scene;
   scene.width = 640;  // room around the head
@@ -104,7 +66,7 @@ TEST_F(BoundaryBlendTest, OutsideTheHeadMatteTheOutputIsFrameTBitForBit) {
   for (int y = 0; y < scene.height; ++y)
     for (int x = 0; x < scene.width; ++x) {
       const bool same = std::memcmp(&out.at(x, y, 0), &target.at(x, y, 0), 4 * sizeof(float)) == 0;
-      if (plan.head_matte(x, y) <= 0) {
+      if (plan.leaves_alone(x, y)) {
         ASSERT_TRUE(same) << x << "," << y;
         ++untouched;
       } else {
@@ -164,20 +126,25 @@ TEST_F(BoundaryBlendTest, TilesGiveThePixelsOfTheWholeFrame) {
 }
 
 TEST_F(BoundaryBlendTest, TheSeamIsNoStrongerThanTheOriginalFramesEdges) {
-  // Exaggerate a smile in place (j = t): frame t is the rendering at smile 0.3, the edit wants
-  // 0.9. The gradient energy along the seams must stay within 1.1 x the original's there.
+  // Frame t shows smile 0.3; the face is copied from a frame j with smile 0.9, turned by 4°
+  // and shifted 3 px with its background, so that the background flow and the correction
+  // both have work. The gradient energy along the seam must stay within 1.1 x the original's.
   const test::FaceScene scene;
+  test::FaceScene shifted = scene;
+  shifted.background_shift = 3;
   for (const double yaw : {0.0, 10.0}) {
     const Pose pose = test::centred_pose(scene, yaw);
-    const FlowFaces faces{shape(0.3), pose, shape(0.9, 0.2), pose};
-    const Image target = test::render_textured_face(*model_, *topology_, faces.source_shape, pose, scene);
+    Pose source_pose = test::centred_pose(scene, yaw + 4);
+    source_pose.translation.x() += 3;
+    const FlowFaces faces{shape(0.9, 0.2), source_pose, shape(0.6, 0.1), pose};
+    const Image target = test::render_textured_face(*model_, *topology_, shape(0.3), pose, scene);
+    const Image source = test::render_textured_face(*model_, *topology_, faces.source_shape, source_pose, shifted);
     const Image flow = flow_of(faces, scene);
-    const BlendFrame frame{view_of(target), view_of(target), true, view_of(flow)};
+    const BlendFrame frame{view_of(target), view_of(source), false, view_of(flow)};
     const BlendPlan plan = plan_boundary_blend(frame);
     Image out = target;
     render_boundary_blend(frame, plan, {}, view_of(out), out.data_window);
-    const std::vector<bool> band = seam_band(plan, flow);
-    const double ratio = gradient_energy(out, band) / gradient_energy(target, band);
+    const double ratio = seam_gradient_ratio(frame, plan, view_of(out));
     std::printf("yaw %.0f: seam gradient energy %.3f x the original's\n", yaw, ratio);
     EXPECT_LE(ratio, 1.1);
     EXPECT_GT(ratio, 0.5);  // and not blurred away

@@ -40,6 +40,10 @@ for threads in 1 2; do
   run blend "$shot" --retime "$scratch/t.retime.json" --flow "$scratch/flow$threads/f.####.exr" \
     -o "$scratch/out$threads/e.####.exr" --threads $threads || fail "blend --threads $threads: $(cat "$scratch/log")"
 done
+# The seam measure of docs/blend.md on real footage: at most 1.1 x the source's.
+seam=$(sed -n 's/^seam: gradient energy along the blend.s seams at most \([0-9.]*\) x.*/\1/p' "$scratch/log")
+[[ -n "$seam" ]] || fail "blend printed no seam measure: $(cat "$scratch/log")"
+awk -v s="$seam" 'BEGIN { exit !(s <= 1.1) }' || fail "seam gradient energy $seam x the source's (limit 1.1)"
 changed=0
 for f in $(seq -f %04g 1 12); do
   same_pixels "$scratch/flow1/f.$f.exr" "$scratch/flow2/f.$f.exr" || fail "flow frame $f differs between 1 and 2 threads"

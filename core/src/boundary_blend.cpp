@@ -49,11 +49,16 @@ Rect face_box(const ConstImageView& flow, double& area) {
 
 }  // namespace
 
-float BlendPlan::head_matte(int x, int y) const {
+float BlendPlan::face_weight(int x, int y) const {
   if (x < work.x || y < work.y || x >= work.x + work.width || y >= work.y + work.height) return 0;
-  const float d = distance[static_cast<size_t>(y - work.y) * work.width + (x - work.x)];
-  if (d <= reach_px) return 1;
-  return fade_out(static_cast<float>((d - reach_px) / std::max(1e-9, feather_px)));
+  const float d = inside_distance[static_cast<size_t>(y - work.y) * work.width + (x - work.x)];
+  return 1 - fade_out(static_cast<float>(d / std::max(1e-9, feather_px)));
+}
+
+bool BlendPlan::leaves_alone(int x, int y) const {
+  if (x < work.x || y < work.y || x >= work.x + work.width || y >= work.y + work.height) return true;
+  const size_t index = static_cast<size_t>(y - work.y) * work.width + (x - work.x);
+  return inside_distance[index] <= 0 && correction[index].isZero(0);
 }
 
 BlendPlan plan_boundary_blend(const BlendFrame& frame, const BoundaryBlendOptions& options) {
@@ -71,8 +76,8 @@ BlendPlan plan_boundary_blend(const BlendFrame& frame, const BoundaryBlendOption
   if (is_empty(face)) return plan;  // no face in this frame: the output is I_t
   plan.face_size = std::sqrt(area);
   plan.reach_px = options.correction_reach * plan.face_size;
-  plan.feather_px = options.feather * plan.face_size;
-  const int margin = static_cast<int>(std::ceil(plan.reach_px + plan.feather_px)) + 2;
+  plan.feather_px = std::max(1.5, options.feather * plan.face_size);  // at least a pixel's blend
+  const int margin = static_cast<int>(std::ceil(plan.reach_px)) + 2;
   plan.work = intersect(intersect(Rect{face.x - margin, face.y - margin, face.width + 2 * margin,
                                        face.height + 2 * margin},
                                   frame.target.bounds),
@@ -87,7 +92,18 @@ BlendPlan plan_boundary_blend(const BlendFrame& frame, const BoundaryBlendOption
       outside.at<unsigned char>(y, x) = matte_at(frame.face_flow, work.x + x, work.y + y) >= 0.5f ? 0 : 255;
   cv::Mat distance;
   cv::distanceTransform(outside, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
-  plan.distance.assign(distance.begin<float>(), distance.end<float>());
+  plan.outside_distance.assign(distance.begin<float>(), distance.end<float>());
+  // Inside: the distance to the nearest pixel outside the face. The work region's own border
+  // counts as inside, so a face cut by the frame's edge is not feathered along that edge.
+  cv::Mat inside;
+  cv::bitwise_not(outside, inside);
+  cv::Mat padded;
+  cv::copyMakeBorder(inside, padded, 1, 1, 1, 1, cv::BORDER_CONSTANT, cv::Scalar(255));
+  cv::distanceTransform(padded, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
+  plan.inside_distance.assign(static_cast<size_t>(work.width) * work.height, 0.0f);
+  for (int y = 0; y < work.height; ++y)
+    for (int x = 0; x < work.width; ++x)
+      plan.inside_distance[static_cast<size_t>(y) * work.width + x] = distance.at<float>(y + 1, x + 1);
 
   plan.background.bounds = work;
   if (frame.same_frame)
@@ -96,8 +112,6 @@ BlendPlan plan_boundary_blend(const BlendFrame& frame, const BoundaryBlendOption
     plan.background = background_flow(frame.target, frame.source, work, options.dis_preset);
 
   // Control points: the face outline, evenly thinned.
-  cv::Mat inside;
-  cv::bitwise_not(outside, inside);
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(inside, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   std::vector<cv::Point> outline;
@@ -124,20 +138,59 @@ BlendPlan plan_boundary_blend(const BlendFrame& frame, const BoundaryBlendOption
   const auto needed = [&](double x, double y) {
     const int px = std::clamp(static_cast<int>(x) - work.x, 0, work.width - 1);
     const int py = std::clamp(static_cast<int>(y) - work.y, 0, work.height - 1);
-    return plan.distance[static_cast<size_t>(py) * work.width + px] < needed_within;
+    const size_t index = static_cast<size_t>(py) * work.width + px;
+    return plan.outside_distance[index] < needed_within &&
+           plan.inside_distance[index] < plan.feather_px + 1.5 * options.mls_grid_step;
   };
   const MlsField field(plan.control_points, plan.control_points + plan.control_correction,
                        options.mls_variant, work, options.mls_grid_step, needed);
   for (int y = 0; y < work.height; ++y)
     for (int x = 0; x < work.width; ++x) {
       const size_t index = static_cast<size_t>(y) * work.width + x;
-      const float fade = plan.reach_px > 0 ? fade_out(static_cast<float>(plan.distance[index] / plan.reach_px))
-                                           : (plan.distance[index] <= 0 ? 1.0f : 0.0f);
+      if (plan.inside_distance[index] > plan.feather_px + 1) continue;  // deep in the face: unused
+      const float d = plan.outside_distance[index];
+      const float fade = plan.reach_px > 0 ? fade_out(static_cast<float>(d / plan.reach_px)) : (d <= 0 ? 1.0f : 0.0f);
       if (fade <= 0) continue;
       plan.correction[index] =
           fade * field.displacement(work.x + x + 0.5, work.y + y + 0.5).cast<float>();
     }
   return plan;
+}
+
+double seam_gradient_ratio(const BlendFrame& frame, const BlendPlan& plan, const ConstImageView& edited) {
+  const Rect area = intersect(intersect(plan.work, frame.target.bounds), edited.bounds);
+  if (is_empty(area) || frame.target.channels < 3 || edited.channels < 3) return 1;
+  const int w = area.width, h = area.height;
+  std::vector<unsigned char> edge(static_cast<size_t>(w) * h, 0);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const float face = plan.face_weight(area.x + x, area.y + y);
+      edge[static_cast<size_t>(y) * w + x] = face > 0.02f && face < 0.98f;
+    }
+  const auto luma = [](const ConstImageView& image, int x, int y) {
+    const float* p = image.pixel(x, y);
+    const double value = 0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2];
+    return std::isfinite(value) ? value : 0.0;
+  };
+  const auto energy_at = [&](const ConstImageView& image, int x, int y) {
+    const double gx = 0.5 * (luma(image, x + 1, y) - luma(image, x - 1, y));
+    const double gy = 0.5 * (luma(image, x, y + 1) - luma(image, x, y - 1));
+    return gx * gx + gy * gy;
+  };
+  double original = 0, result = 0;
+  for (int y = 1; y < h - 1; ++y)
+    for (int x = 1; x < w - 1; ++x) {
+      bool in_band = false;
+      for (int dy = -2; dy <= 2 && !in_band; ++dy)
+        for (int dx = -2; dx <= 2 && !in_band; ++dx) {
+          const int sx = x + dx, sy = y + dy;
+          in_band = sx >= 0 && sy >= 0 && sx < w && sy < h && edge[static_cast<size_t>(sy) * w + sx];
+        }
+      if (!in_band) continue;
+      original += energy_at(frame.target, area.x + x, area.y + y);
+      result += energy_at(edited, area.x + x, area.y + y);
+    }
+  return original > 0 ? result / original : 1.0;
 }
 
 void copy_pixels(const ConstImageView& from, const ImageView& out, const Rect& roi) {
@@ -155,29 +208,27 @@ void render_boundary_blend(const BlendFrame& frame, const BlendPlan& plan,
   if (out.channels != frame.target.channels)
     throw Error({}, "blend: the output has " + std::to_string(out.channels) + " channels, frame t " +
                         std::to_string(frame.target.channels));
-  copy_pixels(frame.target, out, roi);  // I_t everywhere the head matte leaves alone
+  copy_pixels(frame.target, out, roi);  // I_t wherever the plan leaves it alone
   const Rect active = intersect(roi, plan.work);
   if (is_empty(active)) return;
   const Rect& work = plan.work;
   const int channels = options.warped_channels;
-  float warped[8];
+  float face[8], around[8];
   for (int y = active.y; y < active.y + active.height; ++y)
     for (int x = active.x; x < active.x + active.width; ++x) {
-      const float head = plan.head_matte(x, y);
-      if (head <= 0) continue;
       const size_t index = static_cast<size_t>(y - work.y) * work.width + (x - work.x);
-      const float face = matte_at(frame.face_flow, x, y);
-      const Eigen::Vector2f around = plan.background.displacement[index] + plan.correction[index];
-      Eigen::Vector2f map = around;
-      if (face > 0) map = face * face_displacement_at(frame.face_flow, x, y) + (1 - face) * around;
-      if (!map.allFinite()) map.setZero();
-      sample_bicubic(frame.source, x + 0.5 + map.x(), y + 0.5 + map.y(), channels, warped);
+      const float weight = plan.face_weight(x, y);
+      const Eigen::Vector2f correction = plan.correction[index];
+      if (weight <= 0 && correction.isZero(0)) continue;  // I_t as it is
       float* pixel = out.pixel(x, y);
-      if (head >= 1) {
-        std::copy(warped, warped + channels, pixel);
-      } else {
-        for (int c = 0; c < channels; ++c) pixel[c] = head * warped[c] + (1 - head) * pixel[c];
+      if (weight > 0) {
+        Eigen::Vector2f map = face_displacement_at(frame.face_flow, x, y);
+        if (!map.allFinite()) map.setZero();
+        sample_bicubic(frame.source, x + 0.5 + map.x(), y + 0.5 + map.y(), channels, face);
       }
+      if (weight < 1) sample_bicubic(frame.target, x + 0.5 + correction.x(), y + 0.5 + correction.y(), channels, around);
+      for (int c = 0; c < channels; ++c)
+        pixel[c] = weight >= 1 ? face[c] : weight <= 0 ? around[c] : weight * face[c] + (1 - weight) * around[c];
     }
 }
 

@@ -1,26 +1,28 @@
 // Boundary Blend (§4, Fig. 4): the edited frame t from the source frame j = map(t), the
-// face flow of frame t (expression_flow.hpp) and frame t itself.
+// face flow of frame t (expression_flow.hpp) and frame t itself. §4: the face warped from
+// I_j is copied into I_t, and "the background should also be warped, so that both sides of
+// the face boundary move the same way".
 //
-//   inside the face matte   sample I_j through the face flow F;
-//   around the face         sample I_j through the background flow B (background_flow.hpp),
-//                           plus a correction C that Moving Least Squares (mls.hpp)
-//                           interpolates from the face outline, where it is F − B, so that
-//                           both sides of the outline move the same way; C fades to 0 over
-//                           `correction_reach`. The same correction is the head-contour
-//                           warp of Fig. 4: with j = t the background flow is 0 and C carries
-//                           the new jaw and cheek outline (target mesh against source mesh,
-//                           both at R_t) outward, so the neck and collar follow a jaw that
-//                           drops or rises;
-//   composite               the warped I_j over I_t through the head matte: 1 over the face
-//                           and the correction's reach, then feathered to 0. Outside it the
-//                           output is I_t bit for bit.
+//   the face       I_j sampled through the face flow F;
+//   around it      frame t's own pixels, warped by a correction C so that they meet the face
+//                  along its outline: a point b of the outline shows I_j(b + F(b)), which is
+//                  I_t(b + F(b) − B(b)) with B the background flow from t to j
+//                  (background_flow.hpp), so C(b) = F(b) − B(b). Moving Least Squares
+//                  (mls.hpp) interpolates C from the outline and it fades to 0 over
+//                  `correction_reach`. With j = t, B = 0 and C carries the new jaw and
+//                  cheek outline (target mesh against source mesh, both at R_t) outward:
+//                  that is the head-contour warp of Fig. 4, the neck and collar following a
+//                  jaw that drops or rises;
+//   composite      the face over its surroundings through the face matte feathered inward
+//                  over `feather`; beyond the correction's reach the output is I_t bit for bit.
 //
-// Sampling is Catmull-Rom bicubic, clamped to the range of the four nearest pixels so that
-// it cannot ring past the source's values (HDR highlights stay positive, no dark halos). Channels are warped
-// as they are, so premultiplied alpha stays premultiplied.
+// So frame t's hair, ears and background stay frame t's (never a ghost of frame j's), and the
+// background flow matters only along the face's outline. Sampling is Catmull-Rom bicubic
+// clamped to the four nearest pixels (warp.hpp). Channels are warped as they are, so
+// premultiplied alpha stays premultiplied; channels past `warped_channels` are frame t's.
 //
 // Everything that depends on the whole face (the work region, the background flow, the
-// distance to the face, the MLS field) is planned once per frame and independent of the
+// distances to the outline, the MLS field) is planned once per frame and independent of the
 // region of interest, so any tiling of a frame gives the pixels of the whole.
 #pragma once
 
@@ -42,9 +44,9 @@ struct BoundaryBlendOptions {
   int max_control_points = 160;  // along the face outline, evenly spaced
   // Distances in units of the face's size (the square root of its matte's area), so that a
   // shot at any resolution blends alike: the correction fades to 0 over `correction_reach`
-  // from the face outline, then the head matte feathers to I_t over `feather`.
+  // outside the face outline; the face fades into its surroundings over `feather` inside it.
   double correction_reach = 0.35;
-  double feather = 0.15;
+  double feather = 0.06;
   int warped_channels = 4;  // the leading channels (R, G, B, A) are warped; the rest are I_t's
 };
 
@@ -58,17 +60,21 @@ struct BlendFrame {
 
 // What the blend of one frame needs beyond its pixels, computed once for all of its tiles.
 struct BlendPlan {
-  Rect work;            // the pixels that may differ from I_t; empty: the frame is I_t
+  Rect work;             // the pixels that may differ from I_t; empty: the frame is I_t
   double face_size = 0;  // sqrt of the face matte's area, pixels
   double reach_px = 0, feather_px = 0;
-  std::vector<float> distance;  // per pixel of `work`: distance to the face matte, pixels
-  FlowField background;         // B over `work` (zero when same_frame)
-  Eigen::Matrix2Xd control_points;     // on the face outline, image coordinates
+  std::vector<float> outside_distance;  // per pixel of `work`: to the face (0 inside), pixels
+  std::vector<float> inside_distance;   // per pixel of `work`: to the face's outside (0 outside)
+  FlowField background;                 // B over `work` (zero when same_frame)
+  Eigen::Matrix2Xd control_points;      // on the face outline, image coordinates
   Eigen::Matrix2Xd control_correction;  // F − B there
   std::vector<Eigen::Vector2f> correction;  // C per pixel of `work`, faded with distance
 
-  // The head matte at a pixel (0 outside `work`).
-  float head_matte(int x, int y) const;
+  // How much of pixel (x, y) is the face warped from I_j: 0 outside the face, rising over
+  // `feather_px` inside its outline to 1.
+  float face_weight(int x, int y) const;
+  // True where the output is I_t bit for bit: no face and no correction.
+  bool leaves_alone(int x, int y) const;
 };
 
 BlendPlan plan_boundary_blend(const BlendFrame& frame, const BoundaryBlendOptions& options = {});
@@ -81,6 +87,14 @@ void render_boundary_blend(const BlendFrame& frame, const BlendPlan& plan,
 // Plan and render in one call.
 void boundary_blend(const BlendFrame& frame, const BoundaryBlendOptions& options,
                     const ImageView& out, const Rect& roi);
+
+// The seam measure of docs/blend.md: the luma gradient energy Σ|∇L|² (central differences,
+// L = Rec. 709 luma of the first three channels) over the seam band — pixels within 2 px of
+// where the face weight lies strictly between 0.02 and 0.98, where the face from I_j meets
+// frame t's own pixels — of the edited frame, divided by the same sum over the same band of
+// frame t. Above 1: the edit added edges there (a visible seam); well below 1: it blurred
+// the band. 1 when the band is empty.
+double seam_gradient_ratio(const BlendFrame& frame, const BlendPlan& plan, const ConstImageView& edited);
 
 // Copies `roi` of `from` into `out` value for value: the frames an edit leaves alone.
 void copy_pixels(const ConstImageView& from, const ImageView& out, const Rect& roi);
