@@ -23,17 +23,19 @@ namespace {
 const char* kUsage =
     "usage: mien blend SOURCE.####.exr --retime RETIME.json --flow FLOW.####.exr [RANGE]\n"
     "                  -o EDITED.####.exr [--dis medium] [--mls rigid] [--reach 0.35]\n"
-    "                  [--feather 0.15] [--grid 8] [--threads N]\n"
+    "                  [--feather 0.06] [--grid 8] [--threads N]\n"
     "  SOURCE     the shot's frames; RANGE the output frames (default: every frame of the retime)\n"
     "  --flow     `mien flow`'s images for the same retime sidecar\n"
     "  --dis      DIS optical-flow preset for the background: ultrafast, fast, medium\n"
     "  --mls      Moving Least Squares variant of the boundary correction: rigid, similarity, affine\n"
-    "  --reach    the correction fades out this far from the face, x the face's size\n"
-    "  --feather  then the edit fades into the original frame over this, x the face's size\n"
+    "  --reach    frame t around the face is warped to meet it, fading out this far from the\n"
+    "             face's outline (x the face's size)\n"
+    "  --feather  the face fades into its surroundings over this inside its outline (x its size)\n"
     "  --grid     MLS is exact every N pixels and bilinear between\n"
     "  --threads  frames rendered at once (default: one per core); the output is the same\n"
-    "Outside the feathered head matte the output is the source frame bit for bit; channels,\n"
-    "windows, pixel type and premultiplication are kept; extra channels (e.g. Z) are frame t's.\n";
+    "Beyond the correction's reach the output is the source frame bit for bit; channels,\n"
+    "windows, pixel type and premultiplication are kept; extra channels (e.g. Z) are frame t's.\n"
+    "Prints the seam measure (docs/blend.md): the worst frame's gradient energy along the seam.\n";
 
 // R, G, B and A lead the channels (OpenImageIO orders EXR channels so): how many to warp.
 int colour_channels(const ImageHeader& header, const std::string& path, int frame) {
@@ -107,7 +109,8 @@ int run_blend(const std::vector<std::string>& args) {
   }
 
   std::mutex mutex;
-  int left_alone = 0;
+  int left_alone = 0, worst_seam_frame = -1;
+  double worst_seam = 0;
   for_each_frame(frames, threads, "blend", [&](int t) {
     const int j = source_of.at(t);
     const Image target = read_image(source.path(t));
@@ -127,11 +130,18 @@ int run_blend(const std::vector<std::string>& args) {
     BoundaryBlendOptions frame_options = options;
     frame_options.warped_channels = target.channels.size() >= 4 && target.channels[3] == "A" ? 4 : 3;
     Image edited = target;
-    boundary_blend(frame, frame_options, view_of(edited), window_in_image_coordinates(edited));
+    const BlendPlan plan = plan_boundary_blend(frame, frame_options);
+    render_boundary_blend(frame, plan, frame_options, view_of(edited), window_in_image_coordinates(edited));
     write_image(out.path(t), edited);
+    const double seam = seam_gradient_ratio(frame, plan, view_of(edited));
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (seam > worst_seam) worst_seam = seam, worst_seam_frame = t;
   });
   std::printf("wrote %s: %zu frames (%d left alone by the edit)\n", out.pattern().c_str(), frames.size(),
               left_alone);
+  if (worst_seam_frame >= 0)
+    std::printf("seam: gradient energy along the blend's seams at most %.3f x the source's (frame %d; "
+                "docs/blend.md)\n", worst_seam, worst_seam_frame);
   return 0;
 }
 
