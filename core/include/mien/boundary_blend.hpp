@@ -50,12 +50,14 @@ struct BoundaryBlendOptions {
   int warped_channels = 4;  // the leading channels (R, G, B, A) are warped; the rest are I_t's
 };
 
-// One output frame's images. The views must not alias the output.
+// One output frame's images. The views must not alias the output. For the tiles of a frame
+// to give the pixels of the whole, every call must see the same input pixels: the whole
+// frame, as a node gets by asking for its inputs' whole region of definition.
 struct BlendFrame {
-  ConstImageView target;     // I_t: covers the work region and the ROI
-  ConstImageView source;     // I_j: covers the work region
+  ConstImageView target;     // I_t
+  ConstImageView source;     // I_j (the same view as `target` when j = t)
   bool same_frame = false;   // j == t: the background flow is exactly 0 and not computed
-  ConstImageView face_flow;  // frame t's expression flow (R, G, matte in A); covers the face
+  ConstImageView face_flow;  // frame t's expression flow (R, G, matte in A)
 };
 
 // What the blend of one frame needs beyond its pixels, computed once for all of its tiles.
