@@ -50,11 +50,13 @@ if(MIEN_FUZZ)
 endif()
 
 add_subdirectory(core)
+add_subdirectory(ofx-sdk)
 add_subdirectory(tools)
 
 if(MIEN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+  add_subdirectory(tests/ofx)
 endif()
 if(MIEN_BUILD_BENCH)
   add_subdirectory(bench)
