@@ -51,6 +51,7 @@ endif()
 
 add_subdirectory(core)
 add_subdirectory(ofx-sdk)
+add_subdirectory(plugins)
 add_subdirectory(tools)
 
 if(MIEN_BUILD_TESTS)

@@ -13,3 +13,28 @@ endfunction()
 
 mien_ofx_test(ofx_sdk_strings_test ofx_sdk_strings_test.cpp)
 mien_ofx_test(ofx_sdk_layout_test ofx_sdk_layout_test.cpp)
+
+# The C-API test plug-ins (no plugins/support code), as a bundle of their own.
+mien_add_ofx_bundle(MienTestEffects IDENTIFIER org.mien.test SOURCES c_api_test_plugins.cpp)
+# The tests compare the plug-ins' float arithmetic with their own bit for bit: neither side
+# may fuse a multiply and an add the other does not (GCC contracts by default in C++).
+set_source_files_properties(c_api_test_plugins.cpp mien_render_test.cpp PROPERTIES
+                            COMPILE_OPTIONS -ffp-contract=off)
+
+# Tests that run the host as a separate process on fixture frames written in code.
+set(MIEN_RENDER_TEST_DEFINES
+    MIEN_RENDER_PATH="$<TARGET_FILE:mien-render>" MIEN_OFX_PLUGIN_DIR="${MIEN_OFX_PLUGIN_DIR}")
+add_library(mien_render_fixture STATIC render_fixture.cpp ${PROJECT_SOURCE_DIR}/tests/test_support.cpp)
+target_compile_definitions(mien_render_fixture PUBLIC ${MIEN_RENDER_TEST_DEFINES}
+                           MIEN_CACHE_DEFAULT_UNUSED=1)
+target_link_libraries(mien_render_fixture PUBLIC mien_core GTest::gtest nlohmann_json::nlohmann_json
+                      PRIVATE mien_warnings)
+mien_ofx_test(mien_render_test mien_render_test.cpp LIBRARIES mien_render_fixture)
+# The test runs these: build them first.
+add_dependencies(mien_render_test mien-render MienTestEffects)
+
+# Every bundle exports only the OFX entry points (nm -D); add new bundles to the list.
+set(MIEN_OFX_BUNDLES MienTestEffects)
+add_test(NAME ofx_bundle_exports_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bundle_exports_test.sh ${MIEN_OFX_PLUGIN_DIR}
+                 ${MIEN_OFX_BUNDLES})

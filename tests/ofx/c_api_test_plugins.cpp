@@ -1,0 +1,312 @@
+// Test plug-ins written straight against the OpenFX C API, sharing nothing with
+// plugins/support/, so that the host is checked by code that does not share its
+// assumptions. One bundle, four effects:
+//   org.mien.test.Invert         filter: RGB -> 1 - RGB, alpha kept
+//   org.mien.test.TemporalMix    general, clips A and B: (1 - mix) A(t) + mix B(t - 1),
+//                                B(t) where B has no frame t - 1 (temporal access)
+//   org.mien.test.Fail           filter: copies Source, fails with a persistent message at
+//                                the frame given by its "fail_frame" parameter
+//   org.mien.test.FullScaleOnly  filter: 2 x Source; says it does not support multiple
+//                                resolutions and fails if rendered at a render scale
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "ofxImageEffect.h"
+#include "ofxMessage.h"
+#include "ofxParam.h"
+#include "ofxProperty.h"
+
+namespace {
+
+OfxHost* g_host = nullptr;
+const OfxPropertySuiteV1* g_props = nullptr;
+const OfxImageEffectSuiteV1* g_effects = nullptr;
+const OfxParameterSuiteV1* g_params = nullptr;
+const OfxMessageSuiteV2* g_messages = nullptr;
+
+void set_host(OfxHost* host) { g_host = host; }
+
+OfxStatus load() {
+  if (!g_host) return kOfxStatErrMissingHostFeature;
+  g_props = static_cast<const OfxPropertySuiteV1*>(g_host->fetchSuite(g_host->host, kOfxPropertySuite, 1));
+  g_effects = static_cast<const OfxImageEffectSuiteV1*>(g_host->fetchSuite(g_host->host, kOfxImageEffectSuite, 1));
+  g_params = static_cast<const OfxParameterSuiteV1*>(g_host->fetchSuite(g_host->host, kOfxParameterSuite, 1));
+  g_messages = static_cast<const OfxMessageSuiteV2*>(g_host->fetchSuite(g_host->host, kOfxMessageSuite, 2));
+  return g_props && g_effects && g_params && g_messages ? kOfxStatOK : kOfxStatErrMissingHostFeature;
+}
+
+// ---- small helpers over the C API ----
+
+OfxPropertySetHandle effect_props(OfxImageEffectHandle effect) {
+  OfxPropertySetHandle props = nullptr;
+  g_effects->getPropertySet(effect, &props);
+  return props;
+}
+
+OfxPropertySetHandle define_clip(OfxImageEffectHandle effect, const char* name) {
+  OfxPropertySetHandle clip = nullptr;
+  g_effects->clipDefine(effect, name, &clip);
+  g_props->propSetString(clip, kOfxImageEffectPropSupportedComponents, 0, kOfxImageComponentRGBA);
+  return clip;
+}
+
+void describe_common(OfxImageEffectHandle effect, const char* label, bool filter, bool general) {
+  OfxPropertySetHandle p = effect_props(effect);
+  g_props->propSetString(p, kOfxPropLabel, 0, label);
+  g_props->propSetString(p, kOfxImageEffectPluginPropGrouping, 0, "Mien/Test");
+  int n = 0;
+  if (filter) g_props->propSetString(p, kOfxImageEffectPropSupportedContexts, n++, kOfxImageEffectContextFilter);
+  if (general) g_props->propSetString(p, kOfxImageEffectPropSupportedContexts, n++, kOfxImageEffectContextGeneral);
+  g_props->propSetString(p, kOfxImageEffectPropSupportedPixelDepths, 0, kOfxBitDepthFloat);
+  g_props->propSetString(p, kOfxImageEffectPluginRenderThreadSafety, 0, kOfxImageEffectRenderFullySafe);
+}
+
+struct Image {
+  OfxPropertySetHandle handle = nullptr;
+  char* data = nullptr;
+  OfxRectI bounds{0, 0, 0, 0};
+  int row_bytes = 0;
+  // Pixel (x, y) or nullptr outside the image.
+  float* at(int x, int y) const {
+    if (!handle || x < bounds.x1 || x >= bounds.x2 || y < bounds.y1 || y >= bounds.y2) return nullptr;
+    return reinterpret_cast<float*>(data + static_cast<long>(y - bounds.y1) * row_bytes) + 4 * (x - bounds.x1);
+  }
+};
+
+// An image of `clip_name` at `time`; handle stays null when the host has none.
+Image fetch(OfxImageEffectHandle effect, const char* clip_name, double time) {
+  Image image;
+  OfxImageClipHandle clip = nullptr;
+  if (g_effects->clipGetHandle(effect, clip_name, &clip, nullptr) != kOfxStatOK) return image;
+  if (g_effects->clipGetImage(clip, time, nullptr, &image.handle) != kOfxStatOK) {
+    image.handle = nullptr;
+    return image;
+  }
+  void* data = nullptr;
+  g_props->propGetPointer(image.handle, kOfxImagePropData, 0, &data);
+  image.data = static_cast<char*>(data);
+  g_props->propGetIntN(image.handle, kOfxImagePropBounds, 4, &image.bounds.x1);
+  g_props->propGetInt(image.handle, kOfxImagePropRowBytes, 0, &image.row_bytes);
+  return image;
+}
+
+void release(Image& image) {
+  if (image.handle) g_effects->clipReleaseImage(image.handle);
+  image.handle = nullptr;
+}
+
+double param_double(OfxImageEffectHandle effect, const char* name, double time) {
+  OfxParamSetHandle set = nullptr;
+  OfxParamHandle param = nullptr;
+  double value = 0;
+  g_effects->getParamSet(effect, &set);
+  g_params->paramGetHandle(set, name, &param, nullptr);
+  g_params->paramGetValueAtTime(param, time, &value);
+  return value;
+}
+
+int param_int(OfxImageEffectHandle effect, const char* name, double time) {
+  OfxParamSetHandle set = nullptr;
+  OfxParamHandle param = nullptr;
+  int value = 0;
+  g_effects->getParamSet(effect, &set);
+  g_params->paramGetHandle(set, name, &param, nullptr);
+  g_params->paramGetValueAtTime(param, time, &value);
+  return value;
+}
+
+struct RenderArgs {
+  double time = 0;
+  OfxRectI window{0, 0, 0, 0};
+  double scale[2] = {1, 1};
+};
+
+RenderArgs render_args(OfxPropertySetHandle in) {
+  RenderArgs args;
+  g_props->propGetDouble(in, kOfxPropTime, 0, &args.time);
+  g_props->propGetIntN(in, kOfxImageEffectPropRenderWindow, 4, &args.window.x1);
+  g_props->propGetDoubleN(in, kOfxImageEffectPropRenderScale, 2, args.scale);
+  return args;
+}
+
+OfxStatus fail_with(OfxImageEffectHandle effect, const char* text) {
+  g_messages->setPersistentMessage(effect, kOfxMessageError, "", "%s", text);
+  return kOfxStatFailed;
+}
+
+// Applies `f` to every pixel of the render window: out = f(source pixel or nullptr).
+template <typename F>
+OfxStatus map_source(OfxImageEffectHandle effect, OfxPropertySetHandle in, F f) {
+  const RenderArgs args = render_args(in);
+  Image source = fetch(effect, kOfxImageEffectSimpleSourceClipName, args.time);
+  Image output = fetch(effect, kOfxImageEffectOutputClipName, args.time);
+  if (!output.handle) {
+    release(source);
+    return fail_with(effect, "no output image");
+  }
+  for (int y = args.window.y1; y < args.window.y2; ++y)
+    for (int x = args.window.x1; x < args.window.x2; ++x)
+      if (float* out = output.at(x, y)) f(source.at(x, y), out);
+  release(source);
+  release(output);
+  return kOfxStatOK;
+}
+
+// ---- Invert ----
+
+OfxStatus invert_main(const char* action, const void* handle, OfxPropertySetHandle in, OfxPropertySetHandle) {
+  auto effect = static_cast<OfxImageEffectHandle>(const_cast<void*>(handle));
+  if (!std::strcmp(action, kOfxActionLoad)) return load();
+  if (!std::strcmp(action, kOfxActionDescribe)) {
+    describe_common(effect, "Invert (C API test)", true, true);
+    return kOfxStatOK;
+  }
+  if (!std::strcmp(action, kOfxImageEffectActionDescribeInContext)) {
+    define_clip(effect, kOfxImageEffectSimpleSourceClipName);
+    define_clip(effect, kOfxImageEffectOutputClipName);
+    return kOfxStatOK;
+  }
+  if (!std::strcmp(action, kOfxImageEffectActionRender))
+    return map_source(effect, in, [](const float* s, float* o) {
+      for (int c = 0; c < 3; ++c) o[c] = s ? 1.0f - s[c] : 1.0f;
+      o[3] = s ? s[3] : 0.0f;
+    });
+  return kOfxStatReplyDefault;
+}
+
+// ---- TemporalMix ----
+
+OfxStatus temporal_main(const char* action, const void* handle, OfxPropertySetHandle in, OfxPropertySetHandle out) {
+  auto effect = static_cast<OfxImageEffectHandle>(const_cast<void*>(handle));
+  if (!std::strcmp(action, kOfxActionLoad)) return load();
+  if (!std::strcmp(action, kOfxActionDescribe)) {
+    describe_common(effect, "Temporal mix (C API test)", false, true);
+    g_props->propSetInt(effect_props(effect), kOfxImageEffectPropTemporalClipAccess, 0, 1);
+    return kOfxStatOK;
+  }
+  if (!std::strcmp(action, kOfxImageEffectActionDescribeInContext)) {
+    define_clip(effect, "A");
+    OfxPropertySetHandle b = define_clip(effect, "B");
+    g_props->propSetInt(b, kOfxImageEffectPropTemporalClipAccess, 0, 1);
+    define_clip(effect, kOfxImageEffectOutputClipName);
+    OfxParamSetHandle set = nullptr;
+    OfxPropertySetHandle mix = nullptr;
+    g_effects->getParamSet(effect, &set);
+    g_params->paramDefine(set, kOfxParamTypeDouble, "mix", &mix);
+    g_props->propSetDouble(mix, kOfxParamPropDefault, 0, 0.5);
+    return kOfxStatOK;
+  }
+  if (!std::strcmp(action, kOfxImageEffectActionGetFramesNeeded)) {
+    double time = 0;
+    g_props->propGetDouble(in, kOfxPropTime, 0, &time);
+    const double a[2] = {time, time};
+    const double b[2] = {time - 1, time};
+    g_props->propSetDoubleN(out, "OfxImageClipPropFrameRange_A", 2, a);
+    g_props->propSetDoubleN(out, "OfxImageClipPropFrameRange_B", 2, b);
+    return kOfxStatOK;
+  }
+  if (!std::strcmp(action, kOfxImageEffectActionRender)) {
+    const RenderArgs args = render_args(in);
+    const float mix = static_cast<float>(param_double(effect, "mix", args.time));
+    Image a = fetch(effect, "A", args.time);
+    Image b = fetch(effect, "B", args.time - 1);
+    if (!b.handle) b = fetch(effect, "B", args.time);
+    Image output = fetch(effect, kOfxImageEffectOutputClipName, args.time);
+    if (!output.handle || !a.handle || !b.handle) {
+      release(a);
+      release(b);
+      release(output);
+      return fail_with(effect, "an input image is missing");
+    }
+    for (int y = args.window.y1; y < args.window.y2; ++y)
+      for (int x = args.window.x1; x < args.window.x2; ++x) {
+        float* o = output.at(x, y);
+        const float* pa = a.at(x, y);
+        const float* pb = b.at(x, y);
+        if (!o) continue;
+        for (int c = 0; c < 4; ++c) o[c] = (1.0f - mix) * (pa ? pa[c] : 0.0f) + mix * (pb ? pb[c] : 0.0f);
+      }
+    release(a);
+    release(b);
+    release(output);
+    return kOfxStatOK;
+  }
+  return kOfxStatReplyDefault;
+}
+
+// ---- Fail ----
+
+OfxStatus fail_main(const char* action, const void* handle, OfxPropertySetHandle in, OfxPropertySetHandle) {
+  auto effect = static_cast<OfxImageEffectHandle>(const_cast<void*>(handle));
+  if (!std::strcmp(action, kOfxActionLoad)) return load();
+  if (!std::strcmp(action, kOfxActionDescribe)) {
+    describe_common(effect, "Fail (C API test)", true, false);
+    return kOfxStatOK;
+  }
+  if (!std::strcmp(action, kOfxImageEffectActionDescribeInContext)) {
+    define_clip(effect, kOfxImageEffectSimpleSourceClipName);
+    define_clip(effect, kOfxImageEffectOutputClipName);
+    OfxParamSetHandle set = nullptr;
+    OfxPropertySetHandle frame = nullptr;
+    g_effects->getParamSet(effect, &set);
+    g_params->paramDefine(set, kOfxParamTypeInteger, "fail_frame", &frame);
+    return kOfxStatOK;
+  }
+  if (!std::strcmp(action, kOfxImageEffectActionRender)) {
+    const RenderArgs args = render_args(in);
+    const int frame = param_int(effect, "fail_frame", args.time);
+    if (static_cast<int>(args.time) == frame) {
+      char text[64];
+      std::snprintf(text, sizeof text, "deliberate failure at frame %d", frame);
+      return fail_with(effect, text);
+    }
+    return map_source(effect, in, [](const float* s, float* o) {
+      for (int c = 0; c < 4; ++c) o[c] = s ? s[c] : 0.0f;
+    });
+  }
+  return kOfxStatReplyDefault;
+}
+
+// ---- FullScaleOnly ----
+
+OfxStatus full_scale_main(const char* action, const void* handle, OfxPropertySetHandle in, OfxPropertySetHandle) {
+  auto effect = static_cast<OfxImageEffectHandle>(const_cast<void*>(handle));
+  if (!std::strcmp(action, kOfxActionLoad)) return load();
+  if (!std::strcmp(action, kOfxActionDescribe)) {
+    describe_common(effect, "Full scale only (C API test)", true, false);
+    g_props->propSetInt(effect_props(effect), kOfxImageEffectPropSupportsMultiResolution, 0, 0);
+    return kOfxStatOK;
+  }
+  if (!std::strcmp(action, kOfxImageEffectActionDescribeInContext)) {
+    define_clip(effect, kOfxImageEffectSimpleSourceClipName);
+    define_clip(effect, kOfxImageEffectOutputClipName);
+    return kOfxStatOK;
+  }
+  if (!std::strcmp(action, kOfxImageEffectActionRender)) {
+    const RenderArgs args = render_args(in);
+    if (args.scale[0] != 1.0 || args.scale[1] != 1.0) return fail_with(effect, "rendered at a render scale");
+    return map_source(effect, in, [](const float* s, float* o) {
+      for (int c = 0; c < 4; ++c) o[c] = s ? 2.0f * s[c] : 0.0f;
+    });
+  }
+  return kOfxStatReplyDefault;
+}
+
+OfxPlugin g_plugins[] = {
+    {kOfxImageEffectPluginApi, 1, "org.mien.test.Invert", 1, 0, set_host, invert_main},
+    {kOfxImageEffectPluginApi, 1, "org.mien.test.TemporalMix", 1, 0, set_host, temporal_main},
+    {kOfxImageEffectPluginApi, 1, "org.mien.test.Fail", 1, 0, set_host, fail_main},
+    {kOfxImageEffectPluginApi, 1, "org.mien.test.FullScaleOnly", 1, 0, set_host, full_scale_main},
+};
+
+}  // namespace
+
+extern "C" {
+__attribute__((visibility("default"))) int OfxGetNumberOfPlugins(void) {
+  return sizeof(g_plugins) / sizeof(g_plugins[0]);
+}
+__attribute__((visibility("default"))) OfxPlugin* OfxGetPlugin(int nth) {
+  return nth >= 0 && nth < OfxGetNumberOfPlugins() ? &g_plugins[nth] : nullptr;
+}
+}

@@ -1,0 +1,233 @@
+// mien-render against the C-API test plug-ins (tests/ofx/c_api_test_plugins.cpp): every
+// output pixel checked against what the effect is specified to compute.
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <filesystem>
+
+#include "../test_support.hpp"
+#include "mien/frame_sequence.hpp"
+#include "render_fixture.hpp"
+
+namespace fs = std::filesystem;
+
+namespace mien::test {
+namespace {
+
+using nlohmann::json;
+
+const Rect kDisplay{0, 0, 8, 6};
+
+json read_node(const std::string& name, const std::string& pattern) {
+  return {{"name", name}, {"read", pattern}};
+}
+json write_node(const std::string& name, const std::string& pattern, const std::string& input) {
+  return {{"name", name}, {"write", pattern}, {"input", input}};
+}
+json effect_node(const std::string& name, const std::string& plugin, json inputs, json params = json::object()) {
+  return {{"name", name}, {"plugin", plugin}, {"inputs", inputs}, {"params", params}};
+}
+
+TEST(MienRender, ListShowsTheTestPlugins) {
+  const RunResult run = run_render({"--list"});
+  ASSERT_EQ(run.status, 0) << run.errors;
+  for (const char* id : {"org.mien.test.Invert 1.0", "org.mien.test.TemporalMix 1.0",
+                         "org.mien.test.Fail 1.0", "org.mien.test.FullScaleOnly 1.0"})
+    EXPECT_NE(run.output.find(id), std::string::npos) << id << "\n" << run.output;
+  EXPECT_NE(run.output.find("clip B (temporal)"), std::string::npos);
+  EXPECT_NE(run.output.find("param mix: OfxParamTypeDouble = 0.5"), std::string::npos);
+}
+
+// The data window does not start at the display window's corner, so a wrong y flip or a
+// lost offset shows.
+TEST(MienRender, InvertIsExactOnAnOffsetDataWindow) {
+  TempDir dir;
+  const Rect data{2, 1, 5, 3};
+  const std::string in = write_fixture(dir.path(), "plate", 1, 3, kDisplay, data);
+  const std::string out = (dir / "inverted.####.exr").string();
+  const std::string graph = write_graph(dir / "g.json", "1-3",
+                                        {read_node("plate", in),
+                                         effect_node("inv", "org.mien.test.Invert", {{"Source", "plate"}}),
+                                         write_node("out", out, "inv")});
+  const RunResult run = run_render({graph});
+  ASSERT_EQ(run.status, 0) << run.errors;
+  for (int frame = 1; frame <= 3; ++frame) {
+    const Image image = read_frame(out, frame);
+    EXPECT_EQ(image.display_window, kDisplay);
+    EXPECT_EQ(image.data_window, data);
+    ASSERT_EQ(image.channels, (std::vector<std::string>{"R", "G", "B", "A"}));
+    for (int y = 0; y < data.height; ++y)
+      for (int x = 0; x < data.width; ++x) {
+        for (int c = 0; c < 3; ++c)
+          ASSERT_EQ(image.at(x, y, c), 1.0f - fixture_value(x, y, c, frame)) << x << "," << y << "," << c;
+        ASSERT_EQ(image.at(x, y, 3), fixture_value(x, y, 3, frame));
+      }
+  }
+}
+
+// General context, two inputs, a temporal fetch of B at t - 1 (B(t) at the first frame),
+// and an animated parameter: mix keyed 0.25 at frame 1 and 0.75 at frame 3.
+TEST(MienRender, TemporalMixFetchesThePreviousFrameOfB) {
+  TempDir dir;
+  const std::string a = write_fixture(dir / "a", "a", 1, 3, kDisplay);
+  const std::string b_pattern = write_fixture(dir / "b", "b", 1, 3, kDisplay);
+  const std::string out = (dir / "mix.####.exr").string();
+  json params = {{"mix", {{"keys", {{1, 0.25}, {3, 0.75}}}}}};
+  const std::string graph = write_graph(
+      dir / "g.json", "1-3",
+      {read_node("a", a), read_node("b", b_pattern),
+       effect_node("mix", "org.mien.test.TemporalMix", {{"A", "a"}, {"B", "b"}}, params),
+       write_node("out", out, "mix")});
+  const RunResult run = run_render({graph});
+  ASSERT_EQ(run.status, 0) << run.errors;
+  const float mixes[] = {0.25f, 0.5f, 0.75f};
+  for (int frame = 1; frame <= 3; ++frame) {
+    const Image image = read_frame(out, frame);
+    const float mix = mixes[frame - 1];
+    const int b_frame = frame == 1 ? 1 : frame - 1;
+    for (int y = 0; y < kDisplay.height; ++y)
+      for (int x = 0; x < kDisplay.width; ++x)
+        for (int c = 0; c < 4; ++c) {
+          const float expected = (1.0f - mix) * fixture_value(x, y, c, frame) +
+                                 mix * fixture_value(x, y, c, b_frame);
+          ASSERT_EQ(image.at(x, y, c), expected) << "frame " << frame << " " << x << "," << y << "," << c;
+        }
+  }
+}
+
+TEST(MienRender, APersistentMessageFailsTheFrameWithNodeFrameAndMessage) {
+  TempDir dir;
+  const std::string in = write_fixture(dir.path(), "plate", 1, 3, kDisplay);
+  const std::string out = (dir / "out.####.exr").string();
+  const std::string graph = write_graph(
+      dir / "g.json", "1-3",
+      {read_node("plate", in),
+       effect_node("broken", "org.mien.test.Fail", {{"Source", "plate"}}, {{"fail_frame", 2}}),
+       write_node("out", out, "broken")});
+  const RunResult run = run_render({graph, "--keep-going"});
+  EXPECT_EQ(run.status, 1);
+  EXPECT_NE(run.errors.find("frame 2: node 'broken' (org.mien.test.Fail 1.0): render failed: "
+                            "deliberate failure at frame 2"),
+            std::string::npos)
+      << run.errors;
+  const FrameSequence sequence(out);
+  EXPECT_TRUE(fs::exists(sequence.path(1)));
+  EXPECT_FALSE(fs::exists(sequence.path(2)));  // no partial output frame
+  EXPECT_TRUE(fs::exists(sequence.path(3)));   // --keep-going went on
+  // Only regular files of the sequence: no temporary left behind.
+  int files = 0;
+  for (const auto& entry : fs::directory_iterator(dir.path()))
+    files += entry.path().filename().string().rfind("out.", 0) == 0;
+  EXPECT_EQ(files, 2);
+}
+
+// A plug-in without multi-resolution support renders at full size, then the host scales.
+TEST(MienRender, ProxyRendersFullScaleOnlyPluginsAtFullSizeAndScales) {
+  TempDir dir;
+  const std::string in = write_fixture(dir.path(), "plate", 1, 1, kDisplay);
+  const std::string out = (dir / "half.####.exr").string();
+  const std::string graph = write_graph(
+      dir / "g.json", "1",
+      {read_node("plate", in), effect_node("twice", "org.mien.test.FullScaleOnly", {{"Source", "plate"}}),
+       write_node("out", out, "twice")});
+  const RunResult run = run_render({graph, "--proxy", "0.5"});
+  ASSERT_EQ(run.status, 0) << run.errors;
+  const Image image = read_frame(out, 1);
+  EXPECT_EQ(image.display_window, (Rect{0, 0, 4, 3}));
+  ASSERT_EQ(image.data_window, (Rect{0, 0, 4, 3}));
+  for (int y = 0; y < 3; ++y)
+    for (int x = 0; x < 4; ++x)
+      for (int c = 0; c < 4; ++c) {
+        double sum = 0;
+        for (int dy = 0; dy < 2; ++dy)
+          for (int dx = 0; dx < 2; ++dx) sum += 2.0f * fixture_value(2 * x + dx, 2 * y + dy, c, 1);
+        EXPECT_NEAR(image.at(x, y, c), sum / 4, 1e-6) << x << "," << y << "," << c;
+      }
+}
+
+// A farm chunk's frames are the whole render's, byte for byte, across a temporal node.
+TEST(MienRender, ThreeChunksEqualTheWholeRender) {
+  TempDir dir;
+  const std::string a = write_fixture(dir / "a", "a", 1, 9, kDisplay);
+  auto graph_to = [&](const std::string& out) {
+    return write_graph(dir / (out + ".json"), "1-9",
+                       {read_node("a", a), effect_node("inv", "org.mien.test.Invert", {{"Source", "a"}}),
+                        effect_node("mix", "org.mien.test.TemporalMix", {{"A", "a"}, {"B", "inv"}}),
+                        write_node("out", (dir / out / "f.####.exr").string(), "mix")});
+  };
+  const std::string whole = graph_to("whole");
+  const std::string chunks = graph_to("chunks");
+  const RunResult whole_run = run_render({whole, "--threads", "2"});
+  ASSERT_EQ(whole_run.status, 0) << whole_run.errors;
+  for (const char* chunk : {"1-3", "4-6", "7-9"}) {
+    const RunResult run = run_render({chunks, "--frames", chunk});
+    ASSERT_EQ(run.status, 0) << run.errors;
+  }
+  // Pixels compared bit for bit (the files' bytes differ only in their capture date).
+  for (int frame = 1; frame <= 9; ++frame) {
+    const Image w = read_frame((dir / "whole" / "f.####.exr").string(), frame);
+    const Image c = read_frame((dir / "chunks" / "f.####.exr").string(), frame);
+    EXPECT_EQ(w.data_window, c.data_window);
+    EXPECT_EQ(w.display_window, c.display_window);
+    EXPECT_EQ(w.channels, c.channels);
+    ASSERT_EQ(w.pixels.size(), c.pixels.size());
+    EXPECT_EQ(std::memcmp(w.pixels.data(), c.pixels.data(), w.pixels.size() * sizeof(float)), 0)
+        << "frame " << frame;
+  }
+}
+
+struct GraphError {
+  const char* what;
+  std::function<json(const std::string& in, const std::string& out)> nodes;
+  const char* message;
+};
+
+TEST(MienRender, GraphErrorsNameTheNodeAndExitNonZero) {
+  TempDir dir;
+  const std::string in = write_fixture(dir.path(), "plate", 1, 1, kDisplay);
+  const std::string out = (dir / "out.####.exr").string();
+  const std::vector<GraphError> cases = {
+      {"missing plug-in",
+       [](auto in, auto out) {
+         return json{read_node("p", in), effect_node("x", "org.mien.nope", {{"Source", "p"}}),
+                     write_node("o", out, "x")};
+       },
+       "node 'x': no plug-in 'org.mien.nope' on the plug-in path"},
+      {"unknown clip",
+       [](auto in, auto out) {
+         return json{read_node("p", in), effect_node("x", "org.mien.test.Invert", {{"Src", "p"}}),
+                     write_node("o", out, "x")};
+       },
+       "no input clip 'Src' (its clips: Source)"},
+      {"unknown parameter",
+       [](auto in, auto out) {
+         return json{read_node("p", in),
+                     effect_node("x", "org.mien.test.TemporalMix", {{"A", "p"}, {"B", "p"}}, {{"gain", 2}}),
+                     write_node("o", out, "x")};
+       },
+       "node 'x' (org.mien.test.TemporalMix 1.0): parameter 'gain': the plug-in has no such parameter"},
+      {"unconnected clip",
+       [](auto in, auto out) {
+         return json{read_node("p", in), effect_node("x", "org.mien.test.TemporalMix", {{"A", "p"}}),
+                     write_node("o", out, "x")};
+       },
+       "its clip 'B' is not optional and not connected"},
+      {"unknown input node",
+       [](auto, auto out) { return json{write_node("o", out, "ghost")}; },
+       "no node is named 'ghost'"},
+  };
+  for (const auto& c : cases) {
+    const std::string graph = write_graph(dir / "g.json", "1", c.nodes(in, out));
+    const RunResult run = run_render({graph});
+    EXPECT_EQ(run.status, 1) << c.what;
+    EXPECT_NE(run.errors.find(c.message), std::string::npos) << c.what << ": " << run.errors;
+  }
+  std::ofstream(dir / "broken.json") << "{\"schema\": ";
+  const RunResult broken = run_render({(dir / "broken.json").string()});
+  EXPECT_EQ(broken.status, 1);
+  EXPECT_NE(broken.errors.find("not valid JSON"), std::string::npos) << broken.errors;
+  EXPECT_FALSE(fs::exists(FrameSequence(out).path(1)));
+}
+
+}  // namespace
+}  // namespace mien::test

@@ -1,0 +1,173 @@
+#include "graph.hpp"
+
+#include <fstream>
+#include <functional>
+#include <set>
+#include <sstream>
+
+#include "mien/error.hpp"
+#include "mien/frame_sequence.hpp"
+
+namespace mien::render {
+
+namespace {
+
+constexpr const char* kSchema = "mien-render-graph";
+constexpr int kVersion = 1;
+
+[[noreturn]] void fail(const std::string& file, const std::string& field, const std::string& what) {
+  throw Error({file, std::nullopt, field}, what);
+}
+
+std::string text_field(const nlohmann::json& object, const char* key, const std::string& file,
+                       const std::string& where) {
+  const auto& value = object.at(key);
+  if (!value.is_string() || value.get<std::string>().empty())
+    fail(file, where + "." + key, "must be a non-empty string");
+  return value.get<std::string>();
+}
+
+GraphNode parse_node(const nlohmann::json& item, size_t index, const std::string& file) {
+  std::string where = "nodes[" + std::to_string(index) + "]";
+  if (!item.is_object()) fail(file, where, "must be an object");
+  if (!item.contains("name")) fail(file, where, "has no \"name\"");
+  GraphNode node;
+  node.name = text_field(item, "name", file, where);
+  where = "node '" + node.name + "'";
+  const int kinds = item.contains("read") + item.contains("write") + item.contains("plugin");
+  if (kinds != 1) fail(file, where, "needs exactly one of \"read\", \"write\" or \"plugin\"");
+  std::set<std::string> allowed{"name"};
+  if (item.contains("read")) {
+    node.kind = GraphNode::Kind::read;
+    node.path = text_field(item, "read", file, where);
+    allowed.insert("read");
+  } else if (item.contains("write")) {
+    node.kind = GraphNode::Kind::write;
+    node.path = text_field(item, "write", file, where);
+    if (!item.contains("input")) fail(file, where, "a write node needs \"input\"");
+    node.inputs["Source"] = text_field(item, "input", file, where);
+    if (item.contains("pixel_type")) {
+      node.pixel_type = text_field(item, "pixel_type", file, where);
+      if (node.pixel_type != "float" && node.pixel_type != "half")
+        fail(file, where + ".pixel_type", "must be \"float\" or \"half\"");
+    }
+    allowed.insert({"write", "input", "pixel_type"});
+  } else {
+    node.kind = GraphNode::Kind::effect;
+    node.plugin = text_field(item, "plugin", file, where);
+    if (item.contains("version")) {
+      const auto& v = item.at("version");
+      if (!v.is_number_unsigned()) fail(file, where + ".version", "must be a major version number");
+      node.major_version = v.get<unsigned>();
+    }
+    if (item.contains("context")) {
+      node.context = text_field(item, "context", file, where);
+      if (node.context != "filter" && node.context != "general")
+        fail(file, where + ".context", "must be \"filter\" or \"general\"");
+    }
+    if (item.contains("inputs")) {
+      const auto& inputs = item.at("inputs");
+      if (!inputs.is_object()) fail(file, where + ".inputs", "must map clip names to node names");
+      for (const auto& [clip, source] : inputs.items()) {
+        if (!source.is_string()) fail(file, where + ".inputs." + clip, "must be a node name");
+        node.inputs[clip] = source.get<std::string>();
+      }
+    }
+    if (item.contains("params")) {
+      node.params = item.at("params");
+      if (!node.params.is_object()) fail(file, where + ".params", "must be an object");
+    }
+    allowed.insert({"plugin", "version", "context", "inputs", "params"});
+  }
+  for (const auto& [key, value] : item.items())
+    if (!allowed.count(key)) fail(file, where + "." + key, "unknown field");
+  return node;
+}
+
+}  // namespace
+
+const GraphNode* Graph::find(const std::string& name) const {
+  for (const auto& node : nodes)
+    if (node.name == name) return &node;
+  return nullptr;
+}
+
+Graph parse_graph(const nlohmann::json& document, const std::string& file) {
+  if (!document.is_object()) fail(file, "", "a graph file is a JSON object");
+  if (!document.contains("schema") || document.at("schema") != kSchema)
+    fail(file, "schema", std::string("must be \"") + kSchema + "\"");
+  if (!document.contains("version") || document.at("version") != kVersion)
+    fail(file, "version", "must be " + std::to_string(kVersion) + " (the version this program reads)");
+  for (const auto& [key, value] : document.items())
+    if (key != "schema" && key != "version" && key != "frames" && key != "frame_rate" &&
+        key != "nodes")
+      fail(file, key, "unknown field");
+  Graph graph;
+  graph.file = file;
+  if (!document.contains("frames") || !document.at("frames").is_string())
+    fail(file, "frames", "must be a frame range such as \"1001-1100\"");
+  try {
+    graph.frames = parse_frame_range(document.at("frames").get<std::string>());
+  } catch (const Error& e) {
+    fail(file, "frames", e.message());
+  }
+  if (graph.frames.empty()) fail(file, "frames", "holds no frame");
+  if (document.contains("frame_rate")) {
+    const auto& rate = document.at("frame_rate");
+    if (!rate.is_number() || rate.get<double>() <= 0) fail(file, "frame_rate", "must be positive");
+    graph.frame_rate = rate.get<double>();
+  }
+  if (!document.contains("nodes") || !document.at("nodes").is_array() ||
+      document.at("nodes").empty())
+    fail(file, "nodes", "must be a non-empty array");
+  const auto& nodes = document.at("nodes");
+  for (size_t i = 0; i < nodes.size(); ++i) {
+    GraphNode node = parse_node(nodes[i], i, file);
+    if (graph.find(node.name)) fail(file, "node '" + node.name + "'", "the name is used twice");
+    graph.nodes.push_back(std::move(node));
+  }
+  bool any_writer = false;
+  for (const auto& node : graph.nodes) {
+    any_writer |= node.kind == GraphNode::Kind::write;
+    for (const auto& [clip, source] : node.inputs) {
+      const GraphNode* input = graph.find(source);
+      const std::string where = "node '" + node.name + "'.inputs." + clip;
+      if (!input) fail(file, where, "no node is named '" + source + "'");
+      if (input->kind == GraphNode::Kind::write)
+        fail(file, where, "'" + source + "' is a write node, which has no output");
+    }
+  }
+  if (!any_writer) fail(file, "nodes", "no write node: nothing would be rendered");
+  evaluation_order(graph);  // throws on a cycle
+  return graph;
+}
+
+Graph load_graph(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) fail(path, "", "cannot open the graph file");
+  nlohmann::json document;
+  try {
+    document = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::parse_error& e) {
+    fail(path, "", std::string("not valid JSON: ") + e.what());
+  }
+  return parse_graph(document, path);
+}
+
+std::vector<const GraphNode*> evaluation_order(const Graph& graph) {
+  std::vector<const GraphNode*> order;
+  std::map<std::string, int> state;  // 1 visiting, 2 done
+  std::function<void(const GraphNode&)> visit = [&](const GraphNode& node) {
+    int& s = state[node.name];
+    if (s == 2) return;
+    if (s == 1) fail(graph.file, "node '" + node.name + "'", "is part of a cycle");
+    s = 1;
+    for (const auto& [clip, source] : node.inputs) visit(*graph.find(source));
+    state[node.name] = 2;
+    order.push_back(&node);
+  };
+  for (const auto& node : graph.nodes) visit(node);
+  return order;
+}
+
+}  // namespace mien::render

@@ -1,0 +1,138 @@
+// mien-render: a headless OpenFX host. Lists the plug-ins on the plug-in path, or renders
+// a node graph (docs/formats.md, "mien-render graph") on EXR sequences:
+//   mien-render --list [--plugin-path DIR]...
+//   mien-render GRAPH.json [--frames 1001-1100] [--threads N] [--proxy 0.5] [--keep-going]
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "graph.hpp"
+#include "host.hpp"
+#include "listing.hpp"
+#include "mien/error.hpp"
+#include "mien/frame_sequence.hpp"
+#include "plugin_cache.hpp"
+#include "renderer.hpp"
+#include "suites.hpp"
+
+namespace {
+
+constexpr const char* kUsage =
+    "usage: mien-render --list [--plugin-path DIR]...\n"
+    "       mien-render GRAPH.json [--plugin-path DIR]... [--frames RANGE] [--threads N]\n"
+    "                   [--proxy SCALE] [--keep-going]\n"
+    "  --plugin-path DIR  also look for *.ofx.bundle under DIR (after $OFX_PLUGIN_PATH)\n"
+    "  --frames RANGE     render these frames of the graph's range, e.g. 1001-1020 (a farm chunk)\n"
+    "  --threads N        frames rendered at once (default 1)\n"
+    "  --proxy SCALE      render scale 1, 0.5, 0.25... (1/N); output frames are that size\n"
+    "  --keep-going       render the other frames after one fails (the exit status is still 1)\n";
+
+struct Arguments {
+  bool list = false;
+  std::string graph;
+  std::vector<std::string> plugin_paths;
+  std::string frames;
+  unsigned threads = 1;
+  int proxy_factor = 1;
+  bool keep_going = false;
+};
+
+[[noreturn]] void usage_error(const std::string& what) {
+  std::fprintf(stderr, "mien-render: error: %s\n%s", what.c_str(), kUsage);
+  std::exit(2);
+}
+
+Arguments parse(int argc, char** argv) {
+  Arguments args;
+  for (int i = 1; i < argc; ++i) {
+    const std::string arg = argv[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= argc) usage_error(arg + " needs a value");
+      return argv[++i];
+    };
+    if (arg == "--help" || arg == "-h") {
+      std::fputs(kUsage, stdout);
+      std::exit(0);
+    } else if (arg == "--list") {
+      args.list = true;
+    } else if (arg == "--plugin-path") {
+      args.plugin_paths.push_back(value());
+    } else if (arg == "--frames") {
+      args.frames = value();
+    } else if (arg == "--threads") {
+      const std::string v = value();
+      char* end = nullptr;
+      const long n = std::strtol(v.c_str(), &end, 10);
+      if (*end || n < 1 || n > 256) usage_error("--threads takes a number from 1 to 256");
+      args.threads = static_cast<unsigned>(n);
+    } else if (arg == "--proxy") {
+      const std::string v = value();
+      char* end = nullptr;
+      const double scale = std::strtod(v.c_str(), &end);
+      const double factor = scale > 0 ? 1.0 / scale : 0;
+      if (*end || scale <= 0 || scale > 1 || std::abs(factor - std::round(factor)) > 1e-9)
+        usage_error("--proxy takes 1, 0.5, 0.25 or another 1/N");
+      args.proxy_factor = static_cast<int>(std::round(factor));
+    } else if (arg == "--keep-going") {
+      args.keep_going = true;
+    } else if (!arg.empty() && arg[0] == '-') {
+      usage_error("unknown option " + arg);
+    } else if (args.graph.empty()) {
+      args.graph = arg;
+    } else {
+      usage_error("one graph file at a time");
+    }
+  }
+  if (!args.list && args.graph.empty()) usage_error("give a graph file or --list");
+  return args;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const Arguments args = parse(argc, argv);
+  using namespace mien::render;
+  try {
+    PluginCache plugins;
+    plugins.scan(args.plugin_paths);
+    if (args.list) {
+      const bool ok = list_plugins(plugins, std::cout);
+      plugins.unload_all();
+      return ok ? 0 : 1;
+    }
+    const Graph graph = load_graph(args.graph);
+    std::vector<int> frames = graph.frames;
+    if (!args.frames.empty()) {
+      frames = mien::parse_frame_range(args.frames);
+      for (int frame : frames)
+        if (!std::binary_search(graph.frames.begin(), graph.frames.end(), frame))
+          throw mien::Error({args.graph, frame, "--frames"}, "not in the graph's frame range " +
+                                                                mien::format_frame_range(graph.frames));
+    }
+    set_timeline_bounds(graph.frames.front(), graph.frames.back());
+    set_multithread_cpus(std::max(1u, std::thread::hardware_concurrency()));
+    RenderOptions options;
+    options.threads = args.threads;
+    options.proxy_factor = args.proxy_factor;
+    options.keep_going = args.keep_going;
+    int failed = 0;
+    {
+      Renderer renderer(graph, plugins, options);
+      renderer.prepare();
+      failed = renderer.render(frames);
+    }
+    plugins.unload_all();
+    if (failed) {
+      std::fprintf(stderr, "mien-render: %d of %zu frames failed\n", failed, frames.size());
+      return 1;
+    }
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mien-render: error: %s\n", e.what());
+    return 1;
+  }
+}

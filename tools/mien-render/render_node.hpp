@@ -1,0 +1,57 @@
+// One graph node as the renderer holds it: a sequence read or write, or an effect
+// instance with its connected inputs and what it declared about itself.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <string>
+
+#include "graph.hpp"
+#include "host_objects.hpp"
+#include "mien/frame_sequence.hpp"
+#include "mien/image.hpp"
+#include "plugin_cache.hpp"
+
+namespace mien::render {
+
+// The frame every image belongs to: the display window and pixel aspect of the first read
+// node's first frame (or 1920 x 1080 square pixels when the graph reads nothing).
+struct ProjectFormat {
+  Rect display{0, 0, 1920, 1080};
+  float pixel_aspect = 1.0f;
+};
+
+struct RenderNode {
+  const GraphNode* graph = nullptr;
+  // Read and write nodes.
+  std::unique_ptr<FrameSequence> sequence;
+  std::set<int> file_frames;  // read nodes: the frames on disk
+  // Effects.
+  Plugin* plugin = nullptr;
+  std::string context;
+  std::unique_ptr<Effect> instance;
+  bool multi_resolution = true;
+  bool temporal = false;
+  std::string thread_safety = kOfxImageEffectRenderInstanceSafe;
+  int sequential = 0;
+  // Every node but a writer: what its output is.
+  std::string premultiplication = kOfxImageOpaque;
+  double pixel_aspect = 1.0;
+  OfxRangeD frame_range{0, 0};
+  // Inputs by clip name ("Source" for a writer).
+  std::map<std::string, RenderNode*> inputs;
+
+  // "node 'name' (identifier 1.0)" for effects, "node 'name'" otherwise.
+  std::string label() const;
+};
+
+void setup_read(RenderNode& node, const std::string& graph_file);
+void setup_write(RenderNode& node);
+// Creates the instance: context, clips and their connections, parameters from the graph,
+// the create-instance and clip-preferences actions. Throws mien::Error naming the node.
+void setup_effect(RenderNode& node, PluginCache& plugins, const ProjectFormat& project,
+                  const Graph& graph, ClipSource* source);
+
+}  // namespace mien::render

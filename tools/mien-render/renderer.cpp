@@ -1,0 +1,429 @@
+#include "renderer.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <thread>
+#include <tuple>
+
+#include "action_context.hpp"
+#include "mien/error.hpp"
+#include "sequence_io.hpp"
+
+namespace mien::render {
+
+// What one output frame has rendered so far, by (node, time, scale factor).
+struct Renderer::Job {
+  int frame = 0;
+  std::map<std::tuple<const RenderNode*, double, int>, ImagePtr> images;
+  std::map<std::tuple<const RenderNode*, double, int>, OfxRectD> regions;
+};
+
+// A render action in progress: its output and the input images it declared it needs.
+struct Renderer::RenderCall {
+  Effect* instance = nullptr;
+  double time = 0;
+  ImagePtr output;
+  OfxRectD output_region{0, 0, 0, 0};
+  std::map<std::pair<std::string, double>, std::pair<ImagePtr, OfxRectD>> inputs;
+};
+
+namespace {
+
+thread_local void* t_job = nullptr;  // the Job of the frame this thread renders
+thread_local void* t_call = nullptr;
+
+[[noreturn]] void fail(const RenderNode& node, double time, const std::string& what) {
+  throw Error({"", static_cast<int>(std::lround(time)), ""}, node.label() + ": " + what);
+}
+
+OfxRectD unite(const OfxRectD& a, const OfxRectD& b) {
+  if (a.x2 <= a.x1 || a.y2 <= a.y1) return b;
+  if (b.x2 <= b.x1 || b.y2 <= b.y1) return a;
+  return {std::min(a.x1, b.x1), std::min(a.y1, b.y1), std::max(a.x2, b.x2), std::max(a.y2, b.y2)};
+}
+
+bool is_infinite(const OfxRectD& r) {
+  return r.x1 <= kOfxFlagInfiniteMin || r.y1 <= kOfxFlagInfiniteMin ||
+         r.x2 >= kOfxFlagInfiniteMax || r.y2 >= kOfxFlagInfiniteMax;
+}
+
+bool accepted(OfxStatus status) { return status == kOfxStatOK || status == kOfxStatReplyDefault; }
+
+}  // namespace
+
+Renderer::Renderer(const Graph& graph, PluginCache& plugins, RenderOptions options)
+    : graph_(graph), plugins_(plugins), options_(options) {}
+
+Renderer::~Renderer() {
+  for (auto& node : nodes_) {
+    if (!node->instance) continue;
+    ActionScope scope(node->instance.get(), kOfxActionDestroyInstance, std::nullopt);
+    node->plugin->call(kOfxActionDestroyInstance, node->instance->handle(), nullptr, nullptr);
+  }
+}
+
+RenderNode& Renderer::node_of(const Effect& instance) { return *by_instance_.at(&instance); }
+
+void Renderer::prepare() {
+  std::map<std::string, RenderNode*> by_name;
+  for (const GraphNode* g : evaluation_order(graph_)) {
+    auto node = std::make_unique<RenderNode>();
+    node->graph = g;
+    for (const auto& [clip, source] : g->inputs) node->inputs[clip] = by_name.at(source);
+    by_name[g->name] = node.get();
+    nodes_.push_back(std::move(node));
+  }
+  // The project: the first read node's first frame.
+  for (const GraphNode& g : graph_.nodes) {
+    if (g.kind != GraphNode::Kind::read) continue;
+    RenderNode& node = *by_name.at(g.name);
+    setup_read(node, graph_.file);
+    const ImageHeader header = read_image_header(node.sequence->path(*node.file_frames.begin()));
+    project_.display = header.display_window;
+    project_.pixel_aspect = header.pixel_aspect;
+    break;
+  }
+  for (auto& node : nodes_) {
+    switch (node->graph->kind) {
+      case GraphNode::Kind::read:
+        if (!node->sequence) setup_read(*node, graph_.file);
+        break;
+      case GraphNode::Kind::write:
+        setup_write(*node);
+        break;
+      case GraphNode::Kind::effect:
+        setup_effect(*node, plugins_, project_, graph_, this);
+        by_instance_[node->instance.get()] = node.get();
+        if (node->sequential == 1) sequential_ = true;
+        break;
+    }
+  }
+}
+
+void Renderer::sequence_action(RenderNode& node, const char* action, double first, double last) {
+  PropertySet in;
+  const double scale = 1.0 / options_.proxy_factor;
+  in.set_double(kOfxImageEffectPropFrameRange, {first, last});
+  in.set_double(kOfxImageEffectPropFrameStep, {1.0});
+  in.set_int(kOfxPropIsInteractive, {0});
+  in.set_double(kOfxImageEffectPropRenderScale, {scale, scale});
+  in.set_int(kOfxImageEffectPropSequentialRenderStatus, {sequential_ || options_.threads == 1});
+  in.set_int(kOfxImageEffectPropInteractiveRenderStatus, {0});
+  ActionScope scope(node.instance.get(), action, first);
+  const OfxStatus status = node.plugin->call(action, node.instance->handle(), in.handle(), nullptr);
+  if (!accepted(status))
+    fail(node, first, std::string(action) + " failed: " +
+                          failure_text(node.instance.get(), scope.context(), status));
+}
+
+int Renderer::render(const std::vector<int>& frames) {
+  if (frames.empty()) return 0;
+  unsigned threads = std::max(1u, options_.threads);
+  if (sequential_ && threads > 1) {
+    std::fprintf(stderr, "mien-render: a plug-in needs sequential rendering: 1 thread\n");
+    threads = 1;
+  }
+  for (auto& node : nodes_)
+    if (node->instance)
+      sequence_action(*node, kOfxImageEffectActionBeginSequenceRender, frames.front(), frames.back());
+
+  std::atomic<size_t> next{0};
+  std::atomic<int> failed{0};
+  std::atomic<int> done{0};
+  std::mutex report_mutex;
+  const bool terminal = options_.progress && isatty(STDERR_FILENO);
+  auto worker = [&] {
+    for (;;) {
+      if (failed && !options_.keep_going) return;
+      const size_t i = next++;
+      if (i >= frames.size()) return;
+      try {
+        render_frame(frames[i]);
+      } catch (const std::exception& e) {
+        ++failed;
+        std::lock_guard<std::mutex> lock(report_mutex);
+        std::fprintf(stderr, "%smien-render: error: %s\n", terminal ? "\n" : "", e.what());
+      }
+      const int count = ++done;
+      if (terminal) {
+        std::lock_guard<std::mutex> lock(report_mutex);
+        std::fprintf(stderr, "\rmien-render: %d/%zu frames", count, frames.size());
+        std::fflush(stderr);
+      }
+    }
+  };
+  std::vector<std::thread> workers;
+  for (unsigned t = 1; t < threads; ++t) workers.emplace_back(worker);
+  worker();
+  for (auto& w : workers) w.join();
+  if (terminal) std::fprintf(stderr, "\n");
+
+  for (auto& node : nodes_)
+    if (node->instance)
+      sequence_action(*node, kOfxImageEffectActionEndSequenceRender, frames.front(), frames.back());
+  return failed;
+}
+
+// Every write node's image is rendered before any file is written, so a frame that fails
+// anywhere leaves no output file of that frame (and files are written atomically).
+void Renderer::render_frame(int frame) {
+  Job job;
+  job.frame = frame;
+  t_job = &job;
+  struct Reset {
+    ~Reset() { t_job = nullptr; }
+  } reset;
+  std::vector<std::pair<RenderNode*, Image>> outputs;
+  for (auto& node : nodes_) {
+    if (node->graph->kind != GraphNode::Kind::write) continue;
+    RenderNode& input = *node->inputs.at("Source");
+    ImagePtr image = evaluate(input, frame, options_.proxy_factor, job);
+    if (!image) fail(*node, frame, "its input '" + input.graph->name + "' has no image at this frame");
+    const PixelType type = node->graph->pixel_type == "half" ? PixelType::half : PixelType::float32;
+    outputs.emplace_back(node.get(), file_image(*image, project_, options_.proxy_factor, type));
+  }
+  for (auto& [node, image] : outputs) write_image(node->sequence->path(frame), image);
+}
+
+Renderer::ImagePtr Renderer::evaluate(RenderNode& node, double time, int factor, Job& job) {
+  const auto key = std::make_tuple(&node, time, factor);
+  if (auto it = job.images.find(key); it != job.images.end()) return it->second;
+  ImagePtr image;
+  if (node.graph->kind == GraphNode::Kind::read) {
+    const double whole = std::round(time);
+    if (whole == time && node.file_frames.count(static_cast<int>(whole))) {
+      const std::string id = node.graph->name + "@" + std::to_string(static_cast<int>(whole));
+      image = read_frame(node.sequence->path(static_cast<int>(whole)), id);
+      if (factor > 1) image = downscale(*image, factor);
+      image->unique_id = node.graph->name + "@" + std::to_string(time) + "/" + std::to_string(factor);
+    }
+  } else if (!node.multi_resolution && factor > 1) {
+    // A plug-in that cannot render at other scales renders at full size; the host scales.
+    ImagePtr full = evaluate(node, time, 1, job);
+    if (full) image = downscale(*full, factor);
+  } else {
+    image = render_effect(node, time, factor, job);
+  }
+  job.images[key] = image;
+  return image;
+}
+
+OfxRectD Renderer::region(RenderNode& node, double time, int factor, Job& job) {
+  const auto key = std::make_tuple(&node, time, factor);
+  if (auto it = job.regions.find(key); it != job.regions.end()) return it->second;
+  OfxRectD rod{0, 0, 0, 0};
+  if (node.graph->kind == GraphNode::Kind::read) {
+    const double whole = std::round(time);
+    if (whole == time && node.file_frames.count(static_cast<int>(whole)))
+      rod = canonical_region(read_image_header(node.sequence->path(static_cast<int>(whole))));
+  } else {
+    // Default: the union of the connected inputs (the Source clip's, for a filter).
+    for (const auto& [clip, input] : node.inputs) rod = unite(rod, region(*input, time, factor, job));
+    if (node.inputs.empty())
+      rod = {0, 0, project_.display.width * project_.pixel_aspect,
+             static_cast<double>(project_.display.height)};
+    const double scale = 1.0 / (node.multi_resolution ? factor : 1);
+    PropertySet in, out;
+    in.set_double(kOfxPropTime, {time});
+    in.set_double(kOfxImageEffectPropRenderScale, {scale, scale});
+    out.set_double(kOfxImageEffectPropRegionOfDefinition, {rod.x1, rod.y1, rod.x2, rod.y2});
+    ActionScope scope(node.instance.get(), kOfxImageEffectActionGetRegionOfDefinition, time);
+    const OfxStatus status = node.plugin->call(kOfxImageEffectActionGetRegionOfDefinition,
+                                               node.instance->handle(), in.handle(), out.handle());
+    if (!accepted(status))
+      fail(node, time, "region of definition failed: " +
+                           failure_text(node.instance.get(), scope.context(), status));
+    if (status == kOfxStatOK) {
+      rod = {out.get_double(kOfxImageEffectPropRegionOfDefinition, 0, rod.x1),
+             out.get_double(kOfxImageEffectPropRegionOfDefinition, 1, rod.y1),
+             out.get_double(kOfxImageEffectPropRegionOfDefinition, 2, rod.x2),
+             out.get_double(kOfxImageEffectPropRegionOfDefinition, 3, rod.y2)};
+      // An unbounded region renders over the project's frame.
+      if (is_infinite(rod))
+        rod = {0, 0, project_.display.width * project_.pixel_aspect,
+               static_cast<double>(project_.display.height)};
+    }
+  }
+  job.regions[key] = rod;
+  return rod;
+}
+
+Renderer::ImagePtr Renderer::render_effect(RenderNode& node, double time, int factor, Job& job) {
+  Effect& instance = *node.instance;
+  const double scale = 1.0 / factor;
+  RenderCall call;
+  call.instance = &instance;
+  call.time = time;
+
+  // Frames needed from each input: asked only of plug-ins that declared temporal access;
+  // the others get the frame being rendered, as specified.
+  std::map<std::string, std::vector<double>> ranges;
+  for (const auto& [clip, input] : node.inputs) ranges[clip] = {time, time};
+  if (node.temporal && !node.inputs.empty()) {
+    PropertySet in, out;
+    in.set_double(kOfxPropTime, {time});
+    for (const auto& [clip, input] : node.inputs)
+      out.set_double("OfxImageClipPropFrameRange_" + clip, {time, time});
+    ActionScope scope(&instance, kOfxImageEffectActionGetFramesNeeded, time);
+    const OfxStatus status = node.plugin->call(kOfxImageEffectActionGetFramesNeeded,
+                                               instance.handle(), in.handle(), out.handle());
+    if (!accepted(status))
+      fail(node, time, "frames needed failed: " + failure_text(&instance, scope.context(), status));
+    for (const auto& [clip, input] : node.inputs)
+      ranges[clip] = out.get_doubles("OfxImageClipPropFrameRange_" + clip);
+  }
+  for (const auto& [clip, input] : node.inputs) {
+    const auto& r = ranges[clip];
+    for (size_t k = 0; k + 1 < r.size(); k += 2) {
+      const double first = std::ceil(std::min(r[k], r[k + 1]));
+      const double last = std::floor(std::max(r[k], r[k + 1]));
+      if (last - first > 10000) fail(node, time, "asks for more than 10000 frames of clip " + clip);
+      for (double t = first; t <= last; t += 1) {
+        ImagePtr image = evaluate(*input, t, factor, job);
+        call.inputs[{clip, t}] = {image, region(*input, t, factor, job)};
+      }
+    }
+  }
+
+  const OfxRectD rod = region(node, time, factor, job);
+  const OfxRectI window = pixel_bounds(rod, scale, node.pixel_aspect);
+
+  // Regions of interest: asked, as hosts do; this host always supplies whole inputs, which
+  // covers any region of interest.
+  if (!node.inputs.empty()) {
+    PropertySet in, out;
+    in.set_double(kOfxPropTime, {time});
+    in.set_double(kOfxImageEffectPropRenderScale, {scale, scale});
+    in.set_double(kOfxImageEffectPropRegionOfInterest, {rod.x1, rod.y1, rod.x2, rod.y2});
+    for (const auto& [clip, input] : node.inputs)
+      out.set_double("OfxImageClipPropRoI_" + clip, {rod.x1, rod.y1, rod.x2, rod.y2});
+    ActionScope scope(&instance, kOfxImageEffectActionGetRegionsOfInterest, time);
+    const OfxStatus status = node.plugin->call(kOfxImageEffectActionGetRegionsOfInterest,
+                                               instance.handle(), in.handle(), out.handle());
+    if (!accepted(status))
+      fail(node, time, "regions of interest failed: " + failure_text(&instance, scope.context(), status));
+  }
+
+  // Identity: the plug-in names the clip (and time) to pass through unchanged.
+  {
+    PropertySet in, out;
+    in.set_double(kOfxPropTime, {time});
+    in.set_string(kOfxImageEffectPropFieldToRender, {kOfxImageFieldNone});
+    in.set_int(kOfxImageEffectPropRenderWindow, {window.x1, window.y1, window.x2, window.y2});
+    in.set_double(kOfxImageEffectPropRenderScale, {scale, scale});
+    out.set_string(kOfxPropName, {""});
+    out.set_double(kOfxPropTime, {time});
+    ActionScope scope(&instance, kOfxImageEffectActionIsIdentity, time);
+    const OfxStatus status = node.plugin->call(kOfxImageEffectActionIsIdentity, instance.handle(),
+                                               in.handle(), out.handle());
+    if (!accepted(status))
+      fail(node, time, "is identity failed: " + failure_text(&instance, scope.context(), status));
+    const std::string clip = out.get_string(kOfxPropName, 0, "");
+    if (status == kOfxStatOK && !clip.empty()) {
+      auto input = node.inputs.find(clip);
+      if (input == node.inputs.end())
+        fail(node, time, "is identity names clip '" + clip + "', which is not connected");
+      return evaluate(*input->second, out.get_double(kOfxPropTime, 0, time), factor, job);
+    }
+  }
+
+  call.output = make_image(window);
+  call.output->pixel_aspect = node.pixel_aspect;
+  call.output->render_scale = scale;
+  call.output->premultiplication = node.premultiplication;
+  call.output->unique_id = node.graph->name + "@" + std::to_string(time) + "/" + std::to_string(factor);
+  call.output_region = rod;
+
+  PropertySet in;
+  in.set_double(kOfxPropTime, {time});
+  in.set_string(kOfxImageEffectPropFieldToRender, {kOfxImageFieldNone});
+  in.set_int(kOfxImageEffectPropRenderWindow, {window.x1, window.y1, window.x2, window.y2});
+  in.set_double(kOfxImageEffectPropRenderScale, {scale, scale});
+  in.set_int(kOfxImageEffectPropSequentialRenderStatus, {sequential_ || options_.threads == 1});
+  in.set_int(kOfxImageEffectPropInteractiveRenderStatus, {0});
+  {
+    std::lock_guard<std::mutex> lock(calls_mutex_);
+    calls_.push_back(&call);
+  }
+  void* previous_call = t_call;
+  t_call = &call;
+  OfxStatus status;
+  std::string why;
+  {
+    // Thread safety as declared: unsafe plug-ins render one frame at a time across all their
+    // instances, instance-safe ones one per instance, fully safe ones freely.
+    std::unique_lock<std::mutex> plugin_lock(node.plugin->unsafe_render_mutex, std::defer_lock);
+    std::unique_lock<std::mutex> instance_lock(instance.render_mutex, std::defer_lock);
+    if (node.thread_safety == kOfxImageEffectRenderUnsafe) plugin_lock.lock();
+    else if (node.thread_safety != kOfxImageEffectRenderFullySafe) instance_lock.lock();
+    ActionScope scope(&instance, kOfxImageEffectActionRender, time);
+    status = node.plugin->call(kOfxImageEffectActionRender, instance.handle(), in.handle(), nullptr);
+    if (status != kOfxStatOK) why = failure_text(&instance, scope.context(), status);
+  }
+  t_call = previous_call;
+  {
+    std::lock_guard<std::mutex> lock(calls_mutex_);
+    calls_.erase(std::find(calls_.begin(), calls_.end(), &call));
+  }
+  if (status != kOfxStatOK) fail(node, time, "render failed: " + why);
+  return call.output;
+}
+
+OfxStatus Renderer::get_image(Effect& instance, const std::string& clip, double time,
+                              OfxPropertySetHandle* image) {
+  RenderCall* call = static_cast<RenderCall*>(t_call);
+  std::lock_guard<std::mutex> lock(calls_mutex_);
+  // Threads the plug-in spawned have no current call: find the instance's call that holds
+  // this image (concurrent calls of one instance hold the same pixels for a given time).
+  if (!call || call->instance != &instance) {
+    call = nullptr;
+    for (RenderCall* c : calls_) {
+      if (c->instance != &instance) continue;
+      if (clip == kOfxImageEffectOutputClipName ? c->time == time : c->inputs.count({clip, time})) {
+        call = c;
+        break;
+      }
+    }
+  }
+  if (!call) return kOfxStatFailed;  // outside a render action, or a frame not declared needed
+  if (clip == kOfxImageEffectOutputClipName) {
+    if (call->time != time) return kOfxStatFailed;
+    *image = register_image(call->output, call->output_region);
+    return kOfxStatOK;
+  }
+  auto it = call->inputs.find({clip, time});
+  if (it == call->inputs.end() || !it->second.first) return kOfxStatFailed;
+  *image = register_image(it->second.first, it->second.second);
+  return kOfxStatOK;
+}
+
+OfxStatus Renderer::region_of_definition(Effect& instance, const std::string& clip, double time,
+                                         OfxRectD* rod) {
+  RenderNode& node = node_of(instance);
+  Job scratch;
+  Job& job = t_job ? *static_cast<Job*>(t_job) : scratch;
+  const int factor = options_.proxy_factor;
+  if (clip == kOfxImageEffectOutputClipName) {
+    auto it = job.regions.find(std::make_tuple(&node, time, factor));
+    if (it == job.regions.end()) return kOfxStatFailed;  // asked while computing it
+    *rod = it->second;
+    return kOfxStatOK;
+  }
+  auto input = node.inputs.find(clip);
+  if (input == node.inputs.end()) {
+    *rod = {0, 0, 0, 0};
+    return instance.find_clip(clip) ? kOfxStatOK : kOfxStatErrBadHandle;
+  }
+  try {
+    *rod = region(*input->second, time, node.multi_resolution ? factor : 1, job);
+  } catch (const std::exception& e) {
+    if (ActionContext* context = current_action()) context->messages.emplace_back(kOfxMessageError, e.what());
+    return kOfxStatFailed;
+  }
+  return kOfxStatOK;
+}
+
+}  // namespace mien::render

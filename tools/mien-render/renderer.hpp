@@ -1,0 +1,66 @@
+// Renders a node graph frame by frame. Each output frame is pulled through the graph on
+// its own (a node's inputs are rendered at every frame it declared it needs, then the node
+// itself), so a frame's pixels depend only on the graph and the files it reads: a chunk of
+// the range gives the same frames as the whole range. Frames render concurrently on
+// --threads workers, within what each plug-in declared about its thread safety.
+#pragma once
+
+#include <atomic>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <vector>
+
+#include "graph.hpp"
+#include "plugin_cache.hpp"
+#include "render_node.hpp"
+
+namespace mien::render {
+
+struct RenderOptions {
+  unsigned threads = 1;
+  int proxy_factor = 1;     // render scale 1 / proxy_factor
+  bool keep_going = false;  // render the other frames after one fails
+  bool progress = true;     // frame counter on a terminal
+};
+
+class Renderer : public ClipSource {
+ public:
+  Renderer(const Graph& graph, PluginCache& plugins, RenderOptions options);
+  ~Renderer() override;
+
+  // Sets up every node; throws mien::Error naming the node (and the plug-in's message).
+  void prepare();
+  // Renders `frames` (a subset of the graph's). Prints each failure as
+  // "mien-render: error: frame F: node 'N' (plugin): message" and returns how many failed.
+  int render(const std::vector<int>& frames);
+
+  OfxStatus get_image(Effect& instance, const std::string& clip, double time,
+                      OfxPropertySetHandle* image) override;
+  OfxStatus region_of_definition(Effect& instance, const std::string& clip, double time,
+                                 OfxRectD* rod) override;
+
+ private:
+  struct Job;
+  struct RenderCall;
+  using ImagePtr = std::shared_ptr<HostImage>;
+
+  void render_frame(int frame);
+  ImagePtr evaluate(RenderNode& node, double time, int factor, Job& job);
+  ImagePtr render_effect(RenderNode& node, double time, int factor, Job& job);
+  OfxRectD region(RenderNode& node, double time, int factor, Job& job);
+  void sequence_action(RenderNode& node, const char* action, double first, double last);
+  RenderNode& node_of(const Effect& instance);
+
+  const Graph& graph_;
+  PluginCache& plugins_;
+  RenderOptions options_;
+  ProjectFormat project_;
+  std::vector<std::unique_ptr<RenderNode>> nodes_;  // in evaluation order
+  std::map<const Effect*, RenderNode*> by_instance_;
+  std::mutex calls_mutex_;
+  std::vector<RenderCall*> calls_;  // render actions running now
+  bool sequential_ = false;
+};
+
+}  // namespace mien::render

@@ -1,0 +1,101 @@
+#include "sequence_io.hpp"
+
+#include <cmath>
+
+#include "ofxImageEffect.h"
+
+namespace mien::render {
+
+namespace {
+
+int channel_index(const std::vector<std::string>& channels, const char* name) {
+  for (size_t i = 0; i < channels.size(); ++i)
+    if (channels[i] == name) return static_cast<int>(i);
+  return -1;
+}
+
+// Display window of the project at 1 / factor of its size.
+Rect scaled_display(const ProjectFormat& project, int factor) {
+  const Rect& d = project.display;
+  return {static_cast<int>(std::floor(static_cast<double>(d.x) / factor)),
+          static_cast<int>(std::floor(static_cast<double>(d.y) / factor)),
+          static_cast<int>(std::ceil(static_cast<double>(d.width) / factor)),
+          static_cast<int>(std::ceil(static_cast<double>(d.height) / factor))};
+}
+
+}  // namespace
+
+std::shared_ptr<HostImage> read_frame(const std::string& path, const std::string& unique_id) {
+  const Image file = read_image(path);
+  const Rect& dw = file.data_window;
+  const Rect& disp = file.display_window;
+  auto image = std::make_shared<HostImage>();
+  // x from the display window's left edge; y up from its bottom row.
+  image->bounds.x1 = dw.x - disp.x;
+  image->bounds.x2 = image->bounds.x1 + dw.width;
+  image->bounds.y1 = (disp.y + disp.height) - (dw.y + dw.height);
+  image->bounds.y2 = image->bounds.y1 + dw.height;
+  image->pixel_aspect = file.pixel_aspect;
+  image->unique_id = unique_id;
+  const int r = channel_index(file.channels, "R"), g = channel_index(file.channels, "G"),
+            b = channel_index(file.channels, "B"), a = channel_index(file.channels, "A");
+  image->premultiplication = a >= 0 ? kOfxImagePreMultiplied : kOfxImageOpaque;
+  const size_t pixels = static_cast<size_t>(dw.width) * dw.height;
+  image->storage.resize(pixels * 4 + 4);
+  const int channels = file.channel_count();
+  for (size_t i = 0; i < pixels; ++i) {
+    const float* in = file.pixels.data() + i * channels;
+    float* out = image->storage.data() + i * 4;
+    out[0] = r >= 0 ? in[r] : 0.0f;
+    out[1] = g >= 0 ? in[g] : 0.0f;
+    out[2] = b >= 0 ? in[b] : 0.0f;
+    out[3] = a >= 0 ? in[a] : 1.0f;
+  }
+  // The file's last row is the image's bottom row: point there and step up backwards.
+  const std::ptrdiff_t row_bytes = static_cast<std::ptrdiff_t>(dw.width) * 4 * sizeof(float);
+  image->data = image->storage.data() + (dw.height > 0 ? (dw.height - 1) * dw.width * 4 : 0);
+  image->row_bytes = -row_bytes;
+  return image;
+}
+
+OfxRectD canonical_region(const ImageHeader& header) {
+  const Rect& dw = header.data_window;
+  const Rect& disp = header.display_window;
+  const double par = header.pixel_aspect;
+  const double x1 = dw.x - disp.x;
+  const double y1 = (disp.y + disp.height) - (dw.y + dw.height);
+  return {x1 * par, y1, (x1 + dw.width) * par, y1 + dw.height};
+}
+
+OfxRectI pixel_bounds(const OfxRectD& rod, double scale, double pixel_aspect) {
+  // A small tolerance so that 0.5 * 1919.9999999 is not taken for a whole extra pixel.
+  auto lo = [](double v) { return static_cast<int>(std::floor(v + 1e-9)); };
+  auto hi = [](double v) { return static_cast<int>(std::ceil(v - 1e-9)); };
+  return {lo(rod.x1 * scale / pixel_aspect), lo(rod.y1 * scale), hi(rod.x2 * scale / pixel_aspect),
+          hi(rod.y2 * scale)};
+}
+
+Image file_image(const HostImage& image, const ProjectFormat& project, int factor,
+                 PixelType pixel_type) {
+  const Rect display = scaled_display(project, factor);
+  Image file;
+  file.display_window = display;
+  file.channels = {"R", "G", "B", "A"};
+  file.pixel_aspect = project.pixel_aspect;
+  file.file_pixel_type = pixel_type;
+  const OfxRectI& b = image.bounds;
+  file.data_window.x = display.x + b.x1;
+  file.data_window.width = b.x2 - b.x1;
+  file.data_window.height = b.y2 - b.y1;
+  file.data_window.y = (display.y + display.height) - b.y2;
+  file.pixels.resize(file.value_count());
+  for (int row = 0; row < file.data_window.height; ++row) {
+    const int y = b.y2 - 1 - row;  // file rows run top down
+    const float* in = image.pixel(b.x1, y);
+    std::copy(in, in + 4 * file.data_window.width,
+              file.pixels.begin() + static_cast<size_t>(row) * file.data_window.width * 4);
+  }
+  return file;
+}
+
+}  // namespace mien::render
