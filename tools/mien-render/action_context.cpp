@@ -43,13 +43,17 @@ std::string status_name(OfxStatus status) {
 }
 
 std::string failure_text(Effect* effect, const ActionContext& context, OfxStatus status) {
+  // A status other than the plain failure is worth naming next to the message.
+  const std::string suffix = status == kOfxStatFailed ? "" : " (" + status_name(status) + ")";
+  // This action's own messages first: another frame of the same instance, on another
+  // thread, may have set the instance's persistent message meanwhile.
+  for (auto it = context.messages.rbegin(); it != context.messages.rend(); ++it)
+    if (it->first == kOfxMessageError || it->first == kOfxMessageFatal) return it->second + suffix;
   if (effect) {
     if (auto message = effect->persistent_message())
       if (message->first == kOfxMessageError || message->first == kOfxMessageFatal)
-        return message->second;
+        return message->second + suffix;
   }
-  for (auto it = context.messages.rbegin(); it != context.messages.rend(); ++it)
-    if (it->first == kOfxMessageError || it->first == kOfxMessageFatal) return it->second;
   return "the plug-in returned " + status_name(status);
 }
 

@@ -38,9 +38,9 @@ class ActionScope {
 // "kOfxStatFailed", "kOfxStatErrMemory", ... or the number.
 std::string status_name(OfxStatus status);
 
-// What went wrong, in the plug-in's own words when it gave any: the persistent error
-// message of the instance, else the last error message posted during the action, else the
-// status returned.
+// What went wrong, in the plug-in's own words when it gave any: the last error message
+// (persistent or not) posted during the action, else the instance's persistent error
+// message, else the status returned.
 std::string failure_text(Effect* effect, const ActionContext& context, OfxStatus status);
 
 }  // namespace mien::render

@@ -15,7 +15,10 @@ std::string param_default(const Param& param) {
   const int n = param.dimension();
   for (int i = 0; i < n; ++i) {
     if (i) text << ", ";
-    text << p.get_double(kOfxParamPropDefault, i, 0.0);
+    if (param.is_integer())
+      text << p.get_int(kOfxParamPropDefault, i, 0);
+    else
+      text << p.get_double(kOfxParamPropDefault, i, 0.0);
   }
   return n > 1 ? "[" + text.str() + "]" : text.str();
 }

@@ -69,7 +69,11 @@ OfxStatus set_persistent_message(void* handle, const char* type, const char*, co
   const std::string text = format(fmt, args);
   va_end(args);
   effect->set_persistent_message(type ? type : kOfxMessageError, text);
+  if (ActionContext* context = current_action(); context && context->effect == effect)
+    context->messages.emplace_back(type ? type : kOfxMessageError, text);
   if (!is(type, kOfxMessageError) && !is(type, kOfxMessageFatal)) return post(handle, type, text);
+  if (!current_action())
+    std::fprintf(stderr, "mien-render: %s: error: %s\n", who(handle).c_str(), text.c_str());
   return kOfxStatOK;
 }
 
