@@ -34,6 +34,7 @@ function(mien_add_ofx_bundle name)
   target_link_options(${name} PRIVATE
     "-Wl,--version-script=${MIEN_OFX_BUNDLE_TEMPLATES}/ofx_exports.map"
     "-Wl,--exclude-libs,ALL"
+    "-Wl,--as-needed"
     "-Wl,--no-undefined")
   set(MIEN_BUNDLE_NAME "${name}")
   set(MIEN_BUNDLE_IDENTIFIER "${ARG_IDENTIFIER}")

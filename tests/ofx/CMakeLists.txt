@@ -31,10 +31,17 @@ target_link_libraries(mien_render_fixture PUBLIC mien_core GTest::gtest nlohmann
                       PRIVATE mien_warnings)
 mien_ofx_test(mien_render_test mien_render_test.cpp LIBRARIES mien_render_fixture)
 # The test runs these: build them first.
-add_dependencies(mien_render_test mien-render MienTestEffects)
+add_dependencies(mien_render_test mien-render MienTestEffects MienTestGain)
+
+# The support layer's test plug-in.
+mien_add_ofx_bundle(MienTestGain IDENTIFIER org.mien.test.gain SOURCES support_gain_plugin.cpp
+                    LIBRARIES mien_ofx_plugin)
 
 # Every bundle exports only the OFX entry points (nm -D); add new bundles to the list.
-set(MIEN_OFX_BUNDLES MienTestEffects)
+set(MIEN_OFX_BUNDLES MienTestEffects MienTestGain)
 add_test(NAME ofx_bundle_exports_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bundle_exports_test.sh ${MIEN_OFX_PLUGIN_DIR}
                  ${MIEN_OFX_BUNDLES})
+
+mien_ofx_test(support_gain_test support_gain_test.cpp LIBRARIES mien_render_fixture)
+add_dependencies(support_gain_test mien-render MienTestEffects MienTestGain)

@@ -1,0 +1,89 @@
+// Parameters: declaration in describe-in-context, and typed fetching in instances.
+// Choices are declared from a table of names (core's enum name tables), so the option
+// order and the enum's order cannot drift apart.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "mien/ofx/property_set.hpp"
+#include "ofxImageEffect.h"
+#include "ofxParam.h"
+
+namespace mien::ofx {
+
+class ParamDefiner {
+ public:
+  explicit ParamDefiner(OfxImageEffectHandle descriptor);
+
+  // The parameter's property set, for what the helpers below do not set.
+  PropertySet define(const char* type, const char* name, const std::string& label,
+                     const std::string& hint = "") const;
+  PropertySet define_double(const char* name, const std::string& label, double value, double min,
+                            double max, const std::string& hint = "") const;
+  PropertySet define_int(const char* name, const std::string& label, int value, int min, int max,
+                         const std::string& hint = "") const;
+  PropertySet define_bool(const char* name, const std::string& label, bool value,
+                          const std::string& hint = "") const;
+  PropertySet define_choice(const char* name, const std::string& label,
+                            const std::vector<std::string>& options, int value,
+                            const std::string& hint = "") const;
+  // mode: kOfxParamStringIsSingleLine, kOfxParamStringIsFilePath, ...
+  PropertySet define_string(const char* name, const std::string& label, const std::string& value,
+                            const char* mode = kOfxParamStringIsSingleLine,
+                            const std::string& hint = "") const;
+  PropertySet define_push_button(const char* name, const std::string& label,
+                                 const std::string& hint = "") const;
+
+ private:
+  OfxParamSetHandle params_ = nullptr;
+};
+
+// Names of an enum's values, in its order: {"linear", "cubic"} from a core name table.
+template <typename Table>
+std::vector<std::string> choice_options(const Table& names) {
+  return std::vector<std::string>(std::begin(names), std::end(names));
+}
+
+// A parameter of an instance, fetched once (in the instance's constructor).
+class Param {
+ public:
+  Param(OfxImageEffectHandle instance, const char* name);
+  const std::string& name() const { return name_; }
+
+ protected:
+  OfxParamHandle handle_ = nullptr;
+  std::string name_;
+};
+
+class DoubleParam : public Param {
+ public:
+  using Param::Param;
+  double value(double time) const;
+};
+
+class IntParam : public Param {
+ public:
+  using Param::Param;
+  int value(double time) const;
+};
+
+class BoolParam : public Param {
+ public:
+  using Param::Param;
+  bool value(double time) const;
+};
+
+class ChoiceParam : public Param {
+ public:
+  using Param::Param;
+  int value(double time) const;  // option index
+};
+
+class StringParam : public Param {
+ public:
+  using Param::Param;
+  std::string value(double time) const;
+};
+
+}  // namespace mien::ofx

@@ -1,0 +1,15 @@
+// Rows of a render window split over the host's threads (multithread suite), or run on
+// the calling thread when the host has no such suite. An exception in any band is
+// rethrown on the calling thread once every band has returned.
+#pragma once
+
+#include <functional>
+
+#include "ofxCore.h"
+
+namespace mien::ofx {
+
+// rows(y1, y2) for bands [y1, y2) covering window.y1 .. window.y2.
+void parallel_rows(const OfxRectI& window, const std::function<void(int y1, int y2)>& rows);
+
+}  // namespace mien::ofx
