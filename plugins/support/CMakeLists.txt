@@ -10,6 +10,7 @@ add_library(mien_ofx_support STATIC
   src/messages.cpp
   src/params.cpp
   src/progress.cpp
+  src/sidecar_cache.cpp
   src/property_set.cpp
   src/suites.cpp
   src/threading.cpp

@@ -25,8 +25,7 @@ set_source_files_properties(c_api_test_plugins.cpp mien_render_test.cpp PROPERTI
 set(MIEN_RENDER_TEST_DEFINES
     MIEN_RENDER_PATH="$<TARGET_FILE:mien-render>" MIEN_OFX_PLUGIN_DIR="${MIEN_OFX_PLUGIN_DIR}")
 add_library(mien_render_fixture STATIC render_fixture.cpp ${PROJECT_SOURCE_DIR}/tests/test_support.cpp)
-target_compile_definitions(mien_render_fixture PUBLIC ${MIEN_RENDER_TEST_DEFINES}
-                           MIEN_CACHE_DEFAULT_UNUSED=1)
+target_compile_definitions(mien_render_fixture PUBLIC ${MIEN_RENDER_TEST_DEFINES})
 target_link_libraries(mien_render_fixture PUBLIC mien_core GTest::gtest nlohmann_json::nlohmann_json
                       PRIVATE mien_warnings)
 mien_ofx_test(mien_render_test mien_render_test.cpp LIBRARIES mien_render_fixture)
@@ -45,3 +44,6 @@ add_test(NAME ofx_bundle_exports_test
 
 mien_ofx_test(support_gain_test support_gain_test.cpp LIBRARIES mien_render_fixture)
 add_dependencies(support_gain_test mien-render MienTestEffects MienTestGain)
+
+mien_ofx_test(sidecar_cache_test sidecar_cache_test.cpp ${PROJECT_SOURCE_DIR}/tests/test_support.cpp
+              LIBRARIES mien_ofx_support mien_core)
