@@ -2,6 +2,7 @@
 # ofx-sdk/. Linked into every bundle (static, position independent, hidden by the bundle's
 # version script).
 add_library(mien_ofx_support STATIC
+  src/analyse.cpp
   src/clip.cpp
   src/dispatcher.cpp
   src/error_boundary.cpp

@@ -4,6 +4,7 @@
 // for that frame, the other frames still rendering.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <filesystem>
 
@@ -91,6 +92,37 @@ TEST(SupportGain, HalfRenderScaleMatchesTheDownscaledFullRender) {
           ASSERT_NEAR(h.at(x, y, c), box, 1e-6) << frame << ": " << x << "," << y << "," << c;
         }
   }
+}
+
+// The Analyse button, pressed by the graph before rendering: the plug-in fetches every frame
+// of its Source in the instance-changed action and writes the peak it measured into a
+// parameter, which the render then divides by.
+TEST(SupportGain, AnalyseMeasuresTheWholeClipBeforeRendering) {
+  TempDir dir;
+  const std::string in = write_fixture(dir.path(), "plate", 1, 3, kDisplay);
+  const std::string out = (dir / "analysed" / "f.####.exr").string();
+  json graph = {{{"name", "plate"}, {"read", in}},
+                {{"name", "gain"}, {"plugin", "org.mien.test.Gain"}, {"inputs", {{"Source", "plate"}}},
+                 {"params", {{"gain", 0.5}}}, {"press", {"analyse"}}},
+                {{"name", "out"}, {"write", out}, {"input", "gain"}}};
+  // Only frame 2 is rendered (a farm chunk): the analysis still covers frames 1-3.
+  const RunResult run = run_render({write_graph(dir / "a.json", "1-3", graph), "--frames", "2"});
+  ASSERT_EQ(run.status, 0) << run.errors;
+  float peak = 0.0f;
+  for (int frame = 1; frame <= 3; ++frame)
+    for (int y = 0; y < kDisplay.height; ++y)
+      for (int x = 0; x < kDisplay.width; ++x) peak = std::max(peak, fixture_value(x, y, 0, frame));
+  const Image image = read_frame(out, 2);
+  for (int y = 0; y < kDisplay.height; ++y)
+    for (int x = 0; x < kDisplay.width; ++x) {
+      ASSERT_FLOAT_EQ(image.at(x, y, 0), 0.5f * fixture_value(x, y, 0, 2) / peak);
+      ASSERT_FLOAT_EQ(image.at(x, y, 3), fixture_value(x, y, 3, 2));
+    }
+  // A button the plug-in does not have is an error naming it.
+  graph[1]["press"] = {"analyze"};
+  const RunResult wrong = run_render({write_graph(dir / "b.json", "1-3", graph)});
+  EXPECT_EQ(wrong.status, 1);
+  EXPECT_NE(wrong.errors.find("\"press\": 'analyze' is not a push button"), std::string::npos) << wrong.errors;
 }
 
 struct Thrown {

@@ -77,7 +77,15 @@ GraphNode parse_node(const nlohmann::json& item, size_t index, const std::string
       node.params = item.at("params");
       if (!node.params.is_object()) fail(file, where + ".params", "must be an object");
     }
-    allowed.insert({"plugin", "version", "context", "inputs", "params"});
+    if (item.contains("press")) {
+      const auto& press = item.at("press");
+      if (!press.is_array()) fail(file, where + ".press", "must be an array of push button names");
+      for (const auto& button : press) {
+        if (!button.is_string()) fail(file, where + ".press", "must be an array of push button names");
+        node.press.push_back(button.get<std::string>());
+      }
+    }
+    allowed.insert({"plugin", "version", "context", "inputs", "params", "press"});
   }
   for (const auto& [key, value] : item.items())
     if (!allowed.count(key)) fail(file, where + "." + key, "unknown field");

@@ -21,6 +21,8 @@ struct GraphNode {
   std::string context;                    // effect: "filter", "general" or "" (choose)
   std::map<std::string, std::string> inputs;  // clip name -> node name ("Source" for write)
   nlohmann::json params = nlohmann::json::object();
+  // effect: push buttons pressed, in order, before rendering (an "Analyse" button, say)
+  std::vector<std::string> press;
 };
 
 struct Graph {

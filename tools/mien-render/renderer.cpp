@@ -97,6 +97,7 @@ void Renderer::prepare() {
       case GraphNode::Kind::effect:
         setup_effect(*node, plugins_, project_, graph_, this);
         by_instance_[node->instance.get()] = node.get();
+        press_buttons(*node);
         if (node->sequential == 1) sequential_ = true;
         break;
     }
@@ -117,6 +118,46 @@ void Renderer::sequence_action(RenderNode& node, const char* action, double firs
   if (!accepted(status))
     fail(node, first, std::string(action) + " failed: " +
                           failure_text(node.instance.get(), scope.context(), status));
+}
+
+void Renderer::press_buttons(RenderNode& node) {
+  Effect& instance = *node.instance;
+  const double scale = 1.0 / options_.proxy_factor;
+  const double time = graph_.frames.front();
+  for (const std::string& button : node.graph->press) {
+    Param* param = instance.params().find(button);
+    if (!param || param->type() != kOfxParamTypePushButton)
+      fail(node, time, "\"press\": '" + button + "' is not a push button of the plug-in");
+    // Images may be fetched in a user-edited instance change: they are rendered on demand.
+    Job job;
+    job.frame = static_cast<int>(time);
+    t_job = &job;
+    pressing_ = &instance;
+    struct Reset {
+      const Effect** pressing;
+      ~Reset() {
+        t_job = nullptr;
+        *pressing = nullptr;
+      }
+    } reset{&pressing_};
+    PropertySet bracket;
+    bracket.set_string(kOfxPropChangeReason, {kOfxChangeUserEdited});
+    PropertySet in;
+    in.set_string(kOfxPropType, {kOfxTypeParameter});
+    in.set_string(kOfxPropName, {button});
+    in.set_string(kOfxPropChangeReason, {kOfxChangeUserEdited});
+    in.set_double(kOfxPropTime, {time});
+    in.set_double(kOfxImageEffectPropRenderScale, {scale, scale});
+    for (auto [action, args] : {std::pair{kOfxActionBeginInstanceChanged, &bracket},
+                                std::pair{kOfxActionInstanceChanged, &in},
+                                std::pair{kOfxActionEndInstanceChanged, &bracket}}) {
+      ActionScope scope(&instance, action, time);
+      const OfxStatus status = node.plugin->call(action, instance.handle(), args->handle(), nullptr);
+      if (status != kOfxStatOK && status != kOfxStatReplyDefault)
+        fail(node, time, std::string("pressing '") + button + "' failed: " +
+                             failure_text(&instance, scope.context(), status));
+    }
+  }
 }
 
 int Renderer::render(const std::vector<int>& frames) {
@@ -374,29 +415,48 @@ Renderer::ImagePtr Renderer::render_effect(RenderNode& node, double time, int fa
 
 OfxStatus Renderer::get_image(Effect& instance, const std::string& clip, double time,
                               OfxPropertySetHandle* image) {
-  RenderCall* call = static_cast<RenderCall*>(t_call);
-  std::lock_guard<std::mutex> lock(calls_mutex_);
-  // Threads the plug-in spawned have no current call: find the instance's call that holds
-  // this image (concurrent calls of one instance hold the same pixels for a given time).
-  if (!call || call->instance != &instance) {
-    call = nullptr;
-    for (RenderCall* c : calls_) {
-      if (c->instance != &instance) continue;
-      if (clip == kOfxImageEffectOutputClipName ? c->time == time : c->inputs.count({clip, time})) {
-        call = c;
-        break;
+  {
+    RenderCall* call = static_cast<RenderCall*>(t_call);
+    std::lock_guard<std::mutex> lock(calls_mutex_);
+    // Threads the plug-in spawned have no current call: find the instance's call that holds
+    // this image (concurrent calls of one instance hold the same pixels for a given time).
+    if (!call || call->instance != &instance) {
+      call = nullptr;
+      for (RenderCall* c : calls_) {
+        if (c->instance != &instance) continue;
+        if (clip == kOfxImageEffectOutputClipName ? c->time == time : c->inputs.count({clip, time})) {
+          call = c;
+          break;
+        }
       }
     }
+    if (call) {
+      if (clip == kOfxImageEffectOutputClipName) {
+        if (call->time != time) return kOfxStatFailed;
+        *image = register_image(call->output, call->output_region);
+        return kOfxStatOK;
+      }
+      auto it = call->inputs.find({clip, time});
+      if (it == call->inputs.end() || !it->second.first) return kOfxStatFailed;
+      *image = register_image(it->second.first, it->second.second);
+      return kOfxStatOK;
+    }
   }
-  if (!call) return kOfxStatFailed;  // outside a render action, or a frame not declared needed
-  if (clip == kOfxImageEffectOutputClipName) {
-    if (call->time != time) return kOfxStatFailed;
-    *image = register_image(call->output, call->output_region);
-    return kOfxStatOK;
+  // A user-edited instance change (a pressed button) may fetch inputs: rendered on demand,
+  // without the lock (rendering them takes it).
+  if (pressing_ != &instance || clip == kOfxImageEffectOutputClipName) return kOfxStatFailed;
+  RenderNode& node = node_of(instance);
+  auto input = node.inputs.find(clip);
+  if (input == node.inputs.end()) return kOfxStatFailed;
+  Job job;  // one per fetch: an analysis over a long clip must not hold all its frames
+  try {
+    ImagePtr pixels = evaluate(*input->second, time, options_.proxy_factor, job);
+    if (!pixels) return kOfxStatFailed;
+    *image = register_image(pixels, region(*input->second, time, options_.proxy_factor, job));
+  } catch (const std::exception& e) {
+    if (ActionContext* context = current_action()) context->messages.emplace_back(kOfxMessageError, e.what());
+    return kOfxStatFailed;
   }
-  auto it = call->inputs.find({clip, time});
-  if (it == call->inputs.end() || !it->second.first) return kOfxStatFailed;
-  *image = register_image(it->second.first, it->second.second);
   return kOfxStatOK;
 }
 

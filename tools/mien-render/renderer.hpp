@@ -50,6 +50,8 @@ class Renderer : public ClipSource {
   ImagePtr render_effect(RenderNode& node, double time, int factor, Job& job);
   OfxRectD region(RenderNode& node, double time, int factor, Job& job);
   void sequence_action(RenderNode& node, const char* action, double first, double last);
+  // The graph's "press": instance-changed actions for each push button, as a user's click.
+  void press_buttons(RenderNode& node);
   RenderNode& node_of(const Effect& instance);
 
   const Graph& graph_;
@@ -60,6 +62,7 @@ class Renderer : public ClipSource {
   std::map<const Effect*, RenderNode*> by_instance_;
   std::mutex calls_mutex_;
   std::vector<RenderCall*> calls_;  // render actions running now
+  const Effect* pressing_ = nullptr;  // instance in a user-edited instance change (may fetch)
   bool sequential_ = false;
 };
 

@@ -83,6 +83,10 @@ double DoubleParam::value(double time) const {
   return v;
 }
 
+void DoubleParam::set_value(double value) const {
+  check(parameter_suite().paramSetValue(handle_, value), "paramSetValue");
+}
+
 int IntParam::value(double time) const {
   int v = 0;
   check(parameter_suite().paramGetValueAtTime(handle_, time, &v), "paramGetValueAtTime");

@@ -60,6 +60,8 @@ class DoubleParam : public Param {
  public:
   using Param::Param;
   double value(double time) const;
+  // Allowed in instance-changed actions (an analysis writing its result).
+  void set_value(double value) const;
 };
 
 class IntParam : public Param {
