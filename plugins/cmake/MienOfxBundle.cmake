@@ -34,8 +34,12 @@ function(mien_add_ofx_bundle name)
   target_link_options(${name} PRIVATE
     "-Wl,--version-script=${MIEN_OFX_BUNDLE_TEMPLATES}/ofx_exports.map"
     "-Wl,--exclude-libs,ALL"
-    "-Wl,--as-needed"
-    "-Wl,--no-undefined")
+    "-Wl,--as-needed")
+  # Every symbol resolved at link time, except in sanitizer builds, whose runtime the host
+  # executable provides.
+  if(NOT MIEN_SANITIZE)
+    target_link_options(${name} PRIVATE "-Wl,--no-undefined")
+  endif()
   set(MIEN_BUNDLE_NAME "${name}")
   set(MIEN_BUNDLE_IDENTIFIER "${ARG_IDENTIFIER}")
   configure_file("${MIEN_OFX_BUNDLE_TEMPLATES}/Info.plist.in" "${bundle}/Contents/Info.plist" @ONLY)

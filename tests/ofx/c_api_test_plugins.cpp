@@ -8,6 +8,9 @@
 //                                the frame given by its "fail_frame" parameter
 //   org.mien.test.FullScaleOnly  filter: 2 x Source; says it does not support multiple
 //                                resolutions and fails if rendered at a render scale
+//   org.mien.test.Params         filter: fills the output with a colour made of one
+//                                parameter of each type (RGBA, 2D double, 3D integer,
+//                                boolean, choice, string), to check the variadic get calls
 #include <cmath>
 #include <cstdio>
 #include <cstring>
@@ -293,11 +296,81 @@ OfxStatus full_scale_main(const char* action, const void* handle, OfxPropertySet
   return kOfxStatReplyDefault;
 }
 
+// ---- Params ----
+
+OfxParamHandle param_handle(OfxImageEffectHandle effect, const char* name) {
+  OfxParamSetHandle set = nullptr;
+  OfxParamHandle param = nullptr;
+  g_effects->getParamSet(effect, &set);
+  g_params->paramGetHandle(set, name, &param, nullptr);
+  return param;
+}
+
+OfxPropertySetHandle define_param(OfxImageEffectHandle effect, const char* type, const char* name) {
+  OfxParamSetHandle set = nullptr;
+  OfxPropertySetHandle props = nullptr;
+  g_effects->getParamSet(effect, &set);
+  g_params->paramDefine(set, type, name, &props);
+  return props;
+}
+
+OfxStatus params_main(const char* action, const void* handle, OfxPropertySetHandle in, OfxPropertySetHandle) {
+  auto effect = static_cast<OfxImageEffectHandle>(const_cast<void*>(handle));
+  if (!std::strcmp(action, kOfxActionLoad)) return load();
+  if (!std::strcmp(action, kOfxActionDescribe)) {
+    describe_common(effect, "Params (C API test)", true, false);
+    return kOfxStatOK;
+  }
+  if (!std::strcmp(action, kOfxImageEffectActionDescribeInContext)) {
+    define_clip(effect, kOfxImageEffectSimpleSourceClipName);
+    define_clip(effect, kOfxImageEffectOutputClipName);
+    define_param(effect, kOfxParamTypePage, "main");
+    define_param(effect, kOfxParamTypeGroup, "advanced");
+    const double colour[4] = {0.1, 0.2, 0.3, 0.4};
+    g_props->propSetDoubleN(define_param(effect, kOfxParamTypeRGBA, "colour"), kOfxParamPropDefault, 4, colour);
+    define_param(effect, kOfxParamTypeDouble2D, "offset");
+    OfxPropertySetHandle counts = define_param(effect, kOfxParamTypeInteger3D, "counts");
+    g_props->propSetString(counts, kOfxParamPropParent, 0, "advanced");
+    define_param(effect, kOfxParamTypeBoolean, "flag");
+    OfxPropertySetHandle mode = define_param(effect, kOfxParamTypeChoice, "mode");
+    g_props->propSetString(mode, kOfxParamPropChoiceOption, 0, "zero");
+    g_props->propSetString(mode, kOfxParamPropChoiceOption, 1, "one");
+    g_props->propSetString(mode, kOfxParamPropChoiceOption, 2, "two");
+    define_param(effect, kOfxParamTypeString, "label");
+    OfxPropertySetHandle file = define_param(effect, kOfxParamTypeString, "file");
+    g_props->propSetString(file, kOfxParamPropStringMode, 0, kOfxParamStringIsFilePath);
+    define_param(effect, kOfxParamTypePushButton, "reset");
+    return kOfxStatOK;
+  }
+  if (!std::strcmp(action, kOfxImageEffectActionRender)) {
+    const RenderArgs args = render_args(in);
+    double colour[4] = {0, 0, 0, 0}, offset[2] = {0, 0};
+    int counts[3] = {0, 0, 0}, flag = 0, mode = 0;
+    const char* label = nullptr;
+    // The current value (paramGetValue) for one, the value at the render time for the rest.
+    g_params->paramGetValue(param_handle(effect, "colour"), &colour[0], &colour[1], &colour[2], &colour[3]);
+    g_params->paramGetValueAtTime(param_handle(effect, "offset"), args.time, &offset[0], &offset[1]);
+    g_params->paramGetValueAtTime(param_handle(effect, "counts"), args.time, &counts[0], &counts[1], &counts[2]);
+    g_params->paramGetValueAtTime(param_handle(effect, "flag"), args.time, &flag);
+    g_params->paramGetValueAtTime(param_handle(effect, "mode"), args.time, &mode);
+    g_params->paramGetValueAtTime(param_handle(effect, "label"), args.time, &label);
+    const float value[4] = {static_cast<float>(colour[0] + offset[0]),
+                            static_cast<float>(colour[1] + offset[1] + counts[1]),
+                            static_cast<float>(colour[2] + flag + mode),
+                            static_cast<float>(colour[3] + (label ? std::strlen(label) : 0))};
+    return map_source(effect, in, [&](const float*, float* o) {
+      for (int c = 0; c < 4; ++c) o[c] = value[c];
+    });
+  }
+  return kOfxStatReplyDefault;
+}
+
 OfxPlugin g_plugins[] = {
     {kOfxImageEffectPluginApi, 1, "org.mien.test.Invert", 1, 0, set_host, invert_main},
     {kOfxImageEffectPluginApi, 1, "org.mien.test.TemporalMix", 1, 0, set_host, temporal_main},
     {kOfxImageEffectPluginApi, 1, "org.mien.test.Fail", 1, 0, set_host, fail_main},
     {kOfxImageEffectPluginApi, 1, "org.mien.test.FullScaleOnly", 1, 0, set_host, full_scale_main},
+    {kOfxImageEffectPluginApi, 1, "org.mien.test.Params", 1, 0, set_host, params_main},
 };
 
 }  // namespace

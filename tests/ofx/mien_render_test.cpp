@@ -4,6 +4,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <tuple>
 
 #include "../test_support.hpp"
 #include "mien/frame_sequence.hpp"
@@ -173,6 +174,49 @@ TEST(MienRender, ThreeChunksEqualTheWholeRender) {
     ASSERT_EQ(w.pixels.size(), c.pixels.size());
     EXPECT_EQ(std::memcmp(w.pixels.data(), c.pixels.data(), w.pixels.size() * sizeof(float)), 0)
         << "frame " << frame;
+  }
+}
+
+// One parameter of each type, set from the graph (a 2D value animated), read back through
+// the variadic get calls: the output colour is their sum, exact in float.
+TEST(MienRender, ParameterValuesOfEveryTypeReachThePlugin) {
+  TempDir dir;
+  const std::string in = write_fixture(dir.path(), "plate", 1, 3, kDisplay);
+  const std::string out = (dir / "params.####.exr").string();
+  const json params = {{"colour", {0.5, 0.25, 0.125, 1.0}},
+                       {"offset", {{"keys", {{1, {0.0, 0.0}}, {3, {1.0, 2.0}}}}}},
+                       {"counts", {1, 2, 3}},
+                       {"flag", true},
+                       {"mode", "two"},
+                       {"label", "abc"},
+                       {"file", "/no/such/file.json"}};
+  const std::string graph = write_graph(
+      dir / "g.json", "1-3",
+      {read_node("plate", in), effect_node("p", "org.mien.test.Params", {{"Source", "plate"}}, params),
+       write_node("out", out, "p")});
+  const RunResult run = run_render({graph, "--frames", "2"});
+  ASSERT_EQ(run.status, 0) << run.errors;
+  const Image image = read_frame(out, 2);
+  // Frame 2: offset (0.5, 1). R = 0.5 + 0.5, G = 0.25 + 1 + 2, B = 0.125 + 1 + 2, A = 1 + 3.
+  EXPECT_EQ(image.at(4, 3, 0), 1.0f);
+  EXPECT_EQ(image.at(4, 3, 1), 3.25f);
+  EXPECT_EQ(image.at(4, 3, 2), 3.125f);
+  EXPECT_EQ(image.at(4, 3, 3), 4.0f);
+  // Values that do not fit their parameter are refused with the parameter's name.
+  for (const auto& [name, value, message] :
+       std::vector<std::tuple<std::string, json, std::string>>{
+           {"colour", json{1, 2}, "parameter 'colour': expects 4 numbers"},
+           {"mode", "three", "parameter 'mode': no option 'three' (options: zero, one, two)"},
+           {"label", 3, "parameter 'label': expects a string"},
+           {"reset", 1, "parameter 'reset': a OfxParamTypePushButton holds no value"},
+           {"flag", json{{"keys", {{1, 0}, {2, 1}}}}, "booleans and choices do not animate"}}) {
+    const std::string bad = write_graph(
+        dir / "bad.json", "1",
+        {read_node("plate", in), effect_node("p", "org.mien.test.Params", {{"Source", "plate"}}, {{name, value}}),
+         write_node("out", out, "p")});
+    const RunResult refused = run_render({bad});
+    EXPECT_EQ(refused.status, 1) << name;
+    EXPECT_NE(refused.errors.find(message), std::string::npos) << name << ": " << refused.errors;
   }
 }
 
