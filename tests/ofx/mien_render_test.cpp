@@ -39,12 +39,31 @@ TEST(MienRender, ListShowsTheTestPlugins) {
   EXPECT_NE(run.output.find("param mix: OfxParamTypeDouble = 0.5"), std::string::npos);
 }
 
+// A bundle found through --plugin-path alone, with no Info.plist and a binary named unlike
+// its bundle, is loaded all the same.
+TEST(MienRender, LoadsBundlesWithoutInfoPlistFromThePluginPath) {
+  TempDir dir;
+  const fs::path source = fs::path(MIEN_OFX_PLUGIN_DIR) / "MienTestEffects.ofx.bundle" / "Contents" /
+                          "Linux-x86-64" / "MienTestEffects.ofx";
+  const fs::path bundle = dir / "Copied.ofx.bundle" / "Contents" / "Linux-x86-64";
+  fs::create_directories(bundle);
+  fs::copy_file(source, bundle / "MienTestEffects.ofx");
+  const RunResult run = run_render({"--list", "--plugin-path", dir.path().string()}, "");
+  ASSERT_EQ(run.status, 0) << run.errors;
+  EXPECT_NE(run.output.find("org.mien.test.Invert 1.0  (" + (dir / "Copied.ofx.bundle").string() + ")"),
+            std::string::npos)
+      << run.output;
+  EXPECT_EQ(run.output.find("org.mien.test.Gain"), std::string::npos);  // only that path
+}
+
 // The data window does not start at the display window's corner, so a wrong y flip or a
 // lost offset shows.
-TEST(MienRender, InvertIsExactOnAnOffsetDataWindow) {
+// Pixels twice as wide as high: canonical x is twice the pixel x, and the output keeps the
+// aspect.
+TEST(MienRender, InvertIsExactOnAnOffsetDataWindowWithAPixelAspect) {
   TempDir dir;
   const Rect data{2, 1, 5, 3};
-  const std::string in = write_fixture(dir.path(), "plate", 1, 3, kDisplay, data);
+  const std::string in = write_fixture(dir.path(), "plate", 1, 3, kDisplay, data, 2.0f);
   const std::string out = (dir / "inverted.####.exr").string();
   const std::string graph = write_graph(dir / "g.json", "1-3",
                                         {read_node("plate", in),
@@ -56,6 +75,7 @@ TEST(MienRender, InvertIsExactOnAnOffsetDataWindow) {
     const Image image = read_frame(out, frame);
     EXPECT_EQ(image.display_window, kDisplay);
     EXPECT_EQ(image.data_window, data);
+    EXPECT_EQ(image.pixel_aspect, 2.0f);
     ASSERT_EQ(image.channels, (std::vector<std::string>{"R", "G", "B", "A"}));
     for (int y = 0; y < data.height; ++y)
       for (int x = 0; x < data.width; ++x) {

@@ -17,7 +17,7 @@ float fixture_value(int x, int y, int c, int frame) {
 }
 
 std::string write_fixture(const fs::path& folder, const std::string& name, int first, int last,
-                          Rect display, Rect data) {
+                          Rect display, Rect data, float pixel_aspect) {
   if (data.width == 0) data = display;
   fs::create_directories(folder);
   const std::string pattern = (folder / (name + ".####.exr")).string();
@@ -27,6 +27,7 @@ std::string write_fixture(const fs::path& folder, const std::string& name, int f
     image.display_window = display;
     image.data_window = data;
     image.channels = {"R", "G", "B", "A"};
+    image.pixel_aspect = pixel_aspect;
     image.pixels.resize(image.value_count());
     for (int y = 0; y < data.height; ++y)
       for (int x = 0; x < data.width; ++x)
@@ -60,11 +61,11 @@ std::string slurp(const fs::path& path) {
 
 }  // namespace
 
-RunResult run_render(const std::vector<std::string>& arguments) {
+RunResult run_render(const std::vector<std::string>& arguments, const std::string& plugin_path) {
   static int counter = 0;
   const fs::path base = fs::temp_directory_path() /
                         ("mien-render-run-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
-  std::string command = "OFX_PLUGIN_PATH=" + quote(MIEN_OFX_PLUGIN_DIR) + " " + quote(MIEN_RENDER_PATH);
+  std::string command = "OFX_PLUGIN_PATH=" + quote(plugin_path) + " " + quote(MIEN_RENDER_PATH);
   for (const auto& argument : arguments) command += " " + quote(argument);
   command += " >" + quote(base.string() + ".out") + " 2>" + quote(base.string() + ".err");
   const int raw = std::system(command.c_str());

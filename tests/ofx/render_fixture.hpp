@@ -20,7 +20,7 @@ float fixture_value(int x, int y, int c, int frame);
 // Writes frames `first`..`last` of `folder/name.####.exr`: RGBA float, `display` the
 // display window, `data` the data window (display when empty). Returns the pattern.
 std::string write_fixture(const std::filesystem::path& folder, const std::string& name, int first,
-                          int last, Rect display, Rect data = {});
+                          int last, Rect display, Rect data = {}, float pixel_aspect = 1.0f);
 
 // A graph file of `nodes` over `frames`.
 std::string write_graph(const std::filesystem::path& path, const std::string& frames,
@@ -31,8 +31,10 @@ struct RunResult {
   std::string errors;
   std::string output;
 };
-// Runs mien-render with `arguments` and OFX_PLUGIN_PATH set to the build's bundles.
-RunResult run_render(const std::vector<std::string>& arguments);
+// Runs mien-render with `arguments` and OFX_PLUGIN_PATH set to `plugin_path` (the build's
+// bundles unless told).
+RunResult run_render(const std::vector<std::string>& arguments,
+                     const std::string& plugin_path = MIEN_OFX_PLUGIN_DIR);
 
 // Frame `frame` of `pattern`.
 Image read_frame(const std::string& pattern, int frame);

@@ -465,7 +465,8 @@ OfxStatus Renderer::region_of_definition(Effect& instance, const std::string& cl
   RenderNode& node = node_of(instance);
   Job scratch;
   Job& job = t_job ? *static_cast<Job*>(t_job) : scratch;
-  const int factor = options_.proxy_factor;
+  // A plug-in without multi-resolution support renders (and has its regions) at scale 1.
+  const int factor = node.multi_resolution ? options_.proxy_factor : 1;
   if (clip == kOfxImageEffectOutputClipName) {
     auto it = job.regions.find(std::make_tuple(&node, time, factor));
     if (it == job.regions.end()) return kOfxStatFailed;  // asked while computing it
@@ -478,7 +479,7 @@ OfxStatus Renderer::region_of_definition(Effect& instance, const std::string& cl
     return instance.find_clip(clip) ? kOfxStatOK : kOfxStatErrBadHandle;
   }
   try {
-    *rod = region(*input->second, time, node.multi_resolution ? factor : 1, job);
+    *rod = region(*input->second, time, factor, job);
   } catch (const std::exception& e) {
     if (ActionContext* context = current_action()) context->messages.emplace_back(kOfxMessageError, e.what());
     return kOfxStatFailed;
