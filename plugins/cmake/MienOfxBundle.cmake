@@ -44,4 +44,6 @@ function(mien_add_ofx_bundle name)
   set(MIEN_BUNDLE_IDENTIFIER "${ARG_IDENTIFIER}")
   configure_file("${MIEN_OFX_BUNDLE_TEMPLATES}/Info.plist.in" "${bundle}/Contents/Info.plist" @ONLY)
   file(MAKE_DIRECTORY "${bundle}/Contents/Resources")
+  # Every bundle is listed, so that tests/ofx checks the exports of all of them.
+  set_property(GLOBAL APPEND PROPERTY MIEN_OFX_BUNDLES ${name})
 endfunction()

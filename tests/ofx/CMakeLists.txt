@@ -36,11 +36,12 @@ add_dependencies(mien_render_test mien-render MienTestEffects MienTestGain)
 mien_add_ofx_bundle(MienTestGain IDENTIFIER org.mien.test.gain SOURCES support_gain_plugin.cpp
                     LIBRARIES mien_ofx_plugin)
 
-# Every bundle exports only the OFX entry points (nm -D); add new bundles to the list.
-set(MIEN_OFX_BUNDLES MienTestEffects MienTestGain)
+# Every bundle mien_add_ofx_bundle() made (plugins/ and these) exports only the OFX entry
+# points (nm -D).
+get_property(mien_ofx_bundles GLOBAL PROPERTY MIEN_OFX_BUNDLES)
 add_test(NAME ofx_bundle_exports_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bundle_exports_test.sh ${MIEN_OFX_PLUGIN_DIR}
-                 ${MIEN_OFX_BUNDLES})
+                 ${mien_ofx_bundles})
 
 mien_ofx_test(support_gain_test support_gain_test.cpp LIBRARIES mien_render_fixture)
 add_dependencies(support_gain_test mien-render MienTestEffects MienTestGain)
