@@ -48,3 +48,10 @@ add_dependencies(support_gain_test mien-render MienTestEffects MienTestGain)
 
 mien_ofx_test(sidecar_cache_test sidecar_cache_test.cpp ${PROJECT_SOURCE_DIR}/tests/test_support.cpp
               LIBRARIES mien_ofx_support mien_core)
+
+# The support layer in a host that offers NULL suites (its property sets are the host's).
+mien_ofx_test(partial_host_test partial_host_test.cpp ${PROJECT_SOURCE_DIR}/tools/mien-render/property_set.cpp
+              LIBRARIES ${CMAKE_DL_LIBS})
+target_include_directories(partial_host_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/mien-render)
+target_compile_definitions(partial_host_test PRIVATE MIEN_OFX_PLUGIN_DIR="${MIEN_OFX_PLUGIN_DIR}")
+add_dependencies(partial_host_test MienTestGain)
