@@ -7,7 +7,8 @@
 //   org.mien.test.Fail           filter: copies Source, fails with a persistent message at
 //                                the frame given by its "fail_frame" parameter
 //   org.mien.test.FullScaleOnly  filter: 2 x Source; says it does not support multiple
-//                                resolutions and fails if rendered at a render scale
+//                                resolutions and fails if rendered at a render scale; asks
+//                                for sequential rendering
 //   org.mien.test.Params         filter: fills the output with a colour made of one
 //                                parameter of each type (RGBA, 2D double, 3D integer,
 //                                boolean, choice, string), to check the variadic get calls
@@ -279,6 +280,7 @@ OfxStatus full_scale_main(const char* action, const void* handle, OfxPropertySet
   if (!std::strcmp(action, kOfxActionDescribe)) {
     describe_common(effect, "Full scale only (C API test)", true, false);
     g_props->propSetInt(effect_props(effect), kOfxImageEffectPropSupportsMultiResolution, 0, 0);
+    g_props->propSetInt(effect_props(effect), kOfxImageEffectInstancePropSequentialRender, 0, 1);
     return kOfxStatOK;
   }
   if (!std::strcmp(action, kOfxImageEffectActionDescribeInContext)) {

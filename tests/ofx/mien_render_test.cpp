@@ -143,6 +143,7 @@ TEST(MienRender, APersistentMessageFailsTheFrameWithNodeFrameAndMessage) {
 }
 
 // A plug-in without multi-resolution support renders at full size, then the host scales.
+// It also declares sequential rendering: one thread, whatever --threads says.
 TEST(MienRender, ProxyRendersFullScaleOnlyPluginsAtFullSizeAndScales) {
   TempDir dir;
   const std::string in = write_fixture(dir.path(), "plate", 1, 1, kDisplay);
@@ -151,8 +152,11 @@ TEST(MienRender, ProxyRendersFullScaleOnlyPluginsAtFullSizeAndScales) {
       dir / "g.json", "1",
       {read_node("plate", in), effect_node("twice", "org.mien.test.FullScaleOnly", {{"Source", "plate"}}),
        write_node("out", out, "twice")});
-  const RunResult run = run_render({graph, "--proxy", "0.5"});
+  const RunResult run = run_render({graph, "--proxy", "0.5", "--threads", "4"});
   ASSERT_EQ(run.status, 0) << run.errors;
+  // It also asks for sequential rendering, which overrides --threads.
+  EXPECT_NE(run.errors.find("a plug-in needs sequential rendering: 1 thread"), std::string::npos)
+      << run.errors;
   const Image image = read_frame(out, 1);
   EXPECT_EQ(image.display_window, (Rect{0, 0, 4, 3}));
   ASSERT_EQ(image.data_window, (Rect{0, 0, 4, 3}));
