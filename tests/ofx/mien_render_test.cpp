@@ -290,6 +290,16 @@ TEST(MienRender, GraphErrorsNameTheNodeAndExitNonZero) {
     EXPECT_EQ(run.status, 1) << c.what;
     EXPECT_NE(run.errors.find(c.message), std::string::npos) << c.what << ": " << run.errors;
   }
+  // A chunk outside the graph's range, and a render scale that is not 1/N.
+  const std::string valid = write_graph(dir / "valid.json", "1",
+                                        {read_node("p", in), write_node("o", out, "p")});
+  const RunResult chunk = run_render({valid, "--frames", "5"});
+  EXPECT_EQ(chunk.status, 1);
+  EXPECT_NE(chunk.errors.find("frame 5: --frames: not in the graph's frame range 1"), std::string::npos)
+      << chunk.errors;
+  const RunResult proxy = run_render({valid, "--proxy", "0.3"});
+  EXPECT_EQ(proxy.status, 2);
+  EXPECT_NE(proxy.errors.find("--proxy takes 1, 0.5, 0.25 or another 1/N"), std::string::npos) << proxy.errors;
   std::ofstream(dir / "broken.json") << "{\"schema\": ";
   const RunResult broken = run_render({(dir / "broken.json").string()});
   EXPECT_EQ(broken.status, 1);
