@@ -55,3 +55,5 @@ mien_ofx_test(partial_host_test partial_host_test.cpp ${PROJECT_SOURCE_DIR}/tool
 target_include_directories(partial_host_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/mien-render)
 target_compile_definitions(partial_host_test PRIVATE MIEN_OFX_PLUGIN_DIR="${MIEN_OFX_PLUGIN_DIR}")
 add_dependencies(partial_host_test MienTestGain)
+
+mien_ofx_test(support_params_test support_params_test.cpp LIBRARIES mien_ofx_support mien_core)

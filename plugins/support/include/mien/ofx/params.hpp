@@ -3,6 +3,8 @@
 // order and the enum's order cannot drift apart.
 #pragma once
 
+#include <initializer_list>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -39,10 +41,20 @@ class ParamDefiner {
   OfxParamSetHandle params_ = nullptr;
 };
 
-// Names of an enum's values, in its order: {"linear", "cubic"} from a core name table.
+// Options from a table of names, in its order.
 template <typename Table>
 std::vector<std::string> choice_options(const Table& names) {
   return std::vector<std::string>(std::begin(names), std::end(names));
+}
+
+// Options from an enum's values and core's name function for it, e.g.
+//   enum_options({FitMethod::joint, FitMethod::per_frame}, fit_method_name)
+// so option i is the name core parses and prints for values[i].
+template <typename Enum, typename NameOf>
+std::vector<std::string> enum_options(std::initializer_list<Enum> values, NameOf name_of) {
+  std::vector<std::string> options;
+  for (Enum value : values) options.emplace_back(name_of(value));
+  return options;
 }
 
 // A parameter of an instance, fetched once (in the instance's constructor).
