@@ -1,0 +1,59 @@
+# Tests of the OpenFX layer: the SDK headers, the batch host and the support library.
+find_package(GTest 1.12 REQUIRED CONFIG)
+include(GoogleTest)
+
+# mien_ofx_test(name sources... [LIBRARIES libs...])
+function(mien_ofx_test name)
+  cmake_parse_arguments(ARG "" "" "LIBRARIES" ${ARGN})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE mien_ofx_sdk mien_warnings GTest::gtest GTest::gtest_main
+                        ${ARG_LIBRARIES})
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
+
+mien_ofx_test(ofx_sdk_strings_test ofx_sdk_strings_test.cpp)
+mien_ofx_test(ofx_sdk_layout_test ofx_sdk_layout_test.cpp)
+
+# The C-API test plug-ins (no plugins/support code), as a bundle of their own.
+mien_add_ofx_bundle(MienTestEffects IDENTIFIER org.mien.test SOURCES c_api_test_plugins.cpp)
+# The tests compare the plug-ins' float arithmetic with their own bit for bit: neither side
+# may fuse a multiply and an add the other does not (GCC contracts by default in C++).
+set_source_files_properties(c_api_test_plugins.cpp mien_render_test.cpp PROPERTIES
+                            COMPILE_OPTIONS -ffp-contract=off)
+
+# Tests that run the host as a separate process on fixture frames written in code.
+set(MIEN_RENDER_TEST_DEFINES
+    MIEN_RENDER_PATH="$<TARGET_FILE:mien-render>" MIEN_OFX_PLUGIN_DIR="${MIEN_OFX_PLUGIN_DIR}")
+add_library(mien_render_fixture STATIC render_fixture.cpp ${PROJECT_SOURCE_DIR}/tests/test_support.cpp)
+target_compile_definitions(mien_render_fixture PUBLIC ${MIEN_RENDER_TEST_DEFINES})
+target_link_libraries(mien_render_fixture PUBLIC mien_core GTest::gtest nlohmann_json::nlohmann_json
+                      PRIVATE mien_warnings)
+mien_ofx_test(mien_render_test mien_render_test.cpp LIBRARIES mien_render_fixture)
+# The test runs these: build them first.
+add_dependencies(mien_render_test mien-render MienTestEffects MienTestGain)
+
+# The support layer's test plug-in.
+mien_add_ofx_bundle(MienTestGain IDENTIFIER org.mien.test.gain SOURCES support_gain_plugin.cpp
+                    LIBRARIES mien_ofx_plugin)
+
+# Every bundle mien_add_ofx_bundle() made (plugins/ and these) exports only the OFX entry
+# points (nm -D).
+get_property(mien_ofx_bundles GLOBAL PROPERTY MIEN_OFX_BUNDLES)
+add_test(NAME ofx_bundle_exports_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bundle_exports_test.sh ${MIEN_OFX_PLUGIN_DIR}
+                 ${mien_ofx_bundles})
+
+mien_ofx_test(support_gain_test support_gain_test.cpp LIBRARIES mien_render_fixture)
+add_dependencies(support_gain_test mien-render MienTestEffects MienTestGain)
+
+mien_ofx_test(sidecar_cache_test sidecar_cache_test.cpp ${PROJECT_SOURCE_DIR}/tests/test_support.cpp
+              LIBRARIES mien_ofx_support mien_core)
+
+# The support layer in a host that offers NULL suites (its property sets are the host's).
+mien_ofx_test(partial_host_test partial_host_test.cpp ${PROJECT_SOURCE_DIR}/tools/mien-render/property_set.cpp
+              LIBRARIES ${CMAKE_DL_LIBS})
+target_include_directories(partial_host_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/mien-render)
+target_compile_definitions(partial_host_test PRIVATE MIEN_OFX_PLUGIN_DIR="${MIEN_OFX_PLUGIN_DIR}")
+add_dependencies(partial_host_test MienTestGain)
+
+mien_ofx_test(support_params_test support_params_test.cpp LIBRARIES mien_ofx_support mien_core)
