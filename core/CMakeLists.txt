@@ -7,6 +7,7 @@ add_library(mien_core
   src/background_flow.cpp
   src/banded_solver.cpp
   src/boundary_blend.cpp
+  src/cache_paths.cpp
   src/checksum.cpp
   src/cpu_level.cpp
   src/deformation_transfer.cpp

@@ -15,6 +15,19 @@ Eigen::Matrix3Xd as_shape(const Eigen::VectorXd& rows) {
 
 }  // namespace
 
+const RetimeFrame* find_retime_frame(const RetimeSidecar& retime, int t) {
+  const auto found = std::lower_bound(retime.frames.begin(), retime.frames.end(), t,
+                                      [](const RetimeFrame& frame, int value) { return frame.frame < value; });
+  return found != retime.frames.end() && found->frame == t ? &*found : nullptr;
+}
+
+bool edit_leaves_frame_alone(const FitSidecar& fit, const RetimeSidecar& retime, int t) {
+  const RetimeFrame* frame = find_retime_frame(retime, t);
+  if (!frame || frame->source_frame != t || t < fit.first_frame || t > fit.last_frame) return false;
+  return retime.target_gamma == fit.gamma &&
+         frame->target_beta == fit.frames[static_cast<size_t>(t - fit.first_frame)].beta;
+}
+
 EditFrames::EditFrames(const FaceModel& model, const FitSidecar& fit, const RetimeSidecar& retime,
                        const std::string& retime_path)
     : model_(model), fit_(fit), retime_(retime), retime_path_(retime_path) {
@@ -59,8 +72,8 @@ const FitFrame& EditFrames::fit_frame(int frame) const {
 int EditFrames::source_frame(int t) const { return retime_frame(t).source_frame; }
 
 bool EditFrames::leaves_alone(int t) const {
-  const RetimeFrame& frame = retime_frame(t);
-  return frame.source_frame == t && !identity_changed_ && frame.target_beta == fit_frame(t).beta;
+  retime_frame(t);  // refuses a frame the sidecar does not hold
+  return edit_leaves_frame_alone(fit_, retime_, t);
 }
 
 FlowFaces EditFrames::faces(int t) const {

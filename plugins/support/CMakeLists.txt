@@ -4,6 +4,7 @@
 add_library(mien_ofx_support STATIC
   src/analyse.cpp
   src/clip.cpp
+  src/core_view.cpp
   src/dispatcher.cpp
   src/error_boundary.cpp
   src/image.cpp

@@ -13,6 +13,14 @@
 
 namespace mien {
 
+// The retime record of output frame t, or nullptr when the sidecar has none.
+const RetimeFrame* find_retime_frame(const RetimeSidecar& retime, int t);
+
+// True when the edit leaves frame t alone: j = t, β'_t = β_t and γ' = γ exactly (false for a
+// frame the sidecars do not both hold). Needs no model: a Boundary Blend node answers its
+// host's identity question with it.
+bool edit_leaves_frame_alone(const FitSidecar& fit, const RetimeSidecar& retime, int t);
+
 class EditFrames {
  public:
   // Checks that the two sidecars belong together (same model, every retimed frame and its

@@ -18,6 +18,11 @@ void FramesNeeded::add(const std::string& clip, double first, double last) {
   any_ = true;
 }
 
+void RegionsOfInterest::set(const std::string& clip, const OfxRectD& region) {
+  out_.set_doubles(("OfxImageClipPropRoI_" + clip).c_str(), {region.x1, region.y1, region.x2, region.y2});
+  any_ = true;
+}
+
 namespace {
 
 bool is(const char* action, const char* name) { return std::strcmp(action, name) == 0; }
@@ -112,6 +117,13 @@ OfxStatus act(const PluginDefinition& d, const char* action, OfxImageEffectHandl
     if (!rod) return kOfxStatReplyDefault;
     out.set_doubles(kOfxImageEffectPropRegionOfDefinition, {rod->x1, rod->y1, rod->x2, rod->y2});
     return kOfxStatOK;
+  }
+  if (is(action, kOfxImageEffectActionGetRegionsOfInterest)) {
+    RegionsOfInterest rois(out);
+    const std::vector<double> window = in.get_doubles(kOfxImageEffectPropRegionOfInterest, 4);
+    require_instance(effect).regions_of_interest(in.get_double(kOfxPropTime),
+                                                 OfxRectD{window[0], window[1], window[2], window[3]}, rois);
+    return rois.any() ? kOfxStatOK : kOfxStatReplyDefault;
   }
   if (is(action, kOfxImageEffectActionGetFramesNeeded)) {
     FramesNeeded needed(out);

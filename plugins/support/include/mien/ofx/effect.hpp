@@ -43,6 +43,18 @@ class FramesNeeded {
   bool any_ = false;
 };
 
+// The region of each input clip an effect needs to render a window (canonical coordinates).
+class RegionsOfInterest {
+ public:
+  explicit RegionsOfInterest(PropertySet out) : out_(out) {}
+  void set(const std::string& clip, const OfxRectD& region);
+  bool any() const { return any_; }
+
+ private:
+  PropertySet out_;
+  bool any_ = false;
+};
+
 class Effect {
  public:
   explicit Effect(OfxImageEffectHandle handle) : handle_(handle) {}
@@ -59,6 +71,9 @@ class Effect {
     return std::nullopt;
   }
   virtual void frames_needed(double /*time*/, FramesNeeded& /*needed*/) {}
+  // `window`: the output region being rendered, canonical coordinates. Nothing set: the
+  // host's default (each input's region of interest is the window).
+  virtual void regions_of_interest(double /*time*/, const OfxRectD& /*window*/, RegionsOfInterest& /*rois*/) {}
   virtual void changed_param(const std::string& /*name*/, const std::string& /*reason*/,
                              double /*time*/) {}
   virtual void begin_sequence(double /*first*/, double /*last*/) {}

@@ -1,0 +1,157 @@
+// org.mien.BoundaryBlend: the edited frame (§4), the node form of `mien blend`. Inputs:
+// Source (frame t), Retimed (the source frame j = map(t), as Retime DTW gives it) and Flow
+// (Expression Flow's image of frame t). The face from Retimed, warped by the flow, over
+// Source's own surroundings warped to meet it by an MLS correction; beyond the correction's
+// reach the output is Source unchanged. Frames the edit leaves alone are identities, so
+// hosts skip them.
+#include <algorithm>
+#include <cmath>
+#include <memory>
+
+#include "mien/boundary_blend.hpp"
+#include "mien/edit_frames.hpp"
+#include "mien/error.hpp"
+#include "mien/ofx/clip.hpp"
+#include "mien/ofx/core_view.hpp"
+#include "mien/ofx/effect.hpp"
+#include "mien/ofx/params.hpp"
+#include "mien/ofx/sidecar_cache.hpp"
+
+namespace {
+
+using namespace mien::ofx;
+
+constexpr const char* kIdentifier = "org.mien.BoundaryBlend";
+constexpr const char* kRetimed = "Retimed";
+constexpr const char* kFlow = "Flow";
+constexpr const char* kDescription =
+    "Boundary Blend: composites the retimed face, warped by Expression Flow's image, into the "
+    "Source frame (Yang et al. 2012, §4). Around the face, Source's own pixels are warped by a "
+    "Moving Least Squares correction so both sides of the face's outline move the same way "
+    "(this also carries a jaw that drops or rises into the neck); beyond its reach Source passes "
+    "through unchanged. Needs the fit and retime sidecars to know the source frame of each frame "
+    "and which frames the edit leaves alone.";
+
+class BoundaryBlend : public Effect {
+ public:
+  explicit BoundaryBlend(OfxImageEffectHandle handle)
+      : Effect(handle),
+        source_(handle, kOfxImageEffectSimpleSourceClipName),
+        retimed_(handle, kRetimed),
+        flow_(handle, kFlow),
+        output_(handle, kOfxImageEffectOutputClipName),
+        fit_file_(handle, "fit_file"),
+        retime_file_(handle, "retime_file"),
+        dis_preset_(handle, "dis_preset"),
+        mls_variant_(handle, "mls_variant"),
+        reach_(handle, "reach"),
+        feather_(handle, "feather"),
+        grid_(handle, "grid") {}
+
+  std::optional<Identity> is_identity(const RenderArguments& args) override {
+    if (!mien::edit_leaves_frame_alone(*fits_.get(fit_file_.value(args.time)),
+                                       *retimes_.get(retime_file_.value(args.time)), static_cast<int>(args.time)))
+      return std::nullopt;
+    return Identity{kOfxImageEffectSimpleSourceClipName, args.time};
+  }
+
+  // The blend plans over the whole face whatever the window: every input's whole frame.
+  void regions_of_interest(double time, const OfxRectD&, RegionsOfInterest& rois) override {
+    for (const Clip* clip : {&source_, &retimed_, &flow_}) rois.set(clip->name(), clip->region_of_definition(time));
+  }
+
+  void render(const RenderArguments& args) override {
+    const auto fit = fits_.get(fit_file_.value(args.time));
+    const auto retime = retimes_.get(retime_file_.value(args.time));
+    const int frame = static_cast<int>(args.time);
+    const Image output = output_.fetch(args.time), source = source_.fetch(args.time);
+    if (!output) throw mien::Error({}, "the host gave no output image");
+    if (!source) throw mien::Error({{}, frame, kOfxImageEffectSimpleSourceClipName}, "no Source image");
+    const int frame_height = static_cast<int>(std::lround(fit->image_height * args.render_scale.y));
+    const mien::ImageView out = to_core_view(output.view(), frame_height);
+    const mien::Rect roi = mien::intersect(to_core_rect(args.window, frame_height), out.bounds);
+    const mien::RetimeFrame* retimed_frame = mien::find_retime_frame(*retime, frame);
+    if (!retimed_frame || mien::edit_leaves_frame_alone(*fit, *retime, frame)) {
+      mien::copy_pixels(to_core_view(source.view(), frame_height), out, roi);  // outside the edit
+      return;
+    }
+    const Image retimed = retimed_.fetch(args.time), flow = flow_.fetch(args.time);
+    if (!retimed) throw mien::Error({{}, frame, kRetimed}, "no Retimed image (connect Retime DTW's output)");
+    if (!flow) throw mien::Error({{}, frame, kFlow}, "no Flow image (connect Expression Flow's output)");
+    mien::BlendFrame blend;
+    blend.target = to_core_view(source.view(), frame_height);
+    blend.source = to_core_view(retimed.view(), frame_height);
+    blend.same_frame = retimed_frame->source_frame == frame;
+    blend.face_flow = to_core_view(flow.view(), frame_height);
+    if (blend.same_frame) blend.source = blend.target;  // exactly frame t: no flow to compute
+    mien::BoundaryBlendOptions options;
+    options.dis_preset = static_cast<mien::DisPreset>(dis_preset_.value(args.time));
+    options.mls_variant = static_cast<mien::MlsVariant>(mls_variant_.value(args.time));
+    options.correction_reach = reach_.value(args.time);
+    options.feather = feather_.value(args.time);
+    options.mls_grid_step = grid_.value(args.time);
+    options.warped_channels = std::min(4, blend.target.channels);
+    mien::boundary_blend(blend, options, out, roi);
+  }
+
+ private:
+  Clip source_, retimed_, flow_, output_;
+  StringParam fit_file_, retime_file_;
+  ChoiceParam dis_preset_, mls_variant_;
+  DoubleParam reach_, feather_;
+  IntParam grid_;
+  SidecarCache<mien::FitSidecar> fits_{[](const std::string& path) { return mien::read_fit_sidecar(path); }};
+  SidecarCache<mien::RetimeSidecar> retimes_{[](const std::string& path) { return mien::read_retime_sidecar(path); }};
+};
+
+void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
+  define_clip(descriptor, kOfxImageEffectSimpleSourceClipName);
+  define_clip(descriptor, kRetimed);
+  define_clip(descriptor, kFlow);
+  define_clip(descriptor, kOfxImageEffectOutputClipName);
+  const mien::BoundaryBlendOptions defaults;
+  const ParamDefiner params(descriptor);
+  define_sidecar_param(params, "fit_file", "Fit file", "the fit sidecar of the shot (mien fit, Fit Face)");
+  define_sidecar_param(params, "retime_file", "Retime file", "the retime sidecar of the edit (mien retime, Retime DTW)");
+  // Options in the enums' order, named by core's own name functions.
+  params.define_choice("dis_preset", "Background flow",
+                       enum_options({mien::DisPreset::ultrafast, mien::DisPreset::fast, mien::DisPreset::medium},
+                                    mien::dis_preset_name),
+                       static_cast<int>(defaults.dis_preset), "DIS optical-flow preset from frame t to the retimed frame");
+  params.define_choice("mls_variant", "Boundary correction",
+                       enum_options({mien::MlsVariant::affine, mien::MlsVariant::similarity, mien::MlsVariant::rigid},
+                                    mien::mls_variant_name),
+                       static_cast<int>(defaults.mls_variant), "Moving Least Squares variant");
+  params.define_double("reach", "Correction reach", defaults.correction_reach, 0.0, 10.0,
+                       "the correction fades out this far from the face's outline, x the face's size");
+  params.define_double("feather", "Feather", defaults.feather, 0.001, 10.0,
+                       "the face fades into its surroundings over this inside its outline, x the face's size");
+  params.define_int("grid", "MLS grid (px)", defaults.mls_grid_step, 1, 256,
+                    "MLS is exact every N pixels and bilinear between");
+}
+
+const PluginDefinition& definition() {
+  static const PluginDefinition d = [] {
+    PluginDefinition p;
+    p.identifier = kIdentifier;
+    p.label = "Boundary Blend";
+    p.description = kDescription;
+    p.contexts = {kOfxImageEffectContextGeneral};
+    p.thread_safety = kOfxImageEffectRenderFullySafe;  // sidecar caches are locked
+    p.supports_tiles = true;  // inputs are asked whole, so a tile's pixels are the frame's
+    p.multi_resolution = true;
+    p.describe_in_context = describe_in_context;
+    p.create = [](OfxImageEffectHandle handle) { return std::make_unique<BoundaryBlend>(handle); };
+    return p;
+  }();
+  return d;
+}
+
+}  // namespace
+
+namespace mien::ofx {
+const std::vector<OfxPlugin>& bundle_plugins() {
+  static const std::vector<OfxPlugin> plugins = {plugin_struct<&definition>()};
+  return plugins;
+}
+}  // namespace mien::ofx

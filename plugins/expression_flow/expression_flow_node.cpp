@@ -1,0 +1,146 @@
+// org.mien.ExpressionFlow: the face flow of a retimed edit (§4, Eq. 24) as an image, the
+// node form of `mien flow`. Output per pixel: R, G = backward displacement in pixels of the
+// image at its render scale (output pixel p samples the retimed source frame at p + (R, G),
+// y down from the top as in the flow EXR of docs/formats.md), B = 0, A = face matte. A
+// compositor can drive their own STMap / IDistort with it; Boundary Blend reads it.
+#include <memory>
+#include <mutex>
+
+#include "mien/cache_paths.hpp"
+#include "mien/edit_frames.hpp"
+#include "mien/error.hpp"
+#include "mien/expression_flow.hpp"
+#include "mien/model_file.hpp"
+#include "mien/ofx/clip.hpp"
+#include "mien/ofx/core_view.hpp"
+#include "mien/ofx/effect.hpp"
+#include "mien/ofx/params.hpp"
+#include "mien/ofx/sidecar_cache.hpp"
+
+namespace {
+
+using namespace mien::ofx;
+
+constexpr const char* kIdentifier = "org.mien.ExpressionFlow";
+constexpr const char* kDescription =
+    "Expression Flow: the backward map that moves the face of the retimed source frame j to the "
+    "edit's target expression at frame t's pose (Eq. 24 of Yang et al. 2012), rasterised from the "
+    "fitted face mesh. R, G: displacement in pixels (y down), A: the face matte. Needs the fit "
+    "sidecar (Fit Face) and the retime sidecar (Retime DTW) of the same shot; frames the retime "
+    "does not cover have no flow.";
+
+// What a render needs from the three files, built once per content of the files.
+struct EditContext {
+  std::shared_ptr<const mien::FaceModel> model;
+  std::shared_ptr<const mien::FitSidecar> fit;
+  std::shared_ptr<const mien::RetimeSidecar> retime;
+  std::unique_ptr<mien::EditFrames> frames;
+  std::unique_ptr<mien::FlowTopology> topology;
+};
+
+class ExpressionFlow : public Effect {
+ public:
+  explicit ExpressionFlow(OfxImageEffectHandle handle)
+      : Effect(handle),
+        source_(handle, kOfxImageEffectSimpleSourceClipName),
+        output_(handle, kOfxImageEffectOutputClipName),
+        fit_file_(handle, "fit_file"),
+        retime_file_(handle, "retime_file"),
+        model_file_(handle, "model_file"),
+        max_warp_(handle, "max_warp") {}
+
+  void render(const RenderArguments& args) override {
+    const Image output = output_.fetch(args.time);
+    if (!output) throw mien::Error({}, "the host gave no output image");
+    const PixelView& out = output.view();
+    if (out.components != 4) throw mien::Error({}, "the flow is an RGBA image");
+    const std::shared_ptr<const EditContext> edit = context(args.time);
+    const int frame = static_cast<int>(args.time);
+    const int frame_height = static_cast<int>(std::lround(edit->fit->image_height * args.render_scale.y));
+    const mien::ImageView view = to_core_view(out, frame_height);
+    const mien::Rect roi = mien::intersect(to_core_rect(args.window, frame_height), view.bounds);
+    if (!edit->frames->has_frame(frame)) {  // outside the edit: no face moves
+      for (int y = roi.y; y < roi.y + roi.height; ++y)
+        std::fill(view.pixel(roi.x, y), view.pixel(roi.x, y) + 4 * roi.width, 0.0f);
+      return;
+    }
+    mien::ExpressionFlowOptions options;
+    options.max_residual_cm = max_warp_.value(args.time);
+    mien::FlowMesh mesh = mien::build_flow_mesh(*edit->topology, edit->frames->faces(frame), options);
+    // The mesh in pixels of the image at its render scale (the displacements scale with it).
+    mesh.target.row(0) *= args.render_scale.x;
+    mesh.target.row(1) *= args.render_scale.y;
+    mesh.source.row(0) *= args.render_scale.x;
+    mesh.source.row(1) *= args.render_scale.y;
+    mien::render_expression_flow(*edit->topology, mesh, view, roi);
+  }
+
+ private:
+  std::shared_ptr<const EditContext> context(double time) {
+    const std::string model_name = model_file_.value(time);
+    auto model = models_.get(mien::resolve_model_path(model_name.empty() ? "default" : model_name));
+    auto fit = fits_.get(fit_file_.value(time));
+    auto retime = retimes_.get(retime_file_.value(time));
+    const std::lock_guard<std::mutex> lock(mutex_);
+    if (!context_ || context_->model != model || context_->fit != fit || context_->retime != retime) {
+      auto fresh = std::make_shared<EditContext>();
+      fresh->model = model;
+      fresh->fit = fit;
+      fresh->retime = retime;
+      fresh->frames = std::make_unique<mien::EditFrames>(*model, *fit, *retime, retime_file_.value(time));
+      fresh->topology = std::make_unique<mien::FlowTopology>(*model);
+      context_ = fresh;
+    }
+    return context_;
+  }
+
+  Clip source_;
+  Clip output_;
+  StringParam fit_file_;
+  StringParam retime_file_;
+  StringParam model_file_;
+  DoubleParam max_warp_;
+  SidecarCache<mien::FaceModel> models_{[](const std::string& path) { return mien::read_face_model(path); }};
+  SidecarCache<mien::FitSidecar> fits_{[](const std::string& path) { return mien::read_fit_sidecar(path); }};
+  SidecarCache<mien::RetimeSidecar> retimes_{[](const std::string& path) { return mien::read_retime_sidecar(path); }};
+  std::mutex mutex_;  // guards context_
+  std::shared_ptr<const EditContext> context_;
+};
+
+void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
+  define_clip(descriptor, kOfxImageEffectSimpleSourceClipName);
+  define_clip(descriptor, kOfxImageEffectOutputClipName);
+  const ParamDefiner params(descriptor);
+  define_sidecar_param(params, "fit_file", "Fit file", "the fit sidecar of the shot (mien fit, Fit Face)");
+  define_sidecar_param(params, "retime_file", "Retime file", "the retime sidecar of the edit (mien retime, Retime DTW)");
+  params.define_string("model_file", "Model file", "", kOfxParamStringIsFilePath,
+                       "the face model the fit was made with; empty: the cache's default model");
+  params.define_double("max_warp", "Maximal warp (cm)", mien::ExpressionFlowOptions{}.max_residual_cm, 0.0, 10.0,
+                       "soft limit of the residual expression warp per vertex, cm on the face (§5.4); 0: none");
+}
+
+const PluginDefinition& definition() {
+  static const PluginDefinition d = [] {
+    PluginDefinition p;
+    p.identifier = kIdentifier;
+    p.label = "Expression Flow";
+    p.description = kDescription;
+    p.contexts = {kOfxImageEffectContextFilter, kOfxImageEffectContextGeneral};
+    p.thread_safety = kOfxImageEffectRenderFullySafe;  // the shared edit context is locked
+    p.supports_tiles = true;
+    p.multi_resolution = true;
+    p.describe_in_context = describe_in_context;
+    p.create = [](OfxImageEffectHandle handle) { return std::make_unique<ExpressionFlow>(handle); };
+    return p;
+  }();
+  return d;
+}
+
+}  // namespace
+
+namespace mien::ofx {
+const std::vector<OfxPlugin>& bundle_plugins() {
+  static const std::vector<OfxPlugin> plugins = {plugin_struct<&definition>()};
+  return plugins;
+}
+}  // namespace mien::ofx

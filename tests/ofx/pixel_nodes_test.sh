@@ -1,0 +1,81 @@
+#!/usr/bin/env bash
+# The Expression Flow and Boundary Blend nodes through the headless host, on franck frames
+# 1-12, against the command line: the node graph's frames equal `mien flow`'s and `mien
+# blend`'s value for value; a missing sidecar is a clear error naming the node and the frame.
+# Usage: pixel_nodes_test.sh MIEN MIEN_RENDER PLUGIN_DIR
+set -uo pipefail
+mien=$1 render=$2 plugins=$3
+cache=${MIEN_CACHE:-${MIEN_CACHE_DEFAULT:-$HOME/.cache/mien}}
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+same_pixels() { idiff -q -fail 0 -failpercent 0 -warn 0 "$1" "$2" >/dev/null 2>&1; }
+step() { "$@" >"$scratch/log" 2>&1 || { echo "FAIL: $*: $(cat "$scratch/log")"; exit 1; }; }
+
+mkdir -p "$scratch/shot" "$scratch/retimed" "$scratch/cli_flow" "$scratch/cli_out"
+for f in $(seq 1 12); do cp "$cache/footage/franck/franck.$(printf %04d "$f").exr" "$scratch/shot/"; done
+shot="$scratch/shot/franck.####.exr"
+step "$mien" track "$shot" 1-12 -o "$scratch/t.landmarks.json"
+step "$mien" fit --landmarks "$scratch/t.landmarks.json" --model default --out "$scratch/t.fit.json" --quiet
+step "$mien" retime --fit "$scratch/t.fit.json" --alpha 2.0 --neutral-frame 1 -o "$scratch/t.retime.json"
+step "$mien" flow --fit "$scratch/t.fit.json" --retime "$scratch/t.retime.json" "$shot" -o "$scratch/cli_flow/f.####.exr"
+step "$mien" blend "$shot" --retime "$scratch/t.retime.json" --flow "$scratch/cli_flow/f.####.exr" -o "$scratch/cli_out/e.####.exr"
+# Retime DTW's output for the blend graph: frame t holds source frame map(t).
+awk '/"frame":/ { gsub(/[^0-9]/, "", $2); t = $2 } /"source_frame":/ { gsub(/[^0-9]/, "", $2); print t, $2 }' \
+  "$scratch/t.retime.json" |
+  while read -r t j; do
+    cp "$scratch/shot/franck.$(printf %04d "$j").exr" "$scratch/retimed/franck.$(printf %04d "$t").exr"
+  done
+
+cat >"$scratch/flow.graph.json" <<JSON
+{"schema": "mien-render-graph", "version": 1, "frames": "1-12", "frame_rate": 25,
+ "nodes": [
+  {"name": "plate", "read": "$shot"},
+  {"name": "flow", "plugin": "org.mien.ExpressionFlow", "inputs": {"Source": "plate"},
+   "params": {"fit_file": "$scratch/t.fit.json", "retime_file": "$scratch/t.retime.json"}},
+  {"name": "out", "write": "$scratch/node_flow/f.####.exr", "input": "flow"}
+ ]}
+JSON
+cat >"$scratch/blend.graph.json" <<JSON
+{"schema": "mien-render-graph", "version": 1, "frames": "1-12", "frame_rate": 25,
+ "nodes": [
+  {"name": "plate", "read": "$shot"},
+  {"name": "retimed", "read": "$scratch/retimed/franck.####.exr"},
+  {"name": "flow", "read": "$scratch/cli_flow/f.####.exr"},
+  {"name": "blend", "plugin": "org.mien.BoundaryBlend", "context": "general",
+   "inputs": {"Source": "plate", "Retimed": "retimed", "Flow": "flow"},
+   "params": {"fit_file": "$scratch/t.fit.json", "retime_file": "$scratch/t.retime.json"}},
+  {"name": "out", "write": "$scratch/node_out/e.####.exr", "input": "blend", "pixel_type": "half"}
+ ]}
+JSON
+"$render" --plugin-path "$plugins" "$scratch/flow.graph.json" --threads 2 >"$scratch/log" 2>&1 || fail "flow graph: $(cat "$scratch/log")"
+"$render" --plugin-path "$plugins" "$scratch/blend.graph.json" --threads 2 >"$scratch/log" 2>&1 || fail "blend graph: $(cat "$scratch/log")"
+for f in $(seq -f %04g 1 12); do
+  same_pixels "$scratch/node_flow/f.$f.exr" "$scratch/cli_flow/f.$f.exr" || fail "Expression Flow node frame $f differs from mien flow"
+  same_pixels "$scratch/node_out/e.$f.exr" "$scratch/cli_out/e.$f.exr" || fail "Boundary Blend node frame $f differs from mien blend"
+done
+
+# At render scale 0.5 the flow node's frames are half the size and so are the displacements.
+"$render" --plugin-path "$plugins" "$scratch/flow.graph.json" --proxy 0.5 --frames 6 >"$scratch/log" 2>&1 ||
+  fail "flow graph at proxy 0.5: $(cat "$scratch/log")"
+oiiotool "$scratch/cli_flow/f.0006.exr" --resize 180x144 --mulc 0.5,0.5,1,1 -o "$scratch/half_cli.exr"
+# The full-size flow box-filtered to half size and halved, against the flow drawn at half
+# size: within 0.1 px on all but 1 % of the pixels (the silhouette, where a box filter mixes
+# the face with the zero flow outside it; measured 0.71 % over 0.1 px, 0.20 % over 0.35 px).
+idiff -q -fail 0.1 -failpercent 1 -warn 0.1 -warnpercent 1 "$scratch/node_flow/f.0006.exr" "$scratch/half_cli.exr" \
+  >"$scratch/log" 2>&1 ||
+  fail "flow at proxy 0.5 disagrees with the full-size flow halved: $(cat "$scratch/log")"
+
+# A missing sidecar: an error naming the node and the frame, no output frame.
+sed 's/t\.fit\.json/missing.fit.json/; s|node_flow|missing_out|' "$scratch/flow.graph.json" >"$scratch/missing.graph.json"
+if "$render" --plugin-path "$plugins" "$scratch/missing.graph.json" >"$scratch/log" 2>&1; then
+  fail "a missing fit sidecar was accepted"
+else
+  grep -q "node 'flow'" "$scratch/log" && grep -q "missing.fit.json" "$scratch/log" ||
+    fail "the error names neither the node nor the file: $(cat "$scratch/log")"
+  [[ -z "$(ls -A "$scratch/missing_out" 2>/dev/null)" ]] || fail "frames written despite the error"
+fi
+
+if ((failures)); then echo "$failures failed"; exit 1; fi
+echo "pixel nodes: all checks passed"
