@@ -49,3 +49,8 @@ target_link_libraries(closed_loop PRIVATE mien_core mien_warnings)
 # Flicker of an edit: temporal_stability SOURCE.####.exr EDITED.####.exr FLOW.####.exr FIRST-LAST
 add_executable(temporal_stability temporal_stability.cpp)
 target_link_libraries(temporal_stability PRIVATE mien_core mien_warnings)
+
+# The retime trade-off per DTW setting (docs/retime.md):
+# retime_tradeoff MODEL FIT.json ALPHA NEUTRAL BAND/STEP/HOLD/BIAS...
+add_executable(retime_tradeoff retime_tradeoff.cpp)
+target_link_libraries(retime_tradeoff PRIVATE mien_core mien_warnings)

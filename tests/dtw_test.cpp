@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <random>
@@ -137,6 +138,53 @@ TEST(DtwTest, WideBandsOfLongVectorsMatchTheFullGrid) {
   }
 }
 
+TEST(DtwTest, ExcludedSourceFramesAreNeverUsedAndTheCostStaysOptimal) {
+  // Frames whose landmarks were lost carry a guessed β: the map must step over them. Each
+  // trial excludes the frame the unconstrained map used most, so exclusion always matters.
+  std::mt19937 random(33);
+  int compared = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    const int T = 4 + trial % 4, J = 5 + trial % 4;
+    const auto target = random_sequence(T, 3, random), source = random_sequence(J, 3, random);
+    DtwOptions options;
+    options.band = 2 + trial % 3;
+    options.max_step = 2 + trial % 2;
+    options.max_hold = 1 + trial % 2;
+    std::vector<int> uses(J, 0);
+    try {
+      for (int j : dynamic_time_warp(target, source, options).map) ++uses[j];
+    } catch (const Error&) {
+      continue;
+    }
+    uses.front() = uses.back() = 0;  // the pinned ends cannot be excluded
+    const int busiest = static_cast<int>(std::max_element(uses.begin(), uses.end()) - uses.begin());
+    if (uses[busiest] == 0) continue;
+    options.excluded.assign(J, false);
+    options.excluded[busiest] = true;
+    const double expected = brute_force(target, source, options);
+    if (!std::isfinite(expected)) {
+      EXPECT_THROW(dynamic_time_warp(target, source, options), Error) << "trial " << trial;
+      continue;
+    }
+    const DtwResult result = dynamic_time_warp(target, source, options);
+    EXPECT_NEAR(result.cost, expected, 1e-12) << "trial " << trial;
+    for (int j : result.map) EXPECT_NE(j, busiest) << "trial " << trial;
+    ++compared;
+  }
+  EXPECT_GE(compared, 20);
+}
+
+TEST(DtwTest, ExcludedEndFramesAndWrongLengthsAreRefused) {
+  std::mt19937 random(5);
+  const auto sequence = random_sequence(20, 4, random);
+  DtwOptions options;
+  options.excluded.assign(20, false);
+  options.excluded[19] = true;
+  EXPECT_THROW(dynamic_time_warp(sequence, sequence, options), Error);
+  options.excluded.assign(19, false);
+  EXPECT_THROW(dynamic_time_warp(sequence, sequence, options), Error);
+}
+
 TEST(DtwTest, UneditedSequenceMapsToItself) {
   std::mt19937 random(4);
   const auto sequence = random_sequence(200, 40, random);
@@ -161,6 +209,7 @@ TEST(DtwTest, HalvedSmileUsesOnlyFramesUpToTheHalfSmile) {
   options.band = 40;
   options.max_step = 60;  // allow the skip over the peak
   options.max_hold = 30;
+  options.bias = 0.05;  // Fig. 5's free skip: the default bias (1) keeps the map nearer t
   const DtwResult result = dynamic_time_warp(target, source, options);
   double highest = 0;
   for (int t = 0; t < T; ++t) highest = std::max(highest, source[result.map[t]](0));

@@ -87,17 +87,192 @@ TEST(ExpressionEditTest, NamedComponentsScaleOnlyThemselves) {
   fit.frames.push_back(frame);
   const EditedShot edited = apply_edits(
       spec(
-          R"([{"type": "magnitude", "alpha": 0.0, "components": ["mouthSmile_L", "mouthSmile_R"]}])"),
+          R"([{"type": "magnitude", "alpha": 0.0, "neutral": "model", "components": ["mouthSmile_L", "mouthSmile_R"]}])"),
       fit, additive);
   EXPECT_LT((edited.target_beta[0] - additive.mix_expressions({{"eyeBlink_L", 0.3}})).norm(), 1e-9);
   const EditedShot doubled =
-      apply_edits(spec(R"([{"type": "magnitude", "alpha": 2.0, "components": ["eyeBlink_L"]}])"),
+      apply_edits(spec(R"([{"type": "magnitude", "alpha": 2.0, "neutral": "model", "components": ["eyeBlink_L"]}])"),
                   fit, additive);
   EXPECT_LT((doubled.target_beta[0] -
              additive.mix_expressions(
                  {{"mouthSmile_L", 0.8}, {"mouthSmile_R", 0.7}, {"eyeBlink_L", 0.6}}))
                 .norm(),
             1e-9);
+}
+
+// A subject whose rest is not the model's: every frame carries `rest` (a mix of named
+// expressions), a smile rises to `peak` and falls over 40 frames.
+FitSidecar resting_fit(const std::vector<std::pair<std::string, double>>& rest, double peak) {
+  FitSidecar fit = smile_fit();
+  fit.last_frame = fit.first_frame + 39;
+  fit.frames.resize(40);
+  for (int t = 0; t < 40; ++t) {
+    const double smile = t < 10 || t >= 30 ? 0.0 : peak * std::pow(std::sin(M_PI * (t - 10) / 20.0), 2);
+    std::vector<std::pair<std::string, double>> mix = rest;
+    mix.push_back({"mouthSmile_L", smile});
+    mix.push_back({"mouthSmile_R", smile});
+    fit.frames[t].beta = model().mix_expressions(mix);
+  }
+  return fit;
+}
+
+TEST(ExpressionEditTest, DefaultNeutralIsTheShotsOwnSoSuppressingNeverRaisesTheSmile) {
+  // The subject rests with the corners down (smile −0.4 against the model) and smiles to +0.1:
+  // suppressing about the model's neutral pulls the rest up toward 0, a smile where there was
+  // none. The shot's neutral (where the smile is weakest) keeps the rest where it is.
+  const std::vector<std::string> smile = {"mouthSmile_L", "mouthSmile_R"};
+  const FitSidecar fit = resting_fit({{"mouthSmile_L", -0.4}, {"mouthSmile_R", -0.4}}, 0.5);
+  const auto strength = [&](const Eigen::VectorXd& beta) {
+    return expression_strength(model(), beta, smile);
+  };
+  const std::string components = R"(, "components": ["mouthSmile_L", "mouthSmile_R"]}])";
+  const EditedShot shot = apply_edits(
+      spec(R"([{"type": "magnitude", "alpha": 0.5)" + components), fit, model());
+  ASSERT_TRUE(shot.neutral_frames[0].has_value());
+  const int chosen = *shot.neutral_frames[0];
+  EXPECT_TRUE(chosen < fit.first_frame + 10 || chosen >= fit.first_frame + 30)
+      << "a resting frame, not " << chosen;
+  double raised_by_shot = -1, raised_by_model = -1;
+  const EditedShot about_model = apply_edits(
+      spec(R"([{"type": "magnitude", "alpha": 0.5, "neutral": "model")" + components), fit,
+      model());
+  EXPECT_FALSE(about_model.neutral_frames[0].has_value());
+  for (size_t t = 0; t < fit.frames.size(); ++t) {
+    const double source = strength(fit.frames[t].beta);
+    raised_by_shot = std::max(raised_by_shot, strength(shot.target_beta[t]) - source);
+    raised_by_model = std::max(raised_by_model, strength(about_model.target_beta[t]) - source);
+  }
+  EXPECT_LE(raised_by_shot, 1e-6) << "suppression about the shot's neutral raises no frame";
+  EXPECT_GE(raised_by_model, 0.15) << "about the model's neutral the rest rises (the fault)";
+
+  // Without components: the frame nearest the model's neutral, here a resting frame (the rest
+  // is a brow that never moves), about which the resting frames stay exactly as they were.
+  const FitSidecar brow = resting_fit({{"browDown_L", 0.4}, {"browDown_R", 0.4}}, 1.0);
+  const EditedShot whole =
+      apply_edits(spec(R"([{"type": "magnitude", "alpha": 0.5}])"), brow, model());
+  ASSERT_TRUE(whole.neutral_frames[0].has_value());
+  EXPECT_EQ(*whole.neutral_frames[0], shot_neutral_frame(brow, model()));
+  for (int t : {0, 5, 35, 39})
+    EXPECT_LT((whole.target_beta[t] - brow.frames[t].beta).norm(), 1e-9) << t;
+}
+
+TEST(ExpressionEditTest, FramesWithoutLandmarksAreNeverTheNeutralOrTheKeyFrame) {
+  FitSidecar fit = smile_fit();
+  fit.frames[0].pose_interpolated = true;  // 1001, the frame nearest the model's neutral
+  EXPECT_NE(shot_neutral_frame(fit, model()), 1001);
+  EXPECT_EQ(shot_neutral_frame(fit, model()), 1060) << "the other resting frame";
+  fit.frames[4].pose_interpolated = true;  // 1005
+  for (const std::string& edit :
+       {std::string(R"([{"type": "magnitude", "alpha": 0.5, "neutral_frame": 1005}])"),
+        std::string(R"([{"type": "replace", "frames": "1021-1039", "key_frame": 1005}])")}) {
+    try {
+      apply_edits(spec(edit), fit, model());
+      ADD_FAILURE() << "accepted frame 1005 without landmarks: " << edit;
+    } catch (const Error& error) {
+      EXPECT_EQ(error.context().frame, 1005);
+      EXPECT_THAT(error.message(), HasSubstr("no landmarks"));
+    }
+  }
+  for (FitFrame& frame : fit.frames) frame.pose_interpolated = true;
+  EXPECT_THROW(shot_neutral_frame(fit, model()), Error);
+}
+
+TEST(ExpressionEditTest, RetimeNeverCopiesAFrameWithoutLandmarks) {
+  // Halving the smile with wide DTW limits holds the half-smile frames; mark the ones it used
+  // as lost, and the map must find others.
+  FitSidecar fit = smile_fit();
+  DtwOptions wide;
+  wide.band = wide.max_step = wide.max_hold = 30;
+  const EditSpec half = spec(R"([{"type": "magnitude", "alpha": 0.5, "neutral_frame": 1001}])");
+  const RetimeSidecar before = retime_shot(fit, model(), half, wide);
+  std::vector<int> lost;
+  for (const RetimeFrame& frame : before.frames)
+    if (frame.source_frame != frame.frame && frame.source_frame != 1001 &&
+        frame.source_frame != 1060)
+      lost.push_back(frame.source_frame);
+  ASSERT_GE(lost.size(), 5u) << "the wide map copies frames";
+  for (int f : lost) fit.frames[f - 1001].pose_interpolated = true;
+  const RetimeSidecar after = retime_shot(fit, model(), half, wide);
+  for (const RetimeFrame& frame : after.frames)
+    EXPECT_FALSE(fit.frames[frame.source_frame - 1001].pose_interpolated)
+        << "frame " << frame.frame << " copies lost frame " << frame.source_frame;
+  fit.frames.back().pose_interpolated = true;
+  try {
+    retime_shot(fit, model(), half, wide);
+    ADD_FAILURE() << "a lost last frame was accepted";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.context().frame, 1060);
+  }
+}
+
+// How a retime realises a components edit: the longest run of one source frame, the largest
+// step, and the RMS of the retimed faces' strength minus the target's.
+struct RetimeFigures {
+  int longest_hold = 1, largest_jump = 0;
+  double strength_rms = 0;
+};
+RetimeFigures retime_figures(const FitSidecar& fit, const RetimeSidecar& retime,
+                             const std::vector<std::string>& names) {
+  RetimeFigures figures;
+  int hold = 1;
+  for (size_t t = 0; t < retime.frames.size(); ++t) {
+    const RetimeFrame& frame = retime.frames[t];
+    const double error =
+        expression_strength(model(), fit.frames[frame.source_frame - fit.first_frame].beta, names) -
+        expression_strength(model(), frame.target_beta, names);
+    figures.strength_rms += error * error / static_cast<double>(retime.frames.size());
+    if (t == 0) continue;
+    const int step = frame.source_frame - retime.frames[t - 1].source_frame;
+    hold = step == 0 ? hold + 1 : 1;
+    figures.longest_hold = std::max(figures.longest_hold, hold);
+    figures.largest_jump = std::max(figures.largest_jump, step);
+  }
+  figures.strength_rms = std::sqrt(figures.strength_rms);
+  return figures;
+}
+
+TEST(ExpressionEditTest, DefaultRetimeFollowsTheEditedSmileWithShortHoldsAndJumps) {
+  // 160 frames of talking (the jaw opens and closes every few frames, more than the smile
+  // moves β) with a smile that rises over 20 frames, holds 60 and falls: halving the smile
+  // should pick less smiling frames nearby, not the ones where the jaw matches, and never
+  // freeze. The old defaults (step 2, hold 2, bias 0.05, plain distance) lag behind and match
+  // the jaw: their strength error is close to doing nothing (the identity map).
+  FitSidecar fit = smile_fit();
+  fit.last_frame = fit.first_frame + 159;
+  fit.frames.resize(160);
+  for (int t = 0; t < 160; ++t) {
+    const double rise = std::clamp((t - 30) / 20.0, 0.0, 1.0), fall = std::clamp((130 - t) / 20.0, 0.0, 1.0);
+    const double smile = 0.9 * std::min(rise, fall) * std::min(rise, fall) * (3 - 2 * std::min(rise, fall));
+    const double jaw = 0.6 * std::abs(std::sin(1.3 * t));
+    fit.frames[t].frame = fit.first_frame + t;
+    fit.frames[t].beta =
+        model().mix_expressions({{"mouthSmile_L", smile}, {"mouthSmile_R", smile}, {"jawOpen", jaw}});
+  }
+  const std::vector<std::string> smile = {"mouthSmile_L", "mouthSmile_R"};
+  const EditSpec half = spec(
+      R"([{"type": "magnitude", "alpha": 0.5, "components": ["mouthSmile_L", "mouthSmile_R"]}])");
+  DtwOptions identity;
+  identity.band = 0;
+  DtwOptions old;
+  old.max_step = 2, old.max_hold = 2, old.bias = 0.05;
+  RetimeOptions old_options(old);
+  old_options.component_weight = 1;
+  const RetimeFigures now = retime_figures(fit, retime_shot(fit, model(), half), smile),
+                      before = retime_figures(fit, retime_shot(fit, model(), half, old_options), smile),
+                      none = retime_figures(fit, retime_shot(fit, model(), half, identity), smile);
+  EXPECT_LE(now.longest_hold, 12) << "0.48 s at 25 fps";
+  EXPECT_LE(now.largest_jump, 6);
+  EXPECT_LT(now.strength_rms, 0.6 * none.strength_rms);
+  EXPECT_GT(before.strength_rms, 0.6 * none.strength_rms) << "the fault the defaults fix";
+}
+
+TEST(ExpressionEditTest, ExpressionNamesTakePlusOrComma) {
+  const std::vector<std::string> both = {"mouthSmile_L", "mouthSmile_R"};
+  EXPECT_EQ(parse_expression_names("mouthSmile_L+mouthSmile_R", "--strength"), both);
+  EXPECT_EQ(parse_expression_names("mouthSmile_L,mouthSmile_R", "--components"), both);
+  EXPECT_EQ(parse_expression_names("jawOpen", "--strength"), std::vector<std::string>{"jawOpen"});
+  for (const char* bad : {"", "a++b", "a+", ",b"})
+    EXPECT_THROW(parse_expression_names(bad, "--components"), Error) << bad;
 }
 
 TEST(ExpressionEditTest, StrengthIsZeroAtTheNeutralAndOneAtTheFullMix) {

@@ -27,9 +27,14 @@ struct Band {
   }
 };
 
+bool is_excluded(const DtwOptions& options, int j) {
+  return !options.excluded.empty() && options.excluded[static_cast<size_t>(j)];
+}
+
 double local_cost(const std::vector<Eigen::VectorXd>& target,
                   const std::vector<Eigen::VectorXd>& source, const Band& band,
                   const DtwOptions& options, int t, int j) {
+  if (is_excluded(options, j)) return kInfinity;
   return (target[t] - source[j]).norm() +
          options.bias * std::abs(j - band.diagonal(t)) / std::max(1, band.width);
 }
@@ -93,8 +98,11 @@ void band_costs(const double* source, Eigen::Index length, Eigen::Index dimensio
 // is stored once with each expression dimension contiguous over j, as band_costs reads it.
 class BandRowDistances {
  public:
-  BandRowDistances(const std::vector<Eigen::VectorXd>& source, const Band& band, double bias)
+  BandRowDistances(const std::vector<Eigen::VectorXd>& source, const Band& band, double bias,
+                   const std::vector<bool>& excluded)
       : band_(band), bias_per_frame_(bias / std::max(1, band.width)) {
+    for (size_t j = 0; j < excluded.size(); ++j)
+      if (excluded[j]) excluded_.push_back(static_cast<int>(j));
     by_dimension_.resize(static_cast<Eigen::Index>(source.size()), source.front().size());
     for (size_t j = 0; j < source.size(); ++j)
       by_dimension_.row(static_cast<Eigen::Index>(j)) = source[j].transpose();
@@ -105,11 +113,16 @@ class BandRowDistances {
     const double* source = by_dimension_.data() + first;
     band_costs(source, length, dimension, target.data(), first, width, band_.diagonal(t),
                bias_per_frame_, out.data());
+    // An excluded frame costs infinity: no finite path passes through it.
+    for (auto j = std::lower_bound(excluded_.begin(), excluded_.end(), first);
+         j != excluded_.end() && *j < first + width; ++j)
+      out(*j - first) = kInfinity;
   }
 
  private:
   Band band_;
   double bias_per_frame_;
+  std::vector<int> excluded_;     // ascending source frames
   Eigen::MatrixXd by_dimension_;  // J × dimension
 };
 
@@ -222,6 +235,15 @@ DtwResult dynamic_time_warp(const std::vector<Eigen::VectorXd>& target,
         throw Error({{}, {}, "dtw"}, "target and source expressions differ in length (" +
                                          std::to_string(v.size()) + " and " +
                                          std::to_string(source.front().size()) + ")");
+  if (!options.excluded.empty() && options.excluded.size() != source.size())
+    throw Error({{}, {}, "dtw"}, "excluded has " + std::to_string(options.excluded.size()) +
+                                     " entries for " + std::to_string(source.size()) +
+                                     " source frames");
+  for (const int end : {0, static_cast<int>(source.size()) - 1})
+    if (is_excluded(options, end))
+      throw Error({{}, {}, "dtw"}, "source frame " + std::to_string(end) +
+                                       " is excluded, but the map starts and ends on the source's "
+                                       "first and last frames");
   const int holds = options.max_hold + 1;  // state: how often the current j repeats (0..max_hold)
   const int steps = options.max_step;
   if ((steps + 1) * holds > std::numeric_limits<Choice>::max())
@@ -240,7 +262,7 @@ DtwResult dynamic_time_warp(const std::vector<Eigen::VectorXd>& target,
   int widest = 0;
   for (int t = 0; t < T; ++t) widest = std::max(widest, row_last[t] - row_first[t] + 1);
 
-  const BandRowDistances distances(source, band, options.bias);
+  const BandRowDistances distances(source, band, options.bias, options.excluded);
   // Only two rows of costs live at a time; the path is recovered from one small code per
   // cell: which advance (and from which repeat state) reached its state 0. A repeat state
   // h > 0 always comes from state h − 1 of the same j one frame earlier, so it needs none.

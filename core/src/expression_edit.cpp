@@ -3,6 +3,7 @@
 #include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "json_fields.hpp"
 #include "mien/error.hpp"
@@ -44,7 +45,13 @@ const Eigen::VectorXd& beta_at(const FitSidecar& fit, int frame, const std::stri
     throw Error({{}, frame, field},
                 "frame " + std::to_string(frame) + " lies outside the fit's frames " +
                     std::to_string(fit.first_frame) + "-" + std::to_string(fit.last_frame));
-  return fit.frames[frame - fit.first_frame].beta;
+  const FitFrame& at = fit.frames[frame - fit.first_frame];
+  if (at.pose_interpolated)
+    throw Error({{}, frame, field},
+                "frame " + std::to_string(frame) +
+                    " has no landmarks (its pose and expression are interpolated from its "
+                    "neighbours): choose a tracked frame");
+  return at.beta;
 }
 
 }  // namespace
@@ -74,6 +81,19 @@ double expression_strength(const FaceModel& model, const Eigen::VectorXd& beta,
   return (beta - model.neutral_expression()).dot(direction) / direction.squaredNorm();
 }
 
+std::vector<std::string> parse_expression_names(const std::string& list,
+                                                const std::string& option) {
+  std::vector<std::string> names;
+  for (size_t start = 0; start <= list.size();) {
+    const size_t end = std::min(list.find_first_of("+,", start), list.size());
+    names.push_back(list.substr(start, end - start));
+    if (names.back().empty())
+      throw Error({{}, {}, option}, "'" + list + "' has an empty expression name (write a+b)");
+    start = end + 1;
+  }
+  return names;
+}
+
 StrengthPeak find_strength_peak(const std::vector<double>& values) {
   if (values.empty()) throw Error({{}, {}, "strength"}, "no frames to find a peak in");
   std::vector<double> sorted = values;
@@ -88,6 +108,25 @@ StrengthPeak find_strength_peak(const std::vector<double>& values) {
   while (p.first > 0 && values[p.first - 1] > half_way) --p.first;
   while (p.last + 1 < values.size() && values[p.last + 1] > half_way) ++p.last;
   return p;
+}
+
+int shot_neutral_frame(const FitSidecar& fit, const FaceModel& model,
+                       const std::vector<std::string>& components) {
+  std::vector<std::pair<double, int>> scored;  // (score, frame), frames with landmarks
+  for (const FitFrame& frame : fit.frames) {
+    if (frame.pose_interpolated) continue;
+    scored.emplace_back(components.empty()
+                            ? (frame.beta - model.neutral_expression()).squaredNorm()
+                            : expression_strength(model, frame.beta, components),
+                        frame.frame);
+  }
+  if (scored.empty())
+    throw Error({{}, {}, "neutral"}, "no frame of the fit has landmarks to take a neutral from");
+  // Ties go to the earliest frame (pairs sort by score, then frame).
+  std::sort(scored.begin(), scored.end());
+  if (components.empty()) return scored.front().second;
+  return scored[static_cast<size_t>(kNeutralPercentile * static_cast<double>(scored.size() - 1))]
+      .second;
 }
 
 double ease_weight(int frame, int first, int last, int ease, int shot_first, int shot_last) {
@@ -123,6 +162,14 @@ EditSpec parse_edit_spec(const std::string& text, const std::string& name) {
       read_range(record, fields, at, edit, false);
       if (fields.has(record, "neutral_frame"))
         edit.neutral_frame = fields.integer(record, "neutral_frame", at);
+      if (fields.has(record, "neutral")) {
+        const std::string neutral = fields.text(record, "neutral", at);
+        if (neutral != "shot" && neutral != "model")
+          fields.fail(at + ".neutral", "'" + neutral + "' is not one of shot, model");
+        if (edit.neutral_frame)
+          fields.fail(at + ".neutral", "give either neutral or neutral_frame, not both");
+        edit.model_neutral = neutral == "model";
+      }
       if (fields.has(record, "components")) {
         const Json& list = fields.array(record, "components", at);
         for (size_t k = 0; k < list.size(); ++k) {
@@ -159,9 +206,11 @@ EditedShot apply_edits(const EditSpec& spec, const FitSidecar& fit, const FaceMo
   EditedShot out;
   for (const FitFrame& frame : fit.frames) out.target_beta.push_back(frame.beta);
   out.target_gamma = fit.gamma;
+  out.neutral_frames.assign(spec.edits.size(), std::nullopt);
   const int shot_first = fit.first_frame, shot_last = fit.last_frame;
 
-  for (const ExpressionEdit& edit : spec.edits) {
+  for (size_t e = 0; e < spec.edits.size(); ++e) {
+    const ExpressionEdit& edit = spec.edits[e];
     const int first = edit.first_frame.value_or(shot_first),
               last = edit.last_frame.value_or(shot_last);
     if (first < shot_first || last > shot_last)
@@ -170,8 +219,12 @@ EditedShot apply_edits(const EditSpec& spec, const FitSidecar& fit, const FaceMo
                       " leaves the fit's frames " + std::to_string(shot_first) + "-" +
                       std::to_string(shot_last));
     if (edit.kind == ExpressionEdit::Kind::magnitude) {
-      const Eigen::VectorXd neutral = edit.neutral_frame
-                                          ? beta_at(fit, *edit.neutral_frame, "neutral_frame")
+      if (!edit.model_neutral)
+        out.neutral_frames[e] =
+            edit.neutral_frame ? *edit.neutral_frame
+                              : shot_neutral_frame(fit, model, edit.components);
+      const Eigen::VectorXd neutral = out.neutral_frames[e]
+                                          ? beta_at(fit, *out.neutral_frames[e], "neutral_frame")
                                           : model.neutral_expression();
       // Named components: the change from the neutral written as a mix of the named
       // expressions' changes (minimum-norm least squares), and only those scaled.

@@ -22,16 +22,10 @@ const char* kUsage =
     "                        [-o TABLE.csv]\n"
     "  --strength  a column per option: the projection of β − neutral on the sum of the named\n"
     "              expressions (0 neutral, 1 all of them at full); default\n"
-    "              mouthSmile_L+mouthSmile_R (the smile). `mien model info` lists the names.\n"
+    "              mouthSmile_L+mouthSmile_R (the smile; a,b is accepted too). `mien model info`\n"
+    "              lists the names.\n"
     "  prints, per column, the median, the peak frame and the section around the peak that\n"
     "  stays above half-way from the median to the peak.\n";
-
-std::vector<std::string> split(const std::string& text, char separator) {
-  std::vector<std::string> parts;
-  std::stringstream stream(text);
-  for (std::string part; std::getline(stream, part, separator);) parts.push_back(part);
-  return parts;
-}
 
 void print_peak(const std::string& name, const FitSidecar& fit, const std::vector<double>& values) {
   const StrengthPeak p = find_strength_peak(values);
@@ -55,9 +49,14 @@ int run_expressions(const std::vector<std::string>& args) {
   if (columns.empty()) columns = {"mouthSmile_L+mouthSmile_R"};
 
   std::vector<std::vector<double>> values(columns.size());
-  for (size_t c = 0; c < columns.size(); ++c)
+  for (size_t c = 0; c < columns.size(); ++c) {
+    const std::vector<std::string> names = parse_expression_names(columns[c], "--strength");
     for (const FitFrame& frame : fit.frames)
-      values[c].push_back(expression_strength(model, frame.beta, split(columns[c], '+')));
+      values[c].push_back(expression_strength(model, frame.beta, names));
+    // One spelling in the table and the report (a CSV header cannot hold "a,b").
+    columns[c] = names.front();
+    for (size_t k = 1; k < names.size(); ++k) columns[c] += "+" + names[k];
+  }
 
   if (a.has("out")) {
     std::ostringstream table;

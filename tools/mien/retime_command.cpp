@@ -20,28 +20,27 @@ namespace {
 
 const char* kUsage =
     "usage: mien retime --fit FIT.json (--edit EDIT.json | --alpha A [--frames F-L] [--components "
-    "a,b] [--neutral-frame N])\n"
-    "                   -o RETIME.json [--model default|FILE] [--band 50] [--max-step 2] "
-    "[--max-hold 2] [--bias 0.05]\n"
-    "                   [--ease 4] [--plot RETIME.png]\n"
+    "a+b]\n"
+    "                   [--neutral-frame N | --neutral shot|model]) -o RETIME.json\n"
+    "                   [--model default|FILE] [--band 50] [--max-step 6] [--max-hold 11] "
+    "[--bias 1]\n"
+    "                   [--component-weight 10] [--ease 4] [--plot RETIME.png]\n"
     "  --alpha etc.  a magnitude edit (Eq. 25) without writing an edit file: A < 1 suppresses, A > "
-    "1 exaggerates\n";
+    "1 exaggerates\n"
+    "  --components  named expressions to scale, a+b (a,b is accepted too)\n"
+    "  --neutral     shot (default): scale about a frame of the shot (printed), model: about the\n"
+    "                model's neutral; --neutral-frame N: about frame N\n"
+    "  DTW limits are in frames (defaults: at 25 fps a frame holds at most 0.48 s, jumps at\n"
+    "  most 0.24 s); frames whose landmarks were lost are never copied\n";
 
 // The edit file's JSON for the flags of a single magnitude edit.
 std::string edit_from_flags(const Arguments& a) {
   nlohmann::json edit = {{"type", "magnitude"}, {"alpha", a.get_double("alpha", 1.0)}};
   if (a.has("frames")) edit["frames"] = a.get("frames", "");
   if (a.has("neutral-frame")) edit["neutral_frame"] = a.get_int("neutral-frame", 0);
-  if (a.has("components")) {
-    std::vector<std::string> names;
-    const std::string list = a.get("components", "");
-    for (size_t start = 0; start <= list.size();) {
-      const size_t comma = std::min(list.find(',', start), list.size());
-      names.push_back(list.substr(start, comma - start));
-      start = comma + 1;
-    }
-    edit["components"] = names;
-  }
+  if (a.has("neutral")) edit["neutral"] = a.get("neutral", "");
+  if (a.has("components"))
+    edit["components"] = parse_expression_names(a.get("components", ""), "--components");
   return nlohmann::json{{"schema", "mien.edit"},
                         {"version", 1},
                         {"ease_frames", a.get_int("ease", 4)},
@@ -55,7 +54,8 @@ int run_retime(const std::vector<std::string>& args) {
     return 0;
   }
   const Arguments a(
-      args, {"fit", "edit", "out", "model", "alpha", "frames", "components", "neutral-frame",
+      args, {"fit", "edit", "out", "model", "alpha", "frames", "components", "neutral-frame", "neutral",
+             "component-weight",
              "band", "max-step", "max-hold", "bias", "ease", "plot"});
   const std::string fit_path = a.require("fit"), out = a.require("out");
   if (a.has("edit") == a.has("alpha"))
@@ -66,12 +66,30 @@ int run_retime(const std::vector<std::string>& args) {
   const EditSpec spec = a.has("edit") ? read_edit_spec(a.get("edit", ""))
                                       : parse_edit_spec(edit_from_flags(a), "--alpha");
 
-  DtwOptions dtw;
+  RetimeOptions options;
+  DtwOptions& dtw = options.dtw;
+  options.component_weight = a.get_double("component-weight", options.component_weight);
   dtw.band = a.get_int("band", dtw.band);
   dtw.max_step = a.get_int("max-step", dtw.max_step);
   dtw.max_hold = a.get_int("max-hold", dtw.max_hold);
   dtw.bias = a.get_double("bias", dtw.bias);
-  RetimeSidecar retime = retime_shot(fit, model, spec, dtw);
+  EditedShot edited;
+  RetimeSidecar retime = retime_shot(fit, model, spec, options, &edited);
+  for (size_t e = 0; e < spec.edits.size(); ++e) {
+    if (spec.edits[e].kind != ExpressionEdit::Kind::magnitude) continue;
+    if (!edited.neutral_frames[e])
+      std::printf("edit %zu: neutral: the model's\n", e + 1);
+    else if (spec.edits[e].neutral_frame)
+      std::printf("edit %zu: neutral: frame %d (as given)\n", e + 1, *edited.neutral_frames[e]);
+    else
+      std::printf("edit %zu: neutral: frame %d (%s; --neutral-frame N or --neutral model to "
+                  "choose)\n",
+                  e + 1, *edited.neutral_frames[e],
+                  spec.edits[e].components.empty()
+                      ? "the tracked frame nearest the model's neutral"
+                      : "the tracked frame at the 10th percentile of the edited components' "
+                        "strength");
+  }
   retime.fit_file = fit_path;
   retime.fit_checksum = crc32_of_file(fit_path);
   write_retime_sidecar(out, retime);

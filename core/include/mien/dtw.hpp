@@ -16,11 +16,17 @@
 
 namespace mien {
 
+// Defaults chosen on franck and cap12 (docs/retime.md, the trade-off table), in frames: at
+// 25 fps a source frame shows at most 12 frames in a row (0.48 s) and the map never jumps
+// more than 6 frames (0.24 s) at once; the rest of an edit is left to the expression flow.
 struct DtwOptions {
-  int band = 50;       // frames either side of the diagonal
-  int max_step = 2;    // largest forward step of the map (slope limit)
-  int max_hold = 2;    // most consecutive repeats of one source frame
-  double bias = 0.05;  // cost of being a whole band away from the diagonal, in β units
+  int band = 50;     // frames either side of the diagonal
+  int max_step = 6;  // largest forward step of the map (slope limit)
+  int max_hold = 11;  // most consecutive repeats of one source frame (shown 12 times)
+  double bias = 1;    // cost of being a whole band away from the diagonal, in β units
+  // Source frames the map must never use (e.g. frames whose landmarks were lost: their β is
+  // a guess). Empty: every frame may be used; else one entry per source frame.
+  std::vector<bool> excluded;
 };
 
 struct DtwResult {
@@ -29,7 +35,8 @@ struct DtwResult {
 };
 
 // Throws mien::Error when no path satisfies the constraints (band too narrow for the
-// lengths, or steps too short to reach the end).
+// lengths, steps too short to reach the end or to pass the excluded frames, or an excluded
+// first or last source frame, where the map is pinned).
 DtwResult dynamic_time_warp(const std::vector<Eigen::VectorXd>& target,
                             const std::vector<Eigen::VectorXd>& source,
                             const DtwOptions& options = {});

@@ -1,6 +1,7 @@
 // The edits of §5, turned into target expressions β'_t (and identity γ') for a fitted shot:
-//  - magnitude (§5.1, Eq. 25): β' = β0 + α(β − β0), β0 the neutral (a chosen frame's β or the
-//    model's), α < 1 suppresses, α > 1 exaggerates; optionally only named components;
+//  - magnitude (§5.1, Eq. 25): β' = β0 + α(β − β0), β0 the neutral (by default a frame of the
+//    shot, see shot_neutral_frame; or a chosen frame's β, or the model's), α < 1 suppresses,
+//    α > 1 exaggerates; optionally only named components;
 //  - replacement (§5.2): a marked range interpolated from its two boundaries, or through a
 //    chosen key frame's β placed at the range's centre;
 //  - identity (§5.3): γ' = γ + α(γg − γ), γg a training identity of the model or another
@@ -24,7 +25,9 @@ struct ExpressionEdit {
   enum class Kind { magnitude, replace, identity } kind = Kind::magnitude;
   double alpha = 1.0;
   std::optional<int> first_frame, last_frame;  // the range; absent: the whole shot (magnitude only)
-  std::optional<int> neutral_frame;  // magnitude: β0 from this frame instead of the model's neutral
+  std::optional<int> neutral_frame;  // magnitude: β0 from this frame
+  bool model_neutral = false;        // magnitude: β0 the model's neutral ("neutral": "model");
+                                     // neither: the shot's neutral frame (shot_neutral_frame)
   std::vector<std::string> components;   // magnitude: scale only these named expressions
   std::optional<int> key_frame;          // replace: the expression to pass through
   std::optional<int> training_identity;  // identity: γg = this training identity
@@ -45,10 +48,27 @@ EditSpec read_edit_spec(const std::string& path);
 struct EditedShot {
   std::vector<Eigen::VectorXd> target_beta;  // β'_t, one per frame of the fit
   Eigen::VectorXd target_gamma;              // γ'
+  // Per edit, the frame whose β was the magnitude edit's neutral (absent: the model's neutral,
+  // or not a magnitude edit), so that a caller can say which frame the shot's rule chose.
+  std::vector<std::optional<int>> neutral_frames;
 };
 
+// The neutral a magnitude edit scales about unless told otherwise, among the frames with
+// landmarks: with `components`, the frame at the kNeutralPercentile of their strength
+// (expression_strength of their mix), where they are weakest apart from the few lowest
+// frames, which on real fits are often glitches (cap12: the lowest smile is −0.96, the 10th
+// percentile −0.60, the median −0.52); without, the frame whose β is nearest the model's
+// neutral (Euclidean in β). The model's neutral itself is the average person's rest, not this
+// person's: scaling toward it can move a face away from its own rest (raise a smile while
+// suppressing one). Ties go to the earliest frame. Throws mien::Error when no frame has
+// landmarks.
+constexpr double kNeutralPercentile = 0.1;
+int shot_neutral_frame(const FitSidecar& fit, const FaceModel& model,
+                       const std::vector<std::string>& components = {});
+
 // Applies the edits to a fit made with `model`. Throws mien::Error for frames outside the
-// fit's range, unknown expression names, or an identity fit made with another model.
+// fit's range, a neutral or key frame whose landmarks were lost (pose interpolated: its β is a
+// guess), unknown expression names, or an identity fit made with another model.
 EditedShot apply_edits(const EditSpec& spec, const FitSidecar& fit, const FaceModel& model);
 
 // β written as the neutral plus a mix of the model's named expressions: the weights
@@ -60,6 +80,11 @@ Eigen::VectorXd named_expression_weights(const FaceModel& model, const Eigen::Ve
 // "mouthSmile_R"}: the smile strength). Throws mien::Error on an unknown name.
 double expression_strength(const FaceModel& model, const Eigen::VectorXd& beta,
                            const std::vector<std::string>& names);
+
+// Expression names as the CLI takes them (`--components`, `--strength`): "a+b", one set of
+// names (a sum, or the components of one edit). "a,b" means the same (the form `--components`
+// used first). Throws mien::Error naming `option` on an empty name ("a++b", "a+").
+std::vector<std::string> parse_expression_names(const std::string& list, const std::string& option);
 
 // Where a per-frame strength peaks: the median over the shot, the index of the largest value
 // and the section around it that stays above half-way from the median to the peak (the
