@@ -105,8 +105,9 @@ int run_retime(const std::vector<std::string>& args) {
       retime.source_first, retime.source_last, moved, retime.frames.size(), largest, retime.cost);
   std::printf("wrote %s\n", out.c_str());
   if (a.has("plot")) {
-    write_retime_plot(a.get("plot", ""), model, fit, retime);
-    std::printf("wrote %s (smile strength and the DTW map, the paper's Fig. 5)\n",
+    write_retime_plot(a.get("plot", ""), model, fit, retime, spec);
+    std::printf("wrote %s (strength of the edited components and the DTW map, the paper's "
+                "Fig. 5)\n",
                 a.get("plot", "").c_str());
   }
   return 0;

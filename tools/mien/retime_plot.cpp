@@ -2,85 +2,167 @@
 
 #include <opencv2/imgproc.hpp>
 
-#include "canvas.hpp"
-
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 
+#include "canvas.hpp"
 #include "mien/dtw.hpp"
-#include "mien/expression_edit.hpp"
 
 namespace mien::cli {
 namespace {
 
 constexpr int kPanel = 480;
 
-// The smile strength: 0 at the neutral, 1 at the model's full smile.
-double smile_strength(const FaceModel& model, const Eigen::VectorXd& beta) {
-  return expression_strength(model, beta, {"mouthSmile_L", "mouthSmile_R"});
+// A tick spacing of 1, 2 or 5 × 10^k that puts at most about `count` ticks on `span`.
+double tick_step(double span, int count) {
+  const double raw = std::max(1e-12, span / count);
+  const double power = std::pow(10.0, std::floor(std::log10(raw)));
+  for (const double m : {1.0, 2.0, 5.0})
+    if (m * power >= raw) return m * power;
+  return 10 * power;
+}
+
+void label(cv::Mat& canvas, const std::string& text, cv::Point at, double size = 0.4,
+           cv::Scalar colour = {60, 60, 60}) {
+  cv::putText(canvas, text, at, cv::FONT_HERSHEY_SIMPLEX, size, colour, 1, cv::LINE_AA);
+}
+
+std::string number(double v, int decimals) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.*f", decimals, v);
+  return text;
+}
+
+// The frames the edits change: from the first edit's first frame to the last one's last
+// (an edit without a range, or an identity edit, covers the shot).
+std::pair<int, int> edited_range(const EditSpec& spec, const FitSidecar& fit) {
+  int first = fit.last_frame, last = fit.first_frame;
+  for (const ExpressionEdit& edit : spec.edits) {
+    first = std::min(first, edit.first_frame.value_or(fit.first_frame));
+    last = std::max(last, edit.last_frame.value_or(fit.last_frame));
+  }
+  return {first, last};
 }
 
 }  // namespace
 
 void write_retime_plot(const std::string& path, const FaceModel& model, const FitSidecar& fit,
-                       const RetimeSidecar& retime) {
+                       const RetimeSidecar& retime, const EditSpec& spec) {
   cv::Mat canvas(kPanel, 2 * kPanel, CV_8UC3, cv::Scalar(255, 255, 255));
-  std::vector<Eigen::VectorXd> source, target;
-  for (const FitFrame& f : fit.frames) source.push_back(f.beta);
-  for (const RetimeFrame& f : retime.frames) target.push_back(f.target_beta);
-  const int n = static_cast<int>(source.size());
-
-  // Left: smile strength of the source (green), the target (blue) and the retimed faces (red).
-  std::vector<double> src(n), tgt(n), used(n);
-  for (int t = 0; t < n; ++t) {
-    src[t] = smile_strength(model, source[t]);
-    tgt[t] = smile_strength(model, target[t]);
+  // What to measure: the components the magnitude edits name; with none, the smile.
+  std::vector<std::string> names;
+  for (const ExpressionEdit& edit : spec.edits)
+    for (const std::string& name : edit.components)
+      if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+  std::string what;
+  for (const std::string& name : names) what += (what.empty() ? "" : "+") + name;
+  if (names.empty()) {
+    names = {"mouthSmile_L", "mouthSmile_R"};
+    what = "smile (whole beta edited)";
   }
-  for (int t = 0; t < n; ++t) used[t] = src[retime.frames[t].source_frame - fit.first_frame];
-  double lo = std::min(
-      {*std::min_element(src.begin(), src.end()), *std::min_element(tgt.begin(), tgt.end())});
-  double hi = std::max(
-      {*std::max_element(src.begin(), src.end()), *std::max_element(tgt.begin(), tgt.end())});
-  if (hi - lo < 1e-9) hi = lo + 1;
-  auto at = [&](int t, double v) {
-    return cv::Point(40 + (kPanel - 60) * t / std::max(1, n - 1),
-                     kPanel - 50 - static_cast<int>((kPanel - 110) * (v - lo) / (hi - lo)));
+  const auto [edit_first, edit_last] = edited_range(spec, fit);
+  const int first = std::max(fit.first_frame, edit_first - kRetimePlotMargin),
+            last = std::min(fit.last_frame, edit_last + kRetimePlotMargin);
+  const int n = last - first + 1;
+  const auto source_beta = [&](int frame) -> const Eigen::VectorXd& {
+    return fit.frames[static_cast<size_t>(frame - fit.first_frame)].beta;
   };
+  const auto retimed = [&](int frame) -> const RetimeFrame& {
+    return retime.frames[static_cast<size_t>(frame - fit.first_frame)];
+  };
+
+  // Left: strength of the source (green), the target (blue) and the retimed faces (red).
+  std::vector<double> src(n), tgt(n), used(n);
+  for (int i = 0; i < n; ++i) {
+    src[i] = expression_strength(model, source_beta(first + i), names);
+    tgt[i] = expression_strength(model, retimed(first + i).target_beta, names);
+    used[i] = expression_strength(model, source_beta(retimed(first + i).source_frame), names);
+  }
+  double lo = std::min({*std::min_element(src.begin(), src.end()),
+                        *std::min_element(tgt.begin(), tgt.end()),
+                        *std::min_element(used.begin(), used.end())});
+  double hi = std::max({*std::max_element(src.begin(), src.end()),
+                        *std::max_element(tgt.begin(), tgt.end()),
+                        *std::max_element(used.begin(), used.end())});
+  if (hi - lo < 1e-9) hi = lo + 1;
+  const int left = 60, right = kPanel - 20, top = 60, bottom = kPanel - 60;
+  auto at = [&](double frame, double v) {
+    return cv::Point(left + static_cast<int>((right - left) * (frame - first) / std::max(1, n - 1)),
+                     bottom - static_cast<int>((bottom - top) * (v - lo) / (hi - lo)));
+  };
+  cv::rectangle(canvas, {left, top}, {right, bottom}, {180, 180, 180});
+  const double frame_step = tick_step(n, 5);
+  for (double f = std::ceil(first / frame_step) * frame_step; f <= last; f += frame_step) {
+    const cv::Point p = at(f, lo);
+    cv::line(canvas, p, p + cv::Point(0, 5), {120, 120, 120});
+    label(canvas, std::to_string(static_cast<int>(f)), p + cv::Point(-14, 20));
+  }
+  const double value_step = tick_step(hi - lo, 5);
+  const int decimals = std::max(0, -static_cast<int>(std::floor(std::log10(value_step))));
+  for (double v = std::ceil(lo / value_step) * value_step; v <= hi + 1e-12; v += value_step) {
+    const cv::Point p = at(first, v);
+    cv::line(canvas, p, p - cv::Point(5, 0), {120, 120, 120});
+    label(canvas, number(v, decimals), p + cv::Point(-50, 4));
+  }
+  if (edit_first > first || edit_last < last)  // the edited range's ends, dashed by gaps
+    for (const int f : {edit_first, edit_last})
+      for (int y = top; y < bottom; y += 8)
+        cv::line(canvas, {at(f, lo).x, y}, {at(f, lo).x, std::min(bottom, y + 4)}, {170, 170, 170});
   const std::vector<std::pair<const std::vector<double>*, cv::Scalar>> curves = {
       {&src, {0, 160, 0}}, {&tgt, {200, 60, 0}}, {&used, {0, 0, 220}}};
   for (const auto& [curve, colour] : curves)
-    for (int t = 1; t < n; ++t)
-      cv::line(canvas, at(t - 1, (*curve)[t - 1]), at(t, (*curve)[t]), colour, 2, cv::LINE_AA);
-  cv::putText(canvas, "smile strength per frame", {12, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.55,
-              {0, 0, 0}, 1, cv::LINE_AA);
-  cv::putText(canvas, "source beta", {12, 46}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {0, 160, 0}, 1,
-              cv::LINE_AA);
-  cv::putText(canvas, "target beta'", {120, 46}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {200, 60, 0}, 1,
-              cv::LINE_AA);
-  cv::putText(canvas, "retimed (source at map(t))", {235, 46}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
-              {0, 0, 220}, 1, cv::LINE_AA);
+    for (int i = 1; i < n; ++i)
+      cv::line(canvas, at(first + i - 1, (*curve)[i - 1]), at(first + i, (*curve)[i]), colour, 2,
+               cv::LINE_AA);
+  label(canvas, "strength: " + what, {12, 22}, 0.5, {0, 0, 0});
+  label(canvas, "source beta_t", {12, 44}, 0.45, {0, 160, 0});
+  label(canvas, "target beta'_t", {130, 44}, 0.45, {200, 60, 0});
+  label(canvas, "retimed beta_map(t)", {255, 44}, 0.45, {0, 0, 220});
+  label(canvas, "output frame t", {left + (right - left) / 2 - 50, kPanel - 15}, 0.45);
 
-  // Right: the distance matrix (dark = close), target frames down, source frames across, and the
-  // map.
+  // Right: the distance matrix (dark = close) over the same frames, output frames down, the
+  // source frames across (as far as the map reaches), and the map.
+  int source_first = first, source_last = last;
+  for (int f = first; f <= last; ++f) {
+    source_first = std::min(source_first, retimed(f).source_frame);
+    source_last = std::max(source_last, retimed(f).source_frame);
+  }
+  const int m = source_last - source_first + 1;
+  std::vector<Eigen::VectorXd> target, source;
+  for (int f = first; f <= last; ++f) target.push_back(retimed(f).target_beta);
+  for (int f = source_first; f <= source_last; ++f) source.push_back(source_beta(f));
   const Eigen::MatrixXd d = distance_matrix(target, source);
   const double dmax = std::max(1e-12, d.maxCoeff());
-  const int size = kPanel - 70, left = kPanel + 40, top = 40;
+  const int size = kPanel - 120, mleft = kPanel + 70, mtop = 60;
   for (int y = 0; y < size; ++y)
     for (int x = 0; x < size; ++x) {
-      const double v = d(std::min(n - 1, y * n / size), std::min(n - 1, x * n / size)) / dmax;
+      const double v = d(std::min(n - 1, y * n / size), std::min(m - 1, x * m / size)) / dmax;
       const unsigned char g = static_cast<unsigned char>(255 * std::sqrt(v));
-      canvas.at<cv::Vec3b>(top + y, left + x) = cv::Vec3b(g, g, g);
+      canvas.at<cv::Vec3b>(mtop + y, mleft + x) = cv::Vec3b(g, g, g);
     }
-  for (int t = 1; t < n; ++t) {
-    auto p = [&](int i) {
-      return cv::Point(left + (retime.frames[i].source_frame - fit.first_frame) * size / n,
-                       top + i * size / n);
-    };
-    cv::line(canvas, p(t - 1), p(t), {0, 0, 230}, 2, cv::LINE_AA);
+  auto cell = [&](int source_frame, int frame) {
+    return cv::Point(mleft + static_cast<int>((source_frame - source_first + 0.5) * size / m),
+                     mtop + static_cast<int>((frame - first + 0.5) * size / n));
+  };
+  for (int f = first + 1; f <= last; ++f)
+    cv::line(canvas, cell(retimed(f - 1).source_frame, f - 1), cell(retimed(f).source_frame, f),
+             {0, 0, 230}, 2, cv::LINE_AA);
+  const double source_step = tick_step(m, 4);
+  for (double f = std::ceil(source_first / source_step) * source_step; f <= source_last;
+       f += source_step) {
+    const cv::Point p(cell(static_cast<int>(f), first).x, mtop + size);
+    cv::line(canvas, p, p + cv::Point(0, 5), {120, 120, 120});
+    label(canvas, std::to_string(static_cast<int>(f)), p + cv::Point(-14, 20));
   }
-  cv::putText(canvas, "DTW map over ||beta'_t - beta_j||", {left, 24}, cv::FONT_HERSHEY_SIMPLEX,
-              0.55, {0, 0, 0}, 1, cv::LINE_AA);
-  cv::putText(canvas, "source frame j ->", {left, top + size + 22}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
-              {60, 60, 60}, 1, cv::LINE_AA);
+  for (double f = std::ceil(first / frame_step) * frame_step; f <= last; f += frame_step) {
+    const cv::Point p(mleft, cell(source_first, static_cast<int>(f)).y);
+    cv::line(canvas, p, p - cv::Point(5, 0), {120, 120, 120});
+    label(canvas, std::to_string(static_cast<int>(f)), p + cv::Point(-45, 4));
+  }
+  label(canvas, "DTW map over ||beta'_t - beta_j||", {mleft - 40, 22}, 0.5, {0, 0, 0});
+  label(canvas, "output frame t (down), source frame j (across)", {mleft - 40, 44}, 0.42);
+  label(canvas, "source frame j", {mleft + size / 2 - 50, kPanel - 15}, 0.45);
 
   write_canvas(path, canvas);
 }
