@@ -13,7 +13,7 @@ extern "C" {
 
 #define kOfxInteractSuite "OfxInteractSuite"
 
-typedef struct OfxInteractStruct* OfxInteractHandle;
+typedef struct OfxInteract* OfxInteractHandle;
 
 /* Actions sent to an interact's entry point. */
 #define kOfxInteractActionDraw "OfxInteractActionDraw"
@@ -32,8 +32,7 @@ typedef struct OfxInteractStruct* OfxInteractHandle;
 #define kOfxInteractPropViewportSize "OfxInteractPropViewport"
 #define kOfxInteractPropPenPosition "OfxInteractPropPenPosition"
 #define kOfxInteractPropPenPressure "OfxInteractPropPenPressure"
-#define kOfxInteractPropKeySym "OfxInteractPropKeySym"
-#define kOfxInteractPropKeyString "OfxInteractPropKeyString"
+/* The key actions' key properties (kOfxPropKeySym, kOfxPropKeyString) are in ofxKeySyms.h. */
 
 typedef struct OfxInteractSuiteV1 {
   OfxStatus (*interactSwapBuffers)(OfxInteractHandle interactInstance);

@@ -13,6 +13,7 @@
 #include "ofxCore.h"
 #include "ofxImageEffect.h"
 #include "ofxInteract.h"
+#include "ofxKeySyms.h"
 #include "ofxMemory.h"
 #include "ofxMessage.h"
 #include "ofxMultiThread.h"
@@ -102,8 +103,9 @@ const MacroString kStrings[] = {
     {"kOfxInteractPropViewportSize", kOfxInteractPropViewportSize, "OfxInteractPropViewport"},
     {"kOfxInteractPropPenPosition", kOfxInteractPropPenPosition, "OfxInteractPropPenPosition"},
     {"kOfxInteractPropPenPressure", kOfxInteractPropPenPressure, "OfxInteractPropPenPressure"},
-    {"kOfxInteractPropKeySym", kOfxInteractPropKeySym, "OfxInteractPropKeySym"},
-    {"kOfxInteractPropKeyString", kOfxInteractPropKeyString, "OfxInteractPropKeyString"},
+    // ofxKeySyms.h
+    {"kOfxPropKeySym", kOfxPropKeySym, "kOfxPropKeySym"},
+    {"kOfxPropKeyString", kOfxPropKeyString, "kOfxPropKeyString"},
     // ofxParam.h
     {"kOfxParameterSuite", kOfxParameterSuite, "OfxParameterSuite"},
     {"kOfxTypeParameter", kOfxTypeParameter, "OfxTypeParameter"},
@@ -324,6 +326,8 @@ TEST(OfxSdkStrings, TheSpecificationsExceptions) {
   EXPECT_STREQ(kOfxHostNativeOriginBottomLeft, "kOfxImageEffectHostPropNativeOriginBottomLeft");
   EXPECT_STREQ(kOfxImageEffectOutputClipName, "Output");
   EXPECT_STREQ(kOfxImageEffectSimpleSourceClipName, "Source");
+  EXPECT_STREQ(kOfxPropKeySym, "kOfxPropKeySym");  // a review found these once invented
+  EXPECT_STREQ(kOfxPropKeyString, "kOfxPropKeyString");
 }
 
 struct MacroNumber {
