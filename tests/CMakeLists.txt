@@ -42,3 +42,7 @@ add_test(NAME data_checksum_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/data_checksum_test.sh ${PROJECT_SOURCE_DIR})
 set_tests_properties(data_checksum_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}")
 
+
+# The bad-input catalogue of issue 17: each case against the real command line.
+add_test(NAME bad_input_catalogue
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_catalogue.sh $<TARGET_FILE:mien>)

@@ -3,7 +3,11 @@
 #include "mien/image.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
+#include <csignal>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -92,6 +96,46 @@ TEST(ImageTest, FailedWriteLeavesExistingFileIntactAndNoTemporary) {
   EXPECT_THROW(write_image(target.string(), broken), Error);
 
   EXPECT_EQ(file_bytes(target), before);
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1)
+      << "a temporary file was left behind";
+}
+
+// OIIO's PNG writer reports success on a full disk; every image is now encoded in memory
+// and written by the checked atomic writer. A 4 KB file-size limit in a child process
+// stands in for the full disk.
+TEST(ImageTest, PngWriteThatRunsOutOfSpaceFailsAndLeavesThePreviousFile) {
+  test::TempDir dir;
+  const fs::path target = dir / "plot.png";
+  Image image;
+  image.data_window = image.display_window = {0, 0, 256, 256};
+  image.channels = {"R", "G", "B"};
+  image.file_pixel_type = PixelType::uint8;
+  image.pixels.resize(image.value_count());
+  uint32_t noise = 1;  // incompressible, so the PNG is far above 4 KB
+  for (float& v : image.pixels) v = ((noise = noise * 1664525u + 1013904223u) >> 24) / 255.0f;
+  write_image(target.string(), image);
+  const std::string previous = file_bytes(target);
+  ASSERT_GT(previous.size(), 8192u);
+
+  const pid_t child = fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    std::signal(SIGXFSZ, SIG_IGN);
+    const rlimit limit{4096, 4096};
+    setrlimit(RLIMIT_FSIZE, &limit);
+    for (float& v : image.pixels) v = 1.0f - v;
+    try {
+      write_image(target.string(), image);
+      _exit(0);  // the write claimed success
+    } catch (const Error& error) {
+      _exit(error.context().file == target.string() ? 3 : 4);
+    }
+  }
+  int status = 0;
+  waitpid(child, &status, 0);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 3) << "0: the failed write was not reported; 4: wrong file named";
+  EXPECT_EQ(file_bytes(target), previous);
   EXPECT_EQ(std::distance(fs::directory_iterator(dir.path()), fs::directory_iterator()), 1)
       << "a temporary file was left behind";
 }

@@ -1,5 +1,6 @@
 #include "mien/image.hpp"
 
+#include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
 #include "mien/atomic_file.hpp"
@@ -94,8 +95,12 @@ void write_image(const std::string& path, const Image& image) {
                            " values, the data window and channels need " +
                            std::to_string(image.value_count()));
 
-  AtomicFile file(path);
-  auto output = OIIO::ImageOutput::create(file.temporary_path());
+  // Encoded in memory, then written by write_file_atomic, which checks every write and the
+  // close: OIIO's PNG writer ignores a full disk and reports success over a truncated file.
+  // The writer is chosen by the extension of the name given. The path is checked first, so
+  // that a refused output (a directory, /dev/null) fails before the encoding.
+  resolve_output_path(path);
+  auto output = OIIO::ImageOutput::create(path);
   if (!output) throw Error(where, "no image writer for this file name: " + OIIO::geterror());
 
   OIIO::ImageSpec spec(image.data_window.width, image.data_window.height, image.channel_count(),
@@ -110,10 +115,30 @@ void write_image(const std::string& path, const Image& image) {
   spec.attribute("PixelAspectRatio", image.pixel_aspect);
   spec.attribute("compression", "zip");
 
+  if (output->supports("ioproxy")) {
+    std::vector<unsigned char> encoded;
+    OIIO::Filesystem::IOVecOutput memory(encoded);
+    if (!output->set_ioproxy(&memory) || !output->open(path, spec))
+      throw Error(where, "cannot open for writing: " + output->geterror());
+    if (!output->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data()) || !output->close())
+      throw Error(where, "cannot encode the image: " + output->geterror());
+    write_file_atomic(path, encoded.data(), encoded.size());
+    return;
+  }
+  // Writers that cannot encode to memory (DPX) write the temporary file themselves; the
+  // file is read back whole before it replaces the target, since they too may not report
+  // a failed write.
+  AtomicFile file(path);
   if (!output->open(file.temporary_path(), spec))
     throw Error(where, "cannot open for writing: " + output->geterror());
   if (!output->write_image(OIIO::TypeDesc::FLOAT, image.pixels.data()) || !output->close())
     throw Error(where, "write failed: " + output->geterror());
+  try {
+    if (read_image(file.temporary_path()).pixels.size() != image.pixels.size())
+      throw Error(where, "holds another number of pixels than were written");
+  } catch (const Error& error) {
+    throw Error(where, "write failed: the file written does not read back: " + error.message());
+  }
   file.commit();
 }
 

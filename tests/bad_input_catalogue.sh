@@ -1,0 +1,126 @@
+#!/usr/bin/env bash
+# The bad-input catalogue (issue 17): each case runs the `mien` command line on a bad input
+# and asserts its exit status, a fragment of its message, and that every file that existed
+# before is unchanged (checksums of regular files; kind and link target of everything
+# else, so a FIFO replaced by a file or a leftover temporary shows). Needs no data: the
+# cases are refused before a model or a frame is read, or use files made here.
+# Usage: bad_input_catalogue.sh MIEN_BINARY
+set -uo pipefail
+mien=$(realpath "$1")
+work=$(mktemp -d "${TMPDIR:-/tmp}/mien-catalogue-XXXXXX")
+trap 'rm -rf "$work"' EXIT
+cd "$work" || exit 1
+failures=0 passed=0
+
+# Everything under the folder: kinds, link targets, and checksums of regular files.
+snapshot() {
+  find . -mindepth 1 -printf '%y %p -> %l\n' | sort
+  find . -type f -print0 | sort -z | xargs -0 -r sha256sum
+}
+fail() {
+  echo "not ok - $1: $2"
+  failures=$((failures + 1))
+}
+# expect NAME STATUS FRAGMENT COMMAND...: exit STATUS, FRAGMENT in the output, no file changed.
+expect() {
+  local name=$1 status=$2 fragment=$3
+  shift 3
+  local before after output code
+  before=$(snapshot)
+  output=$(timeout 60 "$@" 2>&1)
+  code=$?
+  after=$(snapshot)
+  if [[ $code != "$status" ]]; then
+    fail "$name" "exit status $code, expected $status; output: $output"
+  elif [[ $output != *"$fragment"* ]]; then
+    fail "$name" "the message lacks '$fragment': $output"
+  elif [[ $before != "$after" ]]; then
+    fail "$name" "files changed: $(diff <(echo "$before") <(echo "$after") | head -5)"
+  else
+    echo "ok - $name"
+    passed=$((passed + 1))
+  fi
+}
+
+# A valid 68-point landmark track of two frames.
+landmarks_json() {
+  local points="" k
+  for ((k = 0; k < 68; ++k)); do points+="${points:+,}[$((100 + k)).5,$((120 + k % 17)).25]"; done
+  printf '{"schema":"mien.landmarks","version":1,"point_count":68,"image_size":[360,288],'
+  printf '"source":"catalogue","frames":[{"frame":1,"points":[%s]},{"frame":2,"points":[%s]}%s]}\n' \
+    "$points" "$points" "${1:-}"
+}
+# N nested lists.
+nested() { printf "%${1}s" | tr ' ' '['; printf "%${1}s" | tr ' ' ']'; }
+# A 32-bit little-endian word (the inner printf spells the escapes, the outer one makes bytes).
+le32() {
+  printf "$(printf '\\x%02x\\x%02x\\x%02x\\x%02x' $(($1 & 255)) $((($1 >> 8) & 255)) \
+    $((($1 >> 16) & 255)) $((($1 >> 24) & 255)))"
+}
+# A model file whose checksum is valid and whose counts are not: 3 vertices, E = I = 1,
+# LANDMARKS landmarks, TRIANGLES triangles, one vertex per contour chain.
+tiny_model() {
+  local landmarks=$1 triangles=$2 ints k
+  local metadata='{"expression_names":[]} '  # padded to a multiple of 4
+  ints=$((3 * triangles + landmarks + 2))
+  {
+    printf '%s' "$metadata"
+    head -c $((4 * 20)) /dev/zero  # mean, core, neutral expression, mean identity: 0.0
+    for ((k = 0; k < ints; ++k)); do le32 $((k % 3)); done
+  } >payload.bin
+  local size crc
+  size=$(stat -c %s payload.bin)
+  crc=$(gzip -c payload.bin | tail -c 8 | head -c 4 | od -An -tu4 | tr -d ' ')
+  {
+    printf 'MIENMDL\0'
+    for value in 1 0 3 1 1 0 0 "$triangles" "$landmarks" 1 1 1 ${#metadata} "$crc"; do le32 "$value"; done
+    le32 "$size"
+    le32 0
+    cat payload.bin
+  } >"$3"
+  rm payload.bin
+}
+
+landmarks_json >track.json
+printf '{"schema":"mien.fit"}\n' >shot.fit.json   # never parsed: the cases stop before
+printf 'model' >model.mienmodel
+mkdir -p plates folder.json sub
+for f in 1 2 3; do printf 'exr %s' "$f" >"plates/plate.000$f.exr"; done
+mkfifo pipe.json
+
+echo "# 1. output path kinds"
+expect "FIFO as output" 1 "is a FIFO" "$mien" landmarks convert track.json -o pipe.json
+expect "directory as output" 1 "is a directory" "$mien" landmarks convert track.json -o folder.json
+ln -s pipe.json link-to-pipe.json
+expect "link to a FIFO as output" 1 "is a FIFO" "$mien" landmarks convert track.json -o link-to-pipe.json
+expect "output in a missing folder names the file" 1 "no/such/out.json: cannot write: the folder" \
+  "$mien" landmarks convert track.json -o no/such/out.json
+# A link is written through: the link stays, its target is replaced, no temporary is left.
+printf 'old' >sub/target.json
+ln -s sub/target.json link.json
+if "$mien" landmarks convert track.json -o link.json >/dev/null 2>&1 && [[ -L link.json ]] &&
+  grep -q '"mien.landmarks"' sub/target.json && [[ -z $(find . -name '*mien-tmp*') ]]; then
+  echo "ok - symbolic link written through to its target"
+  passed=$((passed + 1))
+else
+  fail "symbolic link written through to its target" "link replaced or target not written"
+fi
+rm link.json sub/target.json
+
+echo "# 4. stale temporaries"
+host=$(hostname | tr -c 'A-Za-z0-9\n' '_')
+dead=1
+while kill -0 "$dead" 2>/dev/null || [[ -d /proc/$dead ]]; do dead=$((dead + 7919)); done
+printf 'x' >"sub/.frame.mien-tmp-$host-$dead-0.json"
+printf 'x' >"sub/.frame.mien-tmp-$host-$$-0.json"   # this shell: alive
+if "$mien" landmarks convert track.json -o sub/frame.json >/dev/null 2>&1 &&
+  [[ ! -e "sub/.frame.mien-tmp-$host-$dead-0.json" && -e "sub/.frame.mien-tmp-$host-$$-0.json" ]]; then
+  echo "ok - a dead process's temporary is removed, a live one's kept"
+  passed=$((passed + 1))
+else
+  fail "stale temporaries" "$(ls -a sub)"
+fi
+rm -rf sub && mkdir sub
+
+echo "# $passed passed, $failures failed"
+((failures == 0))
