@@ -29,10 +29,12 @@ add_library(mien_core
   src/mesh_render.cpp
   src/model_file.cpp
   src/obj.cpp
+  src/output_check.cpp
   src/pose.cpp
   src/rasterizer.cpp
   src/retime.cpp
   src/retime_sidecar.cpp
+  src/sequence_lock.cpp
   src/text_file.cpp
   src/trajectory_pca.cpp
 )

@@ -36,6 +36,7 @@ mien_test(landmark_track_test)
 mien_test(landmark_tracker_test)
 mien_test(sidecar_test)
 mien_test(model_test nlohmann_json::nlohmann_json)
+mien_test(output_check_test)
 
 # The data script refuses corrupted inputs (runs the real script against a doctored cache).
 add_test(NAME data_checksum_test

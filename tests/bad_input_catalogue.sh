@@ -107,6 +107,35 @@ else
 fi
 rm link.json sub/target.json
 
+echo "# 2. outputs that are inputs (and '-', refused by the same early check)"
+expect "'-' as output" 1 "standard output" \
+  "$mien" fit --landmarks track.json --out - --model model.mienmodel
+ln track.json hard-link.json
+ln -s track.json alias.json
+expect "convert -o its input" 1 "is also an input" "$mien" landmarks convert track.json -o track.json
+expect "convert -o a hard link of its input" 1 "is the same file as the input" \
+  "$mien" landmarks convert track.json -o hard-link.json
+expect "convert -o a symbolic link to its input" 1 "is the same file as the input" \
+  "$mien" landmarks convert track.json -o alias.json
+expect "fit --out = the landmarks" 1 "is also an input" \
+  "$mien" fit --landmarks track.json --out track.json --model model.mienmodel
+expect "fit --plot = --out" 1 "is the same file as the output" \
+  "$mien" fit --landmarks track.json --out new.fit.json --plot new.fit.json --model model.mienmodel
+expect "retime -o = the fit" 1 "is also an input" \
+  "$mien" retime --fit shot.fit.json --alpha 0.5 -o shot.fit.json --model model.mienmodel
+expect "expressions -o = the fit" 1 "is also an input" \
+  "$mien" expressions --fit shot.fit.json -o shot.fit.json --model model.mienmodel
+expect "model obj -o = the model" 1 "is also an input" "$mien" model obj model.mienmodel -o model.mienmodel
+expect "model render -o = the model" 1 "is also an input" \
+  "$mien" model render model.mienmodel -o model.mienmodel
+expect "track -o = a source frame" 1 "is also an input" \
+  "$mien" track 'plates/plate.####.exr' -o plates/plate.0002.exr
+expect "track --overlay = the source pattern" 1 "plates/plate.0001.exr: is also an input" \
+  "$mien" track 'plates/plate.####.exr' -o t.json --overlay 'plates/plate.%04d.exr'
+mkdir -p pts && "$mien" landmarks convert track.json -o 'pts/shot.####.pts' >/dev/null 2>&1
+expect ".pts sequence onto itself" 1 "is also an input" \
+  "$mien" landmarks convert 'pts/shot.####.pts' --size 360x288 -o 'pts/shot.####.pts'
+
 echo "# 4. stale temporaries"
 host=$(hostname | tr -c 'A-Za-z0-9\n' '_')
 dead=1

@@ -9,6 +9,7 @@
 #include "mien/error.hpp"
 #include "mien/image_coordinates.hpp"
 #include "mien/landmark_track.hpp"
+#include "mien/sequence_lock.hpp"
 #include "mien/text_file.hpp"
 
 namespace mien {
@@ -115,6 +116,7 @@ LandmarkTrack read_pts_sequence(const FrameSequence& sequence, int image_width, 
 }
 
 void write_pts_sequence(const FrameSequence& sequence, const LandmarkTrack& track) {
+  const SequenceLock lock(sequence);  // one complete run wins when two write this pattern
   for (const LandmarkFrame& frame : track.frames)
     if (frame.points.cols() > 0) write_pts(sequence.path(frame.frame), frame.points);
 }

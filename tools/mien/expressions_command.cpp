@@ -12,6 +12,7 @@
 #include "mien/expression_edit.hpp"
 #include "mien/fit_sidecar.hpp"
 #include "mien/model_file.hpp"
+#include "mien/output_check.hpp"
 #include "model_path.hpp"
 
 namespace mien::cli {
@@ -47,7 +48,9 @@ int run_expressions(const std::vector<std::string>& args) {
   }
   const Arguments a(args, {"fit", "model", "strength", "out"});
   const std::string fit_path = a.require("fit");
-  const FaceModel model = read_face_model(resolve_model_path(a.get("model", "default")));
+  const std::string model_file = resolve_model_path(a.get("model", "default"));
+  if (a.has("out")) check_outputs({fit_path, model_file}, {a.get("out", "")});
+  const FaceModel model = read_face_model(model_file);
   const FitSidecar fit = read_fit_sidecar(fit_path);
   check_fit_matches_model(fit, model, fit_path);
   if (fit.frames.empty()) throw Error({fit_path, {}, "frames"}, "the fit has no frames");

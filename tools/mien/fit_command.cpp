@@ -11,6 +11,7 @@
 #include "mien/error.hpp"
 #include "mien/fit.hpp"
 #include "mien/model_file.hpp"
+#include "mien/output_check.hpp"
 #include "model_path.hpp"
 
 namespace mien::cli {
@@ -57,6 +58,9 @@ int run_fit(const std::vector<std::string>& args) {
                     {"quiet"});
   const std::string landmarks_path = a.require("landmarks"), out = a.require("out");
   const std::string model_file = resolve_model_path(a.get("model", "default"));
+  std::vector<std::string> outputs = {out};
+  if (a.has("plot")) outputs.push_back(a.get("plot", ""));
+  check_outputs({landmarks_path, model_file}, outputs);
   const FaceModel model = read_face_model(model_file);
   const LandmarkTrack track = read_landmark_track(landmarks_path);
 

@@ -8,6 +8,7 @@
 #include "mien/frame_sequence.hpp"
 #include "mien/image.hpp"
 #include "mien/landmark_track.hpp"
+#include "mien/output_check.hpp"
 
 namespace mien::cli {
 namespace {
@@ -49,13 +50,25 @@ int convert(const std::vector<std::string>& args) {
   if (a.positional().size() != 1)
     throw Error({{}, {}, "landmarks convert"}, std::string("give one input\n") + kUsage);
   const std::string in = a.positional()[0], out = a.require("out");
+  // The inputs: the JSON track, or the .pts files on disk; the outputs: the JSON track, or a
+  // .pts file per frame of the track. Checked before the first byte is written.
+  if (is_json(in) && is_json(out)) check_outputs({in}, {out});
   LandmarkTrack track;
+  std::vector<std::string> inputs;
   if (is_json(in)) {
     track = read_landmark_track(in);
+    inputs = {in};
   } else {
+    const FrameSequence pts(in);
     const auto [width, height] = frame_size(a);
-    track = read_pts_sequence(FrameSequence(in), width, height);
+    track = read_pts_sequence(pts, width, height);
+    inputs = sequence_paths(pts, pts.discover());
   }
+  std::vector<int> written;
+  for (const LandmarkFrame& frame : track.frames)
+    if (frame.points.cols() > 0) written.push_back(frame.frame);
+  check_outputs(inputs, is_json(out) ? std::vector<std::string>{out}
+                                     : sequence_paths(FrameSequence(out), written));
   if (is_json(out))
     write_landmark_track(out, track);
   else

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "arguments.hpp"
@@ -15,6 +16,7 @@
 #include "mien/model_builder.hpp"
 #include "mien/model_file.hpp"
 #include "mien/obj.hpp"
+#include "mien/output_check.hpp"
 
 namespace mien::cli {
 namespace {
@@ -45,6 +47,16 @@ std::string percent_list(const nlohmann::json& fractions, int count) {
   return text;
 }
 
+// Every file under ICT-FaceKit's folder: the inputs of `model build`.
+std::vector<std::string> files_under(const std::string& folder) {
+  std::vector<std::string> files;
+  std::error_code error;
+  for (std::filesystem::recursive_directory_iterator it(folder, error), end; !error && it != end;
+       it.increment(error))
+    if (it->is_regular_file(error)) files.push_back(it->path().string());
+  return files;
+}
+
 int build(const std::vector<std::string>& args) {
   const Arguments a(args, {"facekit", "out", "layout", "region", "training-identities",
                            "expression-modes", "identity-modes", "seed", "held-out"});
@@ -53,6 +65,8 @@ int build(const std::vector<std::string>& args) {
   if (region_text != "full" && region_text != "narrow")
     throw Error({{}, {}, "--region"}, "must be full or narrow");
   const FaceRegion region = region_text == "full" ? FaceRegion::full : FaceRegion::narrow;
+  const std::string out = a.require("out");
+  check_outputs(files_under(a.require("facekit")), {out});
   const auto start = std::chrono::steady_clock::now();
 
   FaceModel model;
@@ -94,7 +108,6 @@ int build(const std::vector<std::string>& args) {
   } else {
     throw Error({{}, {}, "--layout"}, "must be bilinear or additive");
   }
-  const std::string out = a.require("out");
   write_face_model(out, model);
   std::printf("wrote %s (%s, N=%d, E=%d, I=%d) in %.1f s\n", out.c_str(), layout.c_str(),
               model.vertex_count(), model.expression_modes(), model.identity_modes(),
@@ -175,6 +188,7 @@ Eigen::Matrix3Xd chosen_shape(const FaceModel& model, const Arguments& a) {
 int obj(const std::vector<std::string>& args) {
   const Arguments a(args, {"out", "identity", "expression"});
   if (a.positional().size() != 1) throw Error({{}, {}, "model"}, "give one model file");
+  check_outputs({a.positional()[0]}, {a.require("out")});
   const FaceModel model = read_face_model(a.positional()[0]);
   const Eigen::Matrix3Xd shape = chosen_shape(model, a);
   write_obj(a.require("out"), shape, model.triangles(), model.vertex_normals(shape));
@@ -184,6 +198,7 @@ int obj(const std::vector<std::string>& args) {
 int render(const std::vector<std::string>& args) {
   const Arguments a(args, {"out", "identity", "expression", "width", "height", "yaw"});
   if (a.positional().size() != 1) throw Error({{}, {}, "model"}, "give one model file");
+  check_outputs({a.positional()[0]}, {a.require("out")});
   const FaceModel model = read_face_model(a.positional()[0]);
   const Eigen::Matrix3Xd shape = chosen_shape(model, a);
   // Framed on the mean neutral face, so that pictures of one model share one scale.

@@ -9,6 +9,7 @@
 #include "mien/checksum.hpp"
 #include "mien/error.hpp"
 #include "mien/model_file.hpp"
+#include "mien/output_check.hpp"
 #include "mien/retime.hpp"
 #include "mien/text_file.hpp"
 #include "model_path.hpp"
@@ -60,7 +61,11 @@ int run_retime(const std::vector<std::string>& args) {
   const std::string fit_path = a.require("fit"), out = a.require("out");
   if (a.has("edit") == a.has("alpha"))
     throw Error({{}, {}, "--edit"}, "give either --edit FILE or --alpha A");
-  const FaceModel model = read_face_model(resolve_model_path(a.get("model", "default")));
+  const std::string model_file = resolve_model_path(a.get("model", "default"));
+  std::vector<std::string> outputs = {out};
+  if (a.has("plot")) outputs.push_back(a.get("plot", ""));
+  check_outputs({fit_path, model_file, a.get("edit", "")}, outputs);
+  const FaceModel model = read_face_model(model_file);
   const FitSidecar fit = read_fit_sidecar(fit_path);
   check_fit_matches_model(fit, model, fit_path);
   const EditSpec spec = a.has("edit") ? read_edit_spec(a.get("edit", ""))

@@ -7,6 +7,8 @@
 #include "mien/error.hpp"
 #include "mien/frame_sequence.hpp"
 #include "mien/landmark_tracker.hpp"
+#include "mien/output_check.hpp"
+#include "mien/sequence_lock.hpp"
 #include "progress.hpp"
 
 namespace mien::cli {
@@ -39,6 +41,15 @@ int run_track(const std::vector<std::string>& args) {
 
   TrackerOptions options;
   options.predictor_path = a.get("predictor", options.predictor_path);
+  // Every source frame, the predictor, the track and every overlay frame: none may be another.
+  std::vector<std::string> inputs = sequence_paths(sequence, frames), outputs = {out};
+  inputs.push_back(options.predictor_path);
+  if (a.has("overlay")) {
+    const std::vector<std::string> overlays =
+        sequence_paths(FrameSequence(a.get("overlay", "")), frames);
+    outputs.insert(outputs.end(), overlays.begin(), overlays.end());
+  }
+  check_outputs(inputs, outputs);
   options.detect_every_frame = a.has("detect-every-frame");
   if (a.has("follow")) {
     double x = 0, y = 0;
@@ -65,6 +76,7 @@ int run_track(const std::vector<std::string>& args) {
 
   if (a.has("overlay")) {
     const FrameSequence overlay(a.get("overlay", ""));
+    const SequenceLock lock(overlay);  // of two runs writing these overlays, one complete run wins
     ProgressBar overlay_bar("overlay");
     int done = 0;
     for (const auto& frame : track.frames) {

@@ -21,6 +21,9 @@ class FrameSequence {
 
   const std::string& pattern() const { return pattern_; }
   int padding() const { return padding_; }
+  // What comes before the frame number (folder included) and after it.
+  const std::string& prefix() const { return prefix_; }
+  const std::string& suffix() const { return suffix_; }
   std::string path(int frame) const;
 
   // Frames present on disk, ascending: files in the pattern's folder whose name is the

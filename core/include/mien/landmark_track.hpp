@@ -53,7 +53,8 @@ void write_pts(const std::string& path, const Eigen::Matrix2Xd& points);  // ato
 
 // All frames of a .pts sequence found on disk; the image size must come from elsewhere.
 LandmarkTrack read_pts_sequence(const FrameSequence& sequence, int image_width, int image_height);
-// One .pts per frame that has points; frames without points get no file.
+// One .pts per frame that has points; frames without points get no file. Holds the
+// sequence's SequenceLock while it writes, so of two concurrent writers one complete run wins.
 void write_pts_sequence(const FrameSequence& sequence, const LandmarkTrack& track);
 
 }  // namespace mien
