@@ -92,6 +92,34 @@ TEST(FrameSequenceTest, InspectionReportsDifferingAndUnreadableFrames) {
   EXPECT_THAT(info.unreadable[0], HasSubstr("shot.0004.exr"));
 }
 
+// `mien seq info --pixels`: a frame whose header reads but whose pixels are cut off is
+// unreadable, and NaN or infinite values are counted per frame.
+TEST(FrameSequenceTest, PixelInspectionReportsTruncatedFramesAndNonFiniteValues) {
+  test::TempDir dir;
+  const FrameSequence sequence((dir / "shot.%04d.exr").string());
+  Image image = small_image(64, 48);
+  image.file_pixel_type = PixelType::float32;
+  for (size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = 0.001f * (i % 977);
+  write_image(sequence.path(1), image);
+  image.pixels[5] = std::nanf("");
+  image.pixels[6] = -INFINITY;
+  write_image(sequence.path(2), image);
+  image.pixels[5] = image.pixels[6] = 0.5f;
+  write_image(sequence.path(3), image);
+  std::filesystem::resize_file(sequence.path(3), std::filesystem::file_size(sequence.path(3)) / 2);
+
+  const SequenceInfo headers_only = inspect_sequence(sequence);
+  EXPECT_TRUE(headers_only.unreadable.empty()) << "the header of the cut frame still reads";
+  EXPECT_TRUE(headers_only.non_finite.empty());
+
+  const SequenceInfo info = inspect_sequence(sequence, true);
+  ASSERT_EQ(info.non_finite.size(), 1u);
+  EXPECT_EQ(info.non_finite[0].frame, 2);
+  EXPECT_EQ(info.non_finite[0].values, 2u);
+  ASSERT_EQ(info.unreadable.size(), 1u);
+  EXPECT_THAT(info.unreadable[0], HasSubstr("shot.0003.exr"));
+}
+
 TEST(FrameSequenceTest, ExtraChannelsAndFloatPixelsSurviveRoundTrip) {
   test::TempDir dir;
   Image image = small_image(5, 4, {"R", "G", "B", "A", "Z", "mask"});

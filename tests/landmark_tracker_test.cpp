@@ -5,7 +5,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 
 #include "mien/error.hpp"
 #include "test_support.hpp"
@@ -116,6 +118,32 @@ TEST(LandmarkTrackerTest, UnreadablePredictorIsAClearError) {
   }
   options.predictor_path = (dir / "missing.dat").string();
   EXPECT_THROW(LandmarkTracker{options}, Error);
+}
+
+// The rule of docs/reliability.md: non-finite pixels count as black. One NaN pixel, or +Inf
+// in one channel with -Inf in the others, crashed the tracker (a NaN table index).
+TEST(LandmarkTrackerTest, NonFinitePixelsCountAsBlack) {
+  const Image clean = read_image(test::footage_frame("franck", 1).string());
+  Image damaged = clean;
+  const float inf = std::numeric_limits<float>::infinity();
+  damaged.at(180, 140, 0) = std::numeric_limits<float>::quiet_NaN();
+  damaged.at(181, 140, 0) = inf;
+  damaged.at(181, 140, 1) = -inf;
+  damaged.at(181, 140, 2) = -inf;
+  damaged.at(10, 10, 1) = inf;
+  LandmarkTracker tracker;
+  const LandmarkFrame reference = tracker.detect(clean, 1);
+  const LandmarkFrame found = tracker.detect(damaged, 1);
+  ASSERT_EQ(reference.points.cols(), 68);
+  ASSERT_EQ(found.points.cols(), 68);
+  EXPECT_LT((found.points - reference.points).cwiseAbs().maxCoeff(), 2.0);
+
+  const Image overlay = draw_landmarks(damaged, found);
+  for (float v : overlay.pixels) ASSERT_TRUE(std::isfinite(v));
+  EXPECT_EQ(overlay.at(180, 140, 0), 0.0f);  // black where the NaN was
+
+  Image all_nan = uniform_frame(64, 48, std::numeric_limits<float>::quiet_NaN());
+  EXPECT_EQ(tracker.track(all_nan, 2).state, TrackState::lost);
 }
 
 TEST(LandmarkTrackerTest, OverlayDrawsThePointsWhereTheyAre) {

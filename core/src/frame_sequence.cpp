@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <regex>
@@ -156,7 +157,7 @@ std::string format_frame_range(const std::vector<int>& frames) {
   return text;
 }
 
-SequenceInfo inspect_sequence(const FrameSequence& sequence) {
+SequenceInfo inspect_sequence(const FrameSequence& sequence, bool read_pixels) {
   SequenceInfo info;
   info.frames = sequence.discover();
   info.gaps = find_gaps(info.frames);
@@ -169,6 +170,12 @@ SequenceInfo inspect_sequence(const FrameSequence& sequence) {
         have_first = true;
       } else if (!header.same_layout(info.first)) {
         info.differing_frames.push_back(frame);
+      }
+      if (read_pixels) {
+        const Image image = read_image(sequence.path(frame));
+        const size_t bad = static_cast<size_t>(std::count_if(
+            image.pixels.begin(), image.pixels.end(), [](float v) { return !std::isfinite(v); }));
+        if (bad > 0) info.non_finite.push_back({frame, bad});
       }
     } catch (const Error& error) {
       info.unreadable.push_back(error.what());

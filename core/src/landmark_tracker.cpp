@@ -22,6 +22,11 @@ double srgb_encode(double linear) {
   return linear <= 0.0031308 ? 12.92 * linear : 1.055 * std::pow(linear, 1.0 / 2.4) - 0.055;
 }
 
+// The rule for pixels that are NaN or infinite (docs/reliability.md): they count as black.
+// A single one must not take the tracker down (std::clamp lets NaN through, and NaN as a
+// table index is undefined); a frame full of them simply finds no face.
+float finite_or_black(float value) { return std::isfinite(value) ? value : 0.0f; }
+
 // Linear luminance -> 8-bit sRGB code, tabulated: one lookup per pixel keeps 1080p cheap.
 const std::array<unsigned char, 65536>& srgb_table() {
   static const std::array<unsigned char, 65536> table = [] {
@@ -51,7 +56,9 @@ GrayImage to_gray(const Image& frame) {
       if (gx < 0 || gx >= display.width) continue;
       const float* p =
           &frame.pixels[(static_cast<size_t>(y) * frame.data_window.width + x) * channels];
-      const float luma = rgb ? 0.2126f * p[0] + 0.7152f * p[1] + 0.0722f * p[2] : p[0];
+      const float luma = rgb ? 0.2126f * finite_or_black(p[0]) + 0.7152f * finite_or_black(p[1]) +
+                                   0.0722f * finite_or_black(p[2])
+                             : finite_or_black(p[0]);
       const float clamped = std::clamp(luma, 0.0f, 1.0f);
       gray[gy][gx] = linear ? table[static_cast<size_t>(clamped * 65535.0f + 0.5f)]
                             : static_cast<unsigned char>(std::lround(255.0f * clamped));
@@ -312,7 +319,7 @@ Image draw_landmarks(const Image& frame, const LandmarkFrame& landmarks) {
                 oy = y + frame.data_window.y - out.display_window.y;
       if (ox < 0 || oy < 0 || ox >= out.data_window.width || oy >= out.data_window.height) continue;
       for (int c = 0; c < 3; ++c) {
-        const float v = frame.at(x, y, std::min(c, channels - 1));
+        const float v = finite_or_black(frame.at(x, y, std::min(c, channels - 1)));
         out.at(ox, oy, c) = static_cast<float>(linear ? srgb_encode(v) : std::clamp(v, 0.0f, 1.0f));
       }
     }

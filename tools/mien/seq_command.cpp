@@ -12,9 +12,11 @@ namespace mien::cli {
 namespace {
 
 const char* kUsage =
-    "usage: mien seq info PATTERN [RANGE]\n"
+    "usage: mien seq info PATTERN [RANGE] [--pixels]\n"
     "  PATTERN  shot.####.exr, shot.%04d.exr or shot.@@@@.exr\n"
-    "  RANGE    frames expected, e.g. 1001-1100: frames of it that are missing are listed\n";
+    "  RANGE    frames expected, e.g. 1001-1100: frames of it that are missing are listed\n"
+    "  --pixels also read every frame's pixels: report truncated or corrupt pixel data and\n"
+    "           NaN or infinite values (which mien's stages treat as black)\n";
 
 std::string join(const std::vector<std::string>& items) {
   std::string text;
@@ -23,11 +25,11 @@ std::string join(const std::vector<std::string>& items) {
 }
 
 int info(const std::vector<std::string>& args) {
-  const Arguments a(args, {});
+  const Arguments a(args, {}, {"pixels"});
   if (a.positional().empty() || a.positional().size() > 2)
     throw Error({{}, {}, "seq info"}, std::string("\n") + kUsage);
   const FrameSequence sequence(a.positional()[0]);
-  const SequenceInfo info = inspect_sequence(sequence);
+  const SequenceInfo info = inspect_sequence(sequence, a.has("pixels"));
   std::printf("sequence     %s\n", sequence.pattern().c_str());
   if (info.frames.empty())
     throw Error({sequence.pattern(), {}, {}}, "no frames on disk match this pattern");
@@ -61,8 +63,16 @@ int info(const std::vector<std::string>& args) {
     std::printf(
         "differ       frames %s have another resolution, channels or data window than frame %d\n",
         format_frame_range(info.differing_frames).c_str(), info.frames.front());
+  if (a.has("pixels")) {
+    std::vector<std::string> counts;
+    for (const NonFiniteFrame& bad : info.non_finite)
+      counts.push_back("frame " + std::to_string(bad.frame) + " (" + std::to_string(bad.values) +
+                       " values)");
+    std::printf("non-finite   %s\n", counts.empty() ? "none" : join(counts).c_str());
+  }
   for (const std::string& problem : info.unreadable)
     std::printf("unreadable   %s\n", problem.c_str());
+  // Unreadable frames fail the command; NaN and infinity are reported, not an error.
   return info.unreadable.empty() ? 0 : 1;
 }
 

@@ -55,13 +55,20 @@ std::string format_frame_range(const std::vector<int>& frames);
 
 // What `mien seq info` reports: the frames on disk and the header of each (read without
 // the pixels), with the frames whose resolution, channels or windows differ from the first.
+// With `read_pixels`, every frame's pixels are read too: a truncated or corrupt frame is
+// then unreadable, and the NaN and infinite values of each frame are counted.
+struct NonFiniteFrame {
+  int frame = 0;
+  size_t values = 0;  // channel values that are NaN or ±infinity
+};
 struct SequenceInfo {
   std::vector<int> frames;
   std::vector<FrameGap> gaps;
-  ImageHeader first;                    // header of the first frame found
-  std::vector<int> differing_frames;    // frames whose header differs from the first
-  std::vector<std::string> unreadable;  // "path: reason" for headers that could not be read
+  ImageHeader first;                       // header of the first frame found
+  std::vector<int> differing_frames;       // frames whose header differs from the first
+  std::vector<std::string> unreadable;     // "path: reason" for frames that could not be read
+  std::vector<NonFiniteFrame> non_finite;  // with read_pixels: frames holding NaN or infinity
 };
-SequenceInfo inspect_sequence(const FrameSequence& sequence);
+SequenceInfo inspect_sequence(const FrameSequence& sequence, bool read_pixels = false);
 
 }  // namespace mien
