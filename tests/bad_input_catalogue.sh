@@ -151,5 +151,9 @@ else
 fi
 rm -rf sub && mkdir sub
 
+echo "# 7. deep JSON nesting"
+landmarks_json ",{\"frame\":3,\"extra\":$(nested 100000)}" >deep.json
+expect "landmarks nested 100,000 deep" 1 "deeper than 64 levels" "$mien" landmarks convert deep.json -o d.json
+
 echo "# $passed passed, $failures failed"
 ((failures == 0))

@@ -9,7 +9,9 @@
 #include <random>
 
 #include "mien/error.hpp"
+#include "mien/expression_edit.hpp"
 #include "mien/fit_sidecar.hpp"
+#include "mien/landmark_track.hpp"
 #include "mien/model_file.hpp"
 #include "mien/retime_sidecar.hpp"
 #include "test_support.hpp"
@@ -268,6 +270,56 @@ TEST(SidecarTest, EveryMalformedRetimeClassGetsItsOwnMessage) {
   };
   test::expect_each_refused(as_json(example_retime(), write_retime_sidecar), cases,
                             read_retime_sidecar);
+}
+
+// `valid`'s JSON with the string "DEEP" replaced by `levels` nested lists. Built as text:
+// a Json value that deep would itself recurse that deep when destroyed.
+std::string nested_in(const Json& valid, int levels) {
+  std::string text = valid.dump();
+  const size_t at = text.find("\"DEEP\"");
+  return text.replace(at, 6, std::string(levels, '[') + std::string(levels, ']'));
+}
+
+// Deep nesting overflowed the stack of whatever walked the document afterwards (100,000
+// levels of fit options crashed retime); every JSON reader now refuses more than 64 levels
+// while parsing, naming the file.
+TEST(SidecarTest, NestingDeeperThan64LevelsIsRefusedByEveryJsonReader) {
+  using Parse = std::function<void(const std::string&, const std::string&)>;
+  Json fit = as_json(example_fit(), write_fit_sidecar);
+  fit["options"]["deep"] = "DEEP";  // the root and options are two levels
+  Json retime = as_json(example_retime(), write_retime_sidecar);
+  retime["edit"]["deep"] = "DEEP";
+  const Json edit = {{"schema", "mien.edit"},
+                     {"version", 1},
+                     {"ease_frames", 4},
+                     {"edits", {{{"type", "magnitude"}, {"alpha", 0.5}, {"deep", "DEEP"}}}}};
+  const Json landmarks = {{"schema", "mien.landmarks"},
+                          {"version", 1},
+                          {"point_count", 68},
+                          {"image_size", {360, 288}},
+                          {"source", "test"},
+                          {"frames", Json::array()},
+                          {"extra", "DEEP"}};
+  const std::vector<std::tuple<const char*, Json, int, Parse>> readers = {
+      {"fit", fit, 2, [](const std::string& t, const std::string& n) { parse_fit_sidecar(t, n); }},
+      {"retime", retime, 2,
+       [](const std::string& t, const std::string& n) { parse_retime_sidecar(t, n); }},
+      {"edit", edit, 3, [](const std::string& t, const std::string& n) { parse_edit_spec(t, n); }},
+      {"landmarks", landmarks, 1,
+       [](const std::string& t, const std::string& n) { parse_landmark_track(t, n); }}};
+  for (const auto& [what, valid, around, parse] : readers) {
+    for (int levels : {64 - around + 1, 100000}) {
+      try {
+        parse(nested_in(valid, levels), "deep.json");
+        ADD_FAILURE() << what << ": " << around + levels << " levels accepted";
+      } catch (const Error& error) {
+        EXPECT_EQ(error.context().file, "deep.json") << what;
+        EXPECT_THAT(error.message(), HasSubstr("deeper than 64 levels")) << what;
+      }
+    }
+  }
+  // 64 levels in all are allowed (free-form options may nest).
+  EXPECT_NO_THROW(parse_fit_sidecar(nested_in(fit, 62), "deep.json"));
 }
 
 }  // namespace

@@ -9,8 +9,10 @@
 #include <mutex>
 #include <thread>
 
+#include "json_fields.hpp"
 #include "mien/error.hpp"
 #include "mien/obj.hpp"
+#include "mien/text_file.hpp"
 
 namespace mien {
 namespace {
@@ -74,15 +76,10 @@ const char* region_name(FaceRegion region) {
 
 IctFaceKit read_ict_facekit(const std::string& folder, FaceRegion region, int identity_count) {
   const std::string indices_path = folder + "/vertex_indices.json";
-  std::ifstream indices_file(indices_path);
-  if (!indices_file)
+  if (!std::ifstream(indices_path))
     throw Error({indices_path, {}, {}}, "cannot open (is this an ICT-FaceKit FaceXModel folder?)");
-  nlohmann::json indices;
-  try {
-    indices = nlohmann::json::parse(indices_file);
-  } catch (const nlohmann::json::exception& error) {
-    throw Error({indices_path, {}, {}}, std::string("not valid JSON: ") + error.what());
-  }
+  const nlohmann::json indices =
+      json_fields::parse_text(read_text_file(indices_path), indices_path);
   if (identity_count < 0 || identity_count > 100)
     throw Error({folder, {}, "identity_count"}, "must be between 0 and 100");
 

@@ -124,10 +124,24 @@ class Fields {
   std::optional<int> frame_;
 };
 
+// The deepest nesting of objects and lists a document may have (docs/reliability.md). The
+// sidecars need 4; the limit is checked while parsing, because walking, copying or writing
+// a document nested 100,000 deep recurses that deep and overflows the stack.
+constexpr int kMaxJsonDepth = 64;
+
 // Parses a whole document; a syntax error names the file (`name`) and the byte offset.
 inline Json parse_text(const std::string& text, const std::string& name) {
+  // `depth` counts the objects and lists already open around the one that starts.
+  const Json::parser_callback_t limit_depth = [&](int depth, Json::parse_event_t event, Json&) {
+    if (depth >= kMaxJsonDepth &&
+        (event == Json::parse_event_t::object_start || event == Json::parse_event_t::array_start))
+      throw Error({name, {}, {}}, "nests objects and lists deeper than " +
+                                      std::to_string(kMaxJsonDepth) +
+                                      " levels: not a file mien wrote");
+    return true;
+  };
   try {
-    return Json::parse(text);
+    return Json::parse(text, limit_depth);
   } catch (const Json::exception& error) {  // parse_error, and out_of_range for numbers like 1e999
     throw Error({name, {}, {}}, std::string("not valid JSON: ") + error.what());
   }

@@ -5,6 +5,7 @@
 #include <cstring>
 #include <fstream>
 
+#include "json_fields.hpp"
 #include "mien/atomic_file.hpp"
 #include "mien/checksum.hpp"
 #include "mien/error.hpp"
@@ -213,7 +214,7 @@ FaceModel read_face_model(const std::string& path) {
   data.metadata_json().resize(h.metadata_bytes);
   r.bytes(data.metadata_json().data(), h.metadata_bytes, "metadata");
   try {
-    const auto meta = nlohmann::json::parse(data.metadata_json());
+    const auto meta = json_fields::parse_text(data.metadata_json(), path);
     data.expression_names() = meta.at("expression_names").get<std::vector<std::string>>();
   } catch (const nlohmann::json::exception& error) {
     throw Error({path, {}, "metadata"},
