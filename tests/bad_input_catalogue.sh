@@ -155,5 +155,18 @@ echo "# 7. deep JSON nesting"
 landmarks_json ",{\"frame\":3,\"extra\":$(nested 100000)}" >deep.json
 expect "landmarks nested 100,000 deep" 1 "deeper than 64 levels" "$mien" landmarks convert deep.json -o d.json
 
+echo "# 8. model counts under a valid checksum"
+tiny_model 1 1 one-landmark.mienmodel
+tiny_model 68 0 no-triangles.mienmodel
+expect "model with 1 landmark" 1 "1 landmarks; a model has the 68" "$mien" model obj one-landmark.mienmodel -o m.obj
+expect "model without triangles" 1 "the model has no triangles" "$mien" model obj no-triangles.mienmodel -o m.obj
+
+echo "# 11, 14. unbounded and wrong kinds of input"
+ln -s /dev/zero zero.json
+expect "/dev/zero as landmarks" 1 "zero.json: is a device" "$mien" landmarks convert zero.json -o z.json
+mkdir -p dir.json dir.mienmodel
+expect "directory as landmarks" 1 "dir.json: is a directory" "$mien" landmarks convert dir.json -o x.json
+expect "directory as model" 1 "dir.mienmodel: is a directory" "$mien" model obj dir.mienmodel -o x.obj
+
 echo "# $passed passed, $failures failed"
 ((failures == 0))

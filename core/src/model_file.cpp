@@ -2,13 +2,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstring>
-#include <fstream>
 
 #include "json_fields.hpp"
 #include "mien/atomic_file.hpp"
 #include "mien/checksum.hpp"
 #include "mien/error.hpp"
+#include "mien/text_file.hpp"
 
 namespace mien {
 namespace {
@@ -165,12 +167,7 @@ void write_face_model(const std::string& path, const FaceModel& model) {
 }
 
 FaceModel read_face_model(const std::string& path) {
-  std::ifstream in(path, std::ios::binary | std::ios::ate);
-  if (!in) throw Error({path, {}, {}}, "cannot open model file");
-  const std::streamsize size = in.tellg();
-  in.seekg(0);
-  std::string buffer(static_cast<size_t>(size), '\0');
-  if (!in.read(buffer.data(), size)) throw Error({path, {}, {}}, "cannot read model file");
+  const std::string buffer = read_text_file(path, kMaxModelFileBytes);
 
   Header h{};
   if (buffer.size() < sizeof h)
@@ -189,6 +186,17 @@ FaceModel read_face_model(const std::string& path) {
   if (h.vertex_count == 0 || h.expression_modes == 0 || h.identity_modes == 0 ||
       h.vertex_count > (1u << 24) || h.expression_modes > 4096 || h.identity_modes > 4096 ||
       h.metadata_bytes % 4 != 0)
+    throw Error({path, {}, "header"}, "sizes are out of range");
+  // What the consumers index without checking: the fitter and tracker the 68 iBUG
+  // landmarks, the contour step both jaw-line chains, the renderers the triangles.
+  if (h.landmark_count != 68)
+    throw Error({path, {}, "landmark_count"},
+                std::to_string(h.landmark_count) + " landmarks; a model has the 68 of iBUG-68");
+  if (h.contour_right_count == 0 || h.contour_left_count == 0)
+    throw Error({path, {}, "contour_right_count"}, "a jaw-line contour chain is empty");
+  if (h.triangle_count == 0)
+    throw Error({path, {}, "triangle_count"}, "the model has no triangles");
+  if (h.named_expression_count > 4096 || h.training_identity_count > 4096)
     throw Error({path, {}, "header"}, "sizes are out of range");
   const uint64_t payload = buffer.size() - sizeof h;
   if (h.payload_bytes != payload)
@@ -244,6 +252,18 @@ FaceModel read_face_model(const std::string& path) {
   data.landmarks() = r.ints(h.landmark_count, h.vertex_count, "landmarks");
   data.contour_right() = r.ints(h.contour_right_count, h.vertex_count, "contour_right");
   data.contour_left() = r.ints(h.contour_left_count, h.vertex_count, "contour_left");
+  // A valid checksum says the bytes are as written, not that the writer's numbers were.
+  const auto finite = [&](bool ok, const char* section) {
+    if (!ok) throw Error({path, {}, section}, "holds a NaN or infinite value");
+  };
+  finite(data.mean().allFinite(), "mean");
+  finite(
+      std::all_of(data.core().begin(), data.core().end(), [](float v) { return std::isfinite(v); }),
+      "core");
+  finite(data.neutral_expression().allFinite() && data.named_expressions().allFinite(),
+         "named_expressions");
+  finite(data.mean_identity().allFinite() && data.training_identities().allFinite(),
+         "training_identities");
   return model;
 }
 
