@@ -168,5 +168,9 @@ mkdir -p dir.json dir.mienmodel
 expect "directory as landmarks" 1 "dir.json: is a directory" "$mien" landmarks convert dir.json -o x.json
 expect "directory as model" 1 "dir.mienmodel: is a directory" "$mien" model obj dir.mienmodel -o x.obj
 
+echo "# 10. integers out of range"
+landmarks_json | sed 's/"frame":2,/"frame":18446744073709551615,/' >huge-frame.json
+expect "frame 2^64-1" 1 "frames[1].frame: is out of range" "$mien" landmarks convert huge-frame.json -o h.json
+
 echo "# $passed passed, $failures failed"
 ((failures == 0))

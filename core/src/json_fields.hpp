@@ -51,8 +51,12 @@ class Fields {
   int integer(const Json& value, const std::string& path) const {
     if (!value.is_number_integer())
       fail(path, "expected an integer, found " + std::string(value.type_name()));
+    // Unsigned first: 18446744073709551615 read as int64_t is -1, a valid-looking frame.
+    if (value.is_number_unsigned() && value.get<uint64_t>() > 2'000'000'000u)
+      fail(path, "is out of range (at most 2000000000)");
     const auto x = value.get<int64_t>();
-    if (x < -2'000'000'000 || x > 2'000'000'000) fail(path, "is out of range");
+    if (x < -2'000'000'000 || x > 2'000'000'000)
+      fail(path, "is out of range (-2000000000 to 2000000000)");
     return static_cast<int>(x);
   }
   int integer(const Json& object, const std::string& key, const std::string& path) const {
