@@ -172,5 +172,23 @@ echo "# 10. integers out of range"
 landmarks_json | sed 's/"frame":2,/"frame":18446744073709551615,/' >huge-frame.json
 expect "frame 2^64-1" 1 "frames[1].frame: is out of range" "$mien" landmarks convert huge-frame.json -o h.json
 
+echo "# 12. numeric flags"
+fit=("$mien" fit --landmarks track.json --out o.json --model model.mienmodel)
+expect "--iterations -5" 1 "--iterations: '-5' is out of range" "${fit[@]}" --iterations -5
+expect "--iterations 4294967297" 1 "--iterations: '4294967297' is out of range" "${fit[@]}" --iterations 4294967297
+expect "--sigma nan" 1 "--sigma: 'nan' is not a finite number" "${fit[@]}" --sigma nan
+expect "--lambda-identity inf" 1 "--lambda-identity: 'inf' is not a finite number" "${fit[@]}" --lambda-identity inf
+expect "--huber-sigmas nan" 1 "--huber-sigmas: 'nan' is not a finite number" "${fit[@]}" --huber-sigmas nan
+expect "repeated --sigma" 1 "--sigma: is given more than once" "${fit[@]}" --sigma 1 --sigma 2
+expect "--size 99999999999x5" 1 "--size (width): '99999999999' is out of range" \
+  "$mien" landmarks convert 'pts/shot.####.pts' --size 99999999999x5 -o s.json
+expect "render --width 4294967297" 1 "--width: '4294967297' is out of range" \
+  "$mien" model render model.mienmodel -o r.png --width 4294967297
+expect "render --yaw nan" 1 "--yaw: 'nan' is not a finite number" "$mien" model render model.mienmodel -o r.png --yaw nan
+expect "retime --ease 2e9" 1 "--ease: '2000000000' is out of range" \
+  "$mien" retime --fit shot.fit.json --alpha 0.5 -o r.json --model model.mienmodel --ease 2000000000
+expect "seq info 1-1000000000" 1 "frame 1000000000 is out of range" \
+  "$mien" seq info 'plates/plate.####.exr' 1-1000000000
+
 echo "# $passed passed, $failures failed"
 ((failures == 0))

@@ -53,8 +53,11 @@ std::vector<FrameToken> frame_tokens(const std::string& pattern) {
 }
 
 int parse_frame_number(const std::string& text, const std::string& whole) {
-  if (text.empty() || text.size() > 9 || !std::all_of(text.begin(), text.end(), ::isdigit))
+  if (text.empty() || !std::all_of(text.begin(), text.end(), ::isdigit))
     throw Error({{}, {}, "frame range"}, "'" + whole + "' is not a frame range like 1001-1100");
+  if (text.size() > 9)
+    throw Error({{}, {}, "frame range"},
+                "'" + whole + "': frame " + text + " is out of range (frames are 0 to 999999999)");
   return std::stoi(text);
 }
 
@@ -126,8 +129,10 @@ std::vector<int> parse_frame_range(const std::string& text) {
         dash == std::string::npos ? first : parse_frame_number(part.substr(dash + 1), text);
     if (last < first)
       throw Error({{}, {}, "frame range"}, "'" + text + "': " + part + " runs backwards");
-    if (last - first > 10'000'000)
-      throw Error({{}, {}, "frame range"}, "'" + text + "' is too long");
+    if (last - first >= 10'000'000)
+      throw Error({{}, {}, "frame range"},
+                  "'" + text + "' is too long: " + std::to_string(last - first + 1) +
+                      " frames, at most 10000000 in one range");
     for (int f = first; f <= last; ++f) frames.push_back(f);
     if (comma == std::string::npos) break;
     start = comma + 1;

@@ -1,28 +1,46 @@
 #include "arguments.hpp"
 
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include "mien/error.hpp"
 
 namespace mien::cli {
+namespace {
+
+std::string number_text(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+
+}  // namespace
 
 Arguments::Arguments(const std::vector<std::string>& args, const std::set<std::string>& options,
-                     const std::set<std::string>& flags) {
+                     const std::set<std::string>& flags, const std::set<std::string>& repeatable) {
+  auto add = [&](const std::string& name, const std::string& value, const std::string& spelled) {
+    // A second value used to be ignored silently: the run did not do what was typed.
+    if (values_.count(name) && !repeatable.count(name))
+      throw Error({{}, {}, spelled}, "is given more than once");
+    values_.emplace(name, value);
+  };
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
     if (arg.size() > 2 && arg.compare(0, 2, "--") == 0) {
       const std::string name = arg.substr(2);
       if (flags.count(name)) {
-        values_.emplace(name, "");
+        add(name, "", arg);
       } else if (options.count(name)) {
         if (i + 1 >= args.size()) throw Error({{}, {}, arg}, "needs a value");
-        values_.emplace(name, args[++i]);
+        add(name, args[++i], arg);
       } else {
         throw Error({{}, {}, arg}, "unknown option");
       }
     } else if (arg == "-o" && options.count("out")) {
       if (i + 1 >= args.size()) throw Error({{}, {}, "-o"}, "needs a value");
-      values_.emplace("out", args[++i]);
+      add("out", args[++i], "-o/--out");
     } else {
       positional_.push_back(arg);
     }
@@ -40,24 +58,37 @@ std::string Arguments::require(const std::string& name) const {
   return found->second;
 }
 
-int Arguments::get_int(const std::string& name, int fallback) const {
-  if (!has(name)) return fallback;
-  const std::string text = get(name, "");
+int parse_int(const std::string& text, const std::string& what, int low, int high) {
   char* end = nullptr;
-  const long value = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || *end != '\0')
-    throw Error({{}, {}, "--" + name}, "'" + text + "' is not an integer");
+  errno = 0;
+  const long long value = std::strtoll(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || text.find_first_of(" \t") != std::string::npos)
+    throw Error({{}, {}, what}, "'" + text + "' is not a whole number");
+  if (errno == ERANGE || value < low || value > high)
+    throw Error({{}, {}, what}, "'" + text + "' is out of range: must be " + std::to_string(low) +
+                                    " to " + std::to_string(high));
   return static_cast<int>(value);
 }
 
-double Arguments::get_double(const std::string& name, double fallback) const {
-  if (!has(name)) return fallback;
-  const std::string text = get(name, "");
+double parse_double(const std::string& text, const std::string& what, double low, double high) {
   char* end = nullptr;
   const double value = std::strtod(text.c_str(), &end);
-  if (text.empty() || *end != '\0')
-    throw Error({{}, {}, "--" + name}, "'" + text + "' is not a number");
+  if (text.empty() || *end != '\0' || text.find_first_of(" \t") != std::string::npos)
+    throw Error({{}, {}, what}, "'" + text + "' is not a number");
+  if (!std::isfinite(value)) throw Error({{}, {}, what}, "'" + text + "' is not a finite number");
+  if (value < low || value > high)
+    throw Error({{}, {}, what}, "'" + text + "' is out of range: must be " + number_text(low) +
+                                    " to " + number_text(high));
   return value;
+}
+
+int Arguments::get_int(const std::string& name, int fallback, int low, int high) const {
+  return has(name) ? parse_int(get(name, ""), "--" + name, low, high) : fallback;
+}
+
+double Arguments::get_double(const std::string& name, double fallback, double low,
+                             double high) const {
+  return has(name) ? parse_double(get(name, ""), "--" + name, low, high) : fallback;
 }
 
 std::vector<std::string> Arguments::all(const std::string& name) const {

@@ -46,7 +46,7 @@ int run_expressions(const std::vector<std::string>& args) {
     std::cout << kUsage;
     return 0;
   }
-  const Arguments a(args, {"fit", "model", "strength", "out"});
+  const Arguments a(args, {"fit", "model", "strength", "out"}, {}, {"strength"});
   const std::string fit_path = a.require("fit");
   const std::string model_file = resolve_model_path(a.get("model", "default"));
   if (a.has("out")) check_outputs({fit_path, model_file}, {a.get("out", "")});

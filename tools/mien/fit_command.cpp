@@ -57,23 +57,25 @@ int run_fit(const std::vector<std::string>& args) {
                      "lambda-acceleration", "huber-sigmas", "contours", "plot"},
                     {"quiet"});
   const std::string landmarks_path = a.require("landmarks"), out = a.require("out");
+  // Every flag is checked before the model and the track are read.
+  FitOptions options = default_fit_options(parse_method(a.get("method", "joint")));
+  // The ranges: σ a positive number of pixels, λ's a weight (0 switches a prior off; 1e12
+  // is beyond any that keeps the data term meaningful), Huber 0 (off) to 100 σ.
+  options.landmark_sigma_px = a.get_double("sigma", options.landmark_sigma_px, 1e-6, 1e6);
+  options.max_iterations = a.get_int("iterations", options.max_iterations, 1, 100000);
+  options.lambda_identity = a.get_double("lambda-identity", options.lambda_identity, 0, 1e12);
+  options.lambda_expression = a.get_double("lambda-expression", options.lambda_expression, 0, 1e12);
+  options.lambda_velocity = a.get_double("lambda-velocity", options.lambda_velocity, 0, 1e12);
+  options.lambda_acceleration =
+      a.get_double("lambda-acceleration", options.lambda_acceleration, 0, 1e12);
+  options.huber_sigmas = a.get_double("huber-sigmas", options.huber_sigmas, 0, 100);
+  if (a.has("contours")) parse_contours(a.get("contours", ""), options);
   const std::string model_file = resolve_model_path(a.get("model", "default"));
   std::vector<std::string> outputs = {out};
   if (a.has("plot")) outputs.push_back(a.get("plot", ""));
   check_outputs({landmarks_path, model_file}, outputs);
   const FaceModel model = read_face_model(model_file);
   const LandmarkTrack track = read_landmark_track(landmarks_path);
-
-  FitOptions options = default_fit_options(parse_method(a.get("method", "joint")));
-  options.landmark_sigma_px = a.get_double("sigma", options.landmark_sigma_px);
-  options.max_iterations = a.get_int("iterations", options.max_iterations);
-  options.lambda_identity = a.get_double("lambda-identity", options.lambda_identity);
-  options.lambda_expression = a.get_double("lambda-expression", options.lambda_expression);
-  options.lambda_velocity = a.get_double("lambda-velocity", options.lambda_velocity);
-  options.lambda_acceleration = a.get_double("lambda-acceleration", options.lambda_acceleration);
-  options.huber_sigmas = a.get_double("huber-sigmas", options.huber_sigmas);
-  if (a.has("contours")) parse_contours(a.get("contours", ""), options);
-  if (options.landmark_sigma_px <= 0) throw Error({{}, {}, "--sigma"}, "must be positive");
 
   const FitResult result = fit_shot(model, track, options);
   FitSidecar sidecar = to_sidecar(result, model, track, options);

@@ -26,12 +26,13 @@ bool is_json(const std::string& path) {
 // The frame size for .pts input: --size WxH, or the display window of --image's first frame.
 std::pair<int, int> frame_size(const Arguments& a) {
   if (a.has("size")) {
-    int width = 0, height = 0;
-    char extra = 0;
-    if (std::sscanf(a.get("size", "").c_str(), "%dx%d%c", &width, &height, &extra) != 2 ||
-        width < 1 || height < 1)
+    // Each side whole, 1 to 1,000,000 pixels (sscanf's %d wrapped 99999999999 to 1215752191).
+    const std::string text = a.get("size", "");
+    const size_t x = text.find('x');
+    if (x == std::string::npos)
       throw Error({{}, {}, "--size"}, "expected WIDTHxHEIGHT, e.g. 360x288");
-    return {width, height};
+    return {parse_int(text.substr(0, x), "--size (width)", 1, 1'000'000),
+            parse_int(text.substr(x + 1), "--size (height)", 1, 1'000'000)};
   }
   if (a.has("image")) {
     const FrameSequence images(a.get("image", ""));

@@ -71,18 +71,20 @@ int build(const std::vector<std::string>& args) {
 
   FaceModel model;
   if (layout == "additive") {
-    const int modes = a.get_int("identity-modes", 100);
+    const int modes = a.get_int("identity-modes", 100, 1, 100);
     const IctFaceKit kit = read_ict_facekit(a.require("facekit"), region, modes);
     std::cerr << "read ICT-FaceKit (" << kit.neutral.cols() << " vertices) in "
               << seconds_since(start) << " s\n";
     model = build_additive_model(kit, modes);
   } else if (layout == "bilinear") {
     ModelBuildOptions options;
-    options.training_identities = a.get_int("training-identities", options.training_identities);
-    options.expression_modes = a.get_int("expression-modes", options.expression_modes);
-    options.identity_modes = a.get_int("identity-modes", options.identity_modes);
-    options.seed = static_cast<uint32_t>(a.get_int("seed", static_cast<int>(options.seed)));
-    options.held_out_identities = a.get_int("held-out", options.held_out_identities);
+    options.training_identities =
+        a.get_int("training-identities", options.training_identities, 2, 1000);
+    options.expression_modes = a.get_int("expression-modes", options.expression_modes, 1, 54);
+    options.identity_modes = a.get_int("identity-modes", options.identity_modes, 1, 1000);
+    options.seed =
+        static_cast<uint32_t>(a.get_int("seed", static_cast<int>(options.seed), 0, 2'147'483'647));
+    options.held_out_identities = a.get_int("held-out", options.held_out_identities, 0, 1000);
     const IctFaceKit kit = read_ict_facekit(a.require("facekit"), region);
     std::cerr << "read ICT-FaceKit (" << kit.neutral.cols() << " vertices) in "
               << seconds_since(start) << " s\n";
@@ -168,11 +170,8 @@ std::vector<std::pair<std::string, double>> expression_weights(const Arguments& 
     const size_t equals = item.find('=');
     if (equals == std::string::npos)
       throw Error({{}, {}, "--expression"}, "'" + item + "' is not NAME=WEIGHT");
-    char* end = nullptr;
-    const double weight = std::strtod(item.c_str() + equals + 1, &end);
-    if (*end != '\0')
-      throw Error({{}, {}, "--expression"}, "'" + item + "': the weight is not a number");
-    weights.emplace_back(item.substr(0, equals), weight);
+    weights.emplace_back(item.substr(0, equals),
+                         parse_double(item.substr(equals + 1), "--expression " + item, -100, 100));
   }
   return weights;
 }
@@ -181,12 +180,13 @@ std::vector<std::pair<std::string, double>> expression_weights(const Arguments& 
 Eigen::Matrix3Xd chosen_shape(const FaceModel& model, const Arguments& a) {
   const Eigen::VectorXd gamma = a.get("identity", "mean") == "mean"
                                     ? model.mean_identity()
-                                    : model.training_identity(a.get_int("identity", 0));
+                                    : model.training_identity(a.get_int(
+                                          "identity", 0, 0, model.training_identity_count() - 1));
   return model.shape(model.mix_expressions(expression_weights(a)), gamma);
 }
 
 int obj(const std::vector<std::string>& args) {
-  const Arguments a(args, {"out", "identity", "expression"});
+  const Arguments a(args, {"out", "identity", "expression"}, {}, {"expression"});
   if (a.positional().size() != 1) throw Error({{}, {}, "model"}, "give one model file");
   check_outputs({a.positional()[0]}, {a.require("out")});
   const FaceModel model = read_face_model(a.positional()[0]);
@@ -196,15 +196,19 @@ int obj(const std::vector<std::string>& args) {
 }
 
 int render(const std::vector<std::string>& args) {
-  const Arguments a(args, {"out", "identity", "expression", "width", "height", "yaw"});
+  const Arguments a(args, {"out", "identity", "expression", "width", "height", "yaw"}, {},
+                    {"expression"});
   if (a.positional().size() != 1) throw Error({{}, {}, "model"}, "give one model file");
   check_outputs({a.positional()[0]}, {a.require("out")});
+  const int width = a.get_int("width", 320, 1, 16384), height = a.get_int("height", 400, 1, 16384);
+  const double yaw = a.get_double("yaw", 0, -180, 180);
+  expression_weights(a);  // checked before the model is read
   const FaceModel model = read_face_model(a.positional()[0]);
   const Eigen::Matrix3Xd shape = chosen_shape(model, a);
   // Framed on the mean neutral face, so that pictures of one model share one scale.
-  MeshView view = frame_mesh(model.shape(model.neutral_expression(), model.mean_identity()),
-                             a.get_int("width", 320), a.get_int("height", 400));
-  view.yaw_degrees = a.get_double("yaw", 0);
+  MeshView view =
+      frame_mesh(model.shape(model.neutral_expression(), model.mean_identity()), width, height);
+  view.yaw_degrees = yaw;
   write_image(a.require("out"),
               render_mesh(shape, model.triangles(), model.vertex_normals(shape), view));
   return 0;

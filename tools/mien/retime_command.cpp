@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <iostream>
+#include <optional>
 
 #include "arguments.hpp"
 #include "command.hpp"
@@ -30,9 +31,10 @@ const char* kUsage =
 
 // The edit file's JSON for the flags of a single magnitude edit.
 std::string edit_from_flags(const Arguments& a) {
-  nlohmann::json edit = {{"type", "magnitude"}, {"alpha", a.get_double("alpha", 1.0)}};
+  nlohmann::json edit = {{"type", "magnitude"}, {"alpha", a.get_double("alpha", 1.0, -1e3, 1e3)}};
   if (a.has("frames")) edit["frames"] = a.get("frames", "");
-  if (a.has("neutral-frame")) edit["neutral_frame"] = a.get_int("neutral-frame", 0);
+  if (a.has("neutral-frame"))
+    edit["neutral_frame"] = a.get_int("neutral-frame", 0, -2'000'000'000, 2'000'000'000);
   if (a.has("components")) {
     std::vector<std::string> names;
     const std::string list = a.get("components", "");
@@ -45,7 +47,7 @@ std::string edit_from_flags(const Arguments& a) {
   }
   return nlohmann::json{{"schema", "mien.edit"},
                         {"version", 1},
-                        {"ease_frames", a.get_int("ease", 4)},
+                        {"ease_frames", a.get_int("ease", 4, 0, 100000)},
                         {"edits", {edit}}}
       .dump();
 }
@@ -61,6 +63,15 @@ int run_retime(const std::vector<std::string>& args) {
   const std::string fit_path = a.require("fit"), out = a.require("out");
   if (a.has("edit") == a.has("alpha"))
     throw Error({{}, {}, "--edit"}, "give either --edit FILE or --alpha A");
+  // Every flag is checked before the model and the fit are read.
+  DtwOptions dtw;
+  dtw.band = a.get_int("band", dtw.band, 1, 100000);
+  dtw.max_step = a.get_int("max-step", dtw.max_step, 1, 100);
+  dtw.max_hold = a.get_int("max-hold", dtw.max_hold, 0, 100);
+  dtw.bias = a.get_double("bias", dtw.bias, 0, 1e6);
+  const std::optional<EditSpec> flags_edit =
+      a.has("alpha") ? std::optional<EditSpec>(parse_edit_spec(edit_from_flags(a), "--alpha"))
+                     : std::nullopt;
   const std::string model_file = resolve_model_path(a.get("model", "default"));
   std::vector<std::string> outputs = {out};
   if (a.has("plot")) outputs.push_back(a.get("plot", ""));
@@ -68,14 +79,8 @@ int run_retime(const std::vector<std::string>& args) {
   const FaceModel model = read_face_model(model_file);
   const FitSidecar fit = read_fit_sidecar(fit_path);
   check_fit_matches_model(fit, model, fit_path);
-  const EditSpec spec = a.has("edit") ? read_edit_spec(a.get("edit", ""))
-                                      : parse_edit_spec(edit_from_flags(a), "--alpha");
+  const EditSpec spec = flags_edit ? *flags_edit : read_edit_spec(a.get("edit", ""));
 
-  DtwOptions dtw;
-  dtw.band = a.get_int("band", dtw.band);
-  dtw.max_step = a.get_int("max-step", dtw.max_step);
-  dtw.max_hold = a.get_int("max-hold", dtw.max_hold);
-  dtw.bias = a.get_double("bias", dtw.bias);
   RetimeSidecar retime = retime_shot(fit, model, spec, dtw);
   retime.fit_file = fit_path;
   retime.fit_checksum = crc32_of_file(fit_path);

@@ -52,11 +52,12 @@ int run_track(const std::vector<std::string>& args) {
   check_outputs(inputs, outputs);
   options.detect_every_frame = a.has("detect-every-frame");
   if (a.has("follow")) {
-    double x = 0, y = 0;
-    char extra = 0;
-    if (std::sscanf(a.get("follow", "").c_str(), "%lf,%lf%c", &x, &y, &extra) != 2)
-      throw Error({{}, {}, "--follow"}, "expected X,Y in pixels");
-    options.follow_point = Eigen::Vector2d(x, y);
+    const std::string text = a.get("follow", "");
+    const size_t comma = text.find(',');
+    if (comma == std::string::npos) throw Error({{}, {}, "--follow"}, "expected X,Y in pixels");
+    options.follow_point =
+        Eigen::Vector2d(parse_double(text.substr(0, comma), "--follow (x)", -1e6, 1e6),
+                        parse_double(text.substr(comma + 1), "--follow (y)", -1e6, 1e6));
   }
   ProgressBar bar("track");
   const LandmarkTrack track = track_sequence(sequence, frames, options, [&](int done, int total) {
