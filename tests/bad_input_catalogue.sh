@@ -168,6 +168,16 @@ mkdir -p dir.json dir.mienmodel
 expect "directory as landmarks" 1 "dir.json: is a directory" "$mien" landmarks convert dir.json -o x.json
 expect "directory as model" 1 "dir.mienmodel: is a directory" "$mien" model obj dir.mienmodel -o x.obj
 
+echo "# 9. gaps in a track (needs the default model; skipped without it)"
+model=${MIEN_CACHE:-${MIEN_CACHE_DEFAULT:-$HOME/.cache/mien}}/models/default.mienmodel
+if [[ -f $model ]]; then
+  landmarks_json | sed 's/"frame":2,/"frame":100002,/' >gap.json
+  expect "fit across a 100,000-frame gap" 1 "gap.json: frame 2: landmarks: frames 2-100001" \
+    "$mien" fit --landmarks gap.json --out gap.fit.json --model "$model"
+else
+  echo "skip - fit across a 100,000-frame gap: no $model"
+fi
+
 echo "# 10. integers out of range"
 landmarks_json | sed 's/"frame":2,/"frame":18446744073709551615,/' >huge-frame.json
 expect "frame 2^64-1" 1 "frames[1].frame: is out of range" "$mien" landmarks convert huge-frame.json -o h.json

@@ -254,5 +254,26 @@ TEST(FitTest, DefaultBilinearModelMeetsTheSameFigures) {
   EXPECT_LT(f.identity_aligned_mm, 0.35 * first_frame.identity_aligned_mm);  // 0.17 vs 1.35
 }
 
+// Issue 17, item 9: two frames 1e5 apart made the fit allocate every frame between them
+// (7.7 GB in 60 s). A run of more than 1000 frames without landmarks is refused at once.
+TEST(FitTest, GapOfMoreThanAThousandFramesIsRefusedBeforeAnyAllocation) {
+  LandmarkTrack track = test::make_synthetic_shot(exact_model(), {}).track;
+  LandmarkFrame far = track.frames.back();
+  far.frame = track.frames.back().frame + 1001 + 1;  // 1001 frames without landmarks between
+  track.frames.push_back(far);
+  try {
+    fit_shot(exact_model(), track, default_fit_options(FitMethod::joint));
+    FAIL() << "a 1001-frame gap was accepted";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.context().frame, track.frames[track.frames.size() - 2].frame + 1);
+    EXPECT_NE(error.message().find("(1001 frames) have no landmarks"), std::string::npos)
+        << error.message();
+  }
+  far.frame = 2'000'000'000;  // 4e9 apart: refused as quickly, no int overflow
+  track.frames.front().frame = -2'000'000'000;
+  track.frames.back() = far;
+  EXPECT_THROW(fit_shot(exact_model(), track, default_fit_options(FitMethod::joint)), Error);
+}
+
 }  // namespace
 }  // namespace mien

@@ -31,6 +31,31 @@ double group_weight(int ibug68, const LandmarkWeights& w) {
   return w.other;
 }
 
+// The fit holds every frame from the track's first to its last, and fills frames without
+// landmarks in from their neighbours (the temporal terms). A run of more than this many
+// such frames is not one shot to fill in, and would allocate per frame: a track with two
+// frames 4e9 apart took 22 GB. Refused before anything is allocated (docs/reliability.md).
+constexpr int64_t kMaxFramesWithoutLandmarks = 1000;
+
+void check_gaps(const LandmarkTrack& track) {
+  int64_t previous = static_cast<int64_t>(track.frames.front().frame) - 1;  // last with points
+  const auto check = [&](int64_t next) {
+    const int64_t gap = next - previous - 1;
+    if (gap > kMaxFramesWithoutLandmarks)
+      throw Error({{}, static_cast<int>(previous + 1), "landmarks"},
+                  "frames " + std::to_string(previous + 1) + "-" + std::to_string(next - 1) + " (" +
+                      std::to_string(gap) + " frames) have no landmarks: more than the " +
+                      std::to_string(kMaxFramesWithoutLandmarks) +
+                      " the fit fills in; fit the parts either side as separate shots");
+  };
+  for (const LandmarkFrame& frame : track.frames)
+    if (frame.points.cols() > 0) {
+      check(frame.frame);
+      previous = frame.frame;
+    }
+  check(static_cast<int64_t>(track.frames.back().frame) + 1);
+}
+
 // The problem over the track's whole frame range (every frame, observed or not).
 Problem make_problem(const FaceModel& model, const LandmarkTrack& track,
                      const FitOptions& options) {
@@ -82,6 +107,7 @@ Problem make_problem(const FaceModel& model, const LandmarkTrack& track,
 
   if (track.frames.empty()) throw Error({{}, {}, "landmarks"}, "the track has no frames");
   const int first = track.frames.front().frame, last = track.frames.back().frame;
+  check_gaps(track);
   bool any = false;
   for (int frame = first; frame <= last; ++frame) {
     fitting::FrameLandmarks f;

@@ -77,7 +77,15 @@ int run_fit(const std::vector<std::string>& args) {
   const FaceModel model = read_face_model(model_file);
   const LandmarkTrack track = read_landmark_track(landmarks_path);
 
-  const FitResult result = fit_shot(model, track, options);
+  // The fit's refusals of the track (gaps, no landmarks) are about the landmarks file.
+  const FitResult result = [&] {
+    try {
+      return fit_shot(model, track, options);
+    } catch (const Error& error) {
+      if (!error.context().file.empty()) throw;
+      throw Error({landmarks_path, error.context().frame, error.context().field}, error.message());
+    }
+  }();
   FitSidecar sidecar = to_sidecar(result, model, track, options);
   sidecar.model_name = nlohmann::json::parse(model.metadata_json()).value("name", model_file);
   sidecar.landmarks_file = landmarks_path;

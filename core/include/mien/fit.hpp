@@ -93,7 +93,8 @@ struct FitResult {
 // Fits the frames from the track's first to its last frame; frames missing from the track,
 // lost frames and points of confidence 0 carry no weight, and the temporal terms fill them
 // in (the pose of a frame without landmarks is interpolated and flagged). Deterministic.
-// Throws mien::Error when the track has fewer than one frame with landmarks.
+// Throws mien::Error when the track has fewer than one frame with landmarks, or a run of
+// more than 1000 frames without landmarks (docs/reliability.md, "Gaps in a track").
 FitResult fit_shot(const FaceModel& model, const LandmarkTrack& track,
                    const FitOptions& options = {});
 
