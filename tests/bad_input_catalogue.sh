@@ -182,6 +182,11 @@ echo "# 10. integers out of range"
 landmarks_json | sed 's/"frame":2,/"frame":18446744073709551615,/' >huge-frame.json
 expect "frame 2^64-1" 1 "frames[1].frame: is out of range" "$mien" landmarks convert huge-frame.json -o h.json
 
+echo "# 13. implausible values"
+landmarks_json | sed 's/"image_size":\[360,288\]/"image_size":[2000000000,2000000000]/' >huge-size.json
+expect "image_size [2e9, 2e9]" 1 "image_size: must be two whole numbers from 1 to 1000000" \
+  "$mien" landmarks convert huge-size.json -o hs.json
+
 echo "# 12. numeric flags"
 fit=("$mien" fit --landmarks track.json --out o.json --model model.mienmodel)
 expect "--iterations -5" 1 "--iterations: '-5' is out of range" "${fit[@]}" --iterations -5

@@ -204,6 +204,13 @@ TEST(ExpressionEditTest, MalformedEditFilesAreRefusedNamingTheField) {
       EXPECT_EQ(error.context().file, "edit.json");
     }
   }
+  // ease_frames 2e9 was accepted and made the edit silently ease over the whole shot.
+  try {
+    spec(R"([{"type": "magnitude", "alpha": 1}])", 2'000'000'000);
+    ADD_FAILURE() << "ease_frames 2e9 accepted";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.context().field, "ease_frames");
+  }
   EXPECT_THROW(apply_edits(spec(R"([{"type": "magnitude", "alpha": 1, "frames": "900-1010"}])"),
                            smile_fit(), model()),
                Error);

@@ -275,5 +275,20 @@ TEST(FitTest, GapOfMoreThanAThousandFramesIsRefusedBeforeAnyAllocation) {
   EXPECT_THROW(fit_shot(exact_model(), track, default_fit_options(FitMethod::joint)), Error);
 }
 
+// Issue 17, item 13: landmarks 1,000 px outside the frame were fitted (RMS 819,783 px,
+// exit 0). Points more than one frame size outside it are refused, naming frame and point.
+TEST(FitTest, LandmarksFarOutsideTheFrameAreRefused) {
+  LandmarkTrack track = test::make_synthetic_shot(exact_model(), {}).track;
+  track.frames[2].points(0, 30) = 3.0 * track.image_width;
+  try {
+    fit_shot(exact_model(), track, default_fit_options(FitMethod::joint));
+    FAIL() << "a point three frame widths away was accepted";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.context().frame, track.frames[2].frame);
+    EXPECT_EQ(error.context().field, "points[30]");
+    EXPECT_NE(error.message().find("outside the"), std::string::npos) << error.message();
+  }
+}
+
 }  // namespace
 }  // namespace mien

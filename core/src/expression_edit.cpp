@@ -108,7 +108,9 @@ EditSpec parse_edit_spec(const std::string& text, const std::string& name) {
   spec.json = root;
   if (fields.has(root, "ease_frames")) {
     spec.ease_frames = fields.integer(root, "ease_frames", "");
-    if (spec.ease_frames < 0) fields.fail("ease_frames", "must be 0 or more");
+    // As retime --ease: 2e9 was accepted and silently made the edit ease over the whole shot.
+    if (spec.ease_frames < 0 || spec.ease_frames > 100000)
+      fields.fail("ease_frames", "must be 0 to 100000 frames");
   }
   const Json& edits = fields.array(root, "edits", "");
   if (edits.empty()) fields.fail("edits", "holds no edit");

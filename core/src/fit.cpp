@@ -56,6 +56,22 @@ void check_gaps(const LandmarkTrack& track) {
   check(static_cast<int64_t>(track.frames.back().frame) + 1);
 }
 
+// Landmarks more than one frame size outside the frame are not of this shot (a wrong
+// --size for .pts files, another shot's track): the fit used to accept them and report a
+// reprojection RMS of 819,783 px with exit 0 (docs/reliability.md).
+void check_inside_frame(const LandmarkFrame& frame, const LandmarkTrack& track) {
+  const double w = track.image_width, h = track.image_height;
+  for (Eigen::Index k = 0; k < frame.points.cols(); ++k) {
+    const double x = frame.points(0, k), y = frame.points(1, k);
+    if (x < -w || x > 2 * w || y < -h || y > 2 * h)
+      throw Error({{}, frame.frame, "points[" + std::to_string(k) + "]"},
+                  "(" + std::to_string(x) + ", " + std::to_string(y) +
+                      ") lies more than one frame size outside the " +
+                      std::to_string(track.image_width) + "x" + std::to_string(track.image_height) +
+                      " frame: the landmarks are not of this image size");
+  }
+}
+
 // The problem over the track's whole frame range (every frame, observed or not).
 Problem make_problem(const FaceModel& model, const LandmarkTrack& track,
                      const FitOptions& options) {
@@ -116,6 +132,7 @@ Problem make_problem(const FaceModel& model, const LandmarkTrack& track,
     f.weights = Eigen::VectorXd::Zero(group.size());
     if (const LandmarkFrame* record = track.find(frame);
         record && record->points.cols() == group.size()) {
+      check_inside_frame(*record, track);
       f.points = record->points;
       f.weights = group;
       if (record->confidence) f.weights.array() *= record->confidence->array();

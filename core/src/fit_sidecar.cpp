@@ -56,7 +56,8 @@ FitSidecar parse_fit_sidecar(const std::string& text, const std::string& path) {
       parse_hex32(fields.text(landmarks, "checksum", "landmarks"), path, "landmarks.checksum");
   const std::vector<int> range = fields.integers(root, "frame_range", "", 2);
   const std::vector<int> size = fields.integers(root, "image_size", "", 2);
-  if (size[0] < 1 || size[1] < 1) fields.fail("image_size", "must be two positive whole numbers");
+  if (size[0] < 1 || size[1] < 1 || size[0] > 1'000'000 || size[1] > 1'000'000)
+    fields.fail("image_size", "must be two whole numbers from 1 to 1000000");
   fit.first_frame = range[0];
   fit.last_frame = range[1];
   fit.image_width = size[0];

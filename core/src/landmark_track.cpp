@@ -96,8 +96,8 @@ LandmarkTrack parse_landmark_track(const std::string& text, const std::string& p
   if (track.point_count != 68 && track.point_count != 66)
     fields.fail("point_count", "must be 68 or 66");
   const std::vector<int> size = fields.integers(root, "image_size", "", 2);
-  if (size[0] < 1 || size[1] < 1)
-    fields.fail("image_size", "must be two positive whole numbers [width, height]");
+  if (size[0] < 1 || size[1] < 1 || size[0] > 1'000'000 || size[1] > 1'000'000)
+    fields.fail("image_size", "must be two whole numbers from 1 to 1000000 [width, height]");
   track.image_width = size[0];
   track.image_height = size[1];
   track.source = fields.text(root, "source", "");
