@@ -15,10 +15,10 @@ mkdir -p "$build"
 CC=clang CXX=clang++ cmake -S "$repo_root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DMIEN_FUZZ=ON -DMIEN_BUILD_TESTS=OFF -DMIEN_BUILD_BENCH=OFF -DMIEN_SANITIZE=address,undefined \
   >"$build/configure.log" 2>&1 || { cat "$build/configure.log" >&2; exit 1; }
-cmake --build "$build" -j "${MIEN_JOBS:-$(nproc)}" --target pts_fuzz landmarks_fuzz fit_fuzz retime_fuzz
+cmake --build "$build" -j "${MIEN_JOBS:-$(nproc)}" --target pts_fuzz landmarks_fuzz fit_fuzz retime_fuzz edit_fuzz
 
 failures=0
-for name in pts landmarks fit retime; do
+for name in pts landmarks fit retime edit; do
   corpus="$build/corpus/$name"  # grows across runs; the committed seeds stay as they are
   mkdir -p "$corpus"
   echo "fuzz: $name for ${seconds}s"
@@ -34,4 +34,4 @@ for name in pts landmarks fit retime; do
   fi
 done
 ((failures == 0)) || { echo "fuzz: $failures target(s) failed" >&2; exit 1; }
-echo "fuzz: 4 targets ran ${seconds}s each without a failure"
+echo "fuzz: 5 targets ran ${seconds}s each without a failure"

@@ -1,0 +1,18 @@
+// libFuzzer target: the edit file (JSON) parser must turn any input into either a value or a
+// mien::Error, never a crash, a hang, an undefined behaviour or another exception.
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+#include "mien/error.hpp"
+#include "mien/expression_edit.hpp"
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  try {
+    mien::parse_edit_spec(text, "fuzz-input");
+  } catch (const mien::Error&) {
+    // A clear refusal is the expected outcome for malformed input.
+  }
+  return 0;
+}
