@@ -32,6 +32,20 @@ void check_options(const Json& value, const Fields& fields, const std::string& p
   }
 }
 
+// Coefficients are a few units at most (a full smile is about 7 in the default model, 1 in
+// the additive one); beyond ±1e6 they are not a fit's, and squaring them overflows later
+// (β of 1e308 printed nan and failed in the DTW with a misleading message).
+constexpr double kMaxCoefficient = 1e6;
+
+void check_coefficients(const Eigen::VectorXd& values, const Fields& fields,
+                        const std::string& path) {
+  for (Eigen::Index k = 0; k < values.size(); ++k)
+    if (std::abs(values(k)) > kMaxCoefficient)
+      fields.fail(
+          Fields::index(path, static_cast<size_t>(k)),
+          "is " + std::to_string(values(k)) + ", beyond the ±1e6 a fit's coefficients stay within");
+}
+
 }  // namespace
 
 FitSidecar read_fit_sidecar(const std::string& path) {
@@ -67,6 +81,7 @@ FitSidecar parse_fit_sidecar(const std::string& text, const std::string& path) {
   if (!fit.options.is_object()) fields.fail("options", "expected an object");
   check_options(fit.options, fields, "options");
   fit.gamma = fields.vector(root, "gamma", "", fit.identity_modes);
+  check_coefficients(fit.gamma, fields, "gamma");
   fit.stop_reason = fields.text(root, "stop_reason", "");
 
   const Json& frames = fields.array(root, "frames", "");
@@ -87,6 +102,7 @@ FitSidecar parse_fit_sidecar(const std::string& text, const std::string& path) {
                                        : "follows frame " + std::to_string(wanted - 1) +
                                              ": frame " + std::to_string(wanted) + " is missing");
     frame.beta = in_frame.vector(frames[i], "beta", at, fit.expression_modes);
+    check_coefficients(frame.beta, in_frame, at + ".beta");
     const Json& pose = in_frame.member(frames[i], "pose", at);
     const std::string pose_at = at + ".pose";
     frame.pose.pitch_degrees = in_frame.number(pose, "pitch_degrees", pose_at);
