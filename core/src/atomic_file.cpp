@@ -5,13 +5,13 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cctype>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
 #include <mutex>
-#include <regex>
 #include <set>
 #include <system_error>
 
@@ -67,6 +67,26 @@ void sync_to_disk(const std::string& path, const std::string& target) {
     throw Error({target, {}, {}}, "cannot flush to disk: " + strerror_text(saved_errno));
 }
 
+bool all_digits(const std::string& text) {
+  return !text.empty() && text.size() <= 9 &&
+         std::all_of(text.begin(), text.end(), [](unsigned char c) { return std::isdigit(c); });
+}
+
+// The PID of a temporary file of this host, ".NAME.mien-tmp-HOST-PID-N[.EXT]"; -1 for any
+// other name. Parsed by hand: std::regex trips GCC 12's -Wmaybe-uninitialized under ASan.
+long temporary_owner(const std::string& file) {
+  const std::string tag = ".mien-tmp-";
+  const size_t at = file.rfind(tag);
+  if (file.empty() || file[0] != '.' || at == std::string::npos || at == 0) return -1;
+  const std::string rest = file.substr(at + tag.size());  // HOST-PID-N[.EXT]
+  const size_t dash1 = rest.find('-');
+  const size_t dash2 = dash1 == std::string::npos ? dash1 : rest.find('-', dash1 + 1);
+  if (dash2 == std::string::npos || rest.substr(0, dash1) != host_tag()) return -1;
+  const std::string pid = rest.substr(dash1 + 1, dash2 - dash1 - 1);
+  const std::string counter = rest.substr(dash2 + 1, rest.find('.', dash2) - dash2 - 1);
+  return all_digits(pid) && all_digits(counter) ? std::stol(pid) : -1;
+}
+
 bool process_is_gone(long pid) {
   if (pid <= 0 || pid == ::getpid()) return false;
   // EPERM: it runs, as another user. Only ESRCH says that no such process exists.
@@ -117,17 +137,14 @@ int remove_stale_temporaries(const std::string& folder) {
     std::lock_guard<std::mutex> lock(mutex);
     if (!done.insert(folder).second) return 0;
   }
-  // .NAME.mien-tmp-HOST-PID-N[.EXT]
-  static const std::regex name(R"(^\..*\.mien-tmp-([A-Za-z0-9_]+)-([0-9]{1,9})-[0-9]+(\..*)?$)");
   int removed = 0;
   std::error_code error;
   for (fs::directory_iterator it(folder.empty() ? "." : folder, error), end; !error && it != end;
        it.increment(error)) {
     const std::string file = it->path().filename().string();
     if (file.find(".mien-tmp-") == std::string::npos) continue;
-    std::smatch match;
-    if (!std::regex_match(file, match, name) || match[1].str() != host_tag()) continue;
-    if (!process_is_gone(std::stol(match[2].str()))) continue;
+    const long owner = temporary_owner(file);
+    if (owner < 0 || !process_is_gone(owner)) continue;
     std::error_code ignored;
     if (it->is_regular_file(ignored) && fs::remove(it->path(), ignored)) ++removed;
   }
