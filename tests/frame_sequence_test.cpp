@@ -45,6 +45,14 @@ TEST(FrameSequenceTest, PatternsWithoutOrWithTwoTokensAreRefused) {
   EXPECT_FALSE(FrameSequence::is_pattern("shot.0001.exr"));
   EXPECT_THROW(FrameSequence("shot.0001.exr"), Error);
   EXPECT_THROW(FrameSequence("shot.####.%04d.exr"), Error);
+  // printf tokens, now read without std::regex: the same widths, and a width too long for
+  // an int is no token (std::stoi threw std::out_of_range, not a mien::Error).
+  EXPECT_EQ(FrameSequence("shot.%4d.exr").path(7), "shot.0007.exr");  // padded with 0s
+  EXPECT_EQ(FrameSequence("shot.%004d.exr").padding(), 4);
+  EXPECT_EQ(FrameSequence("shot.%0d.exr").padding(), 1);
+  EXPECT_FALSE(FrameSequence::is_pattern("shot.%99999999999d.exr"));
+  EXPECT_FALSE(FrameSequence::is_pattern("shot.%04x.exr"));
+  EXPECT_FALSE(FrameSequence::is_pattern("100%"));
 }
 
 TEST(FrameSequenceTest, RangesParseAndBadRangesAreRefused) {

@@ -5,7 +5,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <regex>
 
 #include "mien/error.hpp"
 
@@ -35,13 +34,16 @@ std::vector<FrameToken> frame_tokens(const std::string& pattern) {
       tokens.push_back({i, j - i, c == '#' && run == 1 ? 4 : run});
       i = j;
     } else if (c == '%') {
-      static const std::regex printf_token("^%(0?([0-9]*))d");
-      std::smatch match;
-      const std::string rest = pattern.substr(i);
-      if (std::regex_search(rest, match, printf_token)) {
-        const int width = match[2].length() ? std::stoi(match[2].str()) : 1;
-        tokens.push_back({i, static_cast<size_t>(match.length(0)), std::max(1, width)});
-        i += match.length(0);
+      // %d, %Nd or %0Nd, read by hand: std::regex trips GCC 12's -Wmaybe-uninitialized in
+      // the sanitizer build. More than two digits of width is not a frame token.
+      size_t j = i + 1;
+      if (j < pattern.size() && pattern[j] == '0') ++j;
+      const size_t digits = j;
+      while (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j]))) ++j;
+      if (j < pattern.size() && pattern[j] == 'd' && j - digits <= 2) {
+        const int width = j > digits ? std::stoi(pattern.substr(digits, j - digits)) : 1;
+        tokens.push_back({i, j + 1 - i, std::max(1, width)});
+        i = j + 1;
       } else {
         ++i;
       }
