@@ -15,7 +15,7 @@ failures=0 passed=0
 # Everything under the folder: kinds, link targets, and checksums of regular files.
 snapshot() {
   find . -mindepth 1 -printf '%y %p -> %l\n' | sort
-  find . -type f -print0 | sort -z | xargs -0 -r sha256sum
+  find . -path ./big -prune -o -type f -print0 | sort -z | xargs -0 -r sha256sum
 }
 fail() {
   echo "not ok - $1: $2"
@@ -58,14 +58,17 @@ le32() {
     $((($1 >> 16) & 255)) $((($1 >> 24) & 255)))"
 }
 # A model file whose checksum is valid and whose counts are not: 3 vertices, E = I = 1,
-# LANDMARKS landmarks, TRIANGLES triangles, one vertex per contour chain.
+# LANDMARKS landmarks, TRIANGLES triangles, one vertex per contour chain; every number 0.0,
+# or NaN with a fifth argument.
 tiny_model() {
   local landmarks=$1 triangles=$2 ints k
   local metadata='{"expression_names":[]} '  # padded to a multiple of 4
   ints=$((3 * triangles + landmarks + 2))
   {
     printf '%s' "$metadata"
-    head -c $((4 * 20)) /dev/zero  # mean, core, neutral expression, mean identity: 0.0
+    for ((k = 0; k < 20; ++k)); do  # mean, core, neutral expression, mean identity
+      if [[ -n ${4:-} ]]; then printf '\x00\x00\xc0\x7f'; else printf '\0\0\0\0'; fi
+    done
     for ((k = 0; k < ints; ++k)); do le32 $((k % 3)); done
   } >payload.bin
   local size crc
@@ -160,10 +163,17 @@ tiny_model 1 1 one-landmark.mienmodel
 tiny_model 68 0 no-triangles.mienmodel
 expect "model with 1 landmark" 1 "1 landmarks; a model has the 68" "$mien" model obj one-landmark.mienmodel -o m.obj
 expect "model without triangles" 1 "the model has no triangles" "$mien" model obj no-triangles.mienmodel -o m.obj
+tiny_model 68 1 nan.mienmodel nan
+expect "model holding NaN" 1 "mean: holds a NaN or infinite value" "$mien" model obj nan.mienmodel -o m.obj
 
 echo "# 11, 14. unbounded and wrong kinds of input"
 ln -s /dev/zero zero.json
 expect "/dev/zero as landmarks" 1 "zero.json: is a device" "$mien" landmarks convert zero.json -o z.json
+# Sparse (no disk used), and in big/, which snapshots skip rather than checksum 1.1 GB.
+mkdir -p big && truncate -s 1100M big/sparse.json
+expect "a 1.1 GB landmark file" 1 "sparse.json: is larger than the 1 GiB limit" \
+  "$mien" landmarks convert big/sparse.json -o s2.json
+rm -r big
 mkdir -p dir.json dir.mienmodel
 expect "directory as landmarks" 1 "dir.json: is a directory" "$mien" landmarks convert dir.json -o x.json
 expect "directory as model" 1 "dir.mienmodel: is a directory" "$mien" model obj dir.mienmodel -o x.obj
