@@ -67,8 +67,11 @@ TEST(LandmarkTrackTest, JsonRoundTripIsBitForBit) {
     const auto &a = track.frames[i], &b = back.frames[i];
     EXPECT_EQ(a.frame, b.frame);
     ASSERT_EQ(a.points.cols(), b.points.cols());
-    EXPECT_EQ(std::memcmp(a.points.data(), b.points.data(), sizeof(double) * a.points.size()), 0)
-        << "frame " << a.frame;
+    // A lost frame has no points and a null data pointer, which memcmp must not see (UBSan).
+    if (a.points.size() > 0) {
+      EXPECT_EQ(std::memcmp(a.points.data(), b.points.data(), sizeof(double) * a.points.size()), 0)
+          << "frame " << a.frame;
+    }
     EXPECT_EQ(a.state, b.state);
     EXPECT_EQ(a.face_confidence, b.face_confidence);
     EXPECT_EQ(a.confidence.has_value(), b.confidence.has_value());
