@@ -39,6 +39,7 @@ mien_test(landmark_tracker_test)
 mien_test(mls_test)
 mien_test(sidecar_test)
 mien_test(model_test nlohmann_json::nlohmann_json)
+mien_test(output_check_test)
 
 # The data script refuses corrupted inputs (runs the real script against a doctored cache).
 add_test(NAME data_checksum_test
@@ -50,3 +51,7 @@ set_tests_properties(data_checksum_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}
 add_test(NAME pixel_stages_cli_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pixel_stages_cli_test.sh $<TARGET_FILE:mien>)
 set_tests_properties(pixel_stages_cli_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}")
+
+# The bad-input catalogue of issue 17: each case against the real command line.
+add_test(NAME bad_input_catalogue
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_catalogue.sh $<TARGET_FILE:mien>)

@@ -254,5 +254,41 @@ TEST(FitTest, DefaultBilinearModelMeetsTheSameFigures) {
   EXPECT_LT(f.identity_aligned_mm, 0.35 * first_frame.identity_aligned_mm);  // 0.17 vs 1.35
 }
 
+// Issue 17, item 9: two frames 1e5 apart made the fit allocate every frame between them
+// (7.7 GB in 60 s). A run of more than 1000 frames without landmarks is refused at once.
+TEST(FitTest, GapOfMoreThanAThousandFramesIsRefusedBeforeAnyAllocation) {
+  LandmarkTrack track = test::make_synthetic_shot(exact_model(), {}).track;
+  LandmarkFrame far = track.frames.back();
+  far.frame = track.frames.back().frame + 1001 + 1;  // 1001 frames without landmarks between
+  track.frames.push_back(far);
+  try {
+    fit_shot(exact_model(), track, default_fit_options(FitMethod::joint));
+    FAIL() << "a 1001-frame gap was accepted";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.context().frame, track.frames[track.frames.size() - 2].frame + 1);
+    EXPECT_NE(error.message().find("(1001 frames) have no landmarks"), std::string::npos)
+        << error.message();
+  }
+  far.frame = 2'000'000'000;  // 4e9 apart: refused as quickly, no int overflow
+  track.frames.front().frame = -2'000'000'000;
+  track.frames.back() = far;
+  EXPECT_THROW(fit_shot(exact_model(), track, default_fit_options(FitMethod::joint)), Error);
+}
+
+// Issue 17, item 13: landmarks 1,000 px outside the frame were fitted (RMS 819,783 px,
+// exit 0). Points more than one frame size outside it are refused, naming frame and point.
+TEST(FitTest, LandmarksFarOutsideTheFrameAreRefused) {
+  LandmarkTrack track = test::make_synthetic_shot(exact_model(), {}).track;
+  track.frames[2].points(0, 30) = 3.0 * track.image_width;
+  try {
+    fit_shot(exact_model(), track, default_fit_options(FitMethod::joint));
+    FAIL() << "a point three frame widths away was accepted";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.context().frame, track.frames[2].frame);
+    EXPECT_EQ(error.context().field, "points[30]");
+    EXPECT_NE(error.message().find("outside the"), std::string::npos) << error.message();
+  }
+}
+
 }  // namespace
 }  // namespace mien

@@ -45,6 +45,14 @@ TEST(FrameSequenceTest, PatternsWithoutOrWithTwoTokensAreRefused) {
   EXPECT_FALSE(FrameSequence::is_pattern("shot.0001.exr"));
   EXPECT_THROW(FrameSequence("shot.0001.exr"), Error);
   EXPECT_THROW(FrameSequence("shot.####.%04d.exr"), Error);
+  // printf tokens, now read without std::regex: the same widths, and a width too long for
+  // an int is no token (std::stoi threw std::out_of_range, not a mien::Error).
+  EXPECT_EQ(FrameSequence("shot.%4d.exr").path(7), "shot.0007.exr");  // padded with 0s
+  EXPECT_EQ(FrameSequence("shot.%004d.exr").padding(), 4);
+  EXPECT_EQ(FrameSequence("shot.%0d.exr").padding(), 1);
+  EXPECT_FALSE(FrameSequence::is_pattern("shot.%99999999999d.exr"));
+  EXPECT_FALSE(FrameSequence::is_pattern("shot.%04x.exr"));
+  EXPECT_FALSE(FrameSequence::is_pattern("100%"));
 }
 
 TEST(FrameSequenceTest, RangesParseAndBadRangesAreRefused) {
@@ -90,6 +98,34 @@ TEST(FrameSequenceTest, InspectionReportsDifferingAndUnreadableFrames) {
   EXPECT_THAT(info.differing_frames, ElementsAre(3));
   ASSERT_EQ(info.unreadable.size(), 1u);
   EXPECT_THAT(info.unreadable[0], HasSubstr("shot.0004.exr"));
+}
+
+// `mien seq info --pixels`: a frame whose header reads but whose pixels are cut off is
+// unreadable, and NaN or infinite values are counted per frame.
+TEST(FrameSequenceTest, PixelInspectionReportsTruncatedFramesAndNonFiniteValues) {
+  test::TempDir dir;
+  const FrameSequence sequence((dir / "shot.%04d.exr").string());
+  Image image = small_image(64, 48);
+  image.file_pixel_type = PixelType::float32;
+  for (size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = 0.001f * (i % 977);
+  write_image(sequence.path(1), image);
+  image.pixels[5] = std::nanf("");
+  image.pixels[6] = -INFINITY;
+  write_image(sequence.path(2), image);
+  image.pixels[5] = image.pixels[6] = 0.5f;
+  write_image(sequence.path(3), image);
+  std::filesystem::resize_file(sequence.path(3), std::filesystem::file_size(sequence.path(3)) / 2);
+
+  const SequenceInfo headers_only = inspect_sequence(sequence);
+  EXPECT_TRUE(headers_only.unreadable.empty()) << "the header of the cut frame still reads";
+  EXPECT_TRUE(headers_only.non_finite.empty());
+
+  const SequenceInfo info = inspect_sequence(sequence, true);
+  ASSERT_EQ(info.non_finite.size(), 1u);
+  EXPECT_EQ(info.non_finite[0].frame, 2);
+  EXPECT_EQ(info.non_finite[0].values, 2u);
+  ASSERT_EQ(info.unreadable.size(), 1u);
+  EXPECT_THAT(info.unreadable[0], HasSubstr("shot.0003.exr"));
 }
 
 TEST(FrameSequenceTest, ExtraChannelsAndFloatPixelsSurviveRoundTrip) {

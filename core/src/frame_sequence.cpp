@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <regex>
 
 #include "mien/error.hpp"
 
@@ -34,13 +34,16 @@ std::vector<FrameToken> frame_tokens(const std::string& pattern) {
       tokens.push_back({i, j - i, c == '#' && run == 1 ? 4 : run});
       i = j;
     } else if (c == '%') {
-      static const std::regex printf_token("^%(0?([0-9]*))d");
-      std::smatch match;
-      const std::string rest = pattern.substr(i);
-      if (std::regex_search(rest, match, printf_token)) {
-        const int width = match[2].length() ? std::stoi(match[2].str()) : 1;
-        tokens.push_back({i, static_cast<size_t>(match.length(0)), std::max(1, width)});
-        i += match.length(0);
+      // %d, %Nd or %0Nd, read by hand: std::regex trips GCC 12's -Wmaybe-uninitialized in
+      // the sanitizer build. More than two digits of width is not a frame token.
+      size_t j = i + 1;
+      if (j < pattern.size() && pattern[j] == '0') ++j;
+      const size_t digits = j;
+      while (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j]))) ++j;
+      if (j < pattern.size() && pattern[j] == 'd' && j - digits <= 2) {
+        const int width = j > digits ? std::stoi(pattern.substr(digits, j - digits)) : 1;
+        tokens.push_back({i, j + 1 - i, std::max(1, width)});
+        i = j + 1;
       } else {
         ++i;
       }
@@ -52,8 +55,11 @@ std::vector<FrameToken> frame_tokens(const std::string& pattern) {
 }
 
 int parse_frame_number(const std::string& text, const std::string& whole) {
-  if (text.empty() || text.size() > 9 || !std::all_of(text.begin(), text.end(), ::isdigit))
+  if (text.empty() || !std::all_of(text.begin(), text.end(), ::isdigit))
     throw Error({{}, {}, "frame range"}, "'" + whole + "' is not a frame range like 1001-1100");
+  if (text.size() > 9)
+    throw Error({{}, {}, "frame range"},
+                "'" + whole + "': frame " + text + " is out of range (frames are 0 to 999999999)");
   return std::stoi(text);
 }
 
@@ -125,8 +131,10 @@ std::vector<int> parse_frame_range(const std::string& text) {
         dash == std::string::npos ? first : parse_frame_number(part.substr(dash + 1), text);
     if (last < first)
       throw Error({{}, {}, "frame range"}, "'" + text + "': " + part + " runs backwards");
-    if (last - first > 10'000'000)
-      throw Error({{}, {}, "frame range"}, "'" + text + "' is too long");
+    if (last - first >= 10'000'000)
+      throw Error({{}, {}, "frame range"},
+                  "'" + text + "' is too long: " + std::to_string(last - first + 1) +
+                      " frames, at most 10000000 in one range");
     for (int f = first; f <= last; ++f) frames.push_back(f);
     if (comma == std::string::npos) break;
     start = comma + 1;
@@ -156,7 +164,7 @@ std::string format_frame_range(const std::vector<int>& frames) {
   return text;
 }
 
-SequenceInfo inspect_sequence(const FrameSequence& sequence) {
+SequenceInfo inspect_sequence(const FrameSequence& sequence, bool read_pixels) {
   SequenceInfo info;
   info.frames = sequence.discover();
   info.gaps = find_gaps(info.frames);
@@ -169,6 +177,12 @@ SequenceInfo inspect_sequence(const FrameSequence& sequence) {
         have_first = true;
       } else if (!header.same_layout(info.first)) {
         info.differing_frames.push_back(frame);
+      }
+      if (read_pixels) {
+        const Image image = read_image(sequence.path(frame));
+        const size_t bad = static_cast<size_t>(std::count_if(
+            image.pixels.begin(), image.pixels.end(), [](float v) { return !std::isfinite(v); }));
+        if (bad > 0) info.non_finite.push_back({frame, bad});
       }
     } catch (const Error& error) {
       info.unreadable.push_back(error.what());

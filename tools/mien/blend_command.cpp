@@ -15,6 +15,7 @@
 #include "mien/flow_image.hpp"
 #include "mien/frame_sequence.hpp"
 #include "mien/image_view.hpp"
+#include "mien/output_check.hpp"
 #include "mien/retime_sidecar.hpp"
 
 namespace mien::cli {
@@ -60,15 +61,10 @@ int run_blend(const std::vector<std::string>& args) {
   BoundaryBlendOptions options;
   options.dis_preset = parse_dis_preset(a.get("dis", dis_preset_name(options.dis_preset)));
   options.mls_variant = parse_mls_variant(a.get("mls", mls_variant_name(options.mls_variant)));
-  options.correction_reach = a.get_double("reach", options.correction_reach);
-  options.feather = a.get_double("feather", options.feather);
-  options.mls_grid_step = a.get_int("grid", options.mls_grid_step);
-  if (!(options.correction_reach >= 0 && options.correction_reach <= 10))
-    throw Error({{}, {}, "--reach"}, "must lie in [0, 10]");
-  if (!(options.feather > 0 && options.feather <= 10)) throw Error({{}, {}, "--feather"}, "must lie in (0, 10]");
-  if (options.mls_grid_step < 1 || options.mls_grid_step > 256)
-    throw Error({{}, {}, "--grid"}, "must lie in [1, 256]");
-  const int threads = thread_count(a.get_int("threads", 0));
+  options.correction_reach = a.get_double("reach", options.correction_reach, 0, 10);
+  options.feather = a.get_double("feather", options.feather, 0.001, 10);
+  options.mls_grid_step = a.get_int("grid", options.mls_grid_step, 1, 256);
+  const int threads = thread_count(a.get_int("threads", 0, 0, 1024));
 
   const RetimeSidecar retime = read_retime_sidecar(retime_path);
   const uint32_t retime_checksum = crc32_of_file(retime_path);
@@ -80,8 +76,13 @@ int run_blend(const std::vector<std::string>& args) {
   } else {
     for (const auto& [t, j] : source_of) frames.push_back(t);
   }
-  if (out.pattern() == source.pattern() || out.pattern() == flow.pattern())
-    throw Error({out.pattern(), {}, "-o"}, "the output would overwrite an input sequence");
+  // No output frame may be an input: a source frame, a flow frame or the retime sidecar.
+  std::vector<std::string> inputs = sequence_paths(source, frames), outputs = sequence_paths(out, frames);
+  for (const std::string& path : sequence_paths(flow, frames)) inputs.push_back(path);
+  for (const int t : frames)
+    if (const auto found = source_of.find(t); found != source_of.end()) inputs.push_back(source.path(found->second));
+  inputs.push_back(retime_path);
+  check_outputs(inputs, outputs);
 
   // Everything is checked before the first frame is written: every frame t, its source frame
   // j and its flow exist, agree in size, and the flow was made from this retime sidecar.

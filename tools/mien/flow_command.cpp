@@ -16,6 +16,7 @@
 #include "mien/frame_sequence.hpp"
 #include "mien/image_view.hpp"
 #include "mien/model_file.hpp"
+#include "mien/output_check.hpp"
 #include "model_path.hpp"
 
 namespace mien::cli {
@@ -44,12 +45,11 @@ int run_flow(const std::vector<std::string>& args) {
   const FrameSequence source(a.positional()[0]);
   const FrameSequence out(a.require("out"));
   ExpressionFlowOptions options;
-  options.max_residual_cm = a.get_double("max-warp", options.max_residual_cm);
-  if (!(options.max_residual_cm >= 0))
-    throw Error({{}, {}, "--max-warp"}, "must be a number of cm >= 0");
-  const int threads = thread_count(a.get_int("threads", 0));
+  options.max_residual_cm = a.get_double("max-warp", options.max_residual_cm, 0, 100);
+  const int threads = thread_count(a.get_int("threads", 0, 0, 1024));
 
-  const FaceModel model = read_face_model(resolve_model_path(a.get("model", "default")));
+  const std::string model_path = resolve_model_path(a.get("model", "default"));
+  const FaceModel model = read_face_model(model_path);
   const FitSidecar fit = read_fit_sidecar(fit_path);
   const RetimeSidecar retime = read_retime_sidecar(retime_path);
   check_retime_made_from(retime, retime_path, fit_path);
@@ -58,8 +58,9 @@ int run_flow(const std::vector<std::string>& args) {
       a.positional().size() == 2 ? parse_frame_range(a.positional()[1]) : edit.frames();
 
   // Everything is checked before the first frame is written.
-  if (out.pattern() == source.pattern())
-    throw Error({out.pattern(), {}, "-o"}, "the output would overwrite the source frames");
+  std::vector<std::string> inputs = sequence_paths(source, frames);
+  for (const std::string& path : {fit_path, retime_path, model_path}) inputs.push_back(path);
+  check_outputs(inputs, sequence_paths(out, frames));
   for (const int t : frames) {
     if (!edit.has_frame(t)) throw Error({retime_path, t, {}}, "no such output frame in the retime sidecar");
     check_frame_matches_fit(read_image_header(source.path(t)), fit, source.path(t), t);

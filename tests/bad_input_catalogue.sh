@@ -1,0 +1,219 @@
+#!/usr/bin/env bash
+# The bad-input catalogue (issue 17): each case runs the `mien` command line on a bad input
+# and asserts its exit status, a fragment of its message, and that every file that existed
+# before is unchanged (checksums of regular files; kind and link target of everything
+# else, so a FIFO replaced by a file or a leftover temporary shows). Needs no data: the
+# cases are refused before a model or a frame is read, or use files made here.
+# Usage: bad_input_catalogue.sh MIEN_BINARY
+set -uo pipefail
+mien=$(realpath "$1")
+work=$(mktemp -d "${TMPDIR:-/tmp}/mien-catalogue-XXXXXX")
+trap 'rm -rf "$work"' EXIT
+cd "$work" || exit 1
+failures=0 passed=0
+
+# Everything under the folder: kinds, link targets, and checksums of regular files.
+snapshot() {
+  find . -mindepth 1 -printf '%y %p -> %l\n' | sort
+  find . -path ./big -prune -o -type f -print0 | sort -z | xargs -0 -r sha256sum
+}
+fail() {
+  echo "not ok - $1: $2"
+  failures=$((failures + 1))
+}
+# expect NAME STATUS FRAGMENT COMMAND...: exit STATUS, FRAGMENT in the output, no file changed.
+expect() {
+  local name=$1 status=$2 fragment=$3
+  shift 3
+  local before after output code
+  before=$(snapshot)
+  output=$(timeout 60 "$@" 2>&1)
+  code=$?
+  after=$(snapshot)
+  if [[ $code != "$status" ]]; then
+    fail "$name" "exit status $code, expected $status; output: $output"
+  elif [[ $output != *"$fragment"* ]]; then
+    fail "$name" "the message lacks '$fragment': $output"
+  elif [[ $before != "$after" ]]; then
+    fail "$name" "files changed: $(diff <(echo "$before") <(echo "$after") | head -5)"
+  else
+    echo "ok - $name"
+    passed=$((passed + 1))
+  fi
+}
+
+# A valid 68-point landmark track of two frames.
+landmarks_json() {
+  local points="" k
+  for ((k = 0; k < 68; ++k)); do points+="${points:+,}[$((100 + k)).5,$((120 + k % 17)).25]"; done
+  printf '{"schema":"mien.landmarks","version":1,"point_count":68,"image_size":[360,288],'
+  printf '"source":"catalogue","frames":[{"frame":1,"points":[%s]},{"frame":2,"points":[%s]}%s]}\n' \
+    "$points" "$points" "${1:-}"
+}
+# N nested lists.
+nested() { printf "%${1}s" | tr ' ' '['; printf "%${1}s" | tr ' ' ']'; }
+# A 32-bit little-endian word (the inner printf spells the escapes, the outer one makes bytes).
+le32() {
+  printf "$(printf '\\x%02x\\x%02x\\x%02x\\x%02x' $(($1 & 255)) $((($1 >> 8) & 255)) \
+    $((($1 >> 16) & 255)) $((($1 >> 24) & 255)))"
+}
+# A model file whose checksum is valid and whose counts are not: 3 vertices, E = I = 1,
+# LANDMARKS landmarks, TRIANGLES triangles, one vertex per contour chain; every number 0.0,
+# or NaN with a fifth argument.
+tiny_model() {
+  local landmarks=$1 triangles=$2 ints k
+  local metadata='{"expression_names":[]} '  # padded to a multiple of 4
+  ints=$((3 * triangles + landmarks + 2))
+  {
+    printf '%s' "$metadata"
+    for ((k = 0; k < 20; ++k)); do  # mean, core, neutral expression, mean identity
+      if [[ -n ${4:-} ]]; then printf '\x00\x00\xc0\x7f'; else printf '\0\0\0\0'; fi
+    done
+    for ((k = 0; k < ints; ++k)); do le32 $((k % 3)); done
+  } >payload.bin
+  local size crc
+  size=$(stat -c %s payload.bin)
+  crc=$(gzip -c payload.bin | tail -c 8 | head -c 4 | od -An -tu4 | tr -d ' ')
+  {
+    printf 'MIENMDL\0'
+    for value in 1 0 3 1 1 0 0 "$triangles" "$landmarks" 1 1 1 ${#metadata} "$crc"; do le32 "$value"; done
+    le32 "$size"
+    le32 0
+    cat payload.bin
+  } >"$3"
+  rm payload.bin
+}
+
+landmarks_json >track.json
+printf '{"schema":"mien.fit"}\n' >shot.fit.json   # never parsed: the cases stop before
+printf 'model' >model.mienmodel
+mkdir -p plates folder.json sub
+for f in 1 2 3; do printf 'exr %s' "$f" >"plates/plate.000$f.exr"; done
+mkfifo pipe.json
+
+echo "# 1. output path kinds"
+expect "FIFO as output" 1 "is a FIFO" "$mien" landmarks convert track.json -o pipe.json
+expect "directory as output" 1 "is a directory" "$mien" landmarks convert track.json -o folder.json
+ln -s pipe.json link-to-pipe.json
+expect "link to a FIFO as output" 1 "is a FIFO" "$mien" landmarks convert track.json -o link-to-pipe.json
+expect "output in a missing folder names the file" 1 "no/such/out.json: cannot write: the folder" \
+  "$mien" landmarks convert track.json -o no/such/out.json
+# A link is written through: the link stays, its target is replaced, no temporary is left.
+printf 'old' >sub/target.json
+ln -s sub/target.json link.json
+if "$mien" landmarks convert track.json -o link.json >/dev/null 2>&1 && [[ -L link.json ]] &&
+  grep -q '"mien.landmarks"' sub/target.json && [[ -z $(find . -name '*mien-tmp*') ]]; then
+  echo "ok - symbolic link written through to its target"
+  passed=$((passed + 1))
+else
+  fail "symbolic link written through to its target" "link replaced or target not written"
+fi
+rm link.json sub/target.json
+
+echo "# 2. outputs that are inputs (and '-', refused by the same early check)"
+expect "'-' as output" 1 "standard output" \
+  "$mien" fit --landmarks track.json --out - --model model.mienmodel
+ln track.json hard-link.json
+ln -s track.json alias.json
+expect "convert -o its input" 1 "is also an input" "$mien" landmarks convert track.json -o track.json
+expect "convert -o a hard link of its input" 1 "is the same file as the input" \
+  "$mien" landmarks convert track.json -o hard-link.json
+expect "convert -o a symbolic link to its input" 1 "is the same file as the input" \
+  "$mien" landmarks convert track.json -o alias.json
+expect "fit --out = the landmarks" 1 "is also an input" \
+  "$mien" fit --landmarks track.json --out track.json --model model.mienmodel
+expect "fit --plot = --out" 1 "is the same file as the output" \
+  "$mien" fit --landmarks track.json --out new.fit.json --plot new.fit.json --model model.mienmodel
+expect "retime -o = the fit" 1 "is also an input" \
+  "$mien" retime --fit shot.fit.json --alpha 0.5 -o shot.fit.json --model model.mienmodel
+expect "expressions -o = the fit" 1 "is also an input" \
+  "$mien" expressions --fit shot.fit.json -o shot.fit.json --model model.mienmodel
+expect "model obj -o = the model" 1 "is also an input" "$mien" model obj model.mienmodel -o model.mienmodel
+expect "model render -o = the model" 1 "is also an input" \
+  "$mien" model render model.mienmodel -o model.mienmodel
+expect "track -o = a source frame" 1 "is also an input" \
+  "$mien" track 'plates/plate.####.exr' -o plates/plate.0002.exr
+expect "track --overlay = the source pattern" 1 "plates/plate.0001.exr: is also an input" \
+  "$mien" track 'plates/plate.####.exr' -o t.json --overlay 'plates/plate.%04d.exr'
+mkdir -p pts && "$mien" landmarks convert track.json -o 'pts/shot.####.pts' >/dev/null 2>&1
+expect ".pts sequence onto itself" 1 "is also an input" \
+  "$mien" landmarks convert 'pts/shot.####.pts' --size 360x288 -o 'pts/shot.####.pts'
+
+echo "# 4. stale temporaries"
+host=$(hostname | tr -c 'A-Za-z0-9\n' '_')
+dead=1
+while kill -0 "$dead" 2>/dev/null || [[ -d /proc/$dead ]]; do dead=$((dead + 7919)); done
+printf 'x' >"sub/.frame.mien-tmp-$host-$dead-0.json"
+printf 'x' >"sub/.frame.mien-tmp-$host-$$-0.json"   # this shell: alive
+if "$mien" landmarks convert track.json -o sub/frame.json >/dev/null 2>&1 &&
+  [[ ! -e "sub/.frame.mien-tmp-$host-$dead-0.json" && -e "sub/.frame.mien-tmp-$host-$$-0.json" ]]; then
+  echo "ok - a dead process's temporary is removed, a live one's kept"
+  passed=$((passed + 1))
+else
+  fail "stale temporaries" "$(ls -a sub)"
+fi
+rm -rf sub && mkdir sub
+
+echo "# 7. deep JSON nesting"
+landmarks_json ",{\"frame\":3,\"extra\":$(nested 100000)}" >deep.json
+expect "landmarks nested 100,000 deep" 1 "deeper than 64 levels" "$mien" landmarks convert deep.json -o d.json
+
+echo "# 8. model counts under a valid checksum"
+tiny_model 1 1 one-landmark.mienmodel
+tiny_model 68 0 no-triangles.mienmodel
+expect "model with 1 landmark" 1 "1 landmarks; a model has the 68" "$mien" model obj one-landmark.mienmodel -o m.obj
+expect "model without triangles" 1 "the model has no triangles" "$mien" model obj no-triangles.mienmodel -o m.obj
+tiny_model 68 1 nan.mienmodel nan
+expect "model holding NaN" 1 "mean: holds a NaN or infinite value" "$mien" model obj nan.mienmodel -o m.obj
+
+echo "# 11, 14. unbounded and wrong kinds of input"
+ln -s /dev/zero zero.json
+expect "/dev/zero as landmarks" 1 "zero.json: is a device" "$mien" landmarks convert zero.json -o z.json
+# Sparse (no disk used), and in big/, which snapshots skip rather than checksum 1.1 GB.
+mkdir -p big && truncate -s 1100M big/sparse.json
+expect "a 1.1 GB landmark file" 1 "sparse.json: is larger than the 1 GiB limit" \
+  "$mien" landmarks convert big/sparse.json -o s2.json
+rm -r big
+mkdir -p dir.json dir.mienmodel
+expect "directory as landmarks" 1 "dir.json: is a directory" "$mien" landmarks convert dir.json -o x.json
+expect "directory as model" 1 "dir.mienmodel: is a directory" "$mien" model obj dir.mienmodel -o x.obj
+
+echo "# 9. gaps in a track (needs the default model; skipped without it)"
+model=${MIEN_CACHE:-${MIEN_CACHE_DEFAULT:-$HOME/.cache/mien}}/models/default.mienmodel
+if [[ -f $model ]]; then
+  landmarks_json | sed 's/"frame":2,/"frame":100002,/' >gap.json
+  expect "fit across a 100,000-frame gap" 1 "gap.json: frame 2: landmarks: frames 2-100001" \
+    "$mien" fit --landmarks gap.json --out gap.fit.json --model "$model"
+else
+  echo "skip - fit across a 100,000-frame gap: no $model"
+fi
+
+echo "# 10. integers out of range"
+landmarks_json | sed 's/"frame":2,/"frame":18446744073709551615,/' >huge-frame.json
+expect "frame 2^64-1" 1 "frames[1].frame: is out of range" "$mien" landmarks convert huge-frame.json -o h.json
+
+echo "# 13. implausible values"
+landmarks_json | sed 's/"image_size":\[360,288\]/"image_size":[2000000000,2000000000]/' >huge-size.json
+expect "image_size [2e9, 2e9]" 1 "image_size: must be two whole numbers from 1 to 1000000" \
+  "$mien" landmarks convert huge-size.json -o hs.json
+
+echo "# 12. numeric flags"
+fit=("$mien" fit --landmarks track.json --out o.json --model model.mienmodel)
+expect "--iterations -5" 1 "--iterations: '-5' is out of range" "${fit[@]}" --iterations -5
+expect "--iterations 4294967297" 1 "--iterations: '4294967297' is out of range" "${fit[@]}" --iterations 4294967297
+expect "--sigma nan" 1 "--sigma: 'nan' is not a finite number" "${fit[@]}" --sigma nan
+expect "--lambda-identity inf" 1 "--lambda-identity: 'inf' is not a finite number" "${fit[@]}" --lambda-identity inf
+expect "--huber-sigmas nan" 1 "--huber-sigmas: 'nan' is not a finite number" "${fit[@]}" --huber-sigmas nan
+expect "repeated --sigma" 1 "--sigma: is given more than once" "${fit[@]}" --sigma 1 --sigma 2
+expect "--size 99999999999x5" 1 "--size (width): '99999999999' is out of range" \
+  "$mien" landmarks convert 'pts/shot.####.pts' --size 99999999999x5 -o s.json
+expect "render --width 4294967297" 1 "--width: '4294967297' is out of range" \
+  "$mien" model render model.mienmodel -o r.png --width 4294967297
+expect "render --yaw nan" 1 "--yaw: 'nan' is not a finite number" "$mien" model render model.mienmodel -o r.png --yaw nan
+expect "retime --ease 2e9" 1 "--ease: '2000000000' is out of range" \
+  "$mien" retime --fit shot.fit.json --alpha 0.5 -o r.json --model model.mienmodel --ease 2000000000
+expect "seq info 1-1000000000" 1 "frame 1000000000 is out of range" \
+  "$mien" seq info 'plates/plate.####.exr' 1-1000000000
+
+echo "# $passed passed, $failures failed"
+((failures == 0))
