@@ -43,7 +43,6 @@ class EditFrames {
   const RetimeFrame& retime_frame(int t) const;
   const FitFrame& fit_frame(int frame) const;
 
-  const FaceModel& model_;
   const FitSidecar& fit_;
   const RetimeSidecar& retime_;
   std::string retime_path_;
