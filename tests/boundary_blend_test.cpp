@@ -1,4 +1,4 @@
-// Boundary Blend: what it must leave alone (outside the head matte, extra channels, the
+// Boundary Blend: what it must leave alone (beyond the correction's reach, extra channels, the
 // premultiplication), tiling, the seam it leaves, and the edit plan's short circuit.
 #include "mien/boundary_blend.hpp"
 
@@ -16,22 +16,8 @@
 namespace mien {
 namespace {
 
-class BoundaryBlendTest : public ::testing::Test {
+class BoundaryBlendTest : public test::FaceModelFixture {
  protected:
-  static void SetUpTestSuite() {
-    model_ = new FaceModel(read_face_model(test::model_path("default").string()));
-    topology_ = new FlowTopology(*model_);
-  }
-  static void TearDownTestSuite() {
-    delete topology_;
-    delete model_;
-  }
-  static Eigen::VectorXd smile(double strength, double jaw = 0) {
-    return model_->mix_expressions({{"mouthSmile_L", strength}, {"mouthSmile_R", strength}, {"jawOpen", jaw}});
-  }
-  static Eigen::Matrix3Xd shape(double strength, double jaw = 0) {
-    return model_->shape(smile(strength, jaw), model_->mean_identity());
-  }
   // The flow image of frame t moving `faces`.
   static Image flow_of(const FlowFaces& faces, const test::FaceScene& scene) {
     Image flow;
@@ -41,13 +27,9 @@ class BoundaryBlendTest : public ::testing::Test {
     render_expression_flow(*topology_, build_flow_mesh(*topology_, faces), view_of(flow), flow.data_window);
     return flow;
   }
-  static FaceModel* model_;
-  static FlowTopology* topology_;
 };
-FaceModel* BoundaryBlendTest::model_ = nullptr;
-FlowTopology* BoundaryBlendTest::topology_ = nullptr;
 
-TEST_F(BoundaryBlendTest, OutsideTheHeadMatteTheOutputIsFrameTBitForBit) {
+TEST_F(BoundaryBlendTest, BeyondTheCorrectionsReachTheOutputIsFrameTBitForBit) {
   test::FaceScene scene;
   scene.width = 640;  // room around the head
   scene.height = 512;

@@ -16,21 +16,8 @@
 namespace mien {
 namespace {
 
-class ExpressionFlowTest : public ::testing::Test {
+class ExpressionFlowTest : public test::FaceModelFixture {
  protected:
-  static void SetUpTestSuite() {
-    model_ = new FaceModel(read_face_model(test::model_path("default").string()));
-    topology_ = new FlowTopology(*model_);
-  }
-  static void TearDownTestSuite() {
-    delete topology_;
-    delete model_;
-  }
-  static Eigen::Matrix3Xd shape(double smile, double jaw = 0) {
-    return model_->shape(model_->mix_expressions({{"mouthSmile_L", smile}, {"mouthSmile_R", smile},
-                                                  {"jawOpen", jaw}}),
-                         model_->mean_identity());
-  }
   static Image flow_image(const FlowMesh& mesh, const test::FaceScene& scene) {
     Image flow;
     flow.data_window = flow.display_window = {0, 0, scene.width, scene.height};
@@ -39,11 +26,7 @@ class ExpressionFlowTest : public ::testing::Test {
     render_expression_flow(*topology_, mesh, view_of(flow), flow.data_window);
     return flow;
   }
-  static FaceModel* model_;
-  static FlowTopology* topology_;
 };
-FaceModel* ExpressionFlowTest::model_ = nullptr;
-FlowTopology* ExpressionFlowTest::topology_ = nullptr;
 
 TEST_F(ExpressionFlowTest, TopologyClosesTheEyesAndTheMouth) {
   // ICT's face area has an outline and holes for both eyes and the mouth.

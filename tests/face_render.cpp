@@ -2,7 +2,9 @@
 
 #include <cmath>
 
+#include "mien/model_file.hpp"
 #include "mien/rasterizer.hpp"
+#include "test_support.hpp"
 
 namespace mien::test {
 namespace {
@@ -28,6 +30,29 @@ int cap_triangles(const FlowTopology& topology) {
 }
 
 }  // namespace
+
+FaceModel* FaceModelFixture::model_ = nullptr;
+FlowTopology* FaceModelFixture::topology_ = nullptr;
+
+void FaceModelFixture::SetUpTestSuite() {
+  model_ = new FaceModel(read_face_model(model_path("default").string()));
+  topology_ = new FlowTopology(*model_);
+}
+
+void FaceModelFixture::TearDownTestSuite() {
+  delete topology_;
+  delete model_;
+  topology_ = nullptr;
+  model_ = nullptr;
+}
+
+Eigen::VectorXd FaceModelFixture::smile_beta(double smile, double jaw) {
+  return model_->mix_expressions({{"mouthSmile_L", smile}, {"mouthSmile_R", smile}, {"jawOpen", jaw}});
+}
+
+Eigen::Matrix3Xd FaceModelFixture::shape(double smile, double jaw) {
+  return model_->shape(smile_beta(smile, jaw), model_->mean_identity());
+}
 
 Pose centred_pose(const FaceScene& scene, double yaw_degrees) {
   Pose pose;

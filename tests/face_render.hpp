@@ -5,6 +5,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <gtest/gtest.h>
 
 #include "mien/expression_flow.hpp"
 #include "mien/face_model.hpp"
@@ -17,6 +18,19 @@ struct FaceScene {
   int width = 384;
   int height = 384;
   double background_shift = 0;  // moves the background pattern right by this many pixels
+};
+
+// The default model and its flow topology, loaded once per test suite, for the suites of
+// the pixel stages.
+class FaceModelFixture : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite();
+  static void TearDownTestSuite();
+  // The mean identity with a smile (mouthSmile_L and _R at `smile`) and the jaw open by `jaw`.
+  static Eigen::VectorXd smile_beta(double smile, double jaw = 0);
+  static Eigen::Matrix3Xd shape(double smile, double jaw = 0);
+  static FaceModel* model_;
+  static FlowTopology* topology_;
 };
 
 // RGBA float image, premultiplied, alpha 1; the face's colours in [0.1, 0.9].
