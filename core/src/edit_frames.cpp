@@ -56,13 +56,12 @@ EditFrames::EditFrames(const FaceModel& model, const FitSidecar& fit, const Reti
   target_basis_ = identity_changed_ ? model.expression_basis(retime.target_gamma, all) : source_basis_;
 }
 
-bool EditFrames::has_frame(int t) const { return std::binary_search(frames_.begin(), frames_.end(), t); }
+bool EditFrames::has_frame(int t) const { return find_retime_frame(retime_, t) != nullptr; }
 
 const RetimeFrame& EditFrames::retime_frame(int t) const {
-  const auto found = std::lower_bound(frames_.begin(), frames_.end(), t);
-  if (found == frames_.end() || *found != t)
-    throw Error({retime_path_, t, {}}, "the retime sidecar has no such output frame");
-  return retime_.frames[static_cast<size_t>(found - frames_.begin())];
+  const RetimeFrame* frame = find_retime_frame(retime_, t);
+  if (!frame) throw Error({retime_path_, t, {}}, "the retime sidecar has no such output frame");
+  return *frame;
 }
 
 const FitFrame& EditFrames::fit_frame(int frame) const {

@@ -156,6 +156,14 @@ FlowMesh build_flow_mesh(const FlowTopology& topology, const FlowFaces& faces,
   return mesh;
 }
 
+FlowMesh scaled_flow_mesh(FlowMesh mesh, double scale_x, double scale_y) {
+  mesh.target.row(0) *= scale_x;
+  mesh.target.row(1) *= scale_y;
+  mesh.source.row(0) *= scale_x;
+  mesh.source.row(1) *= scale_y;
+  return mesh;
+}
+
 Rect flow_mesh_bounds(const FlowMesh& mesh, const Rect& frame) {
   if (mesh.target.cols() == 0 || !mesh.target.allFinite()) return {0, 0, 0, 0};
   const Eigen::Vector2d low = mesh.target.topRows<2>().rowwise().minCoeff();

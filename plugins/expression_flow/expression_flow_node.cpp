@@ -66,12 +66,9 @@ class ExpressionFlow : public Effect {
     }
     mien::ExpressionFlowOptions options;
     options.max_residual_cm = max_warp_.value(args.time);
-    mien::FlowMesh mesh = mien::build_flow_mesh(*edit->topology, edit->frames->faces(frame), options);
-    // The mesh in pixels of the image at its render scale (the displacements scale with it).
-    mesh.target.row(0) *= args.render_scale.x;
-    mesh.target.row(1) *= args.render_scale.y;
-    mesh.source.row(0) *= args.render_scale.x;
-    mesh.source.row(1) *= args.render_scale.y;
+    const mien::FlowMesh mesh = mien::scaled_flow_mesh(
+        mien::build_flow_mesh(*edit->topology, edit->frames->faces(frame), options), args.render_scale.x,
+        args.render_scale.y);
     mien::render_expression_flow(*edit->topology, mesh, view, roi);
   }
 

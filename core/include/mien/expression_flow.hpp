@@ -78,6 +78,10 @@ struct FlowMesh {
 FlowMesh build_flow_mesh(const FlowTopology& topology, const FlowFaces& faces,
                          const ExpressionFlowOptions& options = {});
 
+// The same mesh in the pixels of an image `scale_x` × `scale_y` the full-resolution frame's
+// size (an OFX render scale): positions, and so the displacements, scale with it.
+FlowMesh scaled_flow_mesh(FlowMesh mesh, double scale_x, double scale_y);
+
 // The pixels the target face may cover (its projected bounding box, rounded out), in image
 // coordinates; empty when the face lies outside `frame`.
 Rect flow_mesh_bounds(const FlowMesh& mesh, const Rect& frame);
