@@ -11,6 +11,7 @@
 #include <string>
 
 #include "mien/fit.hpp"
+#include "mien/ibug68.hpp"
 #include "mien/model_file.hpp"
 #include "synthetic_shot.hpp"
 #include "test_support.hpp"
@@ -37,16 +38,12 @@ int main(int argc, char** argv) {
   // contour rule). A held-out jaw point is predicted from the vertex its landmark had in the
   // frame before (the fit could not match it in its own frame), so every rule is judged alike.
   const bool jaw = argc > 9 && std::string(argv[9]) == "jaw";
-  const std::string contours = argc > 10                      ? argv[10]
-                               : !options.update_contours     ? "fixed"
-                               : options.contour_visible_only ? "visible"
-                                                              : "chain";
-  options.update_contours = contours != "fixed";
-  options.contour_visible_only = contours == "visible";
+  if (argc > 10) options.contour_rule = parse_contour_rule(argv[10], "contour rule (argument 10)");
+  const std::string contours = contour_rule_name(options.contour_rule);
 
   auto held_out = [&](size_t index, int point) {
     return index % static_cast<size_t>(k) == static_cast<size_t>(k / 2) &&
-           (jaw ? point <= 16 : point >= 48);
+           (jaw ? mien::ibug68::kJaw.contains(point) : mien::ibug68::kMouth.contains(point));
   };
   LandmarkTrack training = track;
   for (size_t i = 0; i < training.frames.size(); ++i) {
@@ -70,7 +67,7 @@ int main(int argc, char** argv) {
     if (frame.points.cols() == 0) continue;
     std::vector<int> vertices = result.landmark_vertices[t];
     if (jaw && t > 0)
-      for (int p = 0; p <= 16 && p < static_cast<int>(vertices.size()); ++p)
+      for (int p = mien::ibug68::kJaw.first; p <= mien::ibug68::kJaw.last && p < static_cast<int>(vertices.size()); ++p)
         vertices[p] = result.landmark_vertices[t - 1][p];
     const Eigen::Matrix2Xd predicted = project(
         result.frames[t].pose, model.vertices(result.frames[t].beta, result.gamma, vertices));
@@ -80,7 +77,7 @@ int main(int argc, char** argv) {
         held_sum += squared, ++held_count;
       } else if (p >= 17) {  // interior points: the contour's correspondence moves
         kept_sum += squared, ++kept_count;
-        if (p >= 48) mouth_sum += squared, ++mouth_count;
+        if (mien::ibug68::kMouth.contains(p)) mouth_sum += squared, ++mouth_count;
       }
     }
   }

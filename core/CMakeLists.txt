@@ -14,6 +14,7 @@ add_library(mien_core
   src/dtw.cpp
   src/edit_frames.cpp
   src/error.cpp
+  src/edit_spec_json.cpp
   src/expression_edit.cpp
   src/expression_flow.cpp
   src/face_model.cpp
@@ -23,6 +24,7 @@ add_library(mien_core
   src/fit_energy.cpp
   src/fit_joint.cpp
   src/fit_sidecar.cpp
+  src/fit_stage.cpp
   src/fit_steps.cpp
   src/frame_sequence.cpp
   src/hosvd.cpp
@@ -37,10 +39,13 @@ add_library(mien_core
   src/model_file.cpp
   src/obj.cpp
   src/output_check.cpp
+  src/overlay.cpp
   src/pose.cpp
+  src/provenance.cpp
   src/rasterizer.cpp
   src/retime.cpp
   src/retime_sidecar.cpp
+  src/retime_stage.cpp
   src/sequence_lock.cpp
   src/text_file.cpp
   src/trajectory_pca.cpp

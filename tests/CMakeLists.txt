@@ -38,6 +38,7 @@ mien_test(landmark_track_test)
 mien_test(landmark_tracker_test)
 mien_test(mls_test)
 mien_test(sidecar_test)
+mien_test(stage_test synthetic_shot.cpp)
 mien_test(model_test nlohmann_json::nlohmann_json)
 mien_test(output_check_test)
 

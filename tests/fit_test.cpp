@@ -216,7 +216,7 @@ TEST(FitTest, VisibleOnlyContourMatchingFollowsTheSilhouette) {
   };
   auto fit_with = [&](bool visible_only) {
     FitOptions options = default_fit_options(FitMethod::joint);
-    options.contour_visible_only = visible_only;
+    options.contour_rule = visible_only ? ContourRule::visible : ContourRule::chain;
     const FitResult fit = fit_shot(model, shot.track, options);
     expect_monotone(fit);
     Outcome outcome;

@@ -223,8 +223,21 @@ double dtw_path_cost(const std::vector<Eigen::VectorXd>& target,
   return cost;
 }
 
+void DtwOptions::validate() const {
+  const auto check = [](double value, double low, double high, const char* name) {
+    if (!std::isfinite(value) || value < low || value > high)
+      throw Error({{}, {}, name}, "is " + std::to_string(value) + ": must be from " +
+                                      std::to_string(low) + " to " + std::to_string(high));
+  };
+  check(band, 0, 100000, "band");  // 0: the identity map
+  check(max_step, 1, 100, "max_step");
+  check(max_hold, 0, 100, "max_hold");
+  check(bias, 0, 1e6, "bias");
+}
+
 DtwResult dynamic_time_warp(const std::vector<Eigen::VectorXd>& target,
                             const std::vector<Eigen::VectorXd>& source, const DtwOptions& options) {
+  options.validate();
   const int T = static_cast<int>(target.size()), J = static_cast<int>(source.size());
   if (T == 0 || J == 0) throw Error({{}, {}, "dtw"}, "needs non-empty target and source sequences");
   if (options.band < 0 || options.max_step < 1 || options.max_hold < 0)

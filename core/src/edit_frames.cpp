@@ -31,7 +31,9 @@ bool edit_leaves_frame_alone(const FitSidecar& fit, const RetimeSidecar& retime,
 EditFrames::EditFrames(const FaceModel& model, const FitSidecar& fit, const RetimeSidecar& retime,
                        const std::string& retime_path)
     : fit_(fit), retime_(retime), retime_path_(retime_path) {
-  check_fit_matches_model(fit, model, fit.landmarks_file);
+  // The fit came in by value: callers that read it from a file check it with that file's
+  // name first (require_usable_retime).
+  check_fit_matches_model(fit, model, "");
   if (retime.model_checksum != fit.model_checksum || retime.expression_modes != fit.expression_modes ||
       retime.identity_modes != fit.identity_modes)
     throw Error({retime_path, {}, "model"},

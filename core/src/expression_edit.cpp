@@ -144,7 +144,6 @@ EditSpec parse_edit_spec(const std::string& text, const std::string& name) {
   const Fields fields(name);
   fields.expect_schema(root, "mien.edit", 1);
   EditSpec spec;
-  spec.json = root;
   if (fields.has(root, "ease_frames")) {
     spec.ease_frames = fields.integer(root, "ease_frames", "");
     // As retime --ease: 2e9 was accepted and silently made the edit ease over the whole shot.

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "mien/error.hpp"
+#include "mien/ibug68.hpp"
 #include "mien/rasterizer.hpp"
 
 namespace mien {
@@ -77,9 +78,10 @@ double jaw_height_at(const Eigen::Matrix2Xd& jaw, double x) {
 Eigen::Matrix3Xi triangles_above_the_neck(const FaceModel& model, const Eigen::Matrix3Xd& mean_face,
                                           double neck_cm) {
   const std::vector<int>& landmarks = model.landmarks_ibug68();
-  if (landmarks.size() < 17) return model.triangles();
-  Eigen::Matrix2Xd jaw(2, 17);
-  for (int k = 0; k < 17; ++k) jaw.col(k) = mean_face.col(landmarks[static_cast<size_t>(k)]).head<2>();
+  if (landmarks.size() < static_cast<size_t>(ibug68::kJaw.size())) return model.triangles();
+  Eigen::Matrix2Xd jaw(2, ibug68::kJaw.size());
+  for (int k = ibug68::kJaw.first; k <= ibug68::kJaw.last; ++k)
+    jaw.col(k) = mean_face.col(landmarks[static_cast<size_t>(k)]).head<2>();
   // iBUG 0 is the subject's right (x negative in the model): x grows along the jaw.
   if (jaw(0, 0) > jaw(0, 16)) jaw = jaw.rowwise().reverse().eval();
   std::vector<bool> neck(static_cast<size_t>(mean_face.cols()));

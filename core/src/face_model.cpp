@@ -4,6 +4,7 @@
 
 #include <algorithm>
 
+#include "json_fields.hpp"
 #include "mien/error.hpp"
 
 namespace mien {
@@ -192,6 +193,21 @@ Eigen::Matrix3Xd FaceModel::vertex_normals(const Eigen::Matrix3Xd& shape) const 
     if (length > 0) normals.col(v) /= length;
   }
   return normals;
+}
+
+}  // namespace mien
+
+namespace mien {
+
+std::string FaceModel::name() const {
+  json_fields::Json meta;
+  try {
+    meta = json_fields::parse_text(metadata_json_, "the model's metadata");
+  } catch (const Error&) {
+    return "";
+  }
+  if (!meta.is_object() || !meta.contains("name") || !meta["name"].is_string()) return "";
+  return meta["name"].get<std::string>();
 }
 
 }  // namespace mien

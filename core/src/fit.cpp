@@ -10,6 +10,7 @@
 
 #include "fit_problem.hpp"
 #include "mien/error.hpp"
+#include "mien/ibug68.hpp"
 
 namespace mien {
 namespace {
@@ -17,17 +18,9 @@ namespace {
 using fitting::Problem;
 using fitting::State;
 
-// Where iBUG-68 point k sits in a track of `point_count` points (-1: not in it). The 66-point
-// markup is the 68 without 0-based 60 and 64.
-int track_index(int ibug68, int point_count) {
-  if (point_count == 68) return ibug68;
-  if (ibug68 == 60 || ibug68 == 64) return -1;
-  return ibug68 < 60 ? ibug68 : ibug68 < 64 ? ibug68 - 1 : ibug68 - 2;
-}
-
 double group_weight(int ibug68, const LandmarkWeights& w) {
-  if (ibug68 <= 16) return w.contour;
-  if (ibug68 <= 26) return w.brows;
+  if (ibug68::kJaw.contains(ibug68)) return w.contour;
+  if (ibug68::kBrows.contains(ibug68)) return w.brows;
   return w.other;
 }
 
@@ -75,7 +68,7 @@ void check_inside_frame(const LandmarkFrame& frame, const LandmarkTrack& track) 
 // The problem over the track's whole frame range (every frame, observed or not).
 Problem make_problem(const FaceModel& model, const LandmarkTrack& track,
                      const FitOptions& options) {
-  if (track.point_count != 68 && track.point_count != 66)
+  if (track.point_count != ibug68::kPointCount && track.point_count != ibug68::kPaperPointCount)
     throw Error({{}, {}, "landmarks"}, "the fit needs 68- or 66-point landmarks");
   Problem problem;
   problem.model = &model;
@@ -93,8 +86,8 @@ Problem make_problem(const FaceModel& model, const LandmarkTrack& track,
   problem.expression_centre =
       model.neutral_expression().tail(model.expression_modes() - problem.free_begin);
   problem.identity_centre = model.mean_identity().tail(model.identity_modes() - problem.free_begin);
-  problem.update_contours = options.update_contours;
-  problem.contour_visible_only = options.contour_visible_only;
+  problem.update_contours = options.contour_rule != ContourRule::fixed;
+  problem.contour_visible_only = options.contour_rule == ContourRule::visible;
   if (problem.update_contours) {
     const Eigen::Matrix3Xd normals =
         model.vertex_normals(model.shape(model.neutral_expression(), model.mean_identity()));
@@ -104,14 +97,14 @@ Problem make_problem(const FaceModel& model, const LandmarkTrack& track,
 
   // Landmarks in the track's order: the model vertex and group weight of each.
   std::vector<int> ibug_of;
-  for (int k = 0; k < 68; ++k)
-    if (track_index(k, track.point_count) >= 0) ibug_of.push_back(k);
+  for (int k = 0; k < ibug68::kPointCount; ++k)
+    if (ibug68::track_index(k, track.point_count) >= 0) ibug_of.push_back(k);
   const std::vector<int>& vertices = model.landmarks_ibug68();
   for (size_t i = 0; i < ibug_of.size(); ++i) {
     const int k = ibug_of[i];
     problem.initial_vertices.push_back(vertices[k]);
-    if (k <= 7) problem.contour_right.push_back(static_cast<int>(i));
-    if (k >= 9 && k <= 16) problem.contour_left.push_back(static_cast<int>(i));
+    if (ibug68::kJawRight.contains(k)) problem.contour_right.push_back(static_cast<int>(i));
+    if (ibug68::kJawLeft.contains(k)) problem.contour_left.push_back(static_cast<int>(i));
   }
   std::vector<int> candidates = problem.initial_vertices;
   candidates.insert(candidates.end(), model.contour_right().begin(), model.contour_right().end());
@@ -151,6 +144,8 @@ struct Descent {
   std::vector<EnergyRecord> energies;
   std::map<std::string, double> seconds;
   int iterations = 0;
+  FitTermination termination = FitTermination::iteration_cap;
+  double last_relative_decrease = 0;
   std::string stop_reason;
 };
 
@@ -160,7 +155,8 @@ void record(Descent& d, int iteration, const std::string& step, const fitting::E
 }
 
 // Algorithm 1 on `problem` from `state`.
-Descent coordinate_descent(const Problem& problem, State& state, const FitOptions& options) {
+Descent coordinate_descent(const Problem& problem, State& state, const FitOptions& options,
+                           const FitProgress& progress = {}) {
   Descent d;
   double previous = fitting::energy(problem, state).total();
   record(d, 0, "initial", fitting::energy(problem, state));
@@ -186,22 +182,37 @@ Descent coordinate_descent(const Problem& problem, State& state, const FitOption
       record(d, iteration, name, fitting::energy(problem, state));
     }
     d.iterations = iteration;
+    const double total = d.energies.back().total;
+    d.last_relative_decrease = (previous - total) / std::max(previous, 1e-300);
+    previous = total;
+    char reason[160];
     if (stalled) {
+      d.termination = FitTermination::converged;
       d.stop_reason = "converged: no Levenberg-Marquardt step lowers the energy";
       return d;
     }
-    const double total = d.energies.back().total;
-    const double decrease = (previous - total) / std::max(previous, 1e-300);
-    previous = total;
-    if (decrease < options.relative_tolerance) {
-      char reason[128];
-      std::snprintf(reason, sizeof reason, "relative decrease %.2g < tolerance %.2g", decrease,
-                    options.relative_tolerance);
+    if (d.last_relative_decrease < options.relative_tolerance) {
+      std::snprintf(reason, sizeof reason, "relative decrease %.2g < tolerance %.2g",
+                    d.last_relative_decrease, options.relative_tolerance);
+      d.termination = FitTermination::tolerance;
+      d.stop_reason = reason;
+      return d;
+    }
+    if (progress && !progress(iteration, options.max_iterations, total)) {
+      std::snprintf(reason, sizeof reason, "cancelled after iteration %d (last relative decrease %.2g)",
+                    iteration, d.last_relative_decrease);
+      d.termination = FitTermination::cancelled;
       d.stop_reason = reason;
       return d;
     }
   }
-  d.stop_reason = "iteration cap " + std::to_string(options.max_iterations) + " reached";
+  // Not a failure: the state is the best reached. Say how far from converged it is.
+  char reason[160];
+  std::snprintf(reason, sizeof reason,
+                "iteration cap %d reached, last relative decrease %.2g (tolerance %.2g)",
+                options.max_iterations, d.last_relative_decrease, options.relative_tolerance);
+  d.termination = FitTermination::iteration_cap;
+  d.stop_reason = reason;
   return d;
 }
 
@@ -221,6 +232,7 @@ void write_frames(const Problem& problem, const State& state, FitResult& result)
     frame.pose = state.pose[t];
     frame.residual_px = rms_residual(problem, state, t);
     frame.pose_interpolated = state.pose_interpolated[t];
+    frame.landmark_vertices = state.vertices[t];
     result.frames.push_back(frame);
     result.landmark_vertices.push_back(state.vertices[t]);
   }
@@ -247,6 +259,63 @@ const char* fit_method_name(FitMethod method) {
   return "first_frame_identity";
 }
 
+const char* contour_rule_name(ContourRule rule) {
+  switch (rule) {
+    case ContourRule::chain:
+      return "chain";
+    case ContourRule::visible:
+      return "visible";
+    case ContourRule::fixed:
+      break;
+  }
+  return "fixed";
+}
+
+ContourRule parse_contour_rule(const std::string& text, const std::string& option) {
+  for (ContourRule rule : {ContourRule::chain, ContourRule::visible, ContourRule::fixed})
+    if (text == contour_rule_name(rule)) return rule;
+  throw Error({{}, {}, option}, "'" + text + "' is not one of chain, visible, fixed");
+}
+
+const char* fit_termination_name(FitTermination termination) {
+  switch (termination) {
+    case FitTermination::converged:
+      return "converged";
+    case FitTermination::tolerance:
+      return "tolerance";
+    case FitTermination::iteration_cap:
+      return "iteration_cap";
+    case FitTermination::cancelled:
+      return "cancelled";
+    case FitTermination::per_frame:
+      break;
+  }
+  return "per_frame";
+}
+
+void FitOptions::validate() const {
+  const auto check = [](double value, double low, double high, const char* name) {
+    if (!std::isfinite(value) || value < low || value > high)
+      throw Error({{}, {}, name}, "is " + std::to_string(value) + ": must be a number from " +
+                                      std::to_string(low) + " to " + std::to_string(high));
+  };
+  check(landmark_sigma_px, 1e-6, 1e6, "landmark_sigma_px");
+  // 1e12: beyond any λ that keeps the data term meaningful.
+  check(lambda_identity, 0, 1e12, "lambda_identity");
+  check(lambda_expression, 0, 1e12, "lambda_expression");
+  check(lambda_velocity, 0, 1e12, "lambda_velocity");
+  check(lambda_acceleration, 0, 1e12, "lambda_acceleration");
+  check(weights.brows, 0, 1e6, "weights.brows");
+  check(weights.contour, 0, 1e6, "weights.contour");
+  check(weights.other, 0, 1e6, "weights.other");
+  check(huber_sigmas, 0, 100, "huber_sigmas");
+  check(relative_tolerance, 0, 1, "relative_tolerance");
+  if (max_iterations < 1 || max_iterations > 100000)
+    throw Error({{}, {}, "max_iterations"}, "must be 1 to 100000");
+  if (coordinate_iterations < 0 || coordinate_iterations > max_iterations)
+    throw Error({{}, {}, "coordinate_iterations"}, "must be 0 to max_iterations");
+}
+
 FitOptions default_fit_options(FitMethod method) {
   FitOptions options;
   options.method = method;
@@ -271,16 +340,20 @@ FitResult descent_result(FitMethod method, const Problem& problem, const State& 
   result.energies = std::move(descent.energies);
   result.step_seconds = std::move(descent.seconds);
   result.iterations = descent.iterations;
+  result.termination = descent.termination;
+  result.last_relative_decrease = descent.last_relative_decrease;
   result.stop_reason = std::move(descent.stop_reason);
   return result;
 }
 
-FitResult fit_shot(const FaceModel& model, const LandmarkTrack& track, const FitOptions& options) {
+FitResult fit_shot(const FaceModel& model, const LandmarkTrack& track, const FitOptions& options,
+                   const FitProgress& progress) {
+  options.validate();
   const Problem problem = make_problem(model, track, options);
 
   if (options.method == FitMethod::joint) {
     State state = fitting::initial_state(problem, model.mean_identity());
-    Descent descent = coordinate_descent(problem, state, options);
+    Descent descent = coordinate_descent(problem, state, options, progress);
     return descent_result(options.method, problem, state, std::move(descent));
   }
 
@@ -296,7 +369,7 @@ FitResult fit_shot(const FaceModel& model, const LandmarkTrack& track, const Fit
     Problem rest = problem;
     rest.fit_identity = false;
     State state = fitting::initial_state(rest, first_state.gamma);
-    Descent descent = coordinate_descent(rest, state, options);
+    Descent descent = coordinate_descent(rest, state, options, progress);
     return descent_result(options.method, rest, state, std::move(descent));
   }
 
@@ -310,12 +383,33 @@ FitResult fit_shot(const FaceModel& model, const LandmarkTrack& track, const Fit
   State poses = fitting::initial_state(problem, model.mean_identity());
   result.frames.resize(problem.frame_count());
   result.landmark_vertices.assign(problem.frame_count(), problem.initial_vertices);
+  // The baseline's energy: the sum over frames of each frame's own energy, before and after
+  // (its frames share nothing, so there is no whole-shot descent to record step by step).
+  EnergyRecord before{0, "initial"}, after{0, "final"};
+  const auto add = [](EnergyRecord& sum, const EnergyRecord& e) {
+    sum.total += e.total;
+    sum.fitting += e.fitting;
+    sum.identity_prior += e.identity_prior;
+    sum.expression_prior += e.expression_prior;
+    sum.temporal += e.temporal;
+  };
+  int capped = 0;
   for (int t = 0; t < problem.frame_count(); ++t) {
+    if (progress && !progress(t, problem.frame_count(), after.total)) {
+      // Half the frames fitted is no shot: nothing of it is meant to be kept.
+      result.termination = FitTermination::cancelled;
+      result.stop_reason = "cancelled after " + std::to_string(t) + " frames";
+      result.gamma = model.mean_identity();
+      return result;
+    }
     if (!problem.frames[t].observed) continue;
     const Problem one = slice(single, t, t + 1);
     State state = fitting::initial_state(one, model.mean_identity());
     const Descent descent = coordinate_descent(one, state, options);
     result.iterations = std::max(result.iterations, descent.iterations);
+    capped += descent.termination == FitTermination::iteration_cap;
+    add(before, descent.energies.front());
+    add(after, descent.energies.back());
     for (const auto& [step, seconds] : descent.seconds) result.step_seconds[step] += seconds;
     FitResult part;
     write_frames(one, state, part);
@@ -324,14 +418,18 @@ FitResult fit_shot(const FaceModel& model, const LandmarkTrack& track, const Fit
     result.frame_gammas.push_back(state.gamma);
     poses.pose[t] = state.pose[0];
   }
+  after.iteration = result.iterations;
+  result.energies = {before, after};
   fitting::interpolate_unobserved_poses(problem, poses);
   for (int t = 0; t < problem.frame_count(); ++t)
     if (!problem.frames[t].observed)
       result.frames[t] = {problem.frames[t].frame, model.neutral_expression(), poses.pose[t], 0.0,
-                          true};
+                          true, problem.initial_vertices};
   result.gamma = result.frame_gammas.front();
-  result.stop_reason =
-      "each frame fitted alone (at most " + std::to_string(result.iterations) + " iterations)";
+  result.termination = FitTermination::per_frame;
+  result.stop_reason = "each frame fitted alone (at most " + std::to_string(result.iterations) +
+                       " iterations; " + std::to_string(capped) + " frames stopped at the cap of " +
+                       std::to_string(options.max_iterations) + ")";
   return result;
 }
 
@@ -387,14 +485,14 @@ FitSidecar to_sidecar(const FitResult& result, const FaceModel& model, const Lan
                    {"contour", options.weights.contour},
                    {"other", options.weights.other}}},
                  {"huber_sigmas", options.huber_sigmas},
-                 {"update_contours", options.update_contours},
-                 {"contour_visible_only", options.contour_visible_only},
+                 {"contours", contour_rule_name(options.contour_rule)},
                  {"max_iterations", options.max_iterations},
                  {"relative_tolerance", options.relative_tolerance}};
   fit.gamma = result.gamma;
   fit.frames = result.frames;
   fit.energies = result.energies;
   fit.stop_reason = result.stop_reason;
+  fit.termination = fit_termination_name(result.termination);
   return fit;
 }
 

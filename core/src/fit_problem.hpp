@@ -31,7 +31,7 @@ struct Problem {
   // facing the camera (the visible silhouette, §3.1.2).
   Eigen::Matrix3Xd contour_right_normals;
   Eigen::Matrix3Xd contour_left_normals;
-  bool contour_visible_only = true;
+  bool contour_visible_only = false;  // as FitOptions' default rule (chain)
   double lambda_identity = 0;  // λγ, λβ, λ1, λ2 already scaled by σ²
   double lambda_expression = 0;
   double lambda_velocity = 0;

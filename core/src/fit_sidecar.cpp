@@ -1,5 +1,7 @@
 #include "mien/fit_sidecar.hpp"
 
+#include <algorithm>
+
 #include "json_fields.hpp"
 #include "mien/atomic_file.hpp"
 #include "mien/checksum.hpp"
@@ -83,6 +85,14 @@ FitSidecar parse_fit_sidecar(const std::string& text, const std::string& path) {
   fit.gamma = fields.vector(root, "gamma", "", fit.identity_modes);
   check_coefficients(fit.gamma, fields, "gamma");
   fit.stop_reason = fields.text(root, "stop_reason", "");
+  // Optional (sidecars before it have none): fit_termination_name()'s words.
+  if (fields.has(root, "termination")) {
+    fit.termination = fields.text(root, "termination", "");
+    static const char* const kKnown[] = {"converged", "tolerance", "iteration_cap", "cancelled",
+                                         "per_frame"};
+    if (std::find(std::begin(kKnown), std::end(kKnown), fit.termination) == std::end(kKnown))
+      fields.fail("termination", "'" + fit.termination + "' is not a termination the fit gives");
+  }
 
   const Json& frames = fields.array(root, "frames", "");
   // In 64 bits: frame numbers span ±2e9, so their difference can leave int.
@@ -113,6 +123,17 @@ FitSidecar parse_fit_sidecar(const std::string& text, const std::string& path) {
     frame.pose.translation = in_frame.vector(pose, "translation", pose_at, 2);
     frame.residual_px = in_frame.number(frames[i], "residual_px", at);
     frame.pose_interpolated = in_frame.boolean(frames[i], "pose_interpolated", at);
+    if (fields.has(frames[i], "landmark_vertices")) {
+      const Json& list = in_frame.array(frames[i], "landmark_vertices", at);
+      if (list.size() != 68 && list.size() != 66)
+        in_frame.fail(at + ".landmark_vertices", "holds " + std::to_string(list.size()) +
+                                                     " vertices, not one per landmark (68 or 66)");
+      frame.landmark_vertices =
+          in_frame.integers(frames[i], "landmark_vertices", at, static_cast<int>(list.size()));
+      for (size_t k = 0; k < list.size(); ++k)
+        if (frame.landmark_vertices[k] < 0)
+          in_frame.fail(Fields::index(at + ".landmark_vertices", k), "a vertex id is not negative");
+    }
     fit.frames.push_back(std::move(frame));
   }
   if (static_cast<int64_t>(fit.frames.size()) != expected)
@@ -158,6 +179,7 @@ void write_fit_sidecar(const std::string& path, const FitSidecar& fit) {
                         {"translation", {p.translation.x(), p.translation.y()}}}},
                       {"residual_px", f.residual_px},
                       {"pose_interpolated", f.pose_interpolated}});
+    if (!f.landmark_vertices.empty()) frames.back()["landmark_vertices"] = f.landmark_vertices;
   }
   Json energies = Json::array();
   for (const EnergyRecord& e : fit.energies) {
@@ -171,7 +193,7 @@ void write_fit_sidecar(const std::string& path, const FitSidecar& fit) {
                         {"expression_prior", e.expression_prior},
                         {"temporal", e.temporal}});
   }
-  const Json root = {
+  Json root = {
       {"schema", kSchema},
       {"version", kVersion},
       {"model",
@@ -187,6 +209,7 @@ void write_fit_sidecar(const std::string& path, const FitSidecar& fit) {
       {"stop_reason", fit.stop_reason},
       {"frames", frames},
       {"energies", energies}};
+  if (!fit.termination.empty()) root["termination"] = fit.termination;
   write_file_atomic(path, root.dump(1) + "\n");
 }
 

@@ -305,49 +305,4 @@ LandmarkTrack track_sequence(const FrameSequence& sequence, const std::vector<in
   return track;
 }
 
-Image draw_landmarks(const Image& frame, const LandmarkFrame& landmarks) {
-  Image out;
-  out.display_window = out.data_window = frame.display_window;
-  out.channels = {"R", "G", "B"};
-  out.file_pixel_type = PixelType::uint8;
-  out.pixels.assign(out.value_count(), 0.0f);
-  const bool linear = encoding_of(frame) == PixelEncoding::linear;
-  const int channels = frame.channel_count();
-  for (int y = 0; y < frame.data_window.height; ++y)
-    for (int x = 0; x < frame.data_window.width; ++x) {
-      const int ox = x + frame.data_window.x - out.display_window.x,
-                oy = y + frame.data_window.y - out.display_window.y;
-      if (ox < 0 || oy < 0 || ox >= out.data_window.width || oy >= out.data_window.height) continue;
-      for (int c = 0; c < 3; ++c) {
-        const float v = finite_or_black(frame.at(x, y, std::min(c, channels - 1)));
-        out.at(ox, oy, c) = static_cast<float>(linear ? srgb_encode(v) : std::clamp(v, 0.0f, 1.0f));
-      }
-    }
-  const Eigen::Vector3f colour = landmarks.state == TrackState::detected
-                                     ? Eigen::Vector3f(0.1f, 1.0f, 0.2f)
-                                     : Eigen::Vector3f(1.0f, 0.9f, 0.1f);
-  auto paint = [&](int x, int y, const Eigen::Vector3f& c) {
-    if (x < 0 || y < 0 || x >= out.data_window.width || y >= out.data_window.height) return;
-    for (int k = 0; k < 3; ++k) out.at(x, y, k) = c(k);
-  };
-  if (landmarks.points.cols() == 0) {  // lost: a red border says so
-    for (int x = 0; x < out.data_window.width; ++x)
-      for (int t = 0; t < 3; ++t)
-        paint(x, t, {1, 0, 0}), paint(x, out.data_window.height - 1 - t, {1, 0, 0});
-    for (int y = 0; y < out.data_window.height; ++y)
-      for (int t = 0; t < 3; ++t)
-        paint(t, y, {1, 0, 0}), paint(out.data_window.width - 1 - t, y, {1, 0, 0});
-    return out;
-  }
-  const int radius = std::max(1, out.data_window.width / 400);
-  for (Eigen::Index k = 0; k < landmarks.points.cols(); ++k) {
-    const Eigen::Vector2d index = to_pixel_index(landmarks.points.col(k));
-    const int cx = static_cast<int>(std::lround(index.x())),
-              cy = static_cast<int>(std::lround(index.y()));
-    for (int dy = -radius; dy <= radius; ++dy)
-      for (int dx = -radius; dx <= radius; ++dx) paint(cx + dx, cy + dy, colour);
-  }
-  return out;
-}
-
 }  // namespace mien

@@ -9,9 +9,18 @@
 
 namespace mien {
 
+void RetimeOptions::validate() const {
+  if (!std::isfinite(component_weight) || component_weight < 0 || component_weight > 1e6)
+    throw Error({{}, {}, "component_weight"}, "must be from 0 to 1e6");
+  dtw.validate();
+}
+
 RetimeSidecar retime_shot(const FitSidecar& fit, const FaceModel& model, const EditSpec& spec,
                           const RetimeOptions& options, EditedShot* edited_out) {
-  check_fit_matches_model(fit, model, fit.landmarks_file);
+  options.validate();
+  // No file name here (the fit came in by value): callers that read it from a file check it
+  // with the file's name first (retime_stage, mien retime).
+  check_fit_matches_model(fit, model, "");
   if (fit.frames.empty()) throw Error({{}, {}, "frames"}, "the fit has no frames to retime");
   for (const FitFrame* end : {&fit.frames.front(), &fit.frames.back()})
     if (end->pose_interpolated)
@@ -68,7 +77,7 @@ RetimeSidecar retime_shot(const FitSidecar& fit, const FaceModel& model, const E
   retime.model_checksum = model.checksum();
   retime.expression_modes = model.expression_modes();
   retime.identity_modes = model.identity_modes();
-  retime.edit = spec.json;
+  retime.edit = to_json(spec);
   retime.edit["dtw"] = {{"band", dtw.band},
                         {"max_step", dtw.max_step},
                         {"max_hold", dtw.max_hold},

@@ -11,11 +11,13 @@
 #include "mien/boundary_blend.hpp"
 #include "mien/edit_frames.hpp"
 #include "mien/error.hpp"
+#include "mien/fit_stage.hpp"
 #include "mien/ofx/clip.hpp"
 #include "mien/ofx/core_view.hpp"
 #include "mien/ofx/effect.hpp"
 #include "mien/ofx/params.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
+#include "mien/retime_stage.hpp"
 
 namespace {
 
@@ -61,8 +63,12 @@ class BoundaryBlend : public Effect {
   }
 
   void render(const RenderArguments& args) override {
-    const auto fit = fits_.get(fit_file_.value(args.time));
-    const auto retime = retimes_.get(retime_file_.value(args.time));
+    const std::string fit_path = fit_file_.value(args.time), retime_path = retime_file_.value(args.time);
+    const auto fit = fits_.get(fit_path);
+    const auto retime = retimes_.get(retime_path);
+    // Every render: a sidecar goes stale when its input changes, which its own cache cannot see.
+    mien::require_fresh_fit(*fit, fit_path);
+    mien::check_retime_made_from(*retime, retime_path, fit_path);
     const int frame = static_cast<int>(args.time);
     const Image output = output_.fetch(args.time), source = source_.fetch(args.time);
     if (!output) throw mien::Error({}, "the host gave no output image");

@@ -16,6 +16,7 @@
 #include "mien/ofx/effect.hpp"
 #include "mien/ofx/params.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
+#include "mien/retime_stage.hpp"
 
 namespace {
 
@@ -76,8 +77,11 @@ class ExpressionFlow : public Effect {
   std::shared_ptr<const EditContext> context(double time) {
     const std::string model_name = model_file_.value(time);
     auto model = models_.get(mien::resolve_model_path(model_name.empty() ? "default" : model_name));
-    auto fit = fits_.get(fit_file_.value(time));
-    auto retime = retimes_.get(retime_file_.value(time));
+    const std::string fit_path = fit_file_.value(time), retime_path = retime_file_.value(time);
+    auto fit = fits_.get(fit_path);
+    auto retime = retimes_.get(retime_path);
+    // Every render: a sidecar goes stale when its input changes, which its own cache cannot see.
+    mien::require_usable_retime(*retime, retime_path, *fit, fit_path, *model);
     const std::lock_guard<std::mutex> lock(mutex_);
     if (!context_ || context_->model != model || context_->fit != fit || context_->retime != retime) {
       auto fresh = std::make_shared<EditContext>();

@@ -17,6 +17,7 @@
 #include "mien/image_view.hpp"
 #include "mien/output_check.hpp"
 #include "mien/retime_sidecar.hpp"
+#include "mien/retime_stage.hpp"
 
 namespace mien::cli {
 namespace {
@@ -67,6 +68,7 @@ int run_blend(const std::vector<std::string>& args) {
   const int threads = thread_count(a.get_int("threads", 0, 0, 1024));
 
   const RetimeSidecar retime = read_retime_sidecar(retime_path);
+  require_fresh_retime(retime, retime_path);
   const uint32_t retime_checksum = crc32_of_file(retime_path);
   std::map<int, int> source_of;  // t -> j
   for (const RetimeFrame& frame : retime.frames) source_of[frame.frame] = frame.source_frame;

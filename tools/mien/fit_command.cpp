@@ -1,15 +1,12 @@
 // `mien fit --landmarks shot.landmarks.json --model default --out shot.fit.json`: the joint
 // fit of Algorithm 1 (or a baseline) with a Ceres-style summary.
-#include <nlohmann/json.hpp>
-
 #include <iostream>
 
 #include "arguments.hpp"
 #include "command.hpp"
 #include "fit_plot.hpp"
-#include "mien/checksum.hpp"
 #include "mien/error.hpp"
-#include "mien/fit.hpp"
+#include "mien/fit_stage.hpp"
 #include "mien/model_file.hpp"
 #include "mien/output_check.hpp"
 #include "model_path.hpp"
@@ -31,14 +28,6 @@ const char* kUsage =
     "             vertices of their side (chain, default), among those facing the camera\n"
     "             (visible), or not at all, ICT's fixed vertices (fixed); see docs/fitting.md\n";
 
-// --contours: the contour re-matching rule (§3.1.2).
-void parse_contours(const std::string& text, FitOptions& options) {
-  if (text != "visible" && text != "chain" && text != "fixed")
-    throw Error({{}, {}, "--contours"}, "must be visible, chain or fixed");
-  options.update_contours = text != "fixed";
-  options.contour_visible_only = text == "visible";
-}
-
 FitMethod parse_method(const std::string& text) {
   if (text == "joint") return FitMethod::joint;
   if (text == "per_frame") return FitMethod::per_frame;
@@ -59,8 +48,7 @@ int run_fit(const std::vector<std::string>& args) {
   const std::string landmarks_path = a.require("landmarks"), out = a.require("out");
   // Every flag is checked before the model and the track are read.
   FitOptions options = default_fit_options(parse_method(a.get("method", "joint")));
-  // The ranges: σ a positive number of pixels, λ's a weight (0 switches a prior off; 1e12
-  // is beyond any that keeps the data term meaningful), Huber 0 (off) to 100 σ.
+  // The ranges as FitOptions::validate() states them, checked here so the flag is named.
   options.landmark_sigma_px = a.get_double("sigma", options.landmark_sigma_px, 1e-6, 1e6);
   options.max_iterations = a.get_int("iterations", options.max_iterations, 1, 100000);
   options.lambda_identity = a.get_double("lambda-identity", options.lambda_identity, 0, 1e12);
@@ -69,48 +57,30 @@ int run_fit(const std::vector<std::string>& args) {
   options.lambda_acceleration =
       a.get_double("lambda-acceleration", options.lambda_acceleration, 0, 1e12);
   options.huber_sigmas = a.get_double("huber-sigmas", options.huber_sigmas, 0, 100);
-  if (a.has("contours")) parse_contours(a.get("contours", ""), options);
+  if (a.has("contours")) options.contour_rule = parse_contour_rule(a.get("contours", ""), "--contours");
   const std::string model_file = resolve_model_path(a.get("model", "default"));
   std::vector<std::string> outputs = {out};
   if (a.has("plot")) outputs.push_back(a.get("plot", ""));
   check_outputs({landmarks_path, model_file}, outputs);
   const FaceModel model = read_face_model(model_file);
-  const LandmarkTrack track = read_landmark_track(landmarks_path);
+  const FitStageResult fit = fit_landmarks_file(model, model_file, landmarks_path, options);
+  write_fit_sidecar(out, fit.sidecar);
 
-  // The fit's refusals of the track (gaps, no landmarks) are about the landmarks file.
-  const FitResult result = [&] {
-    try {
-      return fit_shot(model, track, options);
-    } catch (const Error& error) {
-      if (!error.context().file.empty()) throw;
-      throw Error({landmarks_path, error.context().frame, error.context().field}, error.message());
-    }
-  }();
-  FitSidecar sidecar = to_sidecar(result, model, track, options);
-  sidecar.model_name = nlohmann::json::parse(model.metadata_json()).value("name", model_file);
-  sidecar.landmarks_file = landmarks_path;
-  sidecar.landmarks_checksum = crc32_of_file(landmarks_path);
-  write_fit_sidecar(out, sidecar);
-
-  std::cout << (a.has("quiet") ? result.brief_report() + "\n" : result.full_report());
-  double squared = 0;
-  int observed = 0, interpolated = 0;
-  for (const FitFrame& frame : result.frames) {
-    if (frame.pose_interpolated) {
-      ++interpolated;
-      continue;
-    }
-    squared += frame.residual_px * frame.residual_px;
-    ++observed;
-  }
+  std::cout << (a.has("quiet") ? fit.result.brief_report() + "\n" : fit.result.full_report());
   std::printf(
       "frames %d-%d: %d fitted, %d without landmarks (pose interpolated); reprojection RMS %.3f "
       "px\n",
-      sidecar.first_frame, sidecar.last_frame, observed, interpolated,
-      observed ? std::sqrt(squared / observed) : 0.0);
+      fit.sidecar.first_frame, fit.sidecar.last_frame, fit.summary.observed,
+      fit.summary.interpolated, fit.summary.reprojection_rms_px);
+  if (fit.result.termination == FitTermination::iteration_cap)
+    std::printf("warning: the fit stopped at its cap of %d iterations before converging (last "
+                "relative decrease %.2g, tolerance %.2g); the sidecar is usable, --iterations N "
+                "lets it go further\n",
+                options.max_iterations, fit.result.last_relative_decrease,
+                options.relative_tolerance);
   std::printf("wrote %s\n", out.c_str());
   if (a.has("plot")) {
-    write_fit_plot(a.get("plot", ""), result);
+    write_fit_plot(a.get("plot", ""), fit.result);
     std::printf("wrote %s (expression trajectory and energies, the paper's Fig. 3)\n",
                 a.get("plot", "").c_str());
   }

@@ -17,6 +17,7 @@
 #include "mien/image_view.hpp"
 #include "mien/model_file.hpp"
 #include "mien/output_check.hpp"
+#include "mien/retime_stage.hpp"
 #include "model_path.hpp"
 
 namespace mien::cli {
@@ -52,7 +53,7 @@ int run_flow(const std::vector<std::string>& args) {
   const FaceModel model = read_face_model(model_path);
   const FitSidecar fit = read_fit_sidecar(fit_path);
   const RetimeSidecar retime = read_retime_sidecar(retime_path);
-  check_retime_made_from(retime, retime_path, fit_path);
+  require_usable_retime(retime, retime_path, fit, fit_path, model);
   const EditFrames edit(model, fit, retime, retime_path);
   const std::vector<int> frames =
       a.positional().size() == 2 ? parse_frame_range(a.positional()[1]) : edit.frames();

@@ -1,18 +1,15 @@
 // `mien retime --fit shot.fit.json --edit edit.json -o shot.retime.json`: target
 // expressions from an edit, and the DTW frame map that realises them.
-#include <nlohmann/json.hpp>
-
 #include <iostream>
 #include <optional>
 
 #include "arguments.hpp"
 #include "command.hpp"
-#include "mien/checksum.hpp"
 #include "mien/error.hpp"
 #include "mien/model_file.hpp"
 #include "mien/output_check.hpp"
-#include "mien/retime.hpp"
-#include "mien/text_file.hpp"
+#include "mien/frame_sequence.hpp"
+#include "mien/retime_stage.hpp"
 #include "model_path.hpp"
 #include "retime_plot.hpp"
 
@@ -35,20 +32,34 @@ const char* kUsage =
     "  DTW limits are in frames (defaults: at 25 fps a frame holds at most 0.48 s, jumps at\n"
     "  most 0.24 s); frames whose landmarks were lost are never copied\n";
 
-// The edit file's JSON for the flags of a single magnitude edit.
-std::string edit_from_flags(const Arguments& a) {
-  nlohmann::json edit = {{"type", "magnitude"}, {"alpha", a.get_double("alpha", 1.0, -1e3, 1e3)}};
-  if (a.has("frames")) edit["frames"] = a.get("frames", "");
+// The magnitude edit the flags describe (the same fields an edit file holds).
+EditSpec edit_from_flags(const Arguments& a) {
+  ExpressionEdit edit;
+  edit.kind = ExpressionEdit::Kind::magnitude;
+  edit.alpha = a.get_double("alpha", 1.0, -1e3, 1e3);
+  if (a.has("frames")) {
+    const std::vector<int> frames = parse_frame_range(a.get("frames", ""));
+    if (frames.back() - frames.front() + 1 != static_cast<int>(frames.size()))
+      throw Error({{}, {}, "--frames"}, "must be one run FIRST-LAST");
+    edit.first_frame = frames.front();
+    edit.last_frame = frames.back();
+  }
+  if (a.has("neutral-frame") && a.has("neutral"))
+    throw Error({{}, {}, "--neutral"}, "give either --neutral or --neutral-frame, not both");
   if (a.has("neutral-frame"))
-    edit["neutral_frame"] = a.get_int("neutral-frame", 0, -2'000'000'000, 2'000'000'000);
-  if (a.has("neutral")) edit["neutral"] = a.get("neutral", "");
+    edit.neutral_frame = a.get_int("neutral-frame", 0, -2'000'000'000, 2'000'000'000);
+  if (a.has("neutral")) {
+    const std::string neutral = a.get("neutral", "");
+    if (neutral != "shot" && neutral != "model")
+      throw Error({{}, {}, "--neutral"}, "'" + neutral + "' is not one of shot, model");
+    edit.model_neutral = neutral == "model";
+  }
   if (a.has("components"))
-    edit["components"] = parse_expression_names(a.get("components", ""), "--components");
-  return nlohmann::json{{"schema", "mien.edit"},
-                        {"version", 1},
-                        {"ease_frames", a.get_int("ease", 4, 0, 100000)},
-                        {"edits", {edit}}}
-      .dump();
+    edit.components = parse_expression_names(a.get("components", ""), "--components");
+  EditSpec spec;
+  spec.ease_frames = a.get_int("ease", spec.ease_frames, 0, 100000);
+  spec.edits = {edit};
+  return spec;
 }
 
 int run_retime(const std::vector<std::string>& args) {
@@ -72,19 +83,24 @@ int run_retime(const std::vector<std::string>& args) {
   dtw.max_hold = a.get_int("max-hold", dtw.max_hold, 0, 100);
   dtw.bias = a.get_double("bias", dtw.bias, 0, 1e6);
   const std::optional<EditSpec> flags_edit =
-      a.has("alpha") ? std::optional<EditSpec>(parse_edit_spec(edit_from_flags(a), "--alpha"))
-                     : std::nullopt;
+      a.has("alpha") ? std::optional<EditSpec>(edit_from_flags(a)) : std::nullopt;
   const std::string model_file = resolve_model_path(a.get("model", "default"));
   std::vector<std::string> outputs = {out};
   if (a.has("plot")) outputs.push_back(a.get("plot", ""));
   check_outputs({fit_path, model_file, a.get("edit", "")}, outputs);
   const FaceModel model = read_face_model(model_file);
-  const FitSidecar fit = read_fit_sidecar(fit_path);
-  check_fit_matches_model(fit, model, fit_path);
   const EditSpec spec = flags_edit ? *flags_edit : read_edit_spec(a.get("edit", ""));
-
-  EditedShot edited;
-  RetimeSidecar retime = retime_shot(fit, model, spec, options, &edited);
+  const RetimeStageResult stage = [&] {
+    try {
+      return retime_fit_file(model, fit_path, spec, options);
+    } catch (const Error& error) {
+      // The edit's own faults (its frames, names, neutral) are about the edit file.
+      if (!error.context().file.empty() || !a.has("edit")) throw;
+      throw Error({a.get("edit", ""), error.context().frame, error.context().field},
+                  error.message());
+    }
+  }();
+  const EditedShot& edited = stage.edited;
   for (size_t e = 0; e < spec.edits.size(); ++e) {
     if (spec.edits[e].kind != ExpressionEdit::Kind::magnitude) continue;
     if (!edited.neutral_frames[e])
@@ -100,22 +116,15 @@ int run_retime(const std::vector<std::string>& args) {
                       : "the tracked frame at the 10th percentile of the edited components' "
                         "strength");
   }
-  retime.fit_file = fit_path;
-  retime.fit_checksum = crc32_of_file(fit_path);
-  write_retime_sidecar(out, retime);
-
-  int moved = 0, largest = 0;
-  for (const RetimeFrame& frame : retime.frames) {
-    moved += frame.source_frame != frame.frame;
-    largest = std::max(largest, std::abs(frame.source_frame - frame.frame));
-  }
+  write_retime_sidecar(out, stage.sidecar);
   std::printf(
       "retimed frames %d-%d: %d of %zu take another source frame (at most %d frames away), DTW "
       "cost %.4g\n",
-      retime.source_first, retime.source_last, moved, retime.frames.size(), largest, retime.cost);
+      stage.sidecar.source_first, stage.sidecar.source_last, stage.summary.moved,
+      stage.sidecar.frames.size(), stage.summary.largest_jump, stage.sidecar.cost);
   std::printf("wrote %s\n", out.c_str());
   if (a.has("plot")) {
-    write_retime_plot(a.get("plot", ""), model, fit, retime, spec);
+    write_retime_plot(a.get("plot", ""), model, read_fit_sidecar(fit_path), stage.sidecar, spec);
     std::printf("wrote %s (strength of the edited components and the DTW map, the paper's "
                 "Fig. 5)\n",
                 a.get("plot", "").c_str());

@@ -7,6 +7,7 @@
 #include "mien/error.hpp"
 #include "mien/frame_sequence.hpp"
 #include "mien/landmark_tracker.hpp"
+#include "mien/overlay.hpp"
 #include "mien/output_check.hpp"
 #include "mien/sequence_lock.hpp"
 #include "progress.hpp"

@@ -27,6 +27,10 @@ struct DtwOptions {
   // Source frames the map must never use (e.g. frames whose landmarks were lost: their β is
   // a guess). Empty: every frame may be used; else one entry per source frame.
   std::vector<bool> excluded;
+
+  // Throws mien::Error naming the option: band 0 to 100000 frames, max_step 1 to 100, max_hold
+  // 0 to 100, bias 0 to 1e6 and finite. dynamic_time_warp calls it.
+  void validate() const;
 };
 
 struct DtwResult {

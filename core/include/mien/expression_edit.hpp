@@ -37,8 +37,13 @@ struct ExpressionEdit {
 struct EditSpec {
   int ease_frames = 4;
   std::vector<ExpressionEdit> edits;  // applied in order
-  nlohmann::json json;                // the spec as read (kept in the retime sidecar)
 };
+
+// The edit file's JSON ("mien.edit", version 1) for `spec`: what parse_edit_spec reads back
+// into the same spec. The retime sidecar records it, so a CLI, a node or a script that builds
+// an EditSpec in code never writes the format by hand (and unknown fields a user's file
+// carried are not copied along).
+nlohmann::json to_json(const EditSpec& spec);
 
 // Throw mien::Error naming the file and the field on a wrong schema, unknown edit type,
 // missing or malformed field.

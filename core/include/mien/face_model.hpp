@@ -90,6 +90,9 @@ class FaceModel {
   // JSON text written by the builder: source data checksums, options, mode energies,
   // reconstruction errors. Shown by `mien model info`.
   const std::string& metadata_json() const { return metadata_json_; }
+  // The builder's name for the model ("default", "additive", ...), from the metadata; empty
+  // when the metadata has none (or is not JSON: a model from a foreign builder).
+  std::string name() const;
   // CRC-32 of the model file's payload: identifies the model in sidecars.
   uint32_t checksum() const { return checksum_; }
 

@@ -11,6 +11,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -37,6 +38,16 @@ struct LandmarkWeights {
   double other = 2.0;    // eyes, nose, mouth
 };
 
+// How contour landmarks (iBUG 0-16, the jaw line) find their vertex each iteration (§3.1.2).
+enum class ContourRule {
+  chain,    // among all jaw-line vertices of their side (the default, see FitOptions)
+  visible,  // among those of the chain facing the camera in the frame's pose
+  fixed,    // not at all: ICT's fixed jaw-line vertices
+};
+const char* contour_rule_name(ContourRule rule);
+// "chain", "visible" or "fixed"; throws mien::Error naming `option` otherwise.
+ContourRule parse_contour_rule(const std::string& text, const std::string& option);
+
 struct FitOptions {
   FitMethod method = FitMethod::joint;
   // λ's of Eq. 7, for landmarks with 1 px noise; the fit multiplies them by σ² (a Gaussian
@@ -50,14 +61,12 @@ struct FitOptions {
   LandmarkWeights weights;
   // Huber loss on each landmark's 2D residual, at huber_sigmas · σ; 0 for plain least squares.
   double huber_sigmas = 3.0;
-  bool update_contours = true;  // §3.1.2; off keeps ICT's fixed jaw-line vertices
-  // Re-match contour landmarks only to chain vertices facing the camera in the frame's pose
-  // (the visible side of the silhouette when the head turns); the current vertex always
-  // competes, so that the step stays monotone. Off by default: on real footage (franck
-  // 1-1000) it predicted held-out jaw and mouth points worse than every chain vertex
-  // competing (3.37 / 1.29 px against 2.96 / 1.15) and took 44 iterations against 31,
-  // though it wins on the synthetic silhouette test (docs/fitting.md).
-  bool contour_visible_only = false;
+  // The contour rule. `chain`, not `visible`: on real footage (franck 1-1000) matching only
+  // vertices facing the camera predicted held-out jaw and mouth points worse than every chain
+  // vertex competing (3.37 / 1.29 px against 2.96 / 1.15) and took 44 iterations against 31,
+  // though it wins on the synthetic silhouette test (docs/fitting.md). In `visible` the
+  // current vertex always competes, so that the step stays monotone.
+  ContourRule contour_rule = ContourRule::chain;
   // Iterations of Algorithm 1 proper before the joint Levenberg–Marquardt refinement takes
   // over (each later iteration: contour re-matching, then one LM step in all unknowns).
   int coordinate_iterations = 1;
@@ -66,12 +75,33 @@ struct FitOptions {
   // iterations converge linearly (Huber reweighting; franck: each decrease ≈ 0.6× the one
   // before), so E then lies within about 1.5× this of its limit, far inside the 1e-4 asked.
   double relative_tolerance = 1e-6;
+
+  // Throws mien::Error naming the option (its field name here) when one is out of range or
+  // not finite: σ > 0; λ's, weights and the Huber width ≥ 0 (Huber at most 100 σ); at least
+  // one iteration. fit_shot calls it; a CLI or node may call it before reading any file.
+  void validate() const;
 };
 
 // The λ's found best for each method by the search documented in docs/fitting.md (synthetic
 // shots from the exact ICT model, σ = 1 px): the joint fit's, and each baseline's own, so
 // that the baselines are compared at their best.
 FitOptions default_fit_options(FitMethod method);
+
+// Why the descent stopped. A node warns on `iteration_cap` (the fit may still be improving:
+// FitResult::last_relative_decrease says how far from converged), `cancelled` results are not
+// meant to be written.
+enum class FitTermination {
+  converged,      // no Levenberg-Marquardt step lowers the energy any more
+  tolerance,      // an iteration lowered E by less than relative_tolerance
+  iteration_cap,  // max_iterations reached first
+  cancelled,      // the progress callback asked to stop
+  per_frame,      // the per-frame baseline: each frame stopped on its own
+};
+const char* fit_termination_name(FitTermination termination);
+
+// Progress of the descent: iterations done of the cap, and the energy now. Return false to
+// cancel: the fit stops after the current iteration, with the state reached so far.
+using FitProgress = std::function<bool(int iteration, int max_iterations, double energy)>;
 
 struct FitResult {
   FitMethod method = FitMethod::joint;
@@ -82,6 +112,8 @@ struct FitResult {
   std::vector<EnergyRecord> energies;  // after every step of every iteration (joint part)
   std::map<std::string, double> step_seconds;
   int iterations = 0;
+  FitTermination termination = FitTermination::tolerance;
+  double last_relative_decrease = 0;  // of the last iteration (joint and first-frame fits)
   std::string stop_reason;
 
   // "12 iterations, E 1523.4 -> 201.7, stopped: relative decrease 3e-08 < 1e-07"
@@ -95,8 +127,11 @@ struct FitResult {
 // in (the pose of a frame without landmarks is interpolated and flagged). Deterministic.
 // Throws mien::Error when the track has fewer than one frame with landmarks, or a run of
 // more than 1000 frames without landmarks (docs/reliability.md, "Gaps in a track").
+// options.validate() is called first. `progress` is called after every iteration of the
+// joint and first-frame fits, and after every frame of the per-frame baseline (iteration =
+// frames done, max_iterations = frames).
 FitResult fit_shot(const FaceModel& model, const LandmarkTrack& track,
-                   const FitOptions& options = {});
+                   const FitOptions& options = {}, const FitProgress& progress = {});
 
 // The sidecar record of a fit (model and landmark provenance filled by the caller).
 FitSidecar to_sidecar(const FitResult& result, const FaceModel& model, const LandmarkTrack& track,

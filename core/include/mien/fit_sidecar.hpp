@@ -20,6 +20,10 @@ struct FitFrame {
   Pose pose;
   double residual_px = 0;          // RMS reprojection error of the frame's weighted landmarks
   bool pose_interpolated = false;  // no landmarks in this frame: the pose comes from its neighbours
+  // The model vertex each landmark was matched to in this frame, in the track's order (the
+  // contour landmarks move along the jaw line, §3.1.2): what overlays draw. Empty in
+  // sidecars written before the field existed.
+  std::vector<int> landmark_vertices;
 };
 
 // The energies of Eq. 3-7 after one step of one iteration.
@@ -50,6 +54,9 @@ struct FitSidecar {
   std::vector<FitFrame> frames;  // one per frame of [first_frame, last_frame], ascending
   std::vector<EnergyRecord> energies;
   std::string stop_reason;
+  // Why the fit stopped, as fit_termination_name() writes it ("iteration_cap": the Fit Face
+  // node warns); empty in sidecars written before the field existed.
+  std::string termination;
 };
 
 // Throw mien::Error naming the file, the frame and the field: wrong schema or version,

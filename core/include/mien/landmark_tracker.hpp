@@ -76,8 +76,6 @@ using TrackProgress = std::function<bool(int done, int total)>;
 LandmarkTrack track_sequence(const FrameSequence& sequence, const std::vector<int>& frames,
                              const TrackerOptions& options, const TrackProgress& progress = {});
 
-// The frame with its landmarks drawn (display-encoded RGB, 8-bit when written): green
-// for detected, yellow for tracked frames; a lost frame gets a red border.
-Image draw_landmarks(const Image& frame, const LandmarkFrame& landmarks);
+// (draw_landmarks, the review frames: overlay.hpp)
 
 }  // namespace mien

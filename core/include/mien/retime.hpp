@@ -19,6 +19,9 @@ struct RetimeOptions {
   // (docs/retime.md: on franck and cap12 smile edits it cuts the RMS of the retimed minus the
   // target strength to about 40 % of the plain distance's).
   double component_weight = 10;
+
+  // Throws mien::Error naming the option (component_weight 0 to 1e6, and dtw.validate()).
+  void validate() const;
 };
 
 // The sidecar's fit_file and fit_checksum are left for the caller, who knows the file.

@@ -1,0 +1,58 @@
+#include "mien/fit_stage.hpp"
+
+#include <cmath>
+
+#include "mien/error.hpp"
+#include "mien/landmark_track.hpp"
+#include "mien/provenance.hpp"
+
+namespace mien {
+
+FitSummary summarize_fit(const std::vector<FitFrame>& frames) {
+  FitSummary summary;
+  double squared = 0;
+  for (const FitFrame& frame : frames) {
+    if (frame.pose_interpolated) {
+      ++summary.interpolated;
+      continue;
+    }
+    squared += frame.residual_px * frame.residual_px;
+    ++summary.observed;
+  }
+  summary.reprojection_rms_px = summary.observed ? std::sqrt(squared / summary.observed) : 0.0;
+  return summary;
+}
+
+FitStageResult fit_landmarks_file(const FaceModel& model, const std::string& model_label,
+                                  const std::string& landmarks_path, const FitOptions& options,
+                                  const FitProgress& progress) {
+  options.validate();
+  const FileReference landmarks = reference_to(landmarks_path);
+  const LandmarkTrack track = read_landmark_track(landmarks_path);
+  FitStageResult out;
+  try {
+    out.result = fit_shot(model, track, options, progress);
+  } catch (const Error& error) {
+    if (!error.context().file.empty()) throw;
+    throw Error({landmarks_path, error.context().frame, error.context().field}, error.message());
+  }
+  out.sidecar = to_sidecar(out.result, model, track, options);
+  const std::string name = model.name();
+  out.sidecar.model_name = name.empty() ? model_label : name;
+  out.sidecar.landmarks_file = landmarks.path;
+  out.sidecar.landmarks_checksum = landmarks.checksum;
+  out.summary = summarize_fit(out.result.frames);
+  return out;
+}
+
+void require_usable_fit(const FitSidecar& fit, const std::string& fit_path, const FaceModel& model) {
+  check_fit_matches_model(fit, model, fit_path);
+  require_fresh_fit(fit, fit_path);
+}
+
+void require_fresh_fit(const FitSidecar& fit, const std::string& fit_path) {
+  require_fresh({fit.landmarks_file, fit.landmarks_checksum}, fit_path, "landmarks.checksum",
+                "the landmarks were tracked again since the fit; fit again (mien fit, Fit Face)");
+}
+
+}  // namespace mien

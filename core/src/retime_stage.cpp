@@ -1,0 +1,49 @@
+#include "mien/retime_stage.hpp"
+
+#include <algorithm>
+#include <cstdlib>
+
+#include "mien/error.hpp"
+#include "mien/fit_stage.hpp"
+#include "mien/provenance.hpp"
+
+namespace mien {
+
+RetimeSummary summarize_retime(const RetimeSidecar& retime) {
+  RetimeSummary summary;
+  for (const RetimeFrame& frame : retime.frames) {
+    summary.moved += frame.source_frame != frame.frame;
+    summary.largest_jump = std::max(summary.largest_jump, std::abs(frame.source_frame - frame.frame));
+  }
+  return summary;
+}
+
+RetimeStageResult retime_fit_file(const FaceModel& model, const std::string& fit_path,
+                                  const EditSpec& spec, const RetimeOptions& options) {
+  options.validate();
+  const FileReference fit_reference = reference_to(fit_path);
+  const FitSidecar fit = read_fit_sidecar(fit_path);
+  require_usable_fit(fit, fit_path, model);
+  RetimeStageResult out;
+  // Errors about the edit (its frames, names, neutral) name its fields; the caller knows
+  // whether the edit came from a file, flags or parameters.
+  out.sidecar = retime_shot(fit, model, spec, options, &out.edited);
+  out.sidecar.fit_file = fit_reference.path;
+  out.sidecar.fit_checksum = fit_reference.checksum;
+  out.summary = summarize_retime(out.sidecar);
+  return out;
+}
+
+void require_fresh_retime(const RetimeSidecar& retime, const std::string& retime_path) {
+  require_fresh({retime.fit_file, retime.fit_checksum}, retime_path, "fit.checksum",
+                "the shot was fitted again since the retime; retime again (mien retime, Retime DTW)");
+}
+
+void require_usable_retime(const RetimeSidecar& retime, const std::string& retime_path,
+                           const FitSidecar& fit, const std::string& fit_path,
+                           const FaceModel& model) {
+  require_usable_fit(fit, fit_path, model);
+  check_retime_made_from(retime, retime_path, fit_path);
+}
+
+}  // namespace mien
