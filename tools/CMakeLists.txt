@@ -4,6 +4,7 @@ add_executable(mien
   mien/canvas.cpp
   mien/commands.cpp
   mien/cpu_guard.cpp
+  mien/edit_command.cpp
   mien/expressions_command.cpp
   mien/fit_command.cpp
   mien/fit_plot.cpp
@@ -13,6 +14,7 @@ add_executable(mien
   mien/main.cpp
   mien/model_command.cpp
   mien/model_path.cpp
+  mien/preview.cpp
   mien/progress.cpp
   mien/retime_command.cpp
   mien/retime_plot.cpp
@@ -24,3 +26,7 @@ target_link_libraries(mien PRIVATE mien_core mien_warnings nlohmann_json::nlohma
 set_source_files_properties(mien/cpu_guard.cpp PROPERTIES
   COMPILE_OPTIONS "$<$<BOOL:${MIEN_X86_LEVEL_IN_USE}>:-march=x86-64>")
 add_subdirectory(mien-render)
+
+# `cmake --install BUILD [--prefix P]`: the command line into P/bin (the bundles go to
+# MIEN_OFX_INSTALL_DIR, plugins/cmake/MienOfxBundle.cmake).
+install(TARGETS mien RUNTIME DESTINATION bin COMPONENT tools)

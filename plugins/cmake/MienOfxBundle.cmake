@@ -11,6 +11,9 @@
 set(MIEN_OFX_PLUGIN_DIR "${PROJECT_BINARY_DIR}/ofx-plugins" CACHE INTERNAL
     "Where mien_add_ofx_bundle() lays out the bundles (one folder for OFX_PLUGIN_PATH)")
 set(MIEN_OFX_BUNDLE_TEMPLATES "${CMAKE_CURRENT_LIST_DIR}" CACHE INTERNAL "")
+# `cmake --install` puts the bundles here: the folder the OpenFX specification names as every
+# host's default on Linux. Point a host elsewhere with OFX_PLUGIN_PATH (README).
+set(MIEN_OFX_INSTALL_DIR "/usr/OFX/Plugins" CACHE PATH "Where cmake --install puts the OFX bundles")
 
 function(mien_add_ofx_bundle name)
   cmake_parse_arguments(ARG "" "IDENTIFIER" "SOURCES;LIBRARIES" ${ARGN})
@@ -44,6 +47,10 @@ function(mien_add_ofx_bundle name)
   set(MIEN_BUNDLE_IDENTIFIER "${ARG_IDENTIFIER}")
   configure_file("${MIEN_OFX_BUNDLE_TEMPLATES}/Info.plist.in" "${bundle}/Contents/Info.plist" @ONLY)
   file(MAKE_DIRECTORY "${bundle}/Contents/Resources")
+  set(installed "${MIEN_OFX_INSTALL_DIR}/${name}.ofx.bundle/Contents")
+  install(TARGETS ${name} LIBRARY DESTINATION "${installed}/Linux-x86-64" COMPONENT ofx)
+  install(FILES "${bundle}/Contents/Info.plist" DESTINATION "${installed}" COMPONENT ofx)
+  install(DIRECTORY "${bundle}/Contents/Resources" DESTINATION "${installed}" COMPONENT ofx)
   # Every bundle is listed, so that tests/ofx checks the exports of all of them.
   set_property(GLOBAL APPEND PROPERTY MIEN_OFX_BUNDLES ${name})
 endfunction()

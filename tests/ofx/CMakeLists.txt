@@ -64,3 +64,14 @@ add_test(NAME pixel_nodes_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pixel_nodes_test.sh $<TARGET_FILE:mien>
                  $<TARGET_FILE:mien-render> ${MIEN_OFX_PLUGIN_DIR})
 set_tests_properties(pixel_nodes_test PROPERTIES ENVIRONMENT "MIEN_CACHE_DEFAULT=${MIEN_DATA_DIR}")
+
+# The five nodes as the demo graph against `mien edit`, threads, the Retime DTW map, overlays
+# at render scale 0.5, stale and foreign sidecars, the listing.
+add_test(NAME edit_graph_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/edit_graph_test.sh $<TARGET_FILE:mien>
+                 $<TARGET_FILE:mien-render> ${MIEN_OFX_PLUGIN_DIR})
+set_tests_properties(edit_graph_test PROPERTIES ENVIRONMENT "MIEN_CACHE_DEFAULT=${MIEN_DATA_DIR}")
+
+# cmake --install (into a scratch DESTDIR) and the host finding the installed bundles.
+add_test(NAME install_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
+                                   $<TARGET_FILE:mien-render>)

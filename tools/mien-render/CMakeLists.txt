@@ -29,3 +29,5 @@ target_link_libraries(mien-render PRIVATE mien_core mien_ofx_sdk mien_warnings
                       nlohmann_json::nlohmann_json Threads::Threads ${CMAKE_DL_LIBS})
 set_source_files_properties(cpu_guard.cpp PROPERTIES
   COMPILE_OPTIONS "$<$<BOOL:${MIEN_X86_LEVEL_IN_USE}>:-march=x86-64>")
+
+install(TARGETS mien-render RUNTIME DESTINATION bin COMPONENT tools)

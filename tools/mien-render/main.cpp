@@ -24,12 +24,14 @@ namespace {
 constexpr const char* kUsage =
     "usage: mien-render --list [--plugin-path DIR]...\n"
     "       mien-render GRAPH.json [--plugin-path DIR]... [--frames RANGE] [--threads N]\n"
-    "                   [--proxy SCALE] [--keep-going]\n"
+    "                   [--proxy SCALE] [--keep-going] [--press-only | --skip-press]\n"
     "  --plugin-path DIR  also look for *.ofx.bundle under DIR (after $OFX_PLUGIN_PATH)\n"
     "  --frames RANGE     render these frames of the graph's range, e.g. 1001-1020 (a farm chunk)\n"
     "  --threads N        frames rendered at once (default 1)\n"
     "  --proxy SCALE      render scale 1, 0.5, 0.25... (1/N); output frames are that size\n"
-    "  --keep-going       render the other frames after one fails (the exit status is still 1)\n";
+    "  --keep-going       render the other frames after one fails (the exit status is still 1)\n"
+    "  --press-only       run the graph's \"press\" analyses (track, fit, retime...) and render nothing\n"
+    "  --skip-press       render without running them (their sidecars are on disk: farm chunks)\n";
 
 struct Arguments {
   bool list = false;
@@ -39,6 +41,8 @@ struct Arguments {
   unsigned threads = 1;
   int proxy_factor = 1;
   bool keep_going = false;
+  bool press_only = false;
+  bool skip_press = false;
 };
 
 [[noreturn]] void usage_error(const std::string& what) {
@@ -79,6 +83,10 @@ Arguments parse(int argc, char** argv) {
       args.proxy_factor = static_cast<int>(std::round(factor));
     } else if (arg == "--keep-going") {
       args.keep_going = true;
+    } else if (arg == "--press-only") {
+      args.press_only = true;
+    } else if (arg == "--skip-press") {
+      args.skip_press = true;
     } else if (!arg.empty() && arg[0] == '-') {
       usage_error("unknown option " + arg);
     } else if (args.graph.empty()) {
@@ -88,6 +96,7 @@ Arguments parse(int argc, char** argv) {
     }
   }
   if (!args.list && args.graph.empty()) usage_error("give a graph file or --list");
+  if (args.press_only && args.skip_press) usage_error("--press-only and --skip-press exclude each other");
   return args;
 }
 
@@ -119,11 +128,12 @@ int main(int argc, char** argv) {
     options.threads = args.threads;
     options.proxy_factor = args.proxy_factor;
     options.keep_going = args.keep_going;
+    options.press = !args.skip_press;
     int failed = 0;
     {
       Renderer renderer(graph, plugins, options);
       renderer.prepare();
-      failed = renderer.render(frames);
+      if (!args.press_only) failed = renderer.render(frames);
     }
     plugins.unload_all();
     if (failed) {

@@ -97,7 +97,7 @@ void Renderer::prepare() {
       case GraphNode::Kind::effect:
         setup_effect(*node, plugins_, project_, graph_, this);
         by_instance_[node->instance.get()] = node.get();
-        press_buttons(*node);
+        if (options_.press) press_buttons(*node);
         if (node->sequential == 1) sequential_ = true;
         break;
     }

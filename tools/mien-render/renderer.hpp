@@ -21,6 +21,9 @@ struct RenderOptions {
   unsigned threads = 1;
   int proxy_factor = 1;     // render scale 1 / proxy_factor
   bool keep_going = false;  // render the other frames after one fails
+  // The graph's "press" buttons (analyses) are pressed in prepare() unless this is off: a farm
+  // runs them once (--press-only), then renders chunks without them (--skip-press).
+  bool press = true;
   bool progress = true;     // frame counter on a terminal
 };
 

@@ -125,6 +125,11 @@ OfxStatus act(const PluginDefinition& d, const char* action, OfxImageEffectHandl
                                                  OfxRectD{window[0], window[1], window[2], window[3]}, rois);
     return rois.any() ? kOfxStatOK : kOfxStatReplyDefault;
   }
+  if (is(action, kOfxImageEffectActionGetClipPreferences)) {
+    if (!d.frame_varying) return kOfxStatReplyDefault;
+    out.set_int(kOfxImageEffectFrameVarying, 1);
+    return kOfxStatOK;
+  }
   if (is(action, kOfxImageEffectActionGetFramesNeeded)) {
     FramesNeeded needed(out);
     require_instance(effect).frames_needed(in.get_double(kOfxPropTime), needed);

@@ -93,6 +93,10 @@ int IntParam::value(double time) const {
   return v;
 }
 
+void IntParam::set_value(int value) const {
+  check(parameter_suite().paramSetValue(handle_, value), "paramSetValue");
+}
+
 bool BoolParam::value(double time) const {
   int v = 0;
   check(parameter_suite().paramGetValueAtTime(handle_, time, &v), "paramGetValueAtTime");

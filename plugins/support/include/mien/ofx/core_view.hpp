@@ -4,6 +4,7 @@
 // steps down with a negative stride, so no pixel is copied.
 #pragma once
 
+#include "mien/image.hpp"
 #include "mien/image_view.hpp"
 #include "mien/ofx/image.hpp"
 
@@ -12,6 +13,11 @@ namespace mien::ofx {
 // `frame_height`: the frame's height in pixels at the image's render scale (the region of
 // definition's top edge, in pixels). Throws mien::Error unless the image is float.
 ImageView to_core_view(const PixelView& image, int frame_height);
+
+// A copy of `image` as core's owning Image (what whole-frame analyses such as the tracker
+// take): display window frame_width × frame_height, the image's pixels in their place, as
+// float (linear, the OFX convention for float images: PixelEncoding::linear).
+mien::Image to_core_image(const PixelView& image, int frame_width, int frame_height);
 
 // An OFX pixel rectangle (y up) as core's rectangle (y down) in the same frame.
 Rect to_core_rect(const OfxRectI& rect, int frame_height);

@@ -95,6 +95,10 @@ struct PluginDefinition {
   bool supports_tiles = true;
   bool multi_resolution = true;  // false: the host must render it at render scale 1
   bool temporal_access = false;
+  // The output changes from frame to frame even where the inputs do not (a retime): the
+  // clip-preferences action says so (kOfxImageEffectFrameVarying), so hosts do not cache one
+  // frame for all.
+  bool frame_varying = false;
   // Clips and parameters of one context.
   std::function<void(OfxImageEffectHandle descriptor, const std::string& context)> describe_in_context;
   std::function<std::unique_ptr<Effect>(OfxImageEffectHandle instance)> create;

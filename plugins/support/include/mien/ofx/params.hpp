@@ -80,6 +80,8 @@ class IntParam : public Param {
  public:
   using Param::Param;
   int value(double time) const;
+  // Allowed in instance-changed actions (an analysis bumping a revision counter).
+  void set_value(int value) const;
 };
 
 class BoolParam : public Param {

@@ -1,0 +1,258 @@
+// org.mien.RetimeDTW: the edit's target expressions and the DTW frame map t -> j (§4), the
+// node form of `mien retime`. The edit comes from parameters (one magnitude, replacement or
+// identity edit) or an edit file; the retime sidecar is written when the user changes them
+// (DTW costs milliseconds) or presses Retime. Output at frame t is Source at frame map(t):
+// an identity at another time, so hosts fetch that frame themselves; frames outside the
+// edit pass through.
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include "mien/boundary_blend.hpp"
+#include "mien/cache_paths.hpp"
+#include "mien/edit_frames.hpp"
+#include "mien/error.hpp"
+#include "mien/expression_edit.hpp"
+#include "mien/model_file.hpp"
+#include "mien/ofx/analyse.hpp"
+#include "mien/ofx/clip.hpp"
+#include "mien/ofx/core_view.hpp"
+#include "mien/ofx/effect.hpp"
+#include "mien/ofx/params.hpp"
+#include "mien/ofx/sidecar_cache.hpp"
+#include "mien/retime_stage.hpp"
+
+namespace {
+
+using namespace mien::ofx;
+
+constexpr const char* kIdentifier = "org.mien.RetimeDTW";
+constexpr const char* kRetimeButton = "retime";
+constexpr const char* kDescription =
+    "Retime DTW: applies an expression edit to the fitted shot (Yang et al. 2012, §5: scale an "
+    "expression by α — below 1 suppresses, above 1 exaggerates —, replace a marked section "
+    "through a key frame's expression, or move the identity toward a training identity) and "
+    "finds by dynamic time warping, for every frame t, the source frame j = map(t) whose face is "
+    "closest to the edited one (§4). The retime file (JSON) is written when the edit changes or "
+    "Retime is pressed; Expression Flow and Boundary Blend read it. The output at t is Source at "
+    "map(t). Needs the fit file (Fit Face).";
+
+// Edit kinds of the "edit" choice, in option order.
+enum class EditSource { magnitude, replace, identity, file };
+const std::vector<std::string> kEditOptions = {"magnitude (scale an expression)", "replace a section",
+                                               "identity", "edit file"};
+enum class NeutralChoice { shot, model, frame };
+const std::vector<std::string> kNeutralOptions = {"a frame of the shot (automatic)", "the model's neutral",
+                                                  "the neutral frame below"};
+
+// Parameters that define the retime: a change rewrites the sidecar.
+const char* const kRetimeParams[] = {"fit_file", "retime_file", "model_file", "edit", "edit_file", "alpha",
+                                     "whole_shot", "first_frame", "last_frame", "neutral", "neutral_frame",
+                                     "components", "key_frame", "training_identity", "ease", "band",
+                                     "max_step", "max_hold", "bias", "component_weight"};
+
+class RetimeDtw : public Effect {
+ public:
+  explicit RetimeDtw(OfxImageEffectHandle handle)
+      : Effect(handle),
+        source_(handle, kOfxImageEffectSimpleSourceClipName),
+        output_(handle, kOfxImageEffectOutputClipName),
+        fit_file_(handle, "fit_file"),
+        retime_file_(handle, "retime_file"),
+        model_file_(handle, "model_file"),
+        edit_file_(handle, "edit_file"),
+        components_(handle, "components"),
+        edit_(handle, "edit"),
+        neutral_(handle, "neutral"),
+        alpha_(handle, "alpha"),
+        bias_(handle, "bias"),
+        component_weight_(handle, "component_weight"),
+        whole_shot_(handle, "whole_shot"),
+        first_frame_(handle, "first_frame"),
+        last_frame_(handle, "last_frame"),
+        neutral_frame_(handle, "neutral_frame"),
+        key_frame_(handle, "key_frame"),
+        training_identity_(handle, "training_identity"),
+        ease_(handle, "ease"),
+        band_(handle, "band"),
+        max_step_(handle, "max_step"),
+        max_hold_(handle, "max_hold"),
+        revision_(handle, "revision") {}
+
+  void changed_param(const std::string& name, const std::string& reason, double time) override {
+    const bool edited = reason == kOfxChangeUserEdited &&
+                        std::find(std::begin(kRetimeParams), std::end(kRetimeParams), name) != std::end(kRetimeParams);
+    if (!edited && !pressed(name, reason, kRetimeButton)) return;
+    const std::string fit_path = fit_file_.value(time), out = retime_file_.value(time);
+    if (fit_path.empty() || out.empty()) return;  // not set up yet: nothing to retime
+    const auto model = models_.get(model_path_at(time));
+    const mien::RetimeStageResult retime = mien::retime_fit_file(*model, fit_path, edit_at(time), options_at(time));
+    mien::write_retime_sidecar(out, retime.sidecar);
+    revision_.set_value(revision_.value(time) + 1);
+  }
+
+  // Frame t shows Source at map(t): the host fetches it (no pixel copied here).
+  std::optional<Identity> is_identity(const RenderArguments& args) override {
+    return Identity{kOfxImageEffectSimpleSourceClipName, source_time(args.time)};
+  }
+
+  void frames_needed(double time, FramesNeeded& needed) override {
+    const double j = source_time(time);
+    needed.add(kOfxImageEffectSimpleSourceClipName, j, j);
+  }
+
+  // For hosts that render instead of honouring the identity.
+  void render(const RenderArguments& args) override {
+    const double j = source_time(args.time);
+    const Image output = output_.fetch(args.time), source = source_.fetch(j);
+    if (!output) throw mien::Error({}, "the host gave no output image");
+    if (!source) throw mien::Error({{}, static_cast<int>(j), kOfxImageEffectSimpleSourceClipName}, "no Source image at the retimed frame");
+    const OfxRectD rod = source_.region_of_definition(args.time);
+    const int frame_height = static_cast<int>(std::lround((rod.y2 - rod.y1) * args.render_scale.y));
+    const mien::ImageView out = to_core_view(output.view(), frame_height);
+    mien::copy_pixels(to_core_view(source.view(), frame_height), out,
+                      mien::intersect(to_core_rect(args.window, frame_height), out.bounds));
+  }
+
+ private:
+  // map(t) from the retime sidecar, checked fresh against its fit; t outside it.
+  double source_time(double time) {
+    const std::string retime_path = retime_file_.value(time), fit_path = fit_file_.value(time);
+    if (retime_path.empty() || !std::filesystem::exists(retime_path))
+      throw mien::Error({retime_path, {}, "retime_file"},
+                        "no retime file yet: set the fit file and the retime file, then press Retime");
+    const auto retime = retimes_.get(retime_path);
+    const auto fit = fits_.get(fit_path);
+    mien::require_usable_retime(*retime, retime_path, *fit, fit_path, *models_.get(model_path_at(time)));
+    const mien::RetimeFrame* frame = mien::find_retime_frame(*retime, static_cast<int>(std::lround(time)));
+    return frame ? frame->source_frame : time;
+  }
+
+  std::string model_path_at(double time) const {
+    const std::string name = model_file_.value(time);
+    return mien::resolve_model_path(name.empty() ? "default" : name);
+  }
+
+  mien::EditSpec edit_at(double time) const {
+    const auto source = static_cast<EditSource>(edit_.value(time));
+    if (source == EditSource::file) return mien::read_edit_spec(edit_file_.value(time));
+    mien::ExpressionEdit edit;
+    edit.alpha = alpha_.value(time);
+    if (!whole_shot_.value(time) || source == EditSource::replace) {
+      edit.first_frame = first_frame_.value(time);
+      edit.last_frame = last_frame_.value(time);
+      if (*edit.last_frame < *edit.first_frame)
+        throw mien::Error({{}, {}, "last_frame"}, "the edit's last frame comes before its first");
+    }
+    if (source == EditSource::magnitude) {
+      const auto neutral = static_cast<NeutralChoice>(neutral_.value(time));
+      edit.model_neutral = neutral == NeutralChoice::model;
+      if (neutral == NeutralChoice::frame) edit.neutral_frame = neutral_frame_.value(time);
+      if (const std::string names = components_.value(time); !names.empty())
+        edit.components = mien::parse_expression_names(names, "components");
+    } else if (source == EditSource::replace) {
+      edit.kind = mien::ExpressionEdit::Kind::replace;
+      if (const int key = key_frame_.value(time); key != kNoKeyFrame) edit.key_frame = key;
+    } else {
+      edit.kind = mien::ExpressionEdit::Kind::identity;
+      edit.training_identity = training_identity_.value(time);
+    }
+    mien::EditSpec spec;
+    spec.ease_frames = ease_.value(time);
+    spec.edits = {edit};
+    return spec;
+  }
+
+  mien::RetimeOptions options_at(double time) const {
+    mien::RetimeOptions options;
+    options.dtw.band = band_.value(time);
+    options.dtw.max_step = max_step_.value(time);
+    options.dtw.max_hold = max_hold_.value(time);
+    options.dtw.bias = bias_.value(time);
+    options.component_weight = component_weight_.value(time);
+    return options;
+  }
+
+ public:
+  static constexpr int kNoKeyFrame = -2'000'000'000;  // replace: interpolate the section's ends
+
+ private:
+  Clip source_, output_;
+  StringParam fit_file_, retime_file_, model_file_, edit_file_, components_;
+  ChoiceParam edit_, neutral_;
+  DoubleParam alpha_, bias_, component_weight_;
+  BoolParam whole_shot_;
+  IntParam first_frame_, last_frame_, neutral_frame_, key_frame_, training_identity_, ease_, band_, max_step_,
+      max_hold_, revision_;
+  SidecarCache<mien::FaceModel> models_{[](const std::string& path) { return mien::read_face_model(path); }};
+  SidecarCache<mien::FitSidecar> fits_{[](const std::string& path) { return mien::read_fit_sidecar(path); }};
+  SidecarCache<mien::RetimeSidecar> retimes_{[](const std::string& path) { return mien::read_retime_sidecar(path); }};
+};
+
+void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
+  define_clip(descriptor, kOfxImageEffectSimpleSourceClipName).set_int(kOfxImageEffectPropTemporalClipAccess, 1);
+  define_clip(descriptor, kOfxImageEffectOutputClipName);
+  const ParamDefiner params(descriptor);
+  const mien::RetimeOptions defaults;
+  constexpr int kFrameLimit = 2'000'000'000;
+  define_sidecar_param(params, "fit_file", "Fit file", "the fit of the shot (Fit Face, mien fit)");
+  params.define_string("retime_file", "Retime file", "", kOfxParamStringIsFilePath, "where the retime is written (JSON)")
+      .set_int(kOfxParamPropStringFilePathExists, 0);
+  params.define_string("model_file", "Model file", "", kOfxParamStringIsFilePath,
+                       "the model the fit was made with; empty: the cache's default model");
+  params.define_choice("edit", "Edit", kEditOptions, 0, "what to change (§5), or an edit file (docs/formats.md)");
+  params.define_string("edit_file", "Edit file", "", kOfxParamStringIsFilePath, "an edit file (mien.edit JSON)");
+  params.define_double("alpha", "α", 0.5, -1000, 1000,
+                       "magnitude: < 1 suppresses, > 1 exaggerates; identity: how far toward the training identity");
+  params.define_bool("whole_shot", "Whole shot", true, "edit every frame (magnitude, identity); off: the range below");
+  params.define_int("first_frame", "First frame", 1, -kFrameLimit, kFrameLimit, "the edited section's first frame");
+  params.define_int("last_frame", "Last frame", 1, -kFrameLimit, kFrameLimit, "the edited section's last frame");
+  params.define_choice("neutral", "Scale about", kNeutralOptions, 0,
+                       "magnitude: the face α scales about; automatic: the tracked frame nearest the model's "
+                       "neutral, or with components the frame where they are weakest");
+  params.define_int("neutral_frame", "Neutral frame", 1, -kFrameLimit, kFrameLimit, "the frame to scale about");
+  params.define_string("components", "Expressions", "", kOfxParamStringIsSingleLine,
+                       "magnitude: only these named expressions, a+b (e.g. mouthSmile_L+mouthSmile_R); empty: all");
+  params.define_int("key_frame", "Key frame", RetimeDtw::kNoKeyFrame, -kFrameLimit, kFrameLimit,
+                    "replace: the frame whose expression the section passes through; the minimum: none");
+  params.define_int("training_identity", "Training identity", 0, 0, 100000, "identity: the model's training identity");
+  params.define_int("ease", "Ease (frames)", 4, 0, 100000, "frames over which a section's edit eases in and out");
+  params.define_int("band", "DTW band", defaults.dtw.band, 0, 100000, "frames either side of t the map may reach");
+  params.define_int("max_step", "Largest jump", defaults.dtw.max_step, 1, 100, "the map's largest forward step");
+  params.define_int("max_hold", "Longest hold", defaults.dtw.max_hold, 0, 100, "most repeats of one source frame");
+  params.define_double("bias", "Nearness bias", defaults.dtw.bias, 0, 1e6, "cost of a whole band away from t (§5.4)");
+  params.define_double("component_weight", "Component weight", defaults.component_weight, 0, 1e6,
+                       "with named expressions: how much more their part of the distance counts");
+  define_analyse_button(params, kRetimeButton, "Retime", "write the retime file now");
+  params.define_int("revision", "Revision", 0, 0, 1 << 30, "how many times the retime was written")
+      .set_int(kOfxParamPropEnabled, 0);
+}
+
+const PluginDefinition& definition() {
+  static const PluginDefinition d = [] {
+    PluginDefinition p;
+    p.identifier = kIdentifier;
+    p.label = "Retime DTW";
+    p.description = kDescription;
+    p.contexts = {kOfxImageEffectContextFilter, kOfxImageEffectContextGeneral};
+    p.thread_safety = kOfxImageEffectRenderFullySafe;  // the sidecar caches are locked
+    p.supports_tiles = true;
+    p.multi_resolution = true;
+    p.temporal_access = true;  // frame t reads Source at map(t)
+    p.frame_varying = true;
+    p.describe_in_context = describe_in_context;
+    p.create = [](OfxImageEffectHandle handle) { return std::make_unique<RetimeDtw>(handle); };
+    return p;
+  }();
+  return d;
+}
+
+}  // namespace
+
+namespace mien::ofx {
+const std::vector<OfxPlugin>& bundle_plugins() {
+  static const std::vector<OfxPlugin> plugins = {plugin_struct<&definition>()};
+  return plugins;
+}
+}  // namespace mien::ofx

@@ -1,0 +1,172 @@
+// org.mien.TrackLandmarks: 68-point landmarks through the clip (dlib), the node form of
+// `mien track`. The "Track" button analyses the Source clip's whole frame range (progress,
+// cancel) and writes the landmark sidecar atomically; rendering reads only the sidecar and
+// draws the landmarks over Source, so renders are cheap and every frame is the same on any
+// machine that has the sidecar.
+#include <cmath>
+#include <filesystem>
+#include <memory>
+
+#include "mien/boundary_blend.hpp"
+#include "mien/error.hpp"
+#include "mien/landmark_track.hpp"
+#include "mien/landmark_tracker.hpp"
+#include "mien/ofx/analyse.hpp"
+#include "mien/ofx/clip.hpp"
+#include "mien/ofx/core_view.hpp"
+#include "mien/ofx/effect.hpp"
+#include "mien/ofx/messages.hpp"
+#include "mien/ofx/params.hpp"
+#include "mien/ofx/sidecar_cache.hpp"
+#include "mien/overlay.hpp"
+
+namespace {
+
+using namespace mien::ofx;
+
+constexpr const char* kIdentifier = "org.mien.TrackLandmarks";
+constexpr const char* kTrackButton = "track";
+constexpr const char* kDescription =
+    "Track Landmarks: the 68 iBUG facial landmarks of one face through the clip, with dlib's "
+    "HOG face detector and shape predictor (Kazemi & Sullivan 2014). Press Track to analyse the "
+    "Source clip's whole frame range; the landmarks go to the landmark file (JSON, written "
+    "atomically), which Fit Face reads. The output is Source with the landmarks drawn: green "
+    "where the face was detected, yellow where it was followed from the frame before, a red "
+    "border where it was lost. Float Source images are taken as linear light (as OFX float "
+    "images are); choose 'display-encoded' when the host hands the node sRGB-like values.";
+
+class TrackLandmarks : public Effect {
+ public:
+  explicit TrackLandmarks(OfxImageEffectHandle handle)
+      : Effect(handle),
+        source_(handle, kOfxImageEffectSimpleSourceClipName),
+        output_(handle, kOfxImageEffectOutputClipName),
+        landmarks_file_(handle, "landmarks_file"),
+        predictor_file_(handle, "predictor_file"),
+        source_encoding_(handle, "source_encoding"),
+        show_overlay_(handle, "show_overlay"),
+        revision_(handle, "revision") {}
+
+  void changed_param(const std::string& name, const std::string& reason, double time) override {
+    if (!pressed(name, reason, kTrackButton)) return;
+    const std::string path = landmarks_file_.value(time);
+    if (path.empty()) throw mien::Error({{}, {}, "landmarks_file"}, "choose the landmark file to write first");
+    mien::TrackerOptions options;
+    if (const std::string predictor = predictor_file_.value(time); !predictor.empty())
+      options.predictor_path = predictor;
+    mien::LandmarkTracker tracker(options);
+    const bool display_encoded = source_encoding_.value(time) == 1;
+    mien::LandmarkTrack track;
+    track.source = "Track Landmarks node (dlib shape predictor " + options.predictor_path + ")";
+    const AnalyseResult result = analyse_clip(handle(), source_, "Tracking landmarks", [&](double t, const Image& image) {
+      if (image.view().render_scale.x != 1.0 || image.view().render_scale.y != 1.0)
+        throw mien::Error({{}, static_cast<int>(t), kOfxImageEffectSimpleSourceClipName},
+                          "the host gave a reduced (proxy) image: track at full resolution");
+      const OfxRectD rod = source_.region_of_definition(t);
+      const int width = static_cast<int>(std::lround((rod.x2 - rod.x1) / image.view().pixel_aspect));
+      const int height = static_cast<int>(std::lround(rod.y2 - rod.y1));
+      mien::Image frame = to_core_image(image.view(), width, height);
+      if (display_encoded) frame.file_pixel_type = mien::PixelType::uint8;  // encoding_of(): display-referred
+      if (track.frames.empty()) {
+        track.image_width = width;
+        track.image_height = height;
+      } else if (width != track.image_width || height != track.image_height) {
+        throw mien::Error({{}, static_cast<int>(t), kOfxImageEffectSimpleSourceClipName},
+                          "the frame's size differs from the first frame's: one track is one shot");
+      }
+      track.frames.push_back(tracker.track(frame, static_cast<int>(t)));
+    });
+    if (result.cancelled) {
+      post_message(handle(), kOfxMessageMessage, "Tracking cancelled: the landmark file was not changed.");
+      return;
+    }
+    if (track.frames.empty())
+      throw mien::Error({{}, {}, kOfxImageEffectSimpleSourceClipName}, "the host gave no Source frame to track");
+    mien::write_landmark_track(path, track);
+    revision_.set_value(revision_.value(time) + 1);  // the output changed: hosts re-render
+    int lost = 0;
+    for (const mien::LandmarkFrame& frame : track.frames) lost += frame.state == mien::TrackState::lost;
+    if (lost == static_cast<int>(track.frames.size()))
+      throw mien::Error({path, {}, {}}, "no face was found in any frame (" + std::to_string(lost) + " frames)");
+    if (lost > 0)
+      post_message(handle(), kOfxMessageWarning,
+                   "Tracked " + std::to_string(track.frames.size()) + " frames; the face was lost in " +
+                       std::to_string(lost) + " of them (red border): Fit Face fills those in.");
+  }
+
+  void render(const RenderArguments& args) override {
+    const Image output = output_.fetch(args.time), source = source_.fetch(args.time);
+    if (!output) throw mien::Error({}, "the host gave no output image");
+    if (!source) throw mien::Error({{}, static_cast<int>(args.time), kOfxImageEffectSimpleSourceClipName}, "no Source image");
+    const OfxRectD rod = source_.region_of_definition(args.time);
+    const int frame_height = static_cast<int>(std::lround((rod.y2 - rod.y1) * args.render_scale.y));
+    const mien::ImageView out = to_core_view(output.view(), frame_height);
+    const mien::Rect roi = mien::intersect(to_core_rect(args.window, frame_height), out.bounds);
+    mien::copy_pixels(to_core_view(source.view(), frame_height), out, roi);
+    if (!show_overlay_.value(args.time)) return;
+    const std::string path = landmarks_file_.value(args.time);
+    if (path.empty() || !std::filesystem::exists(path)) {
+      set_persistent_message(handle(), kOfxMessageWarning, "Not tracked yet: choose a landmark file and press Track.");
+      return;
+    }
+    const auto track = tracks_.get(path);
+    const mien::LandmarkFrame* frame = track->find(static_cast<int>(args.time));
+    if (!frame) return;  // outside the tracked range: Source as it is
+    mien::OverlayTransform transform;
+    transform.scale_x = args.render_scale.x;
+    transform.scale_y = args.render_scale.y;
+    mien::draw_landmark_overlay(out, roi, *frame, track->point_count, transform);
+  }
+
+ private:
+  Clip source_, output_;
+  StringParam landmarks_file_, predictor_file_;
+  ChoiceParam source_encoding_;
+  BoolParam show_overlay_;
+  IntParam revision_;
+  SidecarCache<mien::LandmarkTrack> tracks_{[](const std::string& path) { return mien::read_landmark_track(path); }};
+};
+
+void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
+  define_clip(descriptor, kOfxImageEffectSimpleSourceClipName);
+  define_clip(descriptor, kOfxImageEffectOutputClipName);
+  const ParamDefiner params(descriptor);
+  params.define_string("landmarks_file", "Landmark file", "", kOfxParamStringIsFilePath,
+                       "where Track writes the landmarks (JSON, docs/formats.md); Fit Face reads it")
+      .set_int(kOfxParamPropStringFilePathExists, 0);  // a file to write
+  params.define_string("predictor_file", "Predictor", mien::TrackerOptions{}.predictor_path, kOfxParamStringIsFilePath,
+                       "a dlib 68-point shape predictor (default: Debian's libdlib-data)");
+  params.define_choice("source_encoding", "Source values", {"linear", "display-encoded"}, 0,
+                       "how the host's float values encode light: linear (OFX's convention) or sRGB-like");
+  params.define_bool("show_overlay", "Show landmarks", true, "draw the landmarks over Source");
+  define_analyse_button(params, kTrackButton, "Track", "track the Source clip's whole frame range");
+  // Bumped by every Track: the output depends on the landmark file, which hosts do not see.
+  params.define_int("revision", "Revision", 0, 0, 1 << 30, "how many times Track has run")
+      .set_int(kOfxParamPropEnabled, 0);
+}
+
+const PluginDefinition& definition() {
+  static const PluginDefinition d = [] {
+    PluginDefinition p;
+    p.identifier = kIdentifier;
+    p.label = "Track Landmarks";
+    p.description = kDescription;
+    p.contexts = {kOfxImageEffectContextFilter, kOfxImageEffectContextGeneral};
+    p.thread_safety = kOfxImageEffectRenderFullySafe;  // renders read the locked sidecar cache
+    p.supports_tiles = true;
+    p.multi_resolution = true;
+    p.describe_in_context = describe_in_context;
+    p.create = [](OfxImageEffectHandle handle) { return std::make_unique<TrackLandmarks>(handle); };
+    return p;
+  }();
+  return d;
+}
+
+}  // namespace
+
+namespace mien::ofx {
+const std::vector<OfxPlugin>& bundle_plugins() {
+  static const std::vector<OfxPlugin> plugins = {plugin_struct<&definition>()};
+  return plugins;
+}
+}  // namespace mien::ofx

@@ -1,0 +1,131 @@
+#!/usr/bin/env bash
+# The five nodes through the headless host, on franck frames 1-12:
+#  - the demo graph's shape (Track Landmarks, Fit Face and Retime DTW pressed, then Expression
+#    Flow and Boundary Blend rendered) gives the same edited frames as `mien edit`, value for
+#    value, at 1 thread and at 4;
+#  - Retime DTW's output at t is Source at map(t);
+#  - the overlay nodes render at render scale 0.5 (frames half the size);
+#  - a stale fit (its landmarks tracked again) and a fit used with another model are clear
+#    errors naming the node, with exit status 1 and no output frame; the host does not crash;
+#  - mien-render --list shows the five nodes.
+# Usage: edit_graph_test.sh MIEN MIEN_RENDER PLUGIN_DIR
+set -uo pipefail
+mien=$1 render=$2 plugins=$3
+cache=${MIEN_CACHE:-${MIEN_CACHE_DEFAULT:-$HOME/.cache/mien}}
+scratch=$(mktemp -d)
+trap 'rm -rf "$scratch"' EXIT
+failures=0
+fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+same_pixels() { idiff -q -fail 0 -failpercent 0 -warn 0 "$1" "$2" >/dev/null 2>&1; }
+step() { "$@" >"$scratch/log" 2>&1 || { echo "FAIL: $*: $(cat "$scratch/log")"; exit 1; }; }
+
+mkdir -p "$scratch/graph/source"
+for f in $(seq 1 12); do cp "$cache/footage/franck/franck.$(printf %04d "$f").exr" "$scratch/graph/source/"; done
+shot="$scratch/graph/source/franck.####.exr"
+
+# The command line: the whole edit in one command.
+step "$mien" edit "$shot" 1-12 --alpha 2.0 -o "$scratch/cli/e.####.exr" --work "$scratch/cli_work" --threads 2
+[[ -f "$scratch/cli_work/contact_sheet.png" ]] || fail "mien edit wrote no contact sheet"
+
+# The same edit as a node graph (paths relative to the graph's working folder).
+sed -e 's/"frames": "2376-2535"/"frames": "1-12"/' "$(dirname "$0")/../../examples/franck_smile.graph.json" \
+  -e 's/"alpha": 0.5/"alpha": 2.0/' >"$scratch/graph/edit.graph.json"
+(cd "$scratch/graph" && "$render" --plugin-path "$plugins" edit.graph.json --threads 1) >"$scratch/log" 2>&1 ||
+  fail "the edit graph failed: $(cat "$scratch/log")"
+for f in $(seq -f %04g 1 12); do
+  same_pixels "$scratch/graph/edited/franck_edited.$f.exr" "$scratch/cli/e.$f.exr" ||
+    fail "graph frame $f differs from mien edit's"
+done
+# The sidecars the nodes wrote hold what the command line's hold.
+cmp -s <(grep -o '"source_frame": *[0-9]*' "$scratch/graph/franck.retime.json") \
+  <(grep -o '"source_frame": *[0-9]*' "$scratch/cli_work/retime.json") || fail "the node's DTW map differs from mien retime's"
+
+# Four threads give the frames one thread gave.
+mv "$scratch/graph/edited" "$scratch/graph/edited_1"
+(cd "$scratch/graph" && "$render" --plugin-path "$plugins" edit.graph.json --threads 4) >"$scratch/log" 2>&1 ||
+  fail "the edit graph at 4 threads failed: $(cat "$scratch/log")"
+for f in $(seq -f %04g 1 12); do
+  same_pixels "$scratch/graph/edited/franck_edited.$f.exr" "$scratch/graph/edited_1/franck_edited.$f.exr" ||
+    fail "frame $f at 4 threads differs from 1 thread"
+done
+
+# Retime DTW alone: frame t is Source at map(t).
+cat >"$scratch/graph/retime.graph.json" <<JSON
+{"schema": "mien-render-graph", "version": 1, "frames": "1-12", "frame_rate": 25,
+ "nodes": [
+  {"name": "plate", "read": "source/franck.####.exr"},
+  {"name": "retime", "plugin": "org.mien.RetimeDTW", "inputs": {"Source": "plate"},
+   "params": {"fit_file": "franck.fit.json", "retime_file": "franck.retime.json", "alpha": 2.0}},
+  {"name": "out", "write": "retimed/r.####.exr", "input": "retime"}
+ ]}
+JSON
+(cd "$scratch/graph" && "$render" --plugin-path "$plugins" retime.graph.json) >"$scratch/log" 2>&1 ||
+  fail "the retime graph failed: $(cat "$scratch/log")"
+moved=0
+while read -r t j; do
+  ((t != j)) && moved=$((moved + 1))
+  same_pixels "$scratch/graph/retimed/r.$(printf %04d "$t").exr" "$scratch/graph/source/franck.$(printf %04d "$j").exr" ||
+    fail "Retime DTW frame $t is not source frame $j"
+done < <(awk '/"frame":/ { gsub(/[^0-9]/, "", $2); t = $2 } /"source_frame":/ { gsub(/[^0-9]/, "", $2); print t, $2 }' \
+  "$scratch/graph/franck.retime.json")
+((moved > 0)) || fail "the α 2.0 retime moved no frame: the check above proved nothing"
+
+# The overlay nodes at render scale 0.5: half-size frames that differ from the plate (drawn).
+cat >"$scratch/graph/overlay.graph.json" <<JSON
+{"schema": "mien-render-graph", "version": 1, "frames": "1-12", "frame_rate": 25,
+ "nodes": [
+  {"name": "plate", "read": "source/franck.####.exr"},
+  {"name": "track", "plugin": "org.mien.TrackLandmarks", "inputs": {"Source": "plate"},
+   "params": {"landmarks_file": "franck.landmarks.json"}},
+  {"name": "fit", "plugin": "org.mien.FitFace", "inputs": {"Source": "track"},
+   "params": {"landmarks_file": "franck.landmarks.json", "fit_file": "franck.fit.json"}},
+  {"name": "out", "write": "overlay/o.####.exr", "input": "fit"}
+ ]}
+JSON
+(cd "$scratch/graph" && "$render" --plugin-path "$plugins" overlay.graph.json --proxy 0.5 --frames 3-4) >"$scratch/log" 2>&1 ||
+  fail "the overlay graph at proxy 0.5 failed: $(cat "$scratch/log")"
+[[ "$(oiiotool --info "$scratch/graph/overlay/o.0003.exr" 2>/dev/null)" == *" 180 x  144"* ]] ||
+  fail "the proxy overlay is not 180x144: $(oiiotool --info "$scratch/graph/overlay/o.0003.exr" 2>&1)"
+oiiotool "$scratch/graph/source/franck.0003.exr" --resize 180x144 -o "$scratch/half_plate.exr"
+same_pixels "$scratch/graph/overlay/o.0003.exr" "$scratch/half_plate.exr" && fail "the overlay drew nothing"
+
+# Stale: the landmarks tracked again (other bytes) after the fit. The render fails naming
+# the node and the file; nothing is written.
+printf ' ' >>"$scratch/graph/franck.landmarks.json"
+sed 's|"write": "edited/|"write": "stale_out/|' "$scratch/graph/edit.graph.json" |
+  sed 's/, "press": \["[a-z]*"\]//' >"$scratch/graph/stale.graph.json"
+if (cd "$scratch/graph" && "$render" --plugin-path "$plugins" stale.graph.json) >"$scratch/log" 2>&1; then
+  fail "a stale fit was used"
+else
+  grep -q "stale" "$scratch/log" && grep -q "franck.landmarks.json" "$scratch/log" && grep -q "node '" "$scratch/log" ||
+    fail "the stale error names neither the node nor the file: $(cat "$scratch/log")"
+  [[ -z "$(ls -A "$scratch/graph/stale_out" 2>/dev/null)" ]] || fail "frames written from a stale fit"
+fi
+truncate -s -1 "$scratch/graph/franck.landmarks.json"
+
+# Another model's fit: the flow node refuses it by name.
+cat >"$scratch/graph/model.graph.json" <<JSON
+{"schema": "mien-render-graph", "version": 1, "frames": "1-12", "frame_rate": 25,
+ "nodes": [
+  {"name": "plate", "read": "source/franck.####.exr"},
+  {"name": "flow", "plugin": "org.mien.ExpressionFlow", "inputs": {"Source": "plate"},
+   "params": {"fit_file": "franck.fit.json", "retime_file": "franck.retime.json", "model_file": "additive"}},
+  {"name": "out", "write": "model_out/f.####.exr", "input": "flow"}
+ ]}
+JSON
+if (cd "$scratch/graph" && "$render" --plugin-path "$plugins" model.graph.json --frames 5) >"$scratch/log" 2>&1; then
+  fail "a fit was used with another model"
+else
+  grep -q "made with model" "$scratch/log" && grep -q "node 'flow'" "$scratch/log" ||
+    fail "the model mismatch is not named: $(cat "$scratch/log")"
+  [[ -z "$(ls -A "$scratch/graph/model_out" 2>/dev/null)" ]] || fail "frames written with another model's fit"
+fi
+
+# The five nodes are listed.
+"$render" --list --plugin-path "$plugins" >"$scratch/list" 2>&1 || fail "--list failed: $(cat "$scratch/list")"
+for id in org.mien.TrackLandmarks org.mien.FitFace org.mien.RetimeDTW org.mien.ExpressionFlow org.mien.BoundaryBlend; do
+  grep -q "$id" "$scratch/list" || fail "--list does not show $id"
+done
+
+if ((failures)); then echo "$failures failed"; exit 1; fi
+echo "edit graph: all checks passed"

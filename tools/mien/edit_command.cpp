@@ -1,0 +1,105 @@
+// `mien edit SOURCE.####.exr [RANGE] --alpha A ... -o EDITED.####.exr`: the whole edit in one
+// command — track (or given landmarks), fit, edit and retime, flow, blend — then a before /
+// after preview. Each stage is the subcommand of the same name run with the arguments this
+// one derives, so `mien edit` gives exactly what the stages give one by one (and the nodes
+// give the same frames, tests/ofx/edit_graph_test.sh).
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "arguments.hpp"
+#include "command.hpp"
+#include "mien/error.hpp"
+#include "mien/frame_sequence.hpp"
+#include "preview.hpp"
+
+namespace mien::cli {
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* kUsage =
+    "usage: mien edit SOURCE.####.exr [RANGE] -o EDITED.####.exr (--alpha A | --edit EDIT.json)\n"
+    "                 [--components a+b] [--frames F-L] [--neutral shot|model | --neutral-frame N]\n"
+    "                 [--landmarks TRACK.json] [--model default|FILE] [--work DIR] [--threads N] [--fps 25]\n"
+    "  RANGE        the shot's frames, e.g. 1001-1100 (default: every frame on disk)\n"
+    "  --alpha etc. the edit, as `mien retime` takes it (A < 1 suppresses, A > 1 exaggerates)\n"
+    "  --landmarks  use this track instead of tracking the shot\n"
+    "  --work       where the sidecars, the flow frames and the preview go (default: the output's\n"
+    "               folder, subfolder mien_edit); every stage's own checks apply to them\n"
+    "Writes WORK/landmarks.json, fit.json, retime.json (+ retime.png), flow/flow.####.exr,\n"
+    "the edited frames, WORK/contact_sheet.png and, when ffmpeg is present, WORK/before_after.mp4.\n";
+
+const Command& stage(const std::string& name) {
+  for (const Command& command : commands())
+    if (name == command.name) return command;
+  throw Error({}, "no stage " + name);
+}
+
+// Runs one stage, with a heading, and stops the edit when it fails.
+void run_stage(const std::string& name, const std::vector<std::string>& args) {
+  std::printf("== mien %s\n", name.c_str());
+  std::fflush(stdout);
+  if (const int status = stage(name).run(args); status != 0)
+    throw Error({{}, {}, name}, "the " + name + " stage failed (exit status " + std::to_string(status) + ")");
+}
+
+int run_edit(const std::vector<std::string>& args) {
+  if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
+    std::cout << kUsage;
+    return 0;
+  }
+  const Arguments a(args, {"out", "alpha", "edit", "components", "frames", "neutral", "neutral-frame", "landmarks",
+                           "model", "work", "threads", "fps"});
+  if (a.positional().empty() || a.positional().size() > 2)
+    throw Error({{}, {}, "edit"}, std::string("\n") + kUsage);
+  if (a.has("edit") == a.has("alpha")) throw Error({{}, {}, "--edit"}, "give either --edit FILE or --alpha A");
+  const FrameSequence source(a.positional()[0]);
+  const FrameSequence out(a.require("out"));
+  const std::vector<int> frames =
+      a.positional().size() == 2 ? parse_frame_range(a.positional()[1]) : source.discover();
+  if (frames.empty()) throw Error({source.pattern(), {}, {}}, "no frames on disk match this pattern");
+  const std::string range = format_frame_range(frames);
+  const double fps = a.get_double("fps", 25, 1, 1000);
+  const std::string threads = std::to_string(a.get_int("threads", 0, 0, 1024));
+  const std::string model = a.get("model", "default");
+  const fs::path work = a.has("work") ? fs::path(a.get("work", "")) : fs::path(out.pattern()).parent_path() / "mien_edit";
+  fs::create_directories(work / "flow");
+  if (const fs::path folder = fs::path(out.pattern()).parent_path(); !folder.empty()) fs::create_directories(folder);
+  const auto in_work = [&](const std::string& name) { return (work / name).string(); };
+
+  std::string landmarks = a.get("landmarks", "");
+  if (landmarks.empty()) {
+    landmarks = in_work("landmarks.json");
+    run_stage("track", {source.pattern(), range, "-o", landmarks});
+  }
+  run_stage("fit", {"--landmarks", landmarks, "--model", model, "--out", in_work("fit.json"), "--quiet"});
+  std::vector<std::string> retime = {"--fit", in_work("fit.json"), "--model", model, "-o", in_work("retime.json"),
+                                     "--plot", in_work("retime.png")};
+  for (const char* option : {"alpha", "edit", "components", "frames", "neutral", "neutral-frame"})
+    if (a.has(option)) retime.insert(retime.end(), {std::string("--") + option, a.get(option, "")});
+  run_stage("retime", retime);
+  const std::string flow = in_work("flow/flow.####.exr");
+  run_stage("flow", {"--fit", in_work("fit.json"), "--retime", in_work("retime.json"), "--model", model,
+                     source.pattern(), range, "-o", flow, "--threads", threads});
+  run_stage("blend", {source.pattern(), range, "--retime", in_work("retime.json"), "--flow", flow, "-o",
+                      out.pattern(), "--threads", threads});
+
+  std::printf("== preview\n");
+  write_contact_sheet(source, out, frames, in_work("contact_sheet.png"));
+  std::printf("wrote %s (six frames: source above, edit below)\n", in_work("contact_sheet.png").c_str());
+  if (write_before_after_movie(source, out, frames, in_work("before_after.mp4"), fps))
+    std::printf("wrote %s (source | edit, %g fps)\n", in_work("before_after.mp4").c_str(), fps);
+  else
+    std::printf("no before_after.mp4: ffmpeg is not installed\n");
+  std::printf("edited %s frames %s -> %s\n", source.pattern().c_str(), range.c_str(), out.pattern().c_str());
+  return 0;
+}
+
+}  // namespace
+
+Command edit_command() {
+  return {"edit", "the whole edit in one command: track, fit, retime, flow, blend, preview", run_edit};
+}
+
+}  // namespace mien::cli

@@ -1,0 +1,111 @@
+#include "preview.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+
+#include "canvas.hpp"
+#include "mien/error.hpp"
+#include "mien/image.hpp"
+#include "mien/srgb.hpp"
+
+namespace mien::cli {
+namespace {
+
+// The frame's display window as 8-bit sRGB BGR (outside the data window: black).
+cv::Mat display_frame(const std::string& path) {
+  const Image image = read_image(path);
+  cv::Mat out(image.display_window.height, image.display_window.width, CV_8UC3, cv::Scalar(0, 0, 0));
+  const int channels = image.channel_count();
+  for (int y = 0; y < image.data_window.height; ++y)
+    for (int x = 0; x < image.data_window.width; ++x) {
+      const int ox = x + image.data_window.x - image.display_window.x,
+                oy = y + image.data_window.y - image.display_window.y;
+      if (ox < 0 || oy < 0 || ox >= out.cols || oy >= out.rows) continue;
+      cv::Vec3b& pixel = out.at<cv::Vec3b>(oy, ox);
+      for (int c = 0; c < 3; ++c)
+        pixel[2 - c] = static_cast<unsigned char>(
+            std::lround(255.0 * srgb_encode(image.at(x, y, std::min(c, channels - 1)))));
+    }
+  return out;
+}
+
+void label(cv::Mat& tile, const std::string& text) {
+  const double size = std::max(0.35, tile.rows / 500.0);
+  const cv::Point at(6, static_cast<int>(18 * size / 0.45));
+  cv::putText(tile, text, at, cv::FONT_HERSHEY_SIMPLEX, size, {0, 0, 0}, 3, cv::LINE_AA);
+  cv::putText(tile, text, at, cv::FONT_HERSHEY_SIMPLEX, size, {255, 255, 255}, 1, cv::LINE_AA);
+}
+
+// A single-quoted shell word.
+std::string shell_quote(const std::string& text) {
+  std::string quoted = "'";
+  for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+}  // namespace
+
+void write_contact_sheet(const FrameSequence& source, const FrameSequence& edited,
+                         const std::vector<int>& frames, const std::string& path) {
+  if (frames.empty()) throw Error({path, {}, {}}, "no frames for a contact sheet");
+  std::vector<int> picked;
+  const size_t count = std::min<size_t>(6, frames.size());
+  for (size_t i = 0; i < count; ++i)
+    picked.push_back(frames[count == 1 ? 0 : i * (frames.size() - 1) / (count - 1)]);
+  std::vector<cv::Mat> rows;
+  for (const FrameSequence* sequence : {&source, &edited}) {
+    std::vector<cv::Mat> tiles;
+    for (int frame : picked) {
+      cv::Mat tile = display_frame(sequence->path(frame));
+      label(tile, (sequence == &source ? "source " : "edit ") + std::to_string(frame));
+      tiles.push_back(tile);
+    }
+    cv::Mat row;
+    cv::hconcat(tiles, row);
+    rows.push_back(row);
+  }
+  cv::Mat sheet;
+  cv::vconcat(rows, sheet);
+  write_canvas(path, sheet);
+}
+
+bool write_before_after_movie(const FrameSequence& source, const FrameSequence& edited,
+                              const std::vector<int>& frames, const std::string& path, double fps) {
+  if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) return false;
+  if (frames.empty()) throw Error({path, {}, {}}, "no frames for a movie");
+  const cv::Mat first = display_frame(source.path(frames.front()));
+  // Even sizes for yuv420p: the side-by-side frame is padded by a pixel where needed.
+  const int width = (2 * first.cols + 1) / 2 * 2, height = (first.rows + 1) / 2 * 2;
+  const std::filesystem::path target(path);
+  const std::string temporary = (target.parent_path() / ("." + target.filename().string() + ".mien-tmp.mp4")).string();
+  const std::string command = "ffmpeg -v error -nostdin -y -f rawvideo -pix_fmt bgr24 -s " + std::to_string(width) +
+                              "x" + std::to_string(height) + " -framerate " + std::to_string(fps) +
+                              " -i - -c:v libx264 -pix_fmt yuv420p -crf 16 " + shell_quote(temporary);
+  FILE* pipe = popen(command.c_str(), "w");
+  if (!pipe) throw Error({path, {}, {}}, "cannot start ffmpeg");
+  bool written = true;
+  for (int frame : frames) {
+    cv::Mat both(height, width, CV_8UC3, cv::Scalar(0, 0, 0));
+    const cv::Mat before = display_frame(source.path(frame)), after = display_frame(edited.path(frame));
+    if (before.size() != first.size() || after.size() != first.size()) {
+      pclose(pipe);
+      std::filesystem::remove(temporary);
+      throw Error({edited.path(frame), frame, {}}, "frame size differs from the first source frame's");
+    }
+    before.copyTo(both(cv::Rect(0, 0, first.cols, first.rows)));
+    after.copyTo(both(cv::Rect(first.cols, 0, first.cols, first.rows)));
+    written = written && std::fwrite(both.data, 1, both.total() * 3, pipe) == both.total() * 3;
+  }
+  if (pclose(pipe) != 0 || !written) {
+    std::filesystem::remove(temporary);
+    throw Error({path, {}, {}}, "ffmpeg failed to encode the preview");
+  }
+  std::filesystem::rename(temporary, target);
+  return true;
+}
+
+}  // namespace mien::cli
