@@ -6,6 +6,7 @@
 // hosts skip them.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 
 #include "mien/boundary_blend.hpp"
@@ -15,6 +16,7 @@
 #include "mien/ofx/clip.hpp"
 #include "mien/ofx/core_view.hpp"
 #include "mien/ofx/effect.hpp"
+#include "mien/ofx/frame_cache.hpp"
 #include "mien/ofx/params.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
 #include "mien/retime_stage.hpp"
@@ -97,10 +99,28 @@ class BoundaryBlend : public Effect {
     options.feather = feather_.value(args.time);
     options.mls_grid_step = grid_.value(args.time);
     options.warped_channels = std::min(4, blend.target.channels);
-    mien::boundary_blend(blend, options, out, roi);
+    // One plan (background flow, MLS correction) per frame, whatever the number of tiles. The
+    // inputs' unique identifiers name their content; without them the plan is not kept.
+    const std::string ids[] = {source.unique_id(), retimed.unique_id(), flow.unique_id()};
+    const bool identified = !ids[0].empty() && !ids[1].empty() && !ids[2].empty();
+    const std::string key = identified ? plan_key(args, options, ids, fit.get(), retime.get()) : "";
+    const auto plan = identified ? plans_.get(key, [&] { return CachedPlan{fit, retime, mien::plan_boundary_blend(blend, options)}; })
+                                 : std::make_shared<const CachedPlan>(CachedPlan{fit, retime, mien::plan_boundary_blend(blend, options)});
+    mien::render_boundary_blend(blend, plan->plan, options, out, roi);
   }
 
  private:
+  // Everything a frame's plan depends on.
+  static std::string plan_key(const RenderArguments& args, const mien::BoundaryBlendOptions& options,
+                              const std::string (&ids)[3], const void* fit, const void* retime) {
+    char text[256];
+    std::snprintf(text, sizeof text, "%.17g|%.17g|%.17g|%d|%d|%.17g|%.17g|%d|%d|%p|%p|", args.time,
+                  args.render_scale.x, args.render_scale.y, static_cast<int>(options.dis_preset),
+                  static_cast<int>(options.mls_variant), options.correction_reach, options.feather,
+                  options.mls_grid_step, options.warped_channels, fit, retime);
+    return text + ids[0] + "|" + ids[1] + "|" + ids[2];
+  }
+
   Clip source_, retimed_, flow_, output_;
   StringParam fit_file_, retime_file_;
   ChoiceParam dis_preset_, mls_variant_;
@@ -108,6 +128,14 @@ class BoundaryBlend : public Effect {
   IntParam grid_;
   SidecarCache<mien::FitSidecar> fits_{[](const std::string& path) { return mien::read_fit_sidecar(path); }};
   SidecarCache<mien::RetimeSidecar> retimes_{[](const std::string& path) { return mien::read_retime_sidecar(path); }};
+  // The plan keeps the sidecars it was made from alive, so that their addresses in the key
+  // cannot be reused by other sidecars while it is cached.
+  struct CachedPlan {
+    std::shared_ptr<const mien::FitSidecar> fit;
+    std::shared_ptr<const mien::RetimeSidecar> retime;
+    mien::BlendPlan plan;
+  };
+  FrameCache<CachedPlan> plans_{4};  // a few frames: tiles of frames rendered at once
 };
 
 void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
