@@ -28,8 +28,9 @@ first=${frames%-*} last=${frames#*-}
 mkdir -p "$out"
 rm -rf "$out/edited"
 ln -sfn "$cache/footage/franck" "$out/source"
-sed "s/\"frames\": \"2376-2535\"/\"frames\": \"$frames\"/" "$repo_root/examples/franck_smile.graph.json" \
-  >"$out/franck_smile.graph.json"
+# The shot's frames: the graph's range and the frames Track Landmarks tracks.
+sed -e "s/\"frames\": \"2376-2535\"/\"frames\": \"$frames\"/" -e "s/\"first_frame\": 2376/\"first_frame\": $first/" \
+  -e "s/\"last_frame\": 2535/\"last_frame\": $last/" "$repo_root/examples/franck_smile.graph.json" >"$out/franck_smile.graph.json"
 render_start=$SECONDS
 (cd "$out" && "$build/tools/mien-render/mien-render" --plugin-path "$build/ofx-plugins" franck_smile.graph.json \
   --threads "$(nproc)")

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <optional>
 
 #include "mien/boundary_blend.hpp"
 #include "mien/error.hpp"
@@ -29,8 +30,8 @@ constexpr const char* kTrackButton = "track";
 constexpr const char* kDescription =
     "Track Landmarks: the 68 iBUG facial landmarks of one face through the clip, with dlib's "
     "HOG face detector and shape predictor (Kazemi & Sullivan 2014). Press Track to analyse the "
-    "Source clip's whole frame range; the landmarks go to the landmark file (JSON, written "
-    "atomically), which Fit Face reads. The output is Source with the landmarks drawn: green "
+    "Source clip's frames (all, or the range set: one shot of a longer clip); the landmarks go "
+    "to the landmark file (JSON, written atomically), which Fit Face reads. The output is Source with the landmarks drawn: green "
     "where the face was detected, yellow where it was followed from the frame before, a red "
     "border where it was lost. Float Source images are taken as linear light (as OFX float "
     "images are); choose 'display-encoded' when the host hands the node sRGB-like values.";
@@ -45,6 +46,9 @@ class TrackLandmarks : public Effect {
         predictor_file_(handle, "predictor_file"),
         source_encoding_(handle, "source_encoding"),
         show_overlay_(handle, "show_overlay"),
+        whole_clip_(handle, "whole_clip"),
+        first_frame_(handle, "first_frame"),
+        last_frame_(handle, "last_frame"),
         revision_(handle, "revision") {}
 
   void changed_param(const std::string& name, const std::string& reason, double time) override {
@@ -75,7 +79,7 @@ class TrackLandmarks : public Effect {
                           "the frame's size differs from the first frame's: one track is one shot");
       }
       track.frames.push_back(tracker.track(frame, static_cast<int>(t)));
-    });
+    }, range_at(time));
     if (result.cancelled) {
       post_message(handle(), kOfxMessageMessage, "Tracking cancelled: the landmark file was not changed.");
       return;
@@ -119,11 +123,19 @@ class TrackLandmarks : public Effect {
   }
 
  private:
+  // The frames to track: the clip's, or the range the user set (one shot of a longer clip).
+  std::optional<OfxRangeD> range_at(double time) const {
+    if (whole_clip_.value(time)) return std::nullopt;
+    const int first = first_frame_.value(time), last = last_frame_.value(time);
+    if (last < first) throw mien::Error({{}, {}, "last_frame"}, "the last frame to track comes before the first");
+    return OfxRangeD{static_cast<double>(first), static_cast<double>(last)};
+  }
+
   Clip source_, output_;
   StringParam landmarks_file_, predictor_file_;
   ChoiceParam source_encoding_;
-  BoolParam show_overlay_;
-  IntParam revision_;
+  BoolParam show_overlay_, whole_clip_;
+  IntParam first_frame_, last_frame_, revision_;
   SidecarCache<mien::LandmarkTrack> tracks_{[](const std::string& path) { return mien::read_landmark_track(path); }};
 };
 
@@ -139,7 +151,11 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
   params.define_choice("source_encoding", "Source values", {"linear", "display-encoded"}, 0,
                        "how the host's float values encode light: linear (OFX's convention) or sRGB-like");
   params.define_bool("show_overlay", "Show landmarks", true, "draw the landmarks over Source");
-  define_analyse_button(params, kTrackButton, "Track", "track the Source clip's whole frame range");
+  params.define_bool("whole_clip", "Whole clip", true, "track every frame of the clip; off: the frames below");
+  constexpr int kFrameLimit = 2'000'000'000;
+  params.define_int("first_frame", "First frame", 1, -kFrameLimit, kFrameLimit, "the first frame to track");
+  params.define_int("last_frame", "Last frame", 1, -kFrameLimit, kFrameLimit, "the last frame to track");
+  define_analyse_button(params, kTrackButton, "Track", "track the clip (or the frames set) and write the landmark file");
   // Bumped by every Track: the output depends on the landmark file, which hosts do not see.
   params.define_int("revision", "Revision", 0, 0, 1 << 30, "how many times Track has run")
       .set_int(kOfxParamPropEnabled, 0);

@@ -28,8 +28,10 @@ step "$mien" edit "$shot" 1-12 --alpha 2.0 -o "$scratch/cli/e.####.exr" --work "
 [[ -f "$scratch/cli_work/contact_sheet.png" ]] || fail "mien edit wrote no contact sheet"
 
 # The same edit as a node graph (paths relative to the graph's working folder).
-sed -e 's/"frames": "2376-2535"/"frames": "1-12"/' "$(dirname "$0")/../../examples/franck_smile.graph.json" \
-  -e 's/"alpha": 0.5/"alpha": 2.0/' >"$scratch/graph/edit.graph.json"
+sed -e 's/"frames": "2376-2535"/"frames": "1-12"/' -e 's/"first_frame": 2376/"first_frame": 1/' \
+  -e 's/"last_frame": 2535/"last_frame": 12/' -e 's/"alpha": 0.5/"alpha": 2.0/' \
+  "$(dirname "$0")/../../examples/franck_smile.graph.json" >"$scratch/graph/edit.graph.json"
+grep -q '"last_frame": 12' "$scratch/graph/edit.graph.json" || fail "the demo graph's track range was not set to 1-12"
 (cd "$scratch/graph" && "$render" --plugin-path "$plugins" edit.graph.json --threads 1) >"$scratch/log" 2>&1 ||
   fail "the edit graph failed: $(cat "$scratch/log")"
 for f in $(seq -f %04g 1 12); do

@@ -16,9 +16,10 @@ bool pressed(const std::string& changed, const std::string& reason, const char* 
 }
 
 AnalyseResult analyse_clip(OfxImageEffectHandle instance, const Clip& clip, const std::string& label,
-                           const std::function<void(double, const Image&)>& step) {
+                           const std::function<void(double, const Image&)>& step,
+                           const std::optional<OfxRangeD>& only) {
   AnalyseResult result;
-  const OfxRangeD range = clip.frame_range();
+  const OfxRangeD range = only ? *only : clip.frame_range();
   const double first = std::ceil(range.min);
   const double last = std::floor(range.max);
   const double count = last - first + 1;

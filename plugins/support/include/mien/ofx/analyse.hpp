@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "mien/ofx/clip.hpp"
@@ -25,8 +26,9 @@ struct AnalyseResult {
   bool cancelled = false;
 };
 
-// step(time, image) for each whole frame of clip.frame_range(), in order.
+// step(time, image) for each whole frame of `range` (default: clip.frame_range()), in order.
 AnalyseResult analyse_clip(OfxImageEffectHandle instance, const Clip& clip, const std::string& label,
-                           const std::function<void(double time, const Image& image)>& step);
+                           const std::function<void(double time, const Image& image)>& step,
+                           const std::optional<OfxRangeD>& range = std::nullopt);
 
 }  // namespace mien::ofx
