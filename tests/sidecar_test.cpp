@@ -120,6 +120,29 @@ TEST(SidecarTest, FitRoundTripIsBitForBit) {
   EXPECT_EQ(file_bytes(dir / "a.json"), file_bytes(dir / "b.json"));
 }
 
+// The per-frame baseline gives each observed frame its own identity (issue 16): a frame's
+// optional "gamma" round-trips exactly, and frames without one stay without one.
+TEST(SidecarTest, PerFrameIdentitiesRoundTripAndStayOptional) {
+  test::TempDir dir;
+  std::mt19937 random(11);
+  FitSidecar fit = example_fit();
+  for (FitFrame& frame : fit.frames)
+    if (!frame.pose_interpolated) frame.gamma = random_vector(random, 14);
+  write_fit_sidecar((dir / "a.json").string(), fit);
+  const Json written = Json::parse(file_bytes(dir / "a.json"));
+  EXPECT_FALSE(written["frames"][2].contains("gamma")) << "frame 1003 has no landmarks";
+  ASSERT_TRUE(written["frames"][3].contains("gamma"));
+  const FitSidecar back = read_fit_sidecar((dir / "a.json").string());
+  ASSERT_EQ(back.frames.size(), fit.frames.size());
+  for (size_t i = 0; i < fit.frames.size(); ++i)
+    EXPECT_EQ(back.frames[i].gamma, fit.frames[i].gamma) << "frame " << fit.frames[i].frame;
+  EXPECT_EQ(back.frames[2].gamma.size(), 0);
+  write_fit_sidecar((dir / "b.json").string(), back);
+  EXPECT_EQ(file_bytes(dir / "a.json"), file_bytes(dir / "b.json"));
+  // A file without any per-frame γ (every joint fit) reads with none.
+  EXPECT_FALSE(as_json(example_fit(), write_fit_sidecar)["frames"][0].contains("gamma"));
+}
+
 TEST(SidecarTest, EveryMalformedFitClassGetsItsOwnMessage) {
   const std::vector<Case> cases = {
       {"wrong version",
@@ -198,6 +221,17 @@ TEST(SidecarTest, EveryMalformedFitClassGetsItsOwnMessage) {
        "expected an integer"},
       {"flag type", [](Json& j) { j["frames"][0]["pose_interpolated"] = 1; }, 1001,
        "frames[0].pose_interpolated", "expected true or false"},
+      {"frame gamma length",
+       [](Json& j) {
+         j["frames"][1]["gamma"] = Json::array({0.5, 0.25});
+       },
+       1002, "frames[1].gamma", "has 2 values, expected 14"},
+      {"frame gamma of 3e6",
+       [](Json& j) {
+         j["frames"][1]["gamma"] = j["gamma"];
+         j["frames"][1]["gamma"][4] = 3e6;
+       },
+       1002, "frames[1].gamma[4]", "beyond the ±1e6"},
   };
   test::expect_each_refused(as_json(example_fit(), write_fit_sidecar), cases, read_fit_sidecar);
 }

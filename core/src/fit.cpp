@@ -328,7 +328,7 @@ FitResult fit_shot(const FaceModel& model, const LandmarkTrack& track, const Fit
   for (int t = 0; t < problem.frame_count(); ++t)
     if (!problem.frames[t].observed)
       result.frames[t] = {problem.frames[t].frame, model.neutral_expression(), poses.pose[t], 0.0,
-                          true};
+                          true, {}};
   result.gamma = result.frame_gammas.front();
   result.stop_reason =
       "each frame fitted alone (at most " + std::to_string(result.iterations) + " iterations)";
@@ -393,6 +393,9 @@ FitSidecar to_sidecar(const FitResult& result, const FaceModel& model, const Lan
                  {"relative_tolerance", options.relative_tolerance}};
   fit.gamma = result.gamma;
   fit.frames = result.frames;
+  // The per-frame baseline: each observed frame keeps its own γ (frame_gammas, in frame order).
+  for (size_t t = 0, k = 0; t < fit.frames.size() && k < result.frame_gammas.size(); ++t)
+    if (!fit.frames[t].pose_interpolated) fit.frames[t].gamma = result.frame_gammas[k++];
   fit.energies = result.energies;
   fit.stop_reason = result.stop_reason;
   return fit;

@@ -113,6 +113,10 @@ FitSidecar parse_fit_sidecar(const std::string& text, const std::string& path) {
     frame.pose.translation = in_frame.vector(pose, "translation", pose_at, 2);
     frame.residual_px = in_frame.number(frames[i], "residual_px", at);
     frame.pose_interpolated = in_frame.boolean(frames[i], "pose_interpolated", at);
+    if (frames[i].contains("gamma")) {
+      frame.gamma = in_frame.vector(frames[i], "gamma", at, fit.identity_modes);
+      check_coefficients(frame.gamma, in_frame, at + ".gamma");
+    }
     fit.frames.push_back(std::move(frame));
   }
   if (static_cast<int64_t>(fit.frames.size()) != expected)
@@ -148,16 +152,21 @@ void write_fit_sidecar(const std::string& path, const FitSidecar& fit) {
         std::isfinite(p.pitch_degrees + p.yaw_degrees + p.roll_degrees + p.scale + f.residual_px) &&
             p.translation.allFinite(),
         f.frame, "pose");
-    frames.push_back({{"frame", f.frame},
-                      {"beta", vector_json(f.beta)},
-                      {"pose",
-                       {{"pitch_degrees", p.pitch_degrees},
-                        {"yaw_degrees", p.yaw_degrees},
-                        {"roll_degrees", p.roll_degrees},
-                        {"scale", p.scale},
-                        {"translation", {p.translation.x(), p.translation.y()}}}},
-                      {"residual_px", f.residual_px},
-                      {"pose_interpolated", f.pose_interpolated}});
+    Json frame = {{"frame", f.frame},
+                  {"beta", vector_json(f.beta)},
+                  {"pose",
+                   {{"pitch_degrees", p.pitch_degrees},
+                    {"yaw_degrees", p.yaw_degrees},
+                    {"roll_degrees", p.roll_degrees},
+                    {"scale", p.scale},
+                    {"translation", {p.translation.x(), p.translation.y()}}}},
+                  {"residual_px", f.residual_px},
+                  {"pose_interpolated", f.pose_interpolated}};
+    if (f.gamma.size() > 0) {
+      finite(f.gamma.allFinite(), f.frame, "gamma");
+      frame["gamma"] = vector_json(f.gamma);
+    }
+    frames.push_back(std::move(frame));
   }
   Json energies = Json::array();
   for (const EnergyRecord& e : fit.energies) {

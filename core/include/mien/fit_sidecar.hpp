@@ -20,6 +20,9 @@ struct FitFrame {
   Pose pose;
   double residual_px = 0;          // RMS reprojection error of the frame's weighted landmarks
   bool pose_interpolated = false;  // no landmarks in this frame: the pose comes from its neighbours
+  // The frame's own identity, for fits that give each frame one (the per-frame baseline);
+  // empty when the frame uses the shot's γ. Optional "gamma" of a frame in the file.
+  Eigen::VectorXd gamma;
 };
 
 // The energies of Eq. 3-7 after one step of one iteration.
