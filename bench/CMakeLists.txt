@@ -54,3 +54,9 @@ target_link_libraries(temporal_stability PRIVATE mien_core mien_warnings)
 # retime_tradeoff MODEL FIT.json ALPHA NEUTRAL BAND/STEP/HOLD/BIAS...
 add_executable(retime_tradeoff retime_tradeoff.cpp)
 target_link_libraries(retime_tradeoff PRIVATE mien_core mien_warnings)
+
+# The default model on ICT-generated shots (issue 16, docs/model.md):
+# ict_shot_quality MODEL.mienmodel [frames noise baseline-iterations]
+add_executable(ict_shot_quality ict_shot_quality.cpp ${PROJECT_SOURCE_DIR}/tests/synthetic_shot.cpp ${PROJECT_SOURCE_DIR}/tests/test_support.cpp)
+target_include_directories(ict_shot_quality PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(ict_shot_quality PRIVATE mien_core mien_warnings)

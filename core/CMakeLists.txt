@@ -27,6 +27,7 @@ add_library(mien_core
   src/frame_sequence.cpp
   src/hosvd.cpp
   src/ict_facekit.cpp
+  src/ict_identity_model.cpp
   src/image.cpp
   src/landmark_pts.cpp
   src/landmark_tracker.cpp

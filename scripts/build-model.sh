@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Builds the face models from the prepared ICT-FaceKit into $MIEN_CACHE/models/:
-#   default.mienmodel   the bilinear model (HOSVD of transferred expressions), used by default
+#   default.mienmodel   the bilinear model (expressions transferred onto ICT identities, in ICT's
+#                       own identity coordinates; docs/model.md), used by default
 #   additive.mienmodel  the exact additive embedding of ICT's linear model (a check)
 #   additive50.mienmodel  the same with 50 identity modes (the fitting tests)
 # Each is rebuilt only when its inputs change: the ICT-FaceKit manifest, the builder's
@@ -16,8 +17,8 @@ mkdir -p "$models"
 [[ -x "$mien" ]] || { echo "build-model: error: $mien not built (run scripts/build.sh)" >&2; exit 1; }
 [[ -f "$facekit/.verified" ]] || { echo "build-model: error: no verified ICT-FaceKit in $facekit (run scripts/fetch-data.sh)" >&2; exit 1; }
 
-builder_sources=(core/src/model_builder.cpp core/src/deformation_transfer.cpp core/src/hosvd.cpp
-  core/src/ict_facekit.cpp core/src/obj.cpp core/src/model_file.cpp core/src/face_model.cpp
+builder_sources=(core/src/model_builder.cpp core/src/ict_identity_model.cpp
+  core/src/model_build_parts.hpp core/src/deformation_transfer.cpp core/src/hosvd.cpp core/src/ict_facekit.cpp core/src/obj.cpp core/src/model_file.cpp core/src/face_model.cpp
   core/include/mien/model_builder.hpp tools/mien/model_command.cpp)
 
 build_model() { # name, then the options of `mien model build`
@@ -34,7 +35,8 @@ build_model() { # name, then the options of `mien model build`
   echo "$inputs" >"$stamp"
 }
 
-build_model default --layout bilinear
+# ICT's first 50 identity modes, fitted from 70 identities (docs/model.md, "The identity floor").
+build_model default --layout bilinear --identity-space ict --identity-modes 51 --training-identities 70
 build_model additive --layout additive --identity-modes 100
 # The exact model of the fitting tests: ICT with its first 50 identity modes.
 build_model additive50 --layout additive --identity-modes 50

@@ -120,6 +120,9 @@ TEST(ModelTest, BilinearModelReconstructsHeldOutIdentitiesWithinTheReportedError
   ASSERT_EQ(model.layout(), ModelLayout::bilinear);
   const auto meta = nlohmann::json::parse(model.metadata_json());
   const double reported = meta.at("held_out_rms_mm").get<double>();
+  // Issue 16's goal for the default model: ICT identities within 0.8 mm (measured 0.75; the
+  // sampled model of 13 identity modes: 2.08).
+  EXPECT_LE(reported, 0.8);
   const IctFaceKit& kit = facekit();
   // Identities neither the training set nor the builder's own held-out draws contain.
   const Eigen::MatrixXd weights =
@@ -130,6 +133,27 @@ TEST(ModelTest, BilinearModelReconstructsHeldOutIdentitiesWithinTheReportedError
     // The reported figure is the RMS over 8 draws; single identities spread about ±30% around it.
     EXPECT_LT(rms, 1.4 * reported) << "held-out identity " << h;
     EXPECT_LT(rms, 3.0) << "mm, held-out identity " << h;
+  }
+}
+
+TEST(ModelTest, DefaultModelsNeutralIsIctsOwnLinearIdentitySpace) {
+  // The default model's γ = [1, w] are ICT's own weights on its first I − 1 identity modes
+  // (IdentitySpace::ict_modes): its neutral at any w is ICT's neutral + Σ w·ID, up to the
+  // float32 core and the 40 of 54 expression modes (training RMS 0.10 mm, most of it in the
+  // expressions), for identities it was not built from.
+  const FaceModel& model = default_model();
+  const IctFaceKit& kit = facekit();
+  const auto meta = nlohmann::json::parse(model.metadata_json());
+  ASSERT_EQ(meta.at("options").at("identity_space"), "ict_modes");
+  const int modes = model.identity_modes() - 1;
+  const Eigen::MatrixXd weights = sample_identity_weights(3, modes, 777);
+  for (int h = 1; h < 3; ++h) {
+    Eigen::VectorXd gamma(model.identity_modes());
+    gamma << 1.0, weights.row(h).transpose();
+    Eigen::Matrix3Xd ict = kit.neutral;
+    for (int j = 0; j < modes; ++j) ict += weights(h, j) * kit.identity_modes[j];
+    EXPECT_LT(rms_mm(model.shape(model.neutral_expression(), gamma), ict), 0.05)
+        << "identity " << h;
   }
 }
 

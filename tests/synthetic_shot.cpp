@@ -58,8 +58,11 @@ SyntheticShot make_synthetic_shot(const FaceModel& model, const SyntheticShotOpt
 
 double identity_error_mm(const FaceModel& model, const Eigen::VectorXd& gamma,
                          const Eigen::VectorXd& truth, bool align) {
-  const Eigen::Matrix3Xd a = model.shape(model.neutral_expression(), gamma);
-  const Eigen::Matrix3Xd b = model.shape(model.neutral_expression(), truth);
+  return shape_error_mm(model.shape(model.neutral_expression(), gamma),
+                        model.shape(model.neutral_expression(), truth), align);
+}
+
+double shape_error_mm(const Eigen::Matrix3Xd& a, const Eigen::Matrix3Xd& b, bool align) {
   Eigen::Matrix3Xd moved = a;
   if (align) {  // Umeyama: the similarity taking a onto b in the least-squares sense
     const Eigen::Matrix4d t = Eigen::umeyama(a, b, true);

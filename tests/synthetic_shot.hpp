@@ -40,6 +40,8 @@ SyntheticShot make_synthetic_shot(const FaceModel& model, const SyntheticShotOpt
 // similarity transform (the unobservable gauge of weak perspective) or raw.
 double identity_error_mm(const FaceModel& model, const Eigen::VectorXd& gamma,
                          const Eigen::VectorXd& truth, bool align);
+// The same for two shapes on one mesh (e.g. from two models of the same topology).
+double shape_error_mm(const Eigen::Matrix3Xd& shape, const Eigen::Matrix3Xd& truth, bool align);
 
 // Mean ‖β_{t+1} − 2β_t + β_{t−1}‖ over a trajectory.
 double jitter(const std::vector<Eigen::VectorXd>& beta);

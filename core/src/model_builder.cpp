@@ -9,11 +9,12 @@
 #include "mien/deformation_transfer.hpp"
 #include "mien/error.hpp"
 #include "mien/hosvd.hpp"
+#include "model_build_parts.hpp"
 
 namespace mien {
 namespace {
 
-constexpr int kShapesPerIdentity = 54;  // the neutral and ICT's 53 expressions
+using model_build::kShapesPerIdentity;
 constexpr uint32_t kHeldOutSeedOffset = 0x5eed;
 
 Eigen::Matrix3Xd identity_neutral(const IctFaceKit& kit, const Eigen::VectorXd& weights) {
@@ -28,6 +29,12 @@ std::vector<int> all_vertices(int count) {
   return ids;
 }
 
+std::vector<double> to_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+
+}  // namespace
+
+namespace model_build {
+
 void fill_topology(FaceModelData& data, const IctFaceKit& kit) {
   data.triangles() = kit.triangles;
   data.landmarks() = kit.landmarks_ibug68;
@@ -36,9 +43,80 @@ void fill_topology(FaceModelData& data, const IctFaceKit& kit) {
   data.expression_names() = kit.expression_names;
 }
 
-std::vector<double> to_vector(const Eigen::VectorXd& v) { return {v.data(), v.data() + v.size()}; }
+void measure_finished_model(const IctFaceKit& kit, const FaceModel& model,
+                            const ModelBuildOptions& options, ModelBuildReport& out) {
+  const int n = static_cast<int>(kit.neutral.cols());
+  const int ict_modes = static_cast<int>(kit.identity_modes.size());
+  {
+    // Transfer onto ICT's own neutral must give back ICT's deltas.
+    const auto self = transfer_expressions(kit, Eigen::VectorXd::Zero(ict_modes));
+    double worst = 0;
+    for (size_t k = 0; k < kit.expression_deltas.size(); ++k)
+      worst = std::max(
+          worst,
+          (self[k + 1] - kit.neutral - kit.expression_deltas[k]).colwise().norm().maxCoeff());
+    out.transfer_self_error_mm = 10.0 * worst;
+  }
+  {
+    const Eigen::VectorXd gamma = model.mean_identity();
+    const Eigen::Matrix3Xd neutral = model.shape(model.neutral_expression(), gamma);
+    double error_squared = 0, delta_squared = 0;
+    for (size_t k = 0; k < kit.expression_deltas.size(); ++k) {
+      const Eigen::Matrix3Xd delta =
+          model.shape(model.named_expression(static_cast<int>(k)), gamma) - neutral;
+      error_squared += (delta - kit.expression_deltas[k]).squaredNorm();
+      delta_squared += kit.expression_deltas[k].squaredNorm();
+    }
+    out.expression_delta_rms_mm =
+        10.0 * std::sqrt(error_squared / (kit.expression_deltas.size() * n));
+    out.expression_delta_relative = std::sqrt(error_squared / delta_squared);
+  }
+  // Held-out identities use all of ICT's modes, whichever route and however many the model keeps.
+  double held_out_squared = 0;
+  const Eigen::MatrixXd held_out = sample_identity_weights(
+      options.held_out_identities + 1, ict_modes, options.seed + kHeldOutSeedOffset);
+  for (int h = 1; h <= options.held_out_identities; ++h) {
+    const double rms =
+        reconstruction_rms_mm(model, transfer_expressions(kit, held_out.row(h).transpose()));
+    held_out_squared += rms * rms;
+  }
+  out.held_out_rms_mm =
+      options.held_out_identities ? std::sqrt(held_out_squared / options.held_out_identities) : 0;
+}
 
-}  // namespace
+std::string bilinear_metadata(const IctFaceKit& kit, const ModelBuildOptions& options,
+                              const ModelBuildReport& out) {
+  const bool ict = options.identity_space == IdentitySpace::ict_modes;
+  nlohmann::json meta = {
+      {"name", "mien-bilinear"},
+      {"layout", "bilinear"},
+      {"source", "ICT-FaceKit FaceXModel (ICT Face Model Light, MIT)"},
+      {"region_vertices", kit.neutral.cols()},
+      {"units", "cm"},
+      {"options",
+       {{"identity_space", ict ? "ict_modes" : "sampled"},
+        {"training_identities", options.training_identities},
+        {"expression_modes", options.expression_modes},
+        {"identity_modes", options.identity_modes},
+        {"seed", options.seed}}},
+      {"expression_energy", to_vector(out.expression_energy)},
+      {"identity_energy", to_vector(out.identity_energy)},
+      {"kept_expression_energy", out.kept_expression_energy},
+      {"kept_identity_energy", out.kept_identity_energy},
+      {"gauge_scale_spread", out.gauge_scale_spread},
+      {"training_rms_mm", out.training_rms_mm},
+      {"held_out_rms_mm", out.held_out_rms_mm},
+      {"held_out_identities", options.held_out_identities},
+      {"transfer_self_error_mm", out.transfer_self_error_mm},
+      {"expression_delta_rms_mm", out.expression_delta_rms_mm},
+      {"expression_delta_relative", out.expression_delta_relative},
+  };
+  return meta.dump(1);
+}
+
+}  // namespace model_build
+
+using model_build::fill_topology;
 
 Eigen::MatrixXd sample_identity_weights(int count, int modes, uint32_t seed) {
   std::mt19937 generator(seed);
@@ -61,6 +139,8 @@ std::vector<Eigen::Matrix3Xd> transfer_expressions(const IctFaceKit& kit,
 
 FaceModel build_bilinear_model(const IctFaceKit& kit, const ModelBuildOptions& options,
                                ModelBuildReport* report) {
+  if (options.identity_space == IdentitySpace::ict_modes)
+    return model_build::build_ict_identity_model(kit, options, report);
   const int n = static_cast<int>(kit.neutral.cols());
   const int rows = 3 * n;
   const int identities = options.training_identities;
@@ -149,65 +229,8 @@ FaceModel build_bilinear_model(const IctFaceKit& kit, const ModelBuildOptions& o
   // is the energy the core does not hold.
   const double shapes = static_cast<double>(kShapesPerIdentity) * identities;
   out.training_rms_mm = 10.0 * std::sqrt(std::max(0.0, total_energy - core_energy) / (shapes * n));
-  {
-    // Transfer onto ICT's own neutral must give back ICT's deltas.
-    const auto self = transfer_expressions(kit, Eigen::VectorXd::Zero(ict_modes));
-    double worst = 0;
-    for (size_t k = 0; k < kit.expression_deltas.size(); ++k)
-      worst = std::max(
-          worst,
-          (self[k + 1] - kit.neutral - kit.expression_deltas[k]).colwise().norm().maxCoeff());
-    out.transfer_self_error_mm = 10.0 * worst;
-  }
-  {
-    const Eigen::VectorXd gamma = model.mean_identity();
-    const Eigen::Matrix3Xd neutral = model.shape(model.neutral_expression(), gamma);
-    double error_squared = 0, delta_squared = 0;
-    for (size_t k = 0; k < kit.expression_deltas.size(); ++k) {
-      const Eigen::Matrix3Xd delta =
-          model.shape(model.named_expression(static_cast<int>(k)), gamma) - neutral;
-      error_squared += (delta - kit.expression_deltas[k]).squaredNorm();
-      delta_squared += kit.expression_deltas[k].squaredNorm();
-    }
-    out.expression_delta_rms_mm =
-        10.0 * std::sqrt(error_squared / (kit.expression_deltas.size() * n));
-    out.expression_delta_relative = std::sqrt(error_squared / delta_squared);
-  }
-  double held_out_squared = 0;
-  const Eigen::MatrixXd held_out = sample_identity_weights(
-      options.held_out_identities + 1, ict_modes, options.seed + kHeldOutSeedOffset);
-  for (int h = 1; h <= options.held_out_identities; ++h) {
-    const double rms =
-        reconstruction_rms_mm(model, transfer_expressions(kit, held_out.row(h).transpose()));
-    held_out_squared += rms * rms;
-  }
-  out.held_out_rms_mm =
-      options.held_out_identities ? std::sqrt(held_out_squared / options.held_out_identities) : 0;
-
-  nlohmann::json meta = {
-      {"name", "mien-bilinear"},
-      {"layout", "bilinear"},
-      {"source", "ICT-FaceKit FaceXModel (ICT Face Model Light, MIT)"},
-      {"region_vertices", n},
-      {"units", "cm"},
-      {"options",
-       {{"training_identities", identities},
-        {"expression_modes", options.expression_modes},
-        {"identity_modes", options.identity_modes},
-        {"seed", options.seed}}},
-      {"expression_energy", to_vector(out.expression_energy)},
-      {"identity_energy", to_vector(out.identity_energy)},
-      {"kept_expression_energy", out.kept_expression_energy},
-      {"kept_identity_energy", out.kept_identity_energy},
-      {"gauge_scale_spread", out.gauge_scale_spread},
-      {"training_rms_mm", out.training_rms_mm},
-      {"held_out_rms_mm", out.held_out_rms_mm},
-      {"held_out_identities", options.held_out_identities},
-      {"transfer_self_error_mm", out.transfer_self_error_mm},
-      {"expression_delta_rms_mm", out.expression_delta_rms_mm},
-      {"expression_delta_relative", out.expression_delta_relative},
-  };
-  fields.metadata_json() = meta.dump(1);
+  model_build::measure_finished_model(kit, model, options, out);
+  fields.metadata_json() = model_build::bilinear_metadata(kit, options, out);
   return model;
 }
 
@@ -240,10 +263,11 @@ FaceModel build_additive_model(const IctFaceKit& kit, int identity_modes) {
   fields.named_expressions() = Eigen::MatrixXd::Zero(expressions, 1 + expressions);
   fields.named_expressions().col(0).setOnes();
   for (int k = 0; k < expressions; ++k) fields.named_expressions()(k, 1 + k) = 1;
-  // Training identities: the same draws as the bilinear model's, as γ = [1, w].
-  const ModelBuildOptions defaults;
-  const Eigen::MatrixXd weights =
-      sample_identity_weights(defaults.training_identities, identity_modes, defaults.seed);
+  // Training identities: 50 draws with the bilinear model's seed, as γ = [1, w] (the table the
+  // additive model has always had; the bilinear default draws more since issue 16).
+  constexpr int kAdditiveTrainingIdentities = 50;
+  const Eigen::MatrixXd weights = sample_identity_weights(kAdditiveTrainingIdentities,
+                                                          identity_modes, ModelBuildOptions{}.seed);
   fields.training_identities() = Eigen::MatrixXd::Ones(weights.rows(), 1 + identity_modes);
   fields.training_identities().rightCols(identity_modes) = weights;
   fields.mean_identity() = fields.training_identities().row(0).transpose();

@@ -24,9 +24,9 @@ namespace {
 const char* kUsage =
     "usage: mien model build --facekit DIR -o MODEL [--layout bilinear|additive] [--region "
     "full|narrow]\n"
-    "                        [--training-identities 50] [--expression-modes 40] [--identity-modes "
-    "14]\n"
-    "                        [--seed 2012] [--held-out 8]\n"
+    "                        [--identity-space ict|sampled] [--training-identities 70]\n"
+    "                        [--expression-modes 40] [--identity-modes 51] [--seed 2012] "
+    "[--held-out 8]\n"
     "       mien model info MODEL\n"
     "       mien model obj MODEL -o FILE.obj [--identity mean|N] [--expression NAME=WEIGHT ...]\n"
     "       mien model render MODEL -o FILE.png [--identity mean|N] [--expression NAME=WEIGHT "
@@ -58,8 +58,9 @@ std::vector<std::string> files_under(const std::string& folder) {
 }
 
 int build(const std::vector<std::string>& args) {
-  const Arguments a(args, {"facekit", "out", "layout", "region", "training-identities",
-                           "expression-modes", "identity-modes", "seed", "held-out"});
+  const Arguments a(args,
+                    {"facekit", "out", "layout", "region", "identity-space", "training-identities",
+                     "expression-modes", "identity-modes", "seed", "held-out"});
   const std::string layout = a.get("layout", "bilinear");
   const std::string region_text = a.get("region", "full");
   if (region_text != "full" && region_text != "narrow")
@@ -78,6 +79,10 @@ int build(const std::vector<std::string>& args) {
     model = build_additive_model(kit, modes);
   } else if (layout == "bilinear") {
     ModelBuildOptions options;
+    const std::string space = a.get("identity-space", "ict");
+    if (space != "sampled" && space != "ict")
+      throw Error({{}, {}, "--identity-space"}, "must be sampled or ict");
+    options.identity_space = space == "ict" ? IdentitySpace::ict_modes : IdentitySpace::sampled;
     options.training_identities =
         a.get_int("training-identities", options.training_identities, 2, 1000);
     options.expression_modes = a.get_int("expression-modes", options.expression_modes, 1, 54);
@@ -94,10 +99,17 @@ int build(const std::vector<std::string>& args) {
         "expression modes kept %d of 54 (the mean face and %d more): %.4f%% of the variation\n",
         options.expression_modes, options.expression_modes - 1,
         100 * report.kept_expression_energy);
-    std::printf(
-        "identity modes kept %d of %d (the mean face and %d more): %.4f%% of the variation\n",
-        options.identity_modes, options.training_identities, options.identity_modes - 1,
-        100 * report.kept_identity_energy);
+    if (options.identity_space == IdentitySpace::ict_modes)
+      std::printf(
+          "identity modes: the mean face and ICT's first %d modes (%.4f%% of ICT's identity "
+          "variance), fitted from %d identities\n",
+          options.identity_modes - 1, 100 * report.kept_identity_energy,
+          options.training_identities);
+    else
+      std::printf(
+          "identity modes kept %d of %d (the mean face and %d more): %.4f%% of the variation\n",
+          options.identity_modes, options.training_identities, options.identity_modes - 1,
+          100 * report.kept_identity_energy);
     std::printf("gauge gamma0 = 1: training identities represented within %.2f%% of their scale\n",
                 100 * report.gauge_scale_spread);
     std::printf("reconstruction RMS over vertices: training %.4f mm, held-out identities %.4f mm\n",
@@ -139,7 +151,15 @@ int info(const std::vector<std::string>& args) {
     std::printf("%s%s", k % 8 == 0 && k > 0 ? "\n             " : " ",
                 model.expression_names()[k].c_str());
   std::printf("\n");
+  // The size of one whole named expression in β units: the fit's expression λ's are per it.
+  std::printf("             mean |beta_name - beta_neutral|^2 = %.4g (the fit's expression unit)\n",
+              model.mean_squared_expression_delta());
   std::printf("identities   %d training\n", model.training_identity_count());
+  if (meta.contains("options") && meta["options"].value("identity_space", "") == "ict_modes")
+    std::printf(
+        "identity     gamma = [1, w]: ICT's own weights on its first %d modes (the energies "
+        "below are those modes' shares of ICT's identity variance)\n",
+        model.identity_modes() - 1);
   std::printf(
       "landmarks    %zu (iBUG-68), 66-point map available; contour chains %zu right, %zu left\n",
       model.landmarks_ibug68().size(), model.contour_right().size(), model.contour_left().size());

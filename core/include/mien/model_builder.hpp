@@ -1,16 +1,22 @@
 // Builds the face models of face_model.hpp from the ICT-FaceKit data.
 //
-// Bilinear (the default): draw identities from ICT's identity PCA (the mean identity first,
-// then weights ~ N(0, 1) with a fixed seed), transfer the 53 ICT expressions onto each by
-// deformation transfer, stack the 3N × (1 + 53) × I_train tensor (neutral first) and
-// truncate it, uncentred (s̄ = 0), by HOSVD to E × I modes: the first mode of each factor is
-// the mean face. The coefficients are scaled so that the training expressions and identities
-// have unit mean square, β_k = √54 U_e(k,:), γ_i = √I_train U_i(i,:), so that the
-// unit-Gaussian priors of the paper's Eq. 4-5 sit on the training data's spread; then each
-// γ is divided by its first coordinate and all β by the neutral's, so that the fit's
-// β0 = γ0 = 1 fixes the bilinear model's scale gauge as in the additive layout (identities
-// are then represented up to a uniform scale, which the camera absorbs:
-// `gauge_scale_spread`).
+// Bilinear, sampled route (IdentitySpace::sampled, the default until issue 16): draw identities
+// from ICT's identity PCA (the mean identity first, then weights ~ N(0, 1) with a fixed seed),
+// transfer the 53 ICT expressions onto each by deformation transfer, stack the 3N × (1 + 53) ×
+// I_train tensor (neutral first) and truncate it, uncentred (s̄ = 0), by HOSVD to E × I modes: the
+// first mode of each factor is the mean face. The coefficients are scaled so that the training
+// expressions and identities have unit mean square, β_k = √54 U_e(k,:), γ_i = √I_train U_i(i,:), so
+// that the unit-Gaussian priors of the paper's Eq. 4-5 sit on the training data's spread; then each
+// γ is divided by its first coordinate and all β by the neutral's, so that the fit's β0 = γ0 = 1
+// fixes the bilinear model's scale gauge as in the additive layout (identities are then represented
+// up to a uniform scale, which the camera absorbs: `gauge_scale_spread`).
+//
+// ICT identity space (IdentitySpace::ict_modes): γ = [1, w] are ICT's own identity weights
+// (its first I − 1 PCA modes) instead of HOSVD modes of the sampled identities; the core is
+// the least-squares fit of the transferred shapes given β's expression modes and the known
+// w of each training identity (ict_identity_model.cpp). The neutral is then exact in the kept
+// ICT modes and every expression still depends on the identity (by deformation transfer),
+// linearly in w.
 //
 // Additive: ICT's own linear model embedded exactly (see face_model.hpp).
 #pragma once
@@ -25,10 +31,19 @@
 
 namespace mien {
 
+// Where the bilinear model's identity coordinates γ come from.
+enum class IdentitySpace {
+  sampled,   // HOSVD modes of the training identities (the mean face first)
+  ict_modes  // ICT's own first I − 1 identity modes, γ = [1, w]
+};
+
+// The defaults build the default model (docs/model.md, "The identity floor"): ICT's first 50
+// identity modes, fitted from 70 identities; the sampled route's was 50 identities and I = 14.
 struct ModelBuildOptions {
-  int training_identities = 50;  // the mean identity plus 49 drawn from ICT's identity PCA
+  IdentitySpace identity_space = IdentitySpace::ict_modes;
+  int training_identities = 70;  // the mean identity plus 69 drawn from ICT's identity PCA
   int expression_modes = 40;     // E kept of 54
-  int identity_modes = 14;       // I kept of training_identities
+  int identity_modes = 51;       // I: 1 + ICT modes (ict_modes) or kept of the training identities
   uint32_t seed = 2012;          // for the identity draws
   int held_out_identities = 8;   // drawn with another seed, for the reported generalisation error
 };
