@@ -132,7 +132,11 @@ FitSidecar parse_fit_sidecar(const std::string& text, const std::string& path) {
           in_frame.integers(frames[i], "landmark_vertices", at, static_cast<int>(list.size()));
       for (size_t k = 0; k < list.size(); ++k)
         if (frame.landmark_vertices[k] < 0)
-          in_frame.fail(Fields::index(at + ".landmark_vertices", k), "a vertex id is not negative");
+          in_frame.fail(Fields::index(at + ".landmark_vertices", k), "is negative: not a vertex id");
+    }
+    if (frames[i].contains("gamma")) {
+      frame.gamma = in_frame.vector(frames[i], "gamma", at, fit.identity_modes);
+      check_coefficients(frame.gamma, in_frame, at + ".gamma");
     }
     fit.frames.push_back(std::move(frame));
   }
@@ -169,17 +173,22 @@ void write_fit_sidecar(const std::string& path, const FitSidecar& fit) {
         std::isfinite(p.pitch_degrees + p.yaw_degrees + p.roll_degrees + p.scale + f.residual_px) &&
             p.translation.allFinite(),
         f.frame, "pose");
-    frames.push_back({{"frame", f.frame},
-                      {"beta", vector_json(f.beta)},
-                      {"pose",
-                       {{"pitch_degrees", p.pitch_degrees},
-                        {"yaw_degrees", p.yaw_degrees},
-                        {"roll_degrees", p.roll_degrees},
-                        {"scale", p.scale},
-                        {"translation", {p.translation.x(), p.translation.y()}}}},
-                      {"residual_px", f.residual_px},
-                      {"pose_interpolated", f.pose_interpolated}});
-    if (!f.landmark_vertices.empty()) frames.back()["landmark_vertices"] = f.landmark_vertices;
+    Json frame = {{"frame", f.frame},
+                  {"beta", vector_json(f.beta)},
+                  {"pose",
+                   {{"pitch_degrees", p.pitch_degrees},
+                    {"yaw_degrees", p.yaw_degrees},
+                    {"roll_degrees", p.roll_degrees},
+                    {"scale", p.scale},
+                    {"translation", {p.translation.x(), p.translation.y()}}}},
+                  {"residual_px", f.residual_px},
+                  {"pose_interpolated", f.pose_interpolated}};
+    if (f.gamma.size() > 0) {
+      finite(f.gamma.allFinite(), f.frame, "gamma");
+      frame["gamma"] = vector_json(f.gamma);
+    }
+    if (!f.landmark_vertices.empty()) frame["landmark_vertices"] = f.landmark_vertices;
+    frames.push_back(std::move(frame));
   }
   Json energies = Json::array();
   for (const EnergyRecord& e : fit.energies) {

@@ -61,11 +61,21 @@ done
   fail "flow graph at proxy 0.5: $(cat "$scratch/log")"
 oiiotool "$scratch/cli_flow/f.0006.exr" --resize 180x144 --mulc 0.5,0.5,1,1 -o "$scratch/half_cli.exr"
 # The full-size flow box-filtered to half size and halved, against the flow drawn at half
-# size: within 0.1 px on all but 1 % of the pixels (the silhouette, where a box filter mixes
-# the face with the zero flow outside it; measured 0.71 % over 0.1 px, 0.20 % over 0.35 px).
-idiff -q -fail 0.1 -failpercent 1 -warn 0.1 -warnpercent 1 "$scratch/node_flow/f.0006.exr" "$scratch/half_cli.exr" \
+# size. Where the box filter's four pixels all lie inside the face (its matte is 1), they
+# must agree within 0.1 px on all but 0.1 % of those pixels. On the silhouette a box filter
+# mixes the face's flow with the zero outside while the half-size drawing covers the pixel
+# by its own sub-samples, so there the two differ by design: over the whole frame, within
+# 0.35 px on all but 1 % (measured with the ICT-identity default model: 1.1 % of the pixels
+# over 0.1 px, 0.36 % over 0.35 px, all on the silhouette).
+oiiotool "$scratch/half_cli.exr" --ch A --subc 0.9999 --mulc 10000 --clamp:min=0:max=1 --ch 0,0,0,0 -o "$scratch/inside.exr"
+oiiotool "$scratch/node_flow/f.0006.exr" "$scratch/inside.exr" --mul -o "$scratch/node_inside.exr"
+oiiotool "$scratch/half_cli.exr" "$scratch/inside.exr" --mul -o "$scratch/half_inside.exr"
+idiff -q -fail 0.1 -failpercent 0.1 -warn 0.1 -warnpercent 0.1 "$scratch/node_inside.exr" "$scratch/half_inside.exr" \
   >"$scratch/log" 2>&1 ||
-  fail "flow at proxy 0.5 disagrees with the full-size flow halved: $(cat "$scratch/log")"
+  fail "inside the face, the flow at proxy 0.5 disagrees with the full-size flow halved: $(cat "$scratch/log")"
+idiff -q -fail 0.35 -failpercent 1 -warn 0.35 -warnpercent 1 "$scratch/node_flow/f.0006.exr" "$scratch/half_cli.exr" \
+  >"$scratch/log" 2>&1 ||
+  fail "the flow at proxy 0.5 disagrees with the full-size flow halved: $(cat "$scratch/log")"
 
 # A missing sidecar: an error naming the node and the frame, no output frame.
 sed 's/t\.fit\.json/missing.fit.json/; s|node_flow|missing_out|' "$scratch/flow.graph.json" >"$scratch/missing.graph.json"

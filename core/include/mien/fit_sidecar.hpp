@@ -24,6 +24,9 @@ struct FitFrame {
   // contour landmarks move along the jaw line, §3.1.2): what overlays draw. Empty in
   // sidecars written before the field existed.
   std::vector<int> landmark_vertices;
+  // The frame's own identity, for fits that give each frame one (the per-frame baseline);
+  // empty when the frame uses the shot's γ. Optional "gamma" of a frame in the file.
+  Eigen::VectorXd gamma;
 };
 
 // The energies of Eq. 3-7 after one step of one iteration.
