@@ -95,7 +95,8 @@ same_pixels "$scratch/graph/overlay/o.0003.exr" "$scratch/half_plate.exr" && fai
 # the node and the file; nothing is written.
 printf ' ' >>"$scratch/graph/franck.landmarks.json"
 sed 's|"write": "edited/|"write": "stale_out/|' "$scratch/graph/edit.graph.json" |
-  sed 's/, "press": \["[a-z]*"\]//' >"$scratch/graph/stale.graph.json"
+  sed 's/"press": \["[a-z]*"\]/"press": []/' >"$scratch/graph/stale.graph.json"
+grep -q '"press": \["' "$scratch/graph/stale.graph.json" && fail "the stale graph still presses an analysis"
 if (cd "$scratch/graph" && "$render" --plugin-path "$plugins" stale.graph.json) >"$scratch/log" 2>&1; then
   fail "a stale fit was used"
 else

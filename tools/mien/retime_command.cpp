@@ -78,7 +78,7 @@ int run_retime(const std::vector<std::string>& args) {
   RetimeOptions options;
   DtwOptions& dtw = options.dtw;
   options.component_weight = a.get_double("component-weight", options.component_weight, 0, 1e6);
-  dtw.band = a.get_int("band", dtw.band, 1, 100000);
+  dtw.band = a.get_int("band", dtw.band, 0, 100000);  // 0: the identity map
   dtw.max_step = a.get_int("max-step", dtw.max_step, 1, 100);
   dtw.max_hold = a.get_int("max-hold", dtw.max_hold, 0, 100);
   dtw.bias = a.get_double("bias", dtw.bias, 0, 1e6);
