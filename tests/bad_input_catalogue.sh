@@ -215,5 +215,19 @@ expect "retime --ease 2e9" 1 "--ease: '2000000000' is out of range" \
 expect "seq info 1-1000000000" 1 "frame 1000000000 is out of range" \
   "$mien" seq info 'plates/plate.####.exr' 1-1000000000
 
+echo "# issue 15. ranges past the last frame; a sequence without a face"
+expect "track a range past the last frame" 1 "plates/plate.0004.exr: frame 4: not on disk: 2 of the 5 frames asked for are missing (4-5)" \
+  "$mien" track 'plates/plate.####.exr' 1-5 -o t.json
+predictor=/usr/share/dlib/shape_predictor_68_face_landmarks.dat
+if command -v oiiotool >/dev/null && [[ -f $predictor ]]; then
+  mkdir -p grey
+  oiiotool --frames 1-3 --pattern constant:color=0.18,0.18,0.18,1 96x64 4 -d half \
+    -o 'grey/grey.#.exr' >/dev/null 2>&1
+  expect "track a sequence without a face" 1 "no face found in any of the 3 frames (1-3)" \
+    "$mien" track 'grey/grey.####.exr' -o grey.json
+else
+  echo "skip - track a sequence without a face: no oiiotool or no $predictor"
+fi
+
 echo "# $passed passed, $failures failed"
 ((failures == 0))

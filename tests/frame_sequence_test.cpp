@@ -84,6 +84,36 @@ TEST(FrameSequenceTest, DiscoveryFindsFramesAndReportsGaps) {
   EXPECT_EQ(gaps[1].last, 1009);
 }
 
+// Issue 15: `mien track shot.####.exr 1-5000` on a 300-frame shot worked through 300 frames
+// before failing at frame 301; the whole range is checked first, naming the first gap.
+TEST(FrameSequenceTest, RangePastTheLastFrameIsRefusedBeforeWork) {
+  test::TempDir dir;
+  for (int f = 1; f <= 3; ++f) touch(dir / ("shot.000" + std::to_string(f) + ".exr"));
+  std::filesystem::create_directory(dir / "shot.0005.exr");  // a folder is not a frame
+  const FrameSequence sequence((dir / "shot.####.exr").string());
+  EXPECT_NO_THROW(require_frames_on_disk(sequence, {1, 2, 3}));
+  try {
+    require_frames_on_disk(sequence, parse_frame_range("2-6"));
+    FAIL() << "a range past the last frame was accepted";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.context().file, sequence.path(4));
+    EXPECT_EQ(error.context().frame, 4);
+    EXPECT_THAT(error.message(), HasSubstr("3 of the 5 frames asked for are missing (4-6)"));
+    EXPECT_THAT(error.message(), HasSubstr("has frames 1-3"));
+  }
+  const FrameSequence empty((dir / "none.####.exr").string());
+  EXPECT_THROW(
+      {
+        try {
+          require_frames_on_disk(empty, {7});
+        } catch (const Error& error) {
+          EXPECT_THAT(error.message(), HasSubstr("has no frames"));
+          throw;
+        }
+      },
+      Error);
+}
+
 TEST(FrameSequenceTest, InspectionReportsDifferingAndUnreadableFrames) {
   test::TempDir dir;
   const FrameSequence sequence((dir / "shot.%04d.exr").string());

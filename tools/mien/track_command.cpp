@@ -38,6 +38,7 @@ int run_track(const std::vector<std::string>& args) {
   if (frames.empty())
     throw Error({sequence.pattern(), {}, {}}, "no frames on disk match this pattern");
   const std::string out = a.require("out");
+  require_frames_on_disk(sequence, frames);  // before minutes of work, not after
 
   TrackerOptions options;
   options.predictor_path = a.get("predictor", options.predictor_path);
@@ -65,15 +66,28 @@ int run_track(const std::vector<std::string>& args) {
     return true;
   });
   bar.finish();
-  write_landmark_track(out, track);
 
-  int detected = 0, tracked = 0, lost = 0;
-  for (const auto& frame : track.frames)
-    (frame.state == TrackState::detected  ? detected
-     : frame.state == TrackState::tracked ? tracked
-                                          : lost)++;
-  std::printf("wrote %s: %zu frames (%d detected, %d tracked, %d lost)\n", out.c_str(),
-              track.frames.size(), detected, tracked, lost);
+  int detected = 0, tracked = 0;
+  std::vector<int> lost;
+  for (const auto& frame : track.frames) {
+    if (frame.state == TrackState::detected) ++detected;
+    else if (frame.state == TrackState::tracked) ++tracked;
+    else lost.push_back(frame.frame);
+  }
+  // The rule: a track without a single face is an error (exit 1, nothing written), since
+  // every later stage would refuse it anyway; some lost frames are a warning listing them.
+  if (!track.frames.empty() && lost.size() == track.frames.size())
+    throw Error({sequence.pattern(), {}, {}},
+                "no face found in any of the " + std::to_string(lost.size()) + " frames (" +
+                    format_frame_range(lost) +
+                    "): the detector finds upright faces from about 80 px across; no track "
+                    "written");
+  write_landmark_track(out, track);
+  std::printf("wrote %s: %zu frames (%d detected, %d tracked, %zu lost)\n", out.c_str(),
+              track.frames.size(), detected, tracked, lost.size());
+  if (!lost.empty())
+    std::fprintf(stderr, "mien: warning: no face in %zu of %zu frames: %s\n", lost.size(),
+                 track.frames.size(), format_frame_range(lost).c_str());
 
   if (a.has("overlay")) {
     const FrameSequence overlay(a.get("overlay", ""));

@@ -53,6 +53,11 @@ std::vector<FrameGap> find_gaps(const std::vector<int>& frames);
 // A frame range as text, runs collapsed: {1,2,3,7,8} -> "1-3,7-8".
 std::string format_frame_range(const std::vector<int>& frames);
 
+// Throws mien::Error naming the first of `frames` that is not a file on disk (its path and
+// frame), how many of them are missing and which frames the sequence does have: a long run
+// asked for a range past the last frame fails before it starts, not after working up to it.
+void require_frames_on_disk(const FrameSequence& sequence, const std::vector<int>& frames);
+
 // What `mien seq info` reports: the frames on disk and the header of each (read without
 // the pixels), with the frames whose resolution, channels or windows differ from the first.
 // With `read_pixels`, every frame's pixels are read too: a truncated or corrupt frame is
