@@ -54,3 +54,10 @@ target_link_libraries(temporal_stability PRIVATE mien_core mien_warnings)
 # retime_tradeoff MODEL FIT.json ALPHA NEUTRAL BAND/STEP/HOLD/BIAS...
 add_executable(retime_tradeoff retime_tradeoff.cpp)
 target_link_libraries(retime_tradeoff PRIVATE mien_core mien_warnings)
+
+# The tracker on franck turned in the image by fixed angles and a ramp (docs/tracking.md):
+# tracker_roll [FIRST-LAST] [ANGLE...]
+add_executable(tracker_roll tracker_roll.cpp ${PROJECT_SOURCE_DIR}/tests/rotated_frames.cpp
+                            ${PROJECT_SOURCE_DIR}/tests/test_support.cpp)
+target_include_directories(tracker_roll PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(tracker_roll PRIVATE mien_core mien_warnings opencv_core opencv_imgproc)

@@ -41,6 +41,7 @@ add_library(mien_core
   src/rasterizer.cpp
   src/retime.cpp
   src/retime_sidecar.cpp
+  src/rotated_view.cpp
   src/sequence_lock.cpp
   src/text_file.cpp
   src/trajectory_pca.cpp

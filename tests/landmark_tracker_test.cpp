@@ -10,6 +10,7 @@
 #include <limits>
 
 #include "mien/error.hpp"
+#include "rotated_frames.hpp"
 #include "test_support.hpp"
 
 namespace mien {
@@ -72,6 +73,45 @@ TEST(LandmarkTrackerTest, FranckTrackHasAFaceInEveryFrameAndNeverJumps) {
   // average and at most 3.8 px (measured). A jump to a wrong face or a drift would be tens.
   EXPECT_LT(largest_step, 8.0);
   EXPECT_LE(detections, 3) << "most frames must skip the detector";
+}
+
+// Issue 15: a face rolled about 35° was lost (the detector and predictor know upright faces).
+// franck's frames turned in the image (a synthetic roll) must keep the face, its points where
+// the upright track's points land turned the same way; upright frames must track exactly as
+// without compensation. Measured (bench/tracker_roll, 300 frames): turned 50°, 49 % of frames
+// within 0.1 eye distances without compensation, 99.7 % with it (mean error 0.018); turned 65°,
+// 0 % and 100 % (found by detecting on turned copies).
+TEST(LandmarkTrackerTest, RolledFaceIsFollowedAndUprightTrackUnchanged) {
+  const FrameSequence franck((test::data_cache() / "footage/franck/franck.####.exr").string());
+  std::vector<int> numbers(40);
+  for (int f = 0; f < 40; ++f) numbers[f] = f + 1;
+  TrackerOptions plain;
+  plain.roll_compensation = false;
+  const LandmarkTrack upright = track_sequence(franck, numbers, plain);
+  const LandmarkTrack compensated = track_sequence(franck, numbers, {});
+  ASSERT_EQ(compensated.frames.size(), upright.frames.size());
+  for (size_t i = 0; i < upright.frames.size(); ++i)
+    ASSERT_TRUE(compensated.frames[i].points == upright.frames[i].points) << "frame " << i + 1;
+
+  for (double degrees : {50.0, 65.0}) {
+    LandmarkTracker tracker;
+    int kept = 0;
+    double error_sum = 0;
+    for (size_t i = 0; i < numbers.size(); ++i) {
+      const LandmarkFrame found = tracker.track(
+          test::rotate_frame(read_image(franck.path(numbers[i])), degrees), numbers[i]);
+      if (found.points.cols() == 0) continue;
+      const Eigen::Matrix2Xd truth =
+          test::rotate_points(upright.frames[i].points, degrees, 360, 288);
+      const double error = normalised_error(found.points, truth);
+      kept += error < 0.1;
+      error_sum += error;
+    }
+    EXPECT_GE(kept, 38) << degrees << "°: frames kept of 40";
+    EXPECT_LT(error_sum / numbers.size(), 0.04) << degrees << "°: mean error / eye distance";
+    std::printf("turned %.0f°: %d of 40 frames kept, mean error %.4f eye distances\n", degrees,
+                kept, error_sum / numbers.size());
+  }
 }
 
 Image uniform_frame(int width, int height, float value) {

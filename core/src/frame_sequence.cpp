@@ -171,12 +171,12 @@ void require_frames_on_disk(const FrameSequence& sequence, const std::vector<int
     if (!fs::is_regular_file(sequence.path(frame), error)) missing.push_back(frame);
   if (missing.empty()) return;
   const std::vector<int> on_disk = sequence.discover();
-  throw Error({sequence.path(missing.front()), missing.front(), {}},
-              "not on disk: " + std::to_string(missing.size()) + " of the " +
-                  std::to_string(frames.size()) + " frames asked for are missing (" +
-                  format_frame_range(missing) + "); " + sequence.pattern() + " has " +
-                  (on_disk.empty() ? std::string("no frames")
-                                   : "frames " + format_frame_range(on_disk)));
+  throw Error(
+      {sequence.path(missing.front()), missing.front(), {}},
+      "not on disk: " + std::to_string(missing.size()) + " of the " +
+          std::to_string(frames.size()) + " frames asked for are missing (" +
+          format_frame_range(missing) + "); " + sequence.pattern() + " has " +
+          (on_disk.empty() ? std::string("no frames") : "frames " + format_frame_range(on_disk)));
 }
 
 SequenceInfo inspect_sequence(const FrameSequence& sequence, bool read_pixels) {

@@ -11,11 +11,19 @@
 
 #include "mien/error.hpp"
 #include "mien/image_coordinates.hpp"
+#include "rotated_view.hpp"
 
 namespace mien {
 namespace {
 
-using GrayImage = dlib::array2d<unsigned char>;
+// From this roll on, a tracked face is also predicted in a view turned upright (below it the
+// predictor copes: on franck turned by 20° compensation did not help, from 35° it did).
+constexpr double kDegree = 3.14159265358979323846 / 180.0;
+constexpr double kUprightRoll = 20.0 * kDegree;
+// When the upright detector finds nothing: copies of the frame turned by these angles
+// (the detector's own filters cover about ±30° of roll around each).
+constexpr double kDetectionRolls[] = {30.0 * kDegree, -30.0 * kDegree, 60.0 * kDegree,
+                                      -60.0 * kDegree};
 
 double srgb_encode(double linear) {
   linear = std::clamp(linear, 0.0, 1.0);
@@ -107,12 +115,15 @@ struct LandmarkTracker::State {
   TrackerOptions options;
   dlib::frontal_face_detector detector = dlib::get_frontal_face_detector();
   dlib::shape_predictor predictor;
-  // The followed face: its last landmarks (working-image coordinates) and how the
-  // detector's box sat on the landmarks' bounds when it was last detected.
+  // The followed face: its last landmarks (working-image coordinates), their roll, and how
+  // the detector's box sat on the landmarks' bounds when an upright face was last detected.
   std::optional<Eigen::Matrix2Xd> last_points;
   std::optional<Box> last_box;
-  Eigen::Vector4d box_from_bounds{0, 0, 1,
-                                  1};  // offset x, offset y (in widths/heights), scale w, scale h
+  double last_roll = 0;
+  // Offset x, offset y (in widths/heights), scale w, scale h. Before an upright face has been
+  // detected, the placement measured on franck frame 1 (0.091, -0.146, 0.956, 1.033: the
+  // box reaches above the eyebrows), so a face first found rolled still gets a usual box.
+  Eigen::Vector4d box_from_bounds{0.09, -0.15, 0.96, 1.03};
 
   // The frame at the working scale (upsampled so that detection sees small faces).
   struct Working {
@@ -132,12 +143,15 @@ struct LandmarkTracker::State {
     return working;
   }
 
-  Eigen::Matrix2Xd predict(const Working& working, const Box& box) {
-    const dlib::full_object_detection shape = predictor(working.gray, rectangle_of(box));
+  bool compensates(double roll) const {
+    return options.roll_compensation && std::abs(roll) >= kUprightRoll;
+  }
+
+  Eigen::Matrix2Xd predict(const GrayImage& gray, const Box& box) {
+    const dlib::full_object_detection shape = predictor(gray, rectangle_of(box));
     Eigen::Matrix2Xd points(2, shape.num_parts());
     for (unsigned long k = 0; k < shape.num_parts(); ++k)
-      points.col(k) << shape.part(k).x() + 0.5,
-          shape.part(k).y() + 0.5;  // working image coordinates
+      points.col(k) << shape.part(k).x() + 0.5, shape.part(k).y() + 0.5;  // continuous
     return points;
   }
 
@@ -148,10 +162,52 @@ struct LandmarkTracker::State {
     return {x0, y0, x0 + box_from_bounds(2) * b.width(), y0 + box_from_bounds(3) * b.height()};
   }
 
+  // The face around `guess` (working coordinates) seen upright: a square view turned by
+  // `roll`, wide enough for the predictor's samples around the box.
+  RotatedView face_view(const Working& working, const Eigen::Matrix2Xd& guess, double roll) const {
+    RotatedView probe;
+    probe.angle = roll;
+    const Box upright = bounds_of(probe.to_view(guess));
+    const int side = static_cast<int>(std::ceil(3.0 * std::max(upright.width(), upright.height())));
+    return rotated_view(working.gray, guess.rowwise().mean(), roll, side, side);
+  }
+
+  // The predictor from the box of `guess` (working coordinates), then once more from the box
+  // of its own answer: the second answer is the result, the mean shift between the two, in
+  // units of 4 % of the face's size, its self-consistency exp(-shift²). `view` turns the
+  // face upright first (nullptr: the working image as it is).
+  struct Prediction {
+    Eigen::Matrix2Xd points;  // working coordinates
+    double confidence = 0;
+  };
+  Prediction predict_twice(const GrayImage& gray, const Eigen::Matrix2Xd& guess,
+                           const RotatedView* view) {
+    const Eigen::Matrix2Xd first =
+        predict(gray, box_from_points(view ? view->to_view(guess) : guess));
+    const Eigen::Matrix2Xd second = predict(gray, box_from_points(first));
+    const double shift = (second - first).colwise().norm().mean();
+    const double size = std::sqrt(bounds_of(first).area());
+    return {view ? view->to_image(second) : second, std::exp(-std::pow(shift / (0.04 * size), 2))};
+  }
+
+  // A tracked frame: from the previous frame's points; for a rolled face also in a view
+  // turned by its roll, keeping whichever answer holds better (the predictor copes with
+  // some roll, and a face turned away as well as rolled can fare worse turned upright).
+  Prediction predict_tracked(const Working& working) {
+    Prediction best = predict_twice(working.gray, *last_points, nullptr);
+    if (compensates(last_roll)) {
+      const RotatedView view = face_view(working, *last_points, last_roll);
+      Prediction turned = predict_twice(view.gray, *last_points, &view);
+      if (turned.confidence > best.confidence) best = std::move(turned);
+    }
+    return best;
+  }
+
   LandmarkFrame finish(const Working& working, const Eigen::Matrix2Xd& points, int frame_number,
                        TrackState state, double confidence) {
     last_points = points;
     last_box = bounds_of(points);
+    last_roll = eye_line_angle(points);
     LandmarkFrame out;
     out.frame = frame_number;
     out.state = state;
@@ -178,18 +234,22 @@ struct LandmarkTracker::State {
     return out;
   }
 
-  // Detection; `prefer` is the box (working coordinates) where the followed face was last
-  // seen: the detection overlapping it most wins, else the one nearest it (the face moved
-  // while lost). `threshold` is the detector's score threshold (0 is dlib's default).
-  LandmarkFrame detect(const Working& working, int frame_number, const std::optional<Box>& prefer,
-                       const std::optional<Eigen::Vector2d>& near_point, double threshold = 0.0) {
-    std::vector<dlib::rect_detection> detections;
-    detector(working.gray, detections, threshold);
-    if (detections.empty()) return lost(frame_number);
+  // The detection to follow; `prefer` is the box (working coordinates) where the followed
+  // face was last seen: the detection overlapping it most wins, else the one nearest it
+  // (the face moved while lost). `view` maps the detections' coordinates to the working
+  // image's (for a turned copy of the frame).
+  const dlib::rect_detection* choose(const std::vector<dlib::rect_detection>& detections,
+                                     const RotatedView* view, const std::optional<Box>& prefer,
+                                     const std::optional<Eigen::Vector2d>& near_point) const {
     const dlib::rect_detection* chosen = nullptr;
     double best = -1e300;
     for (const auto& d : detections) {
-      const Box b = box_of(d.rect);
+      Box b = box_of(d.rect);
+      if (view) {  // the same size, centred where the turned box's centre falls
+        const Eigen::Vector2d c = view->to_image(b.centre());
+        b = {c.x() - 0.5 * b.width(), c.y() - 0.5 * b.height(), c.x() + 0.5 * b.width(),
+             c.y() + 0.5 * b.height()};
+      }
       double score;
       if (prefer) {
         const double iou = overlap(b, *prefer);
@@ -202,16 +262,61 @@ struct LandmarkTracker::State {
       }
       if (score > best) best = score, chosen = &d;
     }
-    if (!chosen) return lost(frame_number);
-    const Box detected = box_of(chosen->rect);
-    const Eigen::Matrix2Xd points = predict(working, detected);
-    const Box bounds = bounds_of(points);
+    return chosen;
+  }
+
+  // Detection: on the frame as it is, and when that finds nothing (roll compensation on), on
+  // copies turned by kDetectionRolls, nearest the last roll first. `threshold` is the
+  // detector's score threshold (0 is dlib's default).
+  LandmarkFrame detect(const Working& working, int frame_number, const std::optional<Box>& prefer,
+                       const std::optional<Eigen::Vector2d>& near_point, double threshold = 0.0) {
+    std::vector<dlib::rect_detection> detections;
+    detector(working.gray, detections, threshold);
+    if (const dlib::rect_detection* chosen = choose(detections, nullptr, prefer, near_point)) {
+      const Box detected = box_of(chosen->rect);
+      const Eigen::Matrix2Xd points = predict(working.gray, detected);
+      learn_box(detected, points);
+      return finish(working, points, frame_number, TrackState::detected,
+                    detection_confidence(*chosen));
+    }
+    if (!options.roll_compensation) return lost(frame_number);
+    std::vector<double> rolls(std::begin(kDetectionRolls), std::end(kDetectionRolls));
+    std::stable_sort(rolls.begin(), rolls.end(), [&](double a, double b) {
+      return std::abs(a - last_roll) < std::abs(b - last_roll);
+    });
+    for (double roll : rolls) {
+      const RotatedView view = rotated_whole(working.gray, roll);
+      detector(view.gray, detections, threshold);
+      const dlib::rect_detection* chosen = choose(detections, &view, prefer, near_point);
+      if (!chosen) continue;
+      const Box detected = box_of(chosen->rect);
+      const Eigen::Matrix2Xd points = predict(view.gray, detected);
+      learn_box(detected, points);
+      return finish(working, view.to_image(points), frame_number, TrackState::detected,
+                    detection_confidence(*chosen));
+    }
+    return lost(frame_number);
+  }
+
+  // Where the detector's box sits on the bounds of the points predicted from it. The
+  // predictor's boxes are built from the bounds of upright points (turned by the roll when the
+  // face is rolled, whose axis-aligned bounds are larger), so for a rolled face the relation
+  // is taken in a frame turned by its roll about the box's centre: the detector's box keeps
+  // its size and centre (it measures the face's scale, which rolling does not change).
+  void learn_box(const Box& detected, const Eigen::Matrix2Xd& points) {
+    const double roll = eye_line_angle(points);
+    RotatedView upright;
+    upright.angle = compensates(roll) ? roll : 0.0;
+    upright.image_centre = upright.view_centre = detected.centre();
+    const Box bounds = bounds_of(upright.to_view(points));
     box_from_bounds << (detected.x0 - bounds.x0) / bounds.width(),
         (detected.y0 - bounds.y0) / bounds.height(), detected.width() / bounds.width(),
         detected.height() / bounds.height();
-    // The detector's score (about -0.5 .. 3) mapped to [0, 1].
-    const double confidence = 1.0 / (1.0 + std::exp(-2.0 * chosen->detection_confidence));
-    return finish(working, points, frame_number, TrackState::detected, confidence);
+  }
+
+  // The detector's score (about -0.5 .. 3) mapped to [0, 1].
+  static double detection_confidence(const dlib::rect_detection& detection) {
+    return 1.0 / (1.0 + std::exp(-2.0 * detection.detection_confidence));
   }
 };
 
@@ -236,6 +341,7 @@ LandmarkTracker& LandmarkTracker::operator=(LandmarkTracker&&) noexcept = defaul
 void LandmarkTracker::reset() {
   state_->last_points.reset();
   state_->last_box.reset();
+  state_->last_roll = 0;
 }
 
 LandmarkFrame LandmarkTracker::detect(const Image& frame, int frame_number,
@@ -261,16 +367,9 @@ LandmarkFrame LandmarkTracker::track(const Image& frame, int frame_number) {
   if (!s.last_points || s.options.detect_every_frame)
     return s.detect(working, frame_number, s.last_box, follow);
 
-  // From the previous frame's box; then once more from the answer's own box, to measure
-  // how well the predictor holds the face.
-  const Eigen::Matrix2Xd first = s.predict(working, s.box_from_points(*s.last_points));
-  const Box box = s.box_from_points(first);
-  const Eigen::Matrix2Xd second = s.predict(working, box);
-  const double shift = (second - first).colwise().norm().mean();
-  const double size = std::sqrt(bounds_of(first).area());
-  const double confidence = std::exp(-std::pow(shift / (0.04 * size), 2));
-  if (confidence >= s.options.lost_confidence)
-    return s.finish(working, second, frame_number, TrackState::tracked, confidence);
+  const State::Prediction tracked = s.predict_tracked(working);
+  if (tracked.confidence >= s.options.lost_confidence)
+    return s.finish(working, tracked.points, frame_number, TrackState::tracked, tracked.confidence);
   return s.detect(working, frame_number, s.last_box, {});
 }
 

@@ -70,18 +70,19 @@ int run_track(const std::vector<std::string>& args) {
   int detected = 0, tracked = 0;
   std::vector<int> lost;
   for (const auto& frame : track.frames) {
-    if (frame.state == TrackState::detected) ++detected;
-    else if (frame.state == TrackState::tracked) ++tracked;
-    else lost.push_back(frame.frame);
+    if (frame.state == TrackState::detected)
+      ++detected;
+    else if (frame.state == TrackState::tracked)
+      ++tracked;
+    else
+      lost.push_back(frame.frame);
   }
   // The rule: a track without a single face is an error (exit 1, nothing written), since
   // every later stage would refuse it anyway; some lost frames are a warning listing them.
   if (!track.frames.empty() && lost.size() == track.frames.size())
-    throw Error({sequence.pattern(), {}, {}},
-                "no face found in any of the " + std::to_string(lost.size()) + " frames (" +
-                    format_frame_range(lost) +
-                    "): the detector finds upright faces from about 80 px across; no track "
-                    "written");
+    throw Error({sequence.pattern(), {}, {}}, "no face found in any of the " +
+                                                  std::to_string(lost.size()) + " frames (" +
+                                                  format_frame_range(lost) + "); no track written");
   write_landmark_track(out, track);
   std::printf("wrote %s: %zu frames (%d detected, %d tracked, %zu lost)\n", out.c_str(),
               track.frames.size(), detected, tracked, lost.size());

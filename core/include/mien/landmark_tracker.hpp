@@ -31,6 +31,12 @@ struct TrackerOptions {
   // predictor's integer rounding). 0 never upsamples. 360×288 franck becomes 720×576.
   int detection_min_side = 400;
   bool detect_every_frame = false;  // the baseline of the benchmark, and a fallback
+  // The detector and predictor know faces up to about 20-30° of roll. With this on, a face
+  // rolled by 20° or more (its eye line in the previous frame) is also predicted in a view
+  // turned upright, the more self-consistent answer kept, and a frame where the upright
+  // detector finds nothing is searched again turned by ±30° and ±60°. Off: the tracker as
+  // it was before (the benchmark's comparison).
+  bool roll_compensation = true;
   double lost_confidence = 0.3;
   // Which face to follow when the first frame holds several: nearest this point (image
   // coordinates), or else the largest.
