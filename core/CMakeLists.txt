@@ -8,6 +8,7 @@ add_library(mien_core
   src/banded_solver.cpp
   src/boundary_blend.cpp
   src/cache_paths.cpp
+  src/clip_import.cpp
   src/checksum.cpp
   src/cpu_level.cpp
   src/deformation_transfer.cpp

@@ -229,5 +229,12 @@ else
   echo "skip - track a sequence without a face: no oiiotool or no $predictor"
 fi
 
+if command -v ffprobe >/dev/null; then
+  expect "seq convert a clip that is not there" 1 "no-such.mp4: ffprobe cannot read this clip" \
+    "$mien" seq convert no-such.mp4 -o 'clip/clip.####.exr'
+  expect "seq convert a text file" 1 "track.json: ffprobe cannot read this clip" \
+    "$mien" seq convert track.json -o 'clip/clip.####.exr'
+fi
+
 echo "# $passed passed, $failures failed"
 ((failures == 0))

@@ -1,12 +1,17 @@
 // `mien seq info PATTERN [RANGE]`: what a frame sequence holds on disk.
+// `mien seq convert CLIP -o PATTERN [--frames FIRST-LAST]`: a video clip as EXR frames.
 #include <algorithm>
 #include <cstdio>
 #include <iostream>
 
 #include "arguments.hpp"
 #include "command.hpp"
+#include "mien/clip_import.hpp"
 #include "mien/error.hpp"
 #include "mien/frame_sequence.hpp"
+#include "mien/output_check.hpp"
+#include "mien/sequence_lock.hpp"
+#include "progress.hpp"
 
 namespace mien::cli {
 namespace {
@@ -16,7 +21,14 @@ const char* kUsage =
     "  PATTERN  shot.####.exr, shot.%04d.exr or shot.@@@@.exr\n"
     "  RANGE    frames expected, e.g. 1001-1100: frames of it that are missing are listed\n"
     "  --pixels also read every frame's pixels: report truncated or corrupt pixel data and\n"
-    "           NaN or infinite values (which mien's stages treat as black)\n";
+    "           NaN or infinite values (which mien's stages treat as black)\n"
+    "       mien seq convert CLIP -o PATTERN [--frames FIRST-LAST]\n"
+    "  CLIP     a video file ffmpeg reads (mp4, mov, webm, ...)\n"
+    "  PATTERN  the EXR frames to write, e.g. clip.####.exr: frame n is the clip's n-th picture\n"
+    "  --frames the pictures to convert (default: all). Colour as scripts/fetch-data.sh: the\n"
+    "           stream's YCbCr matrix and range (untagged: BT.709 from 720 lines, else BT.601;\n"
+    "           limited range), sRGB curve removed, linear half float, ZIP, alpha 1; the clip's\n"
+    "           sample aspect ratio as PixelAspectRatio\n";
 
 std::string join(const std::vector<std::string>& items) {
   std::string text;
@@ -76,17 +88,54 @@ int info(const std::vector<std::string>& args) {
   return info.unreadable.empty() ? 0 : 1;
 }
 
+int convert(const std::vector<std::string>& args) {
+  const Arguments a(args, {"out", "frames"});
+  if (a.positional().size() != 1) throw Error({{}, {}, "seq convert"}, std::string("\n") + kUsage);
+  const std::string clip = a.positional()[0];
+  const FrameSequence out(a.require("out"));
+  const ClipInfo info = probe_clip(clip);
+  int first = 1, last = info.frame_count;
+  if (a.has("frames")) {
+    const std::vector<int> frames = parse_frame_range(a.get("frames", ""));
+    first = frames.front(), last = frames.back();
+    if (last - first + 1 != static_cast<int>(frames.size()))
+      throw Error({{}, {}, "--frames"}, "expected one range FIRST-LAST, e.g. 1-300");
+  }
+  std::vector<int> frames;
+  for (int f = first; f <= last && f <= info.frame_count; ++f) frames.push_back(f);
+  check_outputs({clip}, sequence_paths(out, frames));
+  std::printf("clip         %s: %s %d x %d, %d frames at %.3g frames/s, pixel aspect %g\n",
+              clip.c_str(), info.codec.c_str(), info.width, info.height, info.frame_count,
+              info.frame_rate, info.pixel_aspect);
+  std::printf("colour       YCbCr %s (%s), %s range (%s), %d-bit R'G'B', sRGB curve removed\n",
+              info.matrix.c_str(), info.matrix_tagged ? "from the stream" : "untagged: by size",
+              info.range == "pc" ? "full" : "limited",
+              info.range_tagged ? "from the stream" : "untagged: assumed", info.bits);
+  const SequenceLock lock(out);  // of two runs writing these frames, one complete run wins
+  ProgressBar bar("convert");
+  convert_clip(clip, info, out, first, last, [&](int done, int total) {
+    bar.update(done, total);
+    return true;
+  });
+  bar.finish();
+  std::printf("wrote %s: frames %d-%d\n", out.pattern().c_str(), first, last);
+  return 0;
+}
+
 int run_seq(const std::vector<std::string>& args) {
   if (args.empty() || args[0] == "--help" || args[0] == "-h") {
     std::cout << kUsage;
     return args.empty() ? 2 : 0;
   }
   if (args[0] == "info") return info({args.begin() + 1, args.end()});
+  if (args[0] == "convert") return convert({args.begin() + 1, args.end()});
   throw Error({{}, {}, "seq"}, "unknown subcommand '" + args[0] + "'\n" + kUsage);
 }
 
 }  // namespace
 
-Command seq_command() { return {"seq", "describe a frame sequence on disk", run_seq}; }
+Command seq_command() {
+  return {"seq", "describe a frame sequence on disk, or convert a video clip to one", run_seq};
+}
 
 }  // namespace mien::cli
