@@ -229,6 +229,21 @@ else
   echo "skip - track a sequence without a face: no oiiotool or no $predictor"
 fi
 
+# A face below the predictor's size: franck's frames shrunk to a third (a 43 px face) track,
+# with a warning saying the points are coarse.
+franck=${MIEN_CACHE:-${MIEN_CACHE_DEFAULT:-$HOME/.cache/mien}}/footage/franck/franck.0001.exr
+if command -v oiiotool >/dev/null && [[ -f $predictor && -f $franck ]]; then
+  mkdir -p small
+  for f in 1 2; do oiiotool "$franck" --resize 120x96 -o "small/small.000$f.exr" >/dev/null 2>&1; done
+  output=$("$mien" track 'small/small.####.exr' -o small.json 2>&1)
+  if [[ $? == 0 && $output == *"warning: the face is 4"*"px wide"* && -f small.json ]]; then
+    echo "ok - a small face is tracked with a warning"
+    passed=$((passed + 1))
+  else
+    fail "a small face is tracked with a warning" "$output"
+  fi
+  rm -rf small small.json
+fi
 if command -v ffprobe >/dev/null; then
   expect "seq convert a clip that is not there" 1 "no-such.mp4: ffprobe cannot read this clip" \
     "$mien" seq convert no-such.mp4 -o 'clip/clip.####.exr'

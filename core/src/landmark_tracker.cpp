@@ -438,7 +438,10 @@ Image draw_landmarks(const Image& frame, const LandmarkFrame& landmarks) {
         paint(t, y, {1, 0, 0}), paint(out.data_window.width - 1 - t, y, {1, 0, 0});
     return out;
   }
-  const int radius = std::max(1, out.data_window.width / 400);
+  // Markers scale with the face (its points' width / 100: 1 px on franck's 130 px face, 5 on a
+  // 500 px face in 1080p), so they stay readable without covering the features.
+  const double face_width = landmarks.points.row(0).maxCoeff() - landmarks.points.row(0).minCoeff();
+  const int radius = std::max(1, static_cast<int>(std::lround(face_width / 100.0)));
   for (Eigen::Index k = 0; k < landmarks.points.cols(); ++k) {
     const Eigen::Vector2d index = to_pixel_index(landmarks.points.col(k));
     const int cx = static_cast<int>(std::lround(index.x())),

@@ -2,8 +2,11 @@
 #include <cstdio>
 #include <iostream>
 
+#include <algorithm>
+
 #include "arguments.hpp"
 #include "command.hpp"
+#include "frame_pool.hpp"
 #include "mien/error.hpp"
 #include "mien/frame_sequence.hpp"
 #include "mien/landmark_tracker.hpp"
@@ -17,19 +20,27 @@ namespace {
 const char* kUsage =
     "usage: mien track PATTERN [RANGE] -o TRACK.json [--overlay REVIEW.####.png] [--predictor "
     "FILE]\n"
-    "                  [--follow X,Y] [--detect-every-frame]\n"
+    "                  [--follow X,Y] [--detect-every-frame] [--threads N]\n"
     "  PATTERN     the frames, e.g. shot.####.exr; RANGE e.g. 1001-1100 (default: every frame on "
     "disk)\n"
     "  --overlay   also write each frame with its points drawn, for review\n"
     "  --predictor a dlib 68-point shape predictor (default: libdlib-data's)\n"
-    "  --follow    with several faces, follow the one nearest this point of the first frame\n";
+    "  --follow    with several faces, follow the one nearest this point of the first frame\n"
+    "  --threads   overlay frames written at once (default 0: one per core)\n";
+
+// The face's width (x extent of its points) below which a warning says the landmarks will be
+// coarse: dlib's detector scans 80 px windows, and the predictor was trained on faces at least
+// that size; smaller faces are upsampled, which adds no detail.
+constexpr double kSmallestFaceWidth = 80.0;
 
 int run_track(const std::vector<std::string>& args) {
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
     std::cout << kUsage;
     return 0;
   }
-  const Arguments a(args, {"out", "overlay", "predictor", "follow"}, {"detect-every-frame"});
+  const Arguments a(args, {"out", "overlay", "predictor", "follow", "threads"},
+                    {"detect-every-frame"});
+  const int threads = thread_count(a.get_int("threads", 0, 0, 256));
   if (a.positional().empty() || a.positional().size() > 2)
     throw Error({{}, {}, "track"}, std::string("\n") + kUsage);
   const FrameSequence sequence(a.positional()[0]);
@@ -89,18 +100,28 @@ int run_track(const std::vector<std::string>& args) {
   if (!lost.empty())
     std::fprintf(stderr, "mien: warning: no face in %zu of %zu frames: %s\n", lost.size(),
                  track.frames.size(), format_frame_range(lost).c_str());
+  std::vector<double> widths;
+  for (const auto& frame : track.frames)
+    if (frame.points.cols() > 0)
+      widths.push_back(frame.points.row(0).maxCoeff() - frame.points.row(0).minCoeff());
+  std::nth_element(widths.begin(), widths.begin() + widths.size() / 2, widths.end());
+  if (widths[widths.size() / 2] < kSmallestFaceWidth)
+    std::fprintf(stderr,
+                 "mien: warning: the face is %.0f px wide (median of the frames with a face); the "
+                 "detector and predictor work on faces from %.0f px, so its points are coarse "
+                 "(upsampled pixels add no detail)\n",
+                 widths[widths.size() / 2], kSmallestFaceWidth);
 
   if (a.has("overlay")) {
     const FrameSequence overlay(a.get("overlay", ""));
     const SequenceLock lock(overlay);  // of two runs writing these overlays, one complete run wins
-    ProgressBar overlay_bar("overlay");
-    int done = 0;
-    for (const auto& frame : track.frames) {
-      write_image(overlay.path(frame.frame),
-                  draw_landmarks(read_image(sequence.path(frame.frame)), frame));
-      overlay_bar.update(++done, static_cast<int>(track.frames.size()));
-    }
-    overlay_bar.finish();
+    // Each overlay frame is independent: read, drawn and written on `threads` threads.
+    std::vector<int> numbers;
+    for (const auto& frame : track.frames) numbers.push_back(frame.frame);
+    for_each_frame(numbers, threads, "overlay", [&](int number) {
+      write_image(overlay.path(number),
+                  draw_landmarks(read_image(sequence.path(number)), *track.find(number)));
+    });
     std::printf("wrote overlays %s\n", overlay.pattern().c_str());
   }
   return 0;
