@@ -90,9 +90,10 @@ TEST(ExpressionEditTest, NamedComponentsScaleOnlyThemselves) {
           R"([{"type": "magnitude", "alpha": 0.0, "neutral": "model", "components": ["mouthSmile_L", "mouthSmile_R"]}])"),
       fit, additive);
   EXPECT_LT((edited.target_beta[0] - additive.mix_expressions({{"eyeBlink_L", 0.3}})).norm(), 1e-9);
-  const EditedShot doubled =
-      apply_edits(spec(R"([{"type": "magnitude", "alpha": 2.0, "neutral": "model", "components": ["eyeBlink_L"]}])"),
-                  fit, additive);
+  const EditedShot doubled = apply_edits(
+      spec(
+          R"([{"type": "magnitude", "alpha": 2.0, "neutral": "model", "components": ["eyeBlink_L"]}])"),
+      fit, additive);
   EXPECT_LT((doubled.target_beta[0] -
              additive.mix_expressions(
                  {{"mouthSmile_L", 0.8}, {"mouthSmile_R", 0.7}, {"eyeBlink_L", 0.6}}))
@@ -107,7 +108,8 @@ FitSidecar resting_fit(const std::vector<std::pair<std::string, double>>& rest, 
   fit.last_frame = fit.first_frame + 39;
   fit.frames.resize(40);
   for (int t = 0; t < 40; ++t) {
-    const double smile = t < 10 || t >= 30 ? 0.0 : peak * std::pow(std::sin(M_PI * (t - 10) / 20.0), 2);
+    const double smile =
+        t < 10 || t >= 30 ? 0.0 : peak * std::pow(std::sin(M_PI * (t - 10) / 20.0), 2);
     std::vector<std::pair<std::string, double>> mix = rest;
     mix.push_back({"mouthSmile_L", smile});
     mix.push_back({"mouthSmile_R", smile});
@@ -126,16 +128,16 @@ TEST(ExpressionEditTest, DefaultNeutralIsTheShotsOwnSoSuppressingNeverRaisesTheS
     return expression_strength(model(), beta, smile);
   };
   const std::string components = R"(, "components": ["mouthSmile_L", "mouthSmile_R"]}])";
-  const EditedShot shot = apply_edits(
-      spec(R"([{"type": "magnitude", "alpha": 0.5)" + components), fit, model());
+  const EditedShot shot =
+      apply_edits(spec(R"([{"type": "magnitude", "alpha": 0.5)" + components), fit, model());
   ASSERT_TRUE(shot.neutral_frames[0].has_value());
   const int chosen = *shot.neutral_frames[0];
   EXPECT_TRUE(chosen < fit.first_frame + 10 || chosen >= fit.first_frame + 30)
       << "a resting frame, not " << chosen;
   double raised_by_shot = -1, raised_by_model = -1;
-  const EditedShot about_model = apply_edits(
-      spec(R"([{"type": "magnitude", "alpha": 0.5, "neutral": "model")" + components), fit,
-      model());
+  const EditedShot about_model =
+      apply_edits(spec(R"([{"type": "magnitude", "alpha": 0.5, "neutral": "model")" + components),
+                  fit, model());
   EXPECT_FALSE(about_model.neutral_frames[0].has_value());
   for (size_t t = 0; t < fit.frames.size(); ++t) {
     const double source = strength(fit.frames[t].beta);
@@ -241,12 +243,14 @@ TEST(ExpressionEditTest, DefaultRetimeFollowsTheEditedSmileWithShortHoldsAndJump
   fit.last_frame = fit.first_frame + 159;
   fit.frames.resize(160);
   for (int t = 0; t < 160; ++t) {
-    const double rise = std::clamp((t - 30) / 20.0, 0.0, 1.0), fall = std::clamp((130 - t) / 20.0, 0.0, 1.0);
-    const double smile = 0.9 * std::min(rise, fall) * std::min(rise, fall) * (3 - 2 * std::min(rise, fall));
+    const double rise = std::clamp((t - 30) / 20.0, 0.0, 1.0),
+                 fall = std::clamp((130 - t) / 20.0, 0.0, 1.0);
+    const double smile =
+        0.9 * std::min(rise, fall) * std::min(rise, fall) * (3 - 2 * std::min(rise, fall));
     const double jaw = 0.6 * std::abs(std::sin(1.3 * t));
     fit.frames[t].frame = fit.first_frame + t;
-    fit.frames[t].beta =
-        model().mix_expressions({{"mouthSmile_L", smile}, {"mouthSmile_R", smile}, {"jawOpen", jaw}});
+    fit.frames[t].beta = model().mix_expressions(
+        {{"mouthSmile_L", smile}, {"mouthSmile_R", smile}, {"jawOpen", jaw}});
   }
   const std::vector<std::string> smile = {"mouthSmile_L", "mouthSmile_R"};
   const EditSpec half = spec(
@@ -258,7 +262,8 @@ TEST(ExpressionEditTest, DefaultRetimeFollowsTheEditedSmileWithShortHoldsAndJump
   RetimeOptions old_options(old);
   old_options.component_weight = 1;
   const RetimeFigures now = retime_figures(fit, retime_shot(fit, model(), half), smile),
-                      before = retime_figures(fit, retime_shot(fit, model(), half, old_options), smile),
+                      before =
+                          retime_figures(fit, retime_shot(fit, model(), half, old_options), smile),
                       none = retime_figures(fit, retime_shot(fit, model(), half, identity), smile);
   EXPECT_LE(now.longest_hold, 12) << "0.48 s at 25 fps";
   EXPECT_LE(now.largest_jump, 6);
@@ -304,7 +309,16 @@ TEST(ExpressionEditTest, StrengthPeakIsTheSectionAboveHalfWayFromTheMedian) {
   EXPECT_EQ(p.peak_index, 7u);
   EXPECT_EQ(p.first, 5u);  // −0.05 > −0.1, −0.3 is not
   EXPECT_EQ(p.last, 8u);   // 0.0 > −0.1, −0.2 is not
+  EXPECT_TRUE(p.clear);    // 0.6 above the median
   EXPECT_THROW(find_strength_peak({}), Error);
+  // Issue 15: an expression that never occurs (a flat −0.3 with noise of ±0.03) still has a
+  // largest value; it is not a clear peak, whatever its sign.
+  std::vector<double> flat;
+  for (int i = 0; i < 200; ++i) flat.push_back(-0.3 + 0.03 * std::sin(1.7 * i));
+  EXPECT_FALSE(find_strength_peak(flat).clear);
+  std::vector<double> raised = flat;
+  raised[120] = -0.3 + kClearPeakRise + 0.01;  // just enough, though still negative
+  EXPECT_TRUE(find_strength_peak(raised).clear);
 }
 
 TEST(ExpressionEditTest, EaseInAndOutIsContinuousInsideTheShot) {

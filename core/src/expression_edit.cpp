@@ -103,6 +103,7 @@ StrengthPeak find_strength_peak(const std::vector<double>& values) {
   p.peak_index =
       static_cast<size_t>(std::max_element(values.begin(), values.end()) - values.begin());
   p.peak = values[p.peak_index];
+  p.clear = p.peak - p.median >= kClearPeakRise;
   const double half_way = 0.5 * (p.median + p.peak);
   p.first = p.last = p.peak_index;
   while (p.first > 0 && values[p.first - 1] > half_way) --p.first;
@@ -115,9 +116,8 @@ int shot_neutral_frame(const FitSidecar& fit, const FaceModel& model,
   std::vector<std::pair<double, int>> scored;  // (score, frame), frames with landmarks
   for (const FitFrame& frame : fit.frames) {
     if (frame.pose_interpolated) continue;
-    scored.emplace_back(components.empty()
-                            ? (frame.beta - model.neutral_expression()).squaredNorm()
-                            : expression_strength(model, frame.beta, components),
+    scored.emplace_back(components.empty() ? (frame.beta - model.neutral_expression()).squaredNorm()
+                                           : expression_strength(model, frame.beta, components),
                         frame.frame);
   }
   if (scored.empty())
@@ -222,9 +222,9 @@ EditedShot apply_edits(const EditSpec& spec, const FitSidecar& fit, const FaceMo
                       std::to_string(shot_last));
     if (edit.kind == ExpressionEdit::Kind::magnitude) {
       if (!edit.model_neutral)
-        out.neutral_frames[e] =
-            edit.neutral_frame ? *edit.neutral_frame
-                              : shot_neutral_frame(fit, model, edit.components);
+        out.neutral_frames[e] = edit.neutral_frame
+                                    ? *edit.neutral_frame
+                                    : shot_neutral_frame(fit, model, edit.components);
       const Eigen::VectorXd neutral = out.neutral_frames[e]
                                           ? beta_at(fit, *out.neutral_frames[e], "neutral_frame")
                                           : model.neutral_expression();

@@ -26,10 +26,18 @@ const char* kUsage =
     "              mouthSmile_L+mouthSmile_R (the smile; a,b is accepted too). `mien model info`\n"
     "              lists the names.\n"
     "  prints, per column, the median, the peak frame and the section around the peak that\n"
-    "  stays above half-way from the median to the peak.\n";
+    "  stays above half-way from the median to the peak; a peak less than 0.1 (a tenth of the\n"
+    "  named expressions at full) above the median is reported as no clear peak.\n";
 
 void print_peak(const std::string& name, const FitSidecar& fit, const std::vector<double>& values) {
   const StrengthPeak p = find_strength_peak(values);
+  if (!p.clear) {
+    std::printf(
+        "%s: median %.3f, largest %.3f at frame %d: no clear peak (less than %.1f above the "
+        "median: the expression does not meaningfully occur in this shot)\n",
+        name.c_str(), p.median, p.peak, fit.frames[p.peak_index].frame, kClearPeakRise);
+    return;
+  }
   std::printf("%s: median %.3f, peak %.3f at frame %d, above half-way over frames %d-%d\n",
               name.c_str(), p.median, p.peak, fit.frames[p.peak_index].frame,
               fit.frames[p.first].frame, fit.frames[p.last].frame);

@@ -25,9 +25,9 @@ struct ExpressionEdit {
   enum class Kind { magnitude, replace, identity } kind = Kind::magnitude;
   double alpha = 1.0;
   std::optional<int> first_frame, last_frame;  // the range; absent: the whole shot (magnitude only)
-  std::optional<int> neutral_frame;  // magnitude: β0 from this frame
-  bool model_neutral = false;        // magnitude: β0 the model's neutral ("neutral": "model");
-                                     // neither: the shot's neutral frame (shot_neutral_frame)
+  std::optional<int> neutral_frame;            // magnitude: β0 from this frame
+  bool model_neutral = false;            // magnitude: β0 the model's neutral ("neutral": "model");
+                                         // neither: the shot's neutral frame (shot_neutral_frame)
   std::vector<std::string> components;   // magnitude: scale only these named expressions
   std::optional<int> key_frame;          // replace: the expression to pass through
   std::optional<int> training_identity;  // identity: γg = this training identity
@@ -90,9 +90,18 @@ std::vector<std::string> parse_expression_names(const std::string& list, const s
 // and the section around it that stays above half-way from the median to the peak (the
 // median, not zero: a fit's β also carries the person's resting face). Indices into
 // `values`; throws mien::Error when it is empty.
+//
+// The peak is *clear* when it rises at least kClearPeakRise above the median: a tenth of the
+// named expressions at full strength (the strength's unit). Below that the expression does
+// not meaningfully occur in the shot — the largest value is noise on the resting face — and
+// `mien expressions` says so instead of offering a section. The sign is no guide: franck's
+// fitted smile is negative in every frame of 2376-2535 (median −0.58) yet rises 0.24 at his
+// smile (his resting face projects negatively on the smile's direction).
+constexpr double kClearPeakRise = 0.1;
 struct StrengthPeak {
   double median = 0, peak = 0;
   size_t peak_index = 0, first = 0, last = 0;
+  bool clear = false;  // peak − median ≥ kClearPeakRise
 };
 StrengthPeak find_strength_peak(const std::vector<double>& values);
 
