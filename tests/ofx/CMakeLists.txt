@@ -46,6 +46,8 @@ add_test(NAME ofx_bundle_exports_test
 mien_ofx_test(support_gain_test support_gain_test.cpp LIBRARIES mien_render_fixture)
 add_dependencies(support_gain_test mien-render MienTestEffects MienTestGain)
 
+mien_ofx_test(frame_cache_test frame_cache_test.cpp LIBRARIES mien_ofx_support)
+
 mien_ofx_test(sidecar_cache_test sidecar_cache_test.cpp ${PROJECT_SOURCE_DIR}/tests/test_support.cpp
               LIBRARIES mien_ofx_support mien_core)
 
@@ -64,3 +66,14 @@ add_test(NAME pixel_nodes_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pixel_nodes_test.sh $<TARGET_FILE:mien>
                  $<TARGET_FILE:mien-render> ${MIEN_OFX_PLUGIN_DIR})
 set_tests_properties(pixel_nodes_test PROPERTIES ENVIRONMENT "MIEN_CACHE_DEFAULT=${MIEN_DATA_DIR}")
+
+# The five nodes as the demo graph against `mien edit`, threads, the Retime DTW map, overlays
+# at render scale 0.5, stale and foreign sidecars, the listing.
+add_test(NAME edit_graph_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/edit_graph_test.sh $<TARGET_FILE:mien>
+                 $<TARGET_FILE:mien-render> ${MIEN_OFX_PLUGIN_DIR})
+set_tests_properties(edit_graph_test PROPERTIES ENVIRONMENT "MIEN_CACHE_DEFAULT=${MIEN_DATA_DIR}")
+
+# cmake --install (into a scratch DESTDIR) and the host finding the installed bundles.
+add_test(NAME install_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
+                                   $<TARGET_FILE:mien-render>)

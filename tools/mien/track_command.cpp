@@ -1,8 +1,7 @@
 // `mien track shot.####.exr -o shot.landmarks.json`: 68-point landmarks through a sequence.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
-
-#include <algorithm>
 
 #include "arguments.hpp"
 #include "command.hpp"
@@ -10,6 +9,7 @@
 #include "mien/error.hpp"
 #include "mien/frame_sequence.hpp"
 #include "mien/landmark_tracker.hpp"
+#include "mien/overlay.hpp"
 #include "mien/output_check.hpp"
 #include "mien/sequence_lock.hpp"
 #include "progress.hpp"
