@@ -8,6 +8,7 @@ add_library(mien_core
   src/banded_solver.cpp
   src/boundary_blend.cpp
   src/cache_paths.cpp
+  src/clip_import.cpp
   src/checksum.cpp
   src/cpu_level.cpp
   src/deformation_transfer.cpp
@@ -47,6 +48,7 @@ add_library(mien_core
   src/retime.cpp
   src/retime_sidecar.cpp
   src/retime_stage.cpp
+  src/rotated_view.cpp
   src/sequence_lock.cpp
   src/text_file.cpp
   src/trajectory_pca.cpp

@@ -215,5 +215,41 @@ expect "retime --ease 2e9" 1 "--ease: '2000000000' is out of range" \
 expect "seq info 1-1000000000" 1 "frame 1000000000 is out of range" \
   "$mien" seq info 'plates/plate.####.exr' 1-1000000000
 
+echo "# issue 15. ranges past the last frame; a sequence without a face"
+expect "track a range past the last frame" 1 "plates/plate.0004.exr: frame 4: not on disk: 2 of the 5 frames asked for are missing (4-5)" \
+  "$mien" track 'plates/plate.####.exr' 1-5 -o t.json
+predictor=/usr/share/dlib/shape_predictor_68_face_landmarks.dat
+if command -v oiiotool >/dev/null && [[ -f $predictor ]]; then
+  mkdir -p grey
+  oiiotool --frames 1-3 --pattern constant:color=0.18,0.18,0.18,1 96x64 4 -d half \
+    -o 'grey/grey.#.exr' >/dev/null 2>&1
+  expect "track a sequence without a face" 1 "no face found in any of the 3 frames (1-3)" \
+    "$mien" track 'grey/grey.####.exr' -o grey.json
+else
+  echo "skip - track a sequence without a face: no oiiotool or no $predictor"
+fi
+
+# A face below the predictor's size: franck's frames shrunk to a third (a 43 px face) track,
+# with a warning saying the points are coarse.
+franck=${MIEN_CACHE:-${MIEN_CACHE_DEFAULT:-$HOME/.cache/mien}}/footage/franck/franck.0001.exr
+if command -v oiiotool >/dev/null && [[ -f $predictor && -f $franck ]]; then
+  mkdir -p small
+  for f in 1 2; do oiiotool "$franck" --resize 120x96 -o "small/small.000$f.exr" >/dev/null 2>&1; done
+  output=$("$mien" track 'small/small.####.exr' -o small.json 2>&1)
+  if [[ $? == 0 && $output == *"warning: the face is 4"*"px wide"* && -f small.json ]]; then
+    echo "ok - a small face is tracked with a warning"
+    passed=$((passed + 1))
+  else
+    fail "a small face is tracked with a warning" "$output"
+  fi
+  rm -rf small small.json
+fi
+if command -v ffprobe >/dev/null; then
+  expect "seq convert a clip that is not there" 1 "no-such.mp4: ffprobe cannot read this clip" \
+    "$mien" seq convert no-such.mp4 -o 'clip/clip.####.exr'
+  expect "seq convert a text file" 1 "track.json: ffprobe cannot read this clip" \
+    "$mien" seq convert track.json -o 'clip/clip.####.exr'
+fi
+
 echo "# $passed passed, $failures failed"
 ((failures == 0))
