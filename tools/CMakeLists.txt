@@ -5,6 +5,7 @@ add_executable(mien
   mien/commands.cpp
   mien/cpu_guard.cpp
   mien/expressions_command.cpp
+  mien/farm_command.cpp
   mien/fit_command.cpp
   mien/fit_plot.cpp
   mien/flow_command.cpp
@@ -13,6 +14,7 @@ add_executable(mien
   mien/main.cpp
   mien/model_command.cpp
   mien/model_path.cpp
+  mien/opencue_spec.cpp
   mien/progress.cpp
   mien/retime_command.cpp
   mien/retime_plot.cpp
