@@ -17,8 +17,8 @@ packages=(
   libdlib-dev libdlib-data
   # sidecars
   nlohmann-json3-dev
-  # tests and benchmarks
-  libgtest-dev libgmock-dev libbenchmark-dev
+  # tests and benchmarks (xmllint checks OpenCue job files against OpenCue's DTD)
+  libgtest-dev libgmock-dev libbenchmark-dev libxml2-utils
 )
 
 missing=()

@@ -54,9 +54,9 @@ void element(std::string& xml, const std::string& indent, const std::string& tag
 }  // namespace
 
 std::string write_spec(const Job& job) {
+  check_name("job name", job.name);
   check_name("show", job.show);
   check_name("shot", job.shot);
-  check_name("job name", job.name);
   if (job.user.empty()) throw std::invalid_argument("user: empty");
   if (job.user == "root") throw std::invalid_argument("user 'root': cuebot refuses jobs of root");
   if (job.layers.empty()) throw std::invalid_argument("job: no layers");
