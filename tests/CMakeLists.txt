@@ -56,3 +56,10 @@ set_tests_properties(pixel_stages_cli_test PROPERTIES ENVIRONMENT "${MIEN_TEST_E
 # The bad-input catalogue of issue 17: each case against the real command line.
 add_test(NAME bad_input_catalogue
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_catalogue.sh $<TARGET_FILE:mien>)
+
+# mien farm: the OpenCue job for the franck graph (frames 1-12) is valid against OpenCue's
+# DTD, and its tasks run as a farm runs them give the frames of one whole mien-render render.
+add_test(NAME farm_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm_test.sh $<TARGET_FILE:mien>
+                 $<TARGET_FILE:mien-render> ${MIEN_OFX_PLUGIN_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(farm_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}")
