@@ -39,10 +39,13 @@ farm_dir="$scratch/farm" whole_dir="$scratch/whole"
 for dir in "$farm_dir" "$whole_dir"; do
   mkdir -p "$dir/source"
   for f in $(seq 1 12); do cp "$cache/footage/franck/franck.$(printf %04d "$f").exr" "$dir/source/"; done
-  sed 's/"frames": "2376-2535"/"frames": "1-12"/' "$repo/examples/franck_smile.graph.json" >"$dir/franck.graph.json"
+  # The graph's range and the frames Track Landmarks tracks, as examples/franck_smile.sh sets them.
+  sed -e 's/"frames": "2376-2535"/"frames": "1-12"/' -e 's/"first_frame": 2376/"first_frame": 1/' \
+    -e 's/"last_frame": 2535/"last_frame": 12/' "$repo/examples/franck_smile.graph.json" >"$dir/franck.graph.json"
 done
 graph="$farm_dir/franck.graph.json"
-grep -q '"frames": "1-12"' "$graph" || { echo "FAIL: could not set the graph's frames to 1-12"; exit 1; }
+grep -q '"frames": "1-12"' "$graph" && grep -q '"last_frame": 12' "$graph" ||
+  { echo "FAIL: could not set the graph's frames to 1-12"; exit 1; }
 
 # --- the job --------------------------------------------------------------------------------
 job="$scratch/franck.job.xml"
