@@ -6,6 +6,7 @@ add_executable(mien
   mien/cpu_guard.cpp
   mien/edit_command.cpp
   mien/expressions_command.cpp
+  mien/farm_command.cpp
   mien/fit_command.cpp
   mien/fit_plot.cpp
   mien/flow_command.cpp
@@ -14,6 +15,7 @@ add_executable(mien
   mien/main.cpp
   mien/model_command.cpp
   mien/model_path.cpp
+  mien/opencue_spec.cpp
   mien/preview.cpp
   mien/progress.cpp
   mien/retime_command.cpp
