@@ -28,6 +28,7 @@ add_library(mien_core
   src/hosvd.cpp
   src/ict_facekit.cpp
   src/image.cpp
+  src/jaw_width.cpp
   src/landmark_pts.cpp
   src/landmark_tracker.cpp
   src/landmark_track.cpp
@@ -42,6 +43,7 @@ add_library(mien_core
   src/retime.cpp
   src/retime_sidecar.cpp
   src/sequence_lock.cpp
+  src/shot_shapes.cpp
   src/text_file.cpp
   src/trajectory_pca.cpp
   src/warp.cpp

@@ -17,6 +17,7 @@ add_executable(mien
   mien/retime_command.cpp
   mien/retime_plot.cpp
   mien/seq_command.cpp
+  mien/shape_command.cpp
   mien/track_command.cpp
 )
 target_compile_definitions(mien PRIVATE MIEN_VERSION="${PROJECT_VERSION}")

@@ -22,6 +22,7 @@ Command retime_command();
 Command expressions_command();
 Command flow_command();
 Command blend_command();
+Command shape_command();
 
 // Every subcommand, in the order `mien help` lists them.
 const std::vector<Command>& commands();

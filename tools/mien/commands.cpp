@@ -24,6 +24,7 @@ const std::vector<Command>& commands() {
       expressions_command(),
       flow_command(),
       blend_command(),
+      shape_command(),
   };
   return table;
 }
