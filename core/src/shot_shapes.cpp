@@ -16,8 +16,8 @@ Eigen::Matrix3Xd fitted_face(const FaceModel& model, const FitSidecar& fit, int 
   return model.shape(fit.frames[static_cast<size_t>(frame - fit.first_frame)].beta, fit.gamma);
 }
 
-Eigen::Matrix3Xd edited_face(const FaceModel& model, const RetimeSidecar& retime, int frame,
-                             const std::string& retime_path) {
+void check_retime_matches_model(const RetimeSidecar& retime, const FaceModel& model,
+                                const std::string& retime_path) {
   // The sidecar reader checks β' against the declared modes; those and the checksum must be
   // this model's, or the coefficients mean nothing here.
   if (retime.model_checksum != model.checksum() ||
@@ -27,6 +27,11 @@ Eigen::Matrix3Xd edited_face(const FaceModel& model, const RetimeSidecar& retime
     throw Error({retime_path, {}, "model_checksum"},
                 "the retime was made with model crc32 " + hex32(retime.model_checksum) +
                     ", not with the model given (crc32 " + hex32(model.checksum()) + ")");
+}
+
+Eigen::Matrix3Xd edited_face(const FaceModel& model, const RetimeSidecar& retime, int frame,
+                             const std::string& retime_path) {
+  check_retime_matches_model(retime, model, retime_path);
   const RetimeFrame* found = find_retime_frame(retime, frame);
   if (!found) throw Error({retime_path, frame, {}}, "the retime sidecar has no such output frame");
   return model.shape(found->target_beta, retime.target_gamma);

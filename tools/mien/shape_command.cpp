@@ -25,7 +25,7 @@ namespace {
 const char* kUsage =
     "usage: mien shape render (--fit FIT.json | --retime RETIME.json) --frame N -o FILE.png\n"
     "                         [--model default|FILE] [--width 320] [--height 400] [--yaw DEGREES]\n"
-    "       mien shape jaw [--model default|FILE] [--fit FIT.json]\n"
+    "       mien shape jaw [--model default|FILE] [--fit FIT.json] [--retime RETIME.json]\n"
     "  render --fit     the face the fit found at frame N, s(beta_N, gamma)\n"
     "  render --retime  the face the edit asks frame N to show, s(beta'_N, gamma')\n"
     "                   (framed like `mien model render`: one scale for every picture of a model)\n"
@@ -65,7 +65,7 @@ void print_jaw(const std::string& name, const JawWidth& width) {
 }
 
 int jaw(const std::vector<std::string>& args) {
-  const Arguments a(args, {"model", "fit"});
+  const Arguments a(args, {"model", "fit", "retime"});
   const FaceModel model = read_face_model(resolve_model_path(a.get("model", "default")));
   // Columns a script can sort.
   std::printf("%-10s %8s %8s %8s\n", "identity", "chin_cm", "face_cm", "ratio");
@@ -74,6 +74,11 @@ int jaw(const std::vector<std::string>& args) {
     const FitSidecar fit = read_fit_sidecar(a.get("fit", ""));
     check_fit_matches_model(fit, model, a.get("fit", ""));
     print_jaw("fit", measure_jaw_width(model, fit.gamma));
+  }
+  if (a.has("retime")) {
+    const RetimeSidecar retime = read_retime_sidecar(a.get("retime", ""));
+    check_retime_matches_model(retime, model, a.get("retime", ""));
+    print_jaw("edit", measure_jaw_width(model, retime.target_gamma));
   }
   for (int n = 0; n < model.training_identity_count(); ++n)
     print_jaw(std::to_string(n), measure_jaw_width(model, model.training_identity(n)));

@@ -17,6 +17,10 @@ namespace mien {
 Eigen::Matrix3Xd fitted_face(const FaceModel& model, const FitSidecar& fit, int frame,
                              const std::string& fit_path);
 
+// Refuses a retime sidecar made with another model than `model`, naming `retime_path`.
+void check_retime_matches_model(const RetimeSidecar& retime, const FaceModel& model,
+                                const std::string& retime_path);
+
 // s(β'_t, γ'), 3 × N (cm). Throws mien::Error naming `retime_path` when the retime sidecar
 // was made with another model, and the frame too when it has no such output frame.
 Eigen::Matrix3Xd edited_face(const FaceModel& model, const RetimeSidecar& retime, int frame,
