@@ -32,15 +32,34 @@ void draw_trajectory(cv::Mat& canvas, const FitResult& result) {
     xy(t, 1) = std::cos(tilt) * p(t, 1) + std::sin(tilt) * z;
   }
   const Eigen::Vector2d low = xy.colwise().minCoeff(), high = xy.colwise().maxCoeff();
-  const double scale = 0.8 * kPanel / std::max(1e-12, (high - low).maxCoeff());
+  const double scale = 0.75 * kPanel / std::max(1e-12, (high - low).maxCoeff());
   const Eigen::Vector2d centre = 0.5 * (low + high);
   auto at = [&](Eigen::Index t) {
-    return cv::Point(static_cast<int>(kPanel / 2 + scale * (xy(t, 0) - centre.x())),
-                     static_cast<int>(kPanel / 2 - scale * (xy(t, 1) - centre.y())));
+    return cv::Point(
+        static_cast<int>(kPanel / 2 + scale * (xy(t, 0) - centre.x())),  // below the titles
+        static_cast<int>(kPanel / 2 + 20 - scale * (xy(t, 1) - centre.y())));
   };
   for (Eigen::Index t = 1; t < xy.rows(); ++t)
     cv::line(canvas, at(t - 1), at(t), hue(static_cast<double>(t) / xy.rows()), 2, cv::LINE_AA);
   cv::circle(canvas, at(0), 5, hue(0), cv::FILLED);
+  // Frame numbers at both ends, and the principal axes as seen from the same view.
+  const auto frame_label = [&](Eigen::Index t) {
+    cv::putText(canvas, "frame " + std::to_string(result.frames[static_cast<size_t>(t)].frame),
+                at(t) + cv::Point(8, 4), cv::FONT_HERSHEY_SIMPLEX, 0.42,
+                hue(static_cast<double>(t) / xy.rows()), 1, cv::LINE_AA);
+  };
+  if (xy.rows() > 0) frame_label(0), frame_label(xy.rows() - 1);
+  const cv::Point origin(40, kPanel - 40);
+  const double axes[3][2] = {{std::cos(yaw), -std::sin(tilt) * std::sin(yaw)},
+                             {0, std::cos(tilt)},
+                             {std::sin(yaw), std::sin(tilt) * std::cos(yaw)}};
+  for (int k = 0; k < 3; ++k) {
+    const cv::Point tip =
+        origin + cv::Point(static_cast<int>(30 * axes[k][0]), -static_cast<int>(30 * axes[k][1]));
+    cv::arrowedLine(canvas, origin, tip, {120, 120, 120}, 1, cv::LINE_AA, 0, 0.2);
+    cv::putText(canvas, "PC" + std::to_string(k + 1), tip + cv::Point(2, -2),
+                cv::FONT_HERSHEY_SIMPLEX, 0.38, {80, 80, 80}, 1, cv::LINE_AA);
+  }
   cv::putText(canvas, "expression trajectory (PCA, 3D)", {12, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.55,
               {0, 0, 0}, 1, cv::LINE_AA);
   cv::putText(canvas, "first frame blue, last red", {12, 46}, cv::FONT_HERSHEY_SIMPLEX, 0.45,
@@ -82,12 +101,24 @@ void draw_energies(cv::Mat& canvas, const FitResult& result) {
     cv::putText(canvas, series[k].first, {right - 150, top + 18 + 18 * static_cast<int>(k)},
                 cv::FONT_HERSHEY_SIMPLEX, 0.45, colours[k], 1, cv::LINE_AA);
   }
-  cv::putText(canvas, "energy after every step", {left, 24}, cv::FONT_HERSHEY_SIMPLEX, 0.55,
-              {0, 0, 0}, 1, cv::LINE_AA);
+  // Ticks where each iteration begins, numbered (every other one when they crowd).
+  const int stride = result.iterations > 12 ? 2 : 1;
+  for (size_t i = 0; i < result.energies.size(); ++i) {
+    const int iteration = result.energies[i].iteration;
+    if (i > 0 && result.energies[i - 1].iteration == iteration) continue;
+    const cv::Point p(point(i, lo).x, bottom);
+    cv::line(canvas, p, p + cv::Point(0, 5), {120, 120, 120});
+    if (iteration % stride == 0)
+      cv::putText(canvas, std::to_string(iteration), p + cv::Point(-4, 18),
+                  cv::FONT_HERSHEY_SIMPLEX, 0.38, {80, 80, 80}, 1, cv::LINE_AA);
+  }
+  cv::putText(canvas, "energy after every step (log scale; 0 drawn at the floor)", {left - 40, 24},
+              cv::FONT_HERSHEY_SIMPLEX, 0.5, {0, 0, 0}, 1, cv::LINE_AA);
   cv::putText(canvas,
-              std::to_string(result.iterations) + " iterations, " +
-                  std::to_string(result.energies.size()) + " steps",
-              {left, bottom + 30}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {60, 60, 60}, 1, cv::LINE_AA);
+              "iteration (" + std::to_string(result.iterations) + " iterations, " +
+                  std::to_string(result.energies.size()) + " steps)",
+              {left + 60, bottom + 38}, cv::FONT_HERSHEY_SIMPLEX, 0.45, {60, 60, 60}, 1,
+              cv::LINE_AA);
 }
 
 }  // namespace
