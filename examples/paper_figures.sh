@@ -7,7 +7,7 @@
 # files in out/paper_figures/ ($MIEN_OUT).
 #
 # Drawing: the plots of Fig. 3, 5 and 7 are the CLI's own (`mien fit --plot`, `mien retime
-# --plot`), the 3D shapes `mien shape render`, the mesh overlays `mien fit --overlay`; the
+# --plot`), the 3D shapes `mien shape render`; the
 # contact sheets and the flow panels are laid out with matplotlib (examples/figures/*.py).
 set -euo pipefail
 repo_root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
