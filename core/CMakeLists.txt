@@ -47,6 +47,7 @@ add_library(mien_core
   src/text_file.cpp
   src/trajectory_pca.cpp
   src/warp.cpp
+  src/zoomed_region.cpp
 )
 add_library(mien::core ALIAS mien_core)
 target_include_directories(mien_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

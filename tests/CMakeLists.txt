@@ -40,6 +40,7 @@ mien_test(landmark_tracker_test)
 mien_test(mls_test)
 mien_test(shot_shapes_test)
 mien_test(sidecar_test)
+mien_test(zoomed_region_test)
 mien_test(model_test nlohmann_json::nlohmann_json)
 mien_test(output_check_test)
 
