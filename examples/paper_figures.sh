@@ -7,7 +7,7 @@
 # files in out/paper_figures/ ($MIEN_OUT).
 #
 # Drawing: the plots of Fig. 3, 5 and 7 are the CLI's own (`mien fit --plot`, `mien retime
-# --plot`), the 3D shapes `mien shape render`; the
+# --plot`), the 3D shapes `mien shape render`, the fit overlays `mien overlay`; the
 # contact sheets and the flow panels are laid out with matplotlib (examples/figures/*.py).
 set -euo pipefail
 repo_root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -25,7 +25,7 @@ start=$SECONDS
   { echo "paper_figures: error: no default model in $cache/models (run examples/franck_smile.sh)" >&2; exit 1; }
 
 # The plotting packages, from Debian.
-packages=(python3-matplotlib python3-numpy python3-openimageio)
+packages=(python3-matplotlib python3-numpy python3-openimageio python3-pil)
 missing=()
 for p in "${packages[@]}"; do dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p"); done
 if ((${#missing[@]})); then
@@ -59,6 +59,14 @@ edit() { # NAME FIT SOURCE FRAMES retime-arguments...
   "$mien" flow --fit "$fit" --retime "$out/$name/retime.json" "$source" "$frames" -o "$out/$name/flow.####.exr" >/dev/null
   "$mien" blend "$source" --retime "$out/$name/retime.json" --flow "$out/$name/flow.####.exr" "$frames" \
     -o "$out/$name/edited.####.exr" >/dev/null
+}
+
+# Each frame's fit residual (RMS px over its weighted landmarks) as tile labels: "frame N: R px".
+residual_labels() { # FIT FRAMES
+  "$python" -c 'import json, sys
+fit = json.load(open(sys.argv[1]))
+rms = {f["frame"]: f["residual_px"] for f in fit["frames"]}
+print(";".join(f"frame {t}: {rms[t]:.2f} px" for t in map(int, sys.argv[2].split(","))))' "$1" "$2"
 }
 
 echo "== Fig. 3: the expression trajectory and the energies (franck 2376-2535, joint fit)"
@@ -102,7 +110,7 @@ f7=2392,2420,2445,2468,2495,2520
 # hold the resting frames before it and cut once past the smile, as the paper's map does.
 edit fig7 "$fit" "$franck" "$f7" --edit "$out/fig7/edit.json" --band 120 --max-step 100 \
   --plot "$figures/fig7-franck-replace-curves.png"
-sheet -o "$figures/fig7-franck-replace.png" --frames "$f7" --crop "$franck_crop" \
+sheet -o "$figures/fig7-franck-replace.png" --frames "$f7" --crop "$franck_crop" --width 8 \
   --row "original=$franck" --row "replaced=$out/fig7/edited.####.exr" \
   --title "franck 2410-2525 replaced through key frame 2392 (first column, outside the range)"
 
@@ -132,7 +140,7 @@ done
 awk '$1 == "fit" {print "fit: chin/face " $4}' "$out/jaw.txt"
 identity_edit fig8-toward "0.5" "$widest"
 identity_edit fig8-away "-0.5" "$narrowest"
-sheet -o "$figures/fig8-franck-identity.png" --frames "$f8" --crop "$franck_crop" --width 7.5 \
+sheet -o "$figures/fig8-franck-identity.png" --frames "$f8" --crop "$franck_crop" --width 6.5 \
   --row "fitted shape=$out/fig8/shape.####.png" --row "original=$franck" \
   --row "toward $widest=$out/fig8-toward/edited.####.exr" --row "shape=$out/fig8-toward/shape.####.png" \
   --row "away from $narrowest=$out/fig8-away/edited.####.exr" --row "shape=$out/fig8-away/shape.####.png" \
@@ -142,7 +150,7 @@ echo "== Fig. 10 / Fig. 1: the smile suppressed (alpha 0.4) and magnified (alpha
 f10=2376,2410,2430,2449,2470,2500
 edit fig10-down "$fit" "$franck" "$f10" --alpha 0.4 --neutral-frame 2376
 edit fig10-up "$fit" "$franck" "$f10" --alpha 1.6 --neutral-frame 2376
-sheet -o "$figures/fig10-franck-smile.png" --frames "$f10" --crop "$franck_crop" \
+sheet -o "$figures/fig10-franck-smile.png" --frames "$f10" --crop "$franck_crop" --width 8 \
   --row "alpha 0.4=$out/fig10-down/edited.####.exr" --row "original=$franck" \
   --row "alpha 1.6=$out/fig10-up/edited.####.exr" --title "franck's smile suppressed and magnified (Eq. 25 about frame 2376)"
 
@@ -155,6 +163,31 @@ sheet -o "$figures/fig10-cap12-mouth.png" --frames "$f10b" --crop "$cap12_crop" 
   --row "alpha 0.4=$out/fig10-cap12-down/edited.####.exr" --row "original=$cap12" \
   --row "alpha 1.8=$out/fig10-cap12-up/edited.####.exr" \
   --title "cap12's open mouth (jawOpen, frames 260-300) suppressed and magnified"
+
+echo "== Fig. 9: the three fits on frames 10, 20, 30, 40 of the smile's 46 frames (2420-2465)"
+f9=2429,2439,2449,2459
+rows=()
+for method in per_frame first_frame_identity joint; do
+  method_fit=$fit
+  if [[ $method != joint ]]; then
+    method_fit=$out/franck.$method.fit.json
+    "$mien" fit --landmarks "$franck_track" --model default --method "$method" --out "$method_fit" --quiet >/dev/null
+  fi
+  mkdir -p "$out/fig9"
+  "$mien" overlay --fit "$method_fit" "$franck" "$f9" --region "$franck_crop" --zoom 3 \
+    -o "$out/fig9/$method.####.png" >/dev/null
+  rows+=(--row "${method//_/ }=$out/fig9/$method.####.png=$(residual_labels "$method_fit" "$f9")")
+done
+sheet -o "$figures/fig9-franck-fits.png" --frames "$f9" --width 7 "${rows[@]}" \
+  --title "per-frame, first-frame identity and joint fits of franck 2376-2535 (RMS landmark residual per frame)"
+
+echo "== Fig. 2: contour correspondences on a frontal and a turned frame"
+# The least and the most turned frames of the smile by the joint fit's yaw: 2513 (3°), 2530 (11°).
+f2=2513,2530
+"$mien" overlay --fit "$fit" "$franck" "$f2" --region "$franck_crop" --zoom 3 -o "$out/fig2/contours.####.png" >/dev/null
+sheet -o "$figures/fig2-franck-contours.png" --frames "$f2" --width 6 \
+  --row "joint fit=$out/fig2/contours.####.png=$(residual_labels "$fit" "$f2")" \
+  --title "tracked landmarks (red ends), fitted vertices (blue), contour matches (orange), mesh (grey)"
 
 echo
 echo "paper_figures: wrote $(ls "$figures"/*.png | wc -l) figures to $figures in $((SECONDS - start)) s"

@@ -5,7 +5,8 @@ the face and shown display-referred (sRGB).
   contact_sheet.py -o OUT.png --frames 2376,2400 --row "original=franck.####.exr" \
       [--row "alpha 0.4=edited.####.exr" ...] [--crop X,Y,W,H] [--title TEXT] [--width INCHES]
 A row may name a frame other than the column's for a tile: "label=pattern@2392" shows frame
-2392 of that pattern in every column (a key frame)."""
+2392 of that pattern in every column (a key frame); "label=pattern=text 1;text 2;..." gives
+that row's tiles their own labels (e.g. each frame's fit residual)."""
 import argparse
 
 import matplotlib
@@ -15,7 +16,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 
 import numpy as np  # noqa: E402
 
-from frames import frame_path, read_display_rgb, read_pixels  # noqa: E402
+from frames import frame_path, read_display_rgb, read_pixels, save_figure  # noqa: E402
 
 
 def tile_pixels(path, crop):
@@ -54,7 +55,8 @@ def main():
         if "=" not in row:
             raise SystemExit(f"contact_sheet: error: --row '{row}' is not LABEL=PATTERN")
         label, pattern = row.split("=", 1)
-        rows.append((label, pattern))
+        pattern, _, texts = pattern.partition("=")
+        rows.append((label, pattern, texts.split(";") if texts else None))
     crop = [int(v) for v in a.crop.split(",")] if a.crop else None
     aspect = crop[3] / crop[2] if crop else None
     cols = len(frames)
@@ -68,7 +70,7 @@ def main():
     tile_h = tile_w * aspect
     fig_h = head + len(rows) * (tile_h + under)
     fig = plt.figure(figsize=(a.width, fig_h), dpi=100)
-    for r, (label, pattern) in enumerate(rows):
+    for r, (label, pattern, texts) in enumerate(rows):
         pattern, _, fixed = pattern.partition("@")
         bottom = fig_h - head - (r + 1) * (tile_h + under) + under
         for c, frame in enumerate(frames):
@@ -79,12 +81,13 @@ def main():
             ax.imshow(pixels, interpolation="lanczos", aspect="auto")
             ax.set_xticks([])
             ax.set_yticks([])
-            ax.set_xlabel(a.tile_label.format(frame=shown), fontsize=8, labelpad=2)
+            text = texts[c] if texts and c < len(texts) else a.tile_label.format(frame=shown)
+            ax.set_xlabel(text, fontsize=8, labelpad=2)
             if c == 0:
                 ax.set_ylabel(label, fontsize=9)
     if a.title:
         fig.suptitle(a.title, fontsize=10, y=1 - 0.06 / fig_h)
-    fig.savefig(a.out, dpi=100)
+    save_figure(fig, a.out)
     print(f"wrote {a.out}")
 
 

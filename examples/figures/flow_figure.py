@@ -15,7 +15,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from frames import read_display_rgb, read_pixels  # noqa: E402
+from frames import read_display_rgb, read_pixels, save_figure  # noqa: E402
 
 
 def parse_args():
@@ -78,7 +78,7 @@ def main():
     if a.title:
         fig.suptitle(a.title, fontsize=10)
     fig.tight_layout(pad=0.4)
-    fig.savefig(a.out, dpi=100)
+    save_figure(fig, a.out)
     print(f"wrote {a.out}")
 
 

@@ -34,3 +34,15 @@ def frame_path(pattern, frame):
         return pattern % frame
     hashes = pattern.count("#")
     return pattern.replace("#" * hashes, f"{frame:0{hashes}d}")
+
+
+def save_figure(fig, path):
+    """The figure as an RGB PNG (no alpha channel; zlib at its best): they are committed."""
+    import io
+
+    from PIL import Image
+
+    buffer = io.BytesIO()
+    fig.savefig(buffer, dpi=100, format="png")
+    buffer.seek(0)
+    Image.open(buffer).convert("RGB").save(path, optimize=True)
