@@ -178,16 +178,17 @@ for method in per_frame first_frame_identity joint; do
     -o "$out/fig9/$method.####.png" >/dev/null
   rows+=(--row "${method//_/ }=$out/fig9/$method.####.png=$(residual_labels "$method_fit" "$f9")")
 done
-sheet -o "$figures/fig9-franck-fits.png" --frames "$f9" --width 7 "${rows[@]}" \
-  --title "per-frame, first-frame identity and joint fits of franck 2376-2535 (RMS landmark residual per frame)"
+sheet -o "$figures/fig9-franck-fits.png" --frames "$f9" --width 6.5 "${rows[@]}" \
+  --title "three fits of franck 2376-2535; under each frame its RMS landmark residual"
 
 echo "== Fig. 2: contour correspondences on a frontal and a turned frame"
 # The least and the most turned frames of the smile by the joint fit's yaw: 2513 (3°), 2530 (11°).
 f2=2513,2530
+mkdir -p "$out/fig2"
 "$mien" overlay --fit "$fit" "$franck" "$f2" --region "$franck_crop" --zoom 3 -o "$out/fig2/contours.####.png" >/dev/null
 sheet -o "$figures/fig2-franck-contours.png" --frames "$f2" --width 6 \
   --row "joint fit=$out/fig2/contours.####.png=$(residual_labels "$fit" "$f2")" \
-  --title "tracked landmarks (red ends), fitted vertices (blue), contour matches (orange), mesh (grey)"
+  --title "joint fit: residuals (red), vertices (blue), contour matches (orange)"
 
 echo
 echo "paper_figures: wrote $(ls "$figures"/*.png | wc -l) figures to $figures in $((SECONDS - start)) s"

@@ -7,12 +7,14 @@ add_executable(mien
   mien/expressions_command.cpp
   mien/fit_command.cpp
   mien/fit_plot.cpp
+  mien/fit_review.cpp
   mien/flow_command.cpp
   mien/frame_pool.cpp
   mien/landmarks_command.cpp
   mien/main.cpp
   mien/model_command.cpp
   mien/model_path.cpp
+  mien/overlay_command.cpp
   mien/progress.cpp
   mien/retime_command.cpp
   mien/retime_plot.cpp

@@ -23,6 +23,7 @@ Command expressions_command();
 Command flow_command();
 Command blend_command();
 Command shape_command();
+Command overlay_command();
 
 // Every subcommand, in the order `mien help` lists them.
 const std::vector<Command>& commands();

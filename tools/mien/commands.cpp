@@ -25,6 +25,7 @@ const std::vector<Command>& commands() {
       flow_command(),
       blend_command(),
       shape_command(),
+      overlay_command(),
   };
   return table;
 }
