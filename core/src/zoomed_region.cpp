@@ -4,16 +4,11 @@
 #include <cmath>
 
 #include "mien/error.hpp"
+#include "mien/srgb.hpp"
 #include "mien/warp.hpp"
 
 namespace mien {
 namespace {
-
-float srgb_from_linear(float linear) {
-  if (!(linear > 0)) return 0;  // NaN counts as black
-  const double v = std::min(1.0, static_cast<double>(linear));
-  return static_cast<float>(v <= 0.0031308 ? 12.92 * v : 1.055 * std::pow(v, 1.0 / 2.4) - 0.055);
-}
 
 std::string describe(const Rect& r) {
   return std::to_string(r.width) + "x" + std::to_string(r.height) + " at (" + std::to_string(r.x) +
@@ -65,7 +60,8 @@ Image display_encoded(const Image& linear) {
   out.pixels.resize(out.value_count());
   for (int y = 0; y < out.data_window.height; ++y)
     for (int x = 0; x < out.data_window.width; ++x)
-      for (int c = 0; c < 3; ++c) out.at(x, y, c) = srgb_from_linear(linear.at(x, y, c));
+      for (int c = 0; c < 3; ++c)
+        out.at(x, y, c) = static_cast<float>(srgb_encode(linear.at(x, y, c)));
   return out;
 }
 

@@ -22,6 +22,7 @@ Command retime_command();
 Command expressions_command();
 Command flow_command();
 Command blend_command();
+Command edit_command();
 Command shape_command();
 Command overlay_command();
 

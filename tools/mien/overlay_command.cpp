@@ -1,15 +1,12 @@
 // `mien overlay --fit FIT.json SOURCE.####.exr RANGE -o review.####.png`: the fit of each
-// frame drawn over the footage (fit_review.hpp: the fitted mesh's camera-facing edges, each
+// frame drawn over the footage (draw_fit_overlay: the fitted mesh's camera-facing edges, each
 // landmark's projected vertex joined to its tracked point, the contour matches of §3.1.2),
 // optionally a region of the frame enlarged: the paper's Fig. 2 and Fig. 9.
-#include <cmath>
 #include <cstdio>
 #include <iostream>
 
 #include "arguments.hpp"
-#include "canvas.hpp"
 #include "command.hpp"
-#include "fit_review.hpp"
 #include "mien/error.hpp"
 #include "mien/fit_sidecar.hpp"
 #include "mien/frame_sequence.hpp"
@@ -17,6 +14,7 @@
 #include "mien/landmark_track.hpp"
 #include "mien/model_file.hpp"
 #include "mien/output_check.hpp"
+#include "mien/overlay.hpp"
 #include "mien/zoomed_region.hpp"
 #include "model_path.hpp"
 
@@ -88,16 +86,13 @@ int run_overlay(const std::vector<std::string>& args) {
         throw Error({source.path(t), t, "--region"}, error.message());
       }
     }();
-    const Image shown_pixels = display_encoded(zoomed.image);
-    cv::Mat canvas(shown_pixels.data_window.height, shown_pixels.data_window.width, CV_8UC3);
-    for (int y = 0; y < canvas.rows; ++y)
-      for (int x = 0; x < canvas.cols; ++x)
-        for (int c = 0; c < 3; ++c)
-          canvas.at<cv::Vec3b>(y, x)[2 - c] =
-              static_cast<unsigned char>(std::lround(255 * shown_pixels.at(x, y, c)));
-    draw_fit_review(canvas, shown, zoom, model, fit,
-                    fit.frames[static_cast<size_t>(t - fit.first_frame)], track.find(t));
-    write_canvas(out.path(t), canvas);
+    // Drawn over the linear pixels (colours are linear, as in the Fit Face node), then encoded.
+    const ImageView view = zoomed.view();
+    draw_fit_overlay(view, view.bounds, model, fit,
+                     fit.frames[static_cast<size_t>(t - fit.first_frame)], track.find(t),
+                     track.point_count,
+                     OverlayTransform{static_cast<double>(zoom), static_cast<double>(zoom)});
+    write_image(out.path(t), display_encoded(zoomed.image));
   }
   std::printf("wrote %s: %zu frames\n", out.pattern().c_str(), frames.size());
   return 0;
