@@ -59,3 +59,9 @@ set_tests_properties(pixel_stages_cli_test PROPERTIES ENVIRONMENT "${MIEN_TEST_E
 # The bad-input catalogue of issue 17: each case against the real command line.
 add_test(NAME bad_input_catalogue
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bad_input_catalogue.sh $<TARGET_FILE:mien>)
+
+# The figure commands (mien shape, mien overlay) on real footage: sizes, the untouched footage
+# around an overlay, refusals naming the file and the frame.
+add_test(NAME figure_cli_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figure_cli_test.sh $<TARGET_FILE:mien>)
+set_tests_properties(figure_cli_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}")
