@@ -32,6 +32,7 @@ add_library(mien_core
   src/ict_facekit.cpp
   src/ict_identity_model.cpp
   src/image.cpp
+  src/jaw_width.cpp
   src/landmark_pts.cpp
   src/landmark_tracker.cpp
   src/landmark_track.cpp
@@ -50,9 +51,11 @@ add_library(mien_core
   src/retime_stage.cpp
   src/rotated_view.cpp
   src/sequence_lock.cpp
+  src/shot_shapes.cpp
   src/text_file.cpp
   src/trajectory_pca.cpp
   src/warp.cpp
+  src/zoomed_region.cpp
 )
 add_library(mien::core ALIAS mien_core)
 target_include_directories(mien_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

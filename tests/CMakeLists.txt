@@ -35,11 +35,14 @@ mien_test(fit_candidate_rows_test)
 # The fit's private row cache is tested from core/src directly.
 target_include_directories(fit_candidate_rows_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 mien_test(image_test)
+mien_test(jaw_width_test)
 mien_test(landmark_track_test)
 mien_test(landmark_tracker_test rotated_frames.cpp opencv_core opencv_imgproc)
 mien_test(mls_test)
+mien_test(shot_shapes_test)
 mien_test(sidecar_test)
 mien_test(stage_test synthetic_shot.cpp)
+mien_test(zoomed_region_test)
 mien_test(model_test nlohmann_json::nlohmann_json)
 mien_test(output_check_test)
 
@@ -64,3 +67,9 @@ add_test(NAME farm_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm_test.sh $<TARGET_FILE:mien>
                  $<TARGET_FILE:mien-render> ${MIEN_OFX_PLUGIN_DIR} ${PROJECT_SOURCE_DIR})
 set_tests_properties(farm_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}")
+
+# The figure commands (mien shape, mien overlay) on real footage: sizes, the untouched footage
+# around an overlay, refusals naming the file and the frame.
+add_test(NAME figure_cli_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figure_cli_test.sh $<TARGET_FILE:mien>)
+set_tests_properties(figure_cli_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}")

@@ -17,10 +17,12 @@ add_executable(mien
   mien/model_path.cpp
   mien/opencue_spec.cpp
   mien/preview.cpp
+  mien/overlay_command.cpp
   mien/progress.cpp
   mien/retime_command.cpp
   mien/retime_plot.cpp
   mien/seq_command.cpp
+  mien/shape_command.cpp
   mien/track_command.cpp
 )
 target_compile_definitions(mien PRIVATE MIEN_VERSION="${PROJECT_VERSION}")

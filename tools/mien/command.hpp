@@ -24,6 +24,8 @@ Command flow_command();
 Command blend_command();
 Command edit_command();
 Command farm_command();
+Command shape_command();
+Command overlay_command();
 
 // Every subcommand, in the order `mien help` lists them.
 const std::vector<Command>& commands();

@@ -26,6 +26,8 @@ const std::vector<Command>& commands() {
       blend_command(),
       edit_command(),
       farm_command(),
+      shape_command(),
+      overlay_command(),
   };
   return table;
 }
