@@ -154,6 +154,56 @@ TEST(ImageTest, TruncatedExrIsRefusedNamingTheFile) {
   }
 }
 
+// A header announcing a data window far beyond the pixels stored: a real EXR written here,
+// its dataWindow attribute rewritten to `width` x `height`, and zeros appended for the longer
+// chunk table (so that the file opens and only the pixel read could fail).
+std::string exr_announcing(int width, int height, const fs::path& path) {
+  Image image;
+  image.data_window = image.display_window = {0, 0, 4, 4};
+  image.channels = {"Y"};
+  image.file_pixel_type = PixelType::half;
+  image.pixels.assign(16, 0.5f);
+  write_image(path.string(), image);
+  std::string bytes = file_bytes(path);
+  const std::string attribute("dataWindow\0box2i\0", 17);
+  const size_t at = bytes.find(attribute);
+  EXPECT_NE(at, std::string::npos);
+  const int32_t box[4] = {0, 0, width - 1, height - 1};             // xmin, ymin, xmax, ymax
+  std::memcpy(&bytes[at + attribute.size() + 4], box, sizeof box);  // after the 4-byte size
+  bytes.append((height + 15) / 16 * 8, '\0');
+  std::ofstream(path, std::ios::binary)
+      .write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  return path.string();
+}
+
+TEST(ImageTest, HugeDataWindowIsRefusedBeforeAllocatingNamingTheFile) {
+  test::TempDir dir;
+  // 100000 x 100000 used to end in std::bad_alloc, naming no file.
+  const std::string huge = exr_announcing(100000, 100000, dir / "huge.exr");
+  EXPECT_EQ(read_image_header(huge).data_window, (Rect{0, 0, 100000, 100000}));  // headers read
+  try {
+    read_image(huge);
+    FAIL() << "a 100000 x 100000 data window was read";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.context().file, huge);
+    EXPECT_NE(std::string(error.what())
+                  .find("the data window, 100000 x 100000 x 1 channels, is "
+                        "larger than the 1073741824 values"),
+              std::string::npos)
+        << error.what();
+  }
+  // Within the bound the window is allocated, and the missing chunks are the file's fault.
+  const std::string within = exr_announcing(64, 4096, dir / "within.exr");
+  try {
+    read_image(within);
+    FAIL() << "a file without most of its chunks was read";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.context().file, within);
+    EXPECT_NE(std::string(error.what()).find("cannot read pixels"), std::string::npos)
+        << error.what();
+  }
+}
+
 TEST(ImageTest, MissingFileIsRefusedNamingTheFile) {
   EXPECT_THROW(
       {

@@ -108,11 +108,31 @@ TEST(LandmarkTrackTest, PtsCoordinatesAreOneBasedPixelCentres) {
             Eigen::Vector2d(10, 8));
 }
 
+TEST(LandmarkTrackTest, PtsPointCountTakesTheSpacingOfThe300WFiles) {
+  test::TempDir dir;
+  for (const std::string count_line : {"n_points:  2", "n_points:2", "n_points:\t2  "}) {
+    std::ofstream(dir / "a.pts") << "version: 1\n" << count_line << "\n{\n1 1\n2 2\n}\n";
+    EXPECT_EQ(read_pts((dir / "a.pts").string()).cols(), 2) << count_line;
+  }
+}
+
 TEST(LandmarkTrackTest, MalformedPtsFilesAreRefusedNamingTheLine) {
   test::TempDir dir;
   const std::vector<std::pair<std::string, std::string>> cases = {
       {"version: 2\nn_points: 1\n{\n1 1\n}\n", "expected 'version: 1'"},
       {"version: 1\nn_points: x\n{\n1 1\n}\n", "n_points"},
+      // n_points is a checked integer: what sscanf's %d let through is refused.
+      {"version: 1\nn_points: 4294967297\n{\n1 1\n}\n", "from 1 to 100000 in plain digits"},
+      {"version: 1\nn_points: +1\n{\n1 1\n}\n", "from 1 to 100000 in plain digits"},
+      {"version: 1\nn_points: -1\n{\n1 1\n}\n", "from 1 to 100000 in plain digits"},
+      {"version: 1\nn_points: 0\n{\n}\n", "from 1 to 100000 in plain digits"},
+      {"version: 1\nn_points: 01\n{\n1 1\n}\n", "from 1 to 100000 in plain digits"},
+      {"version: 1\nn_points: 1.0\n{\n1 1\n}\n", "from 1 to 100000 in plain digits"},
+      {"version: 1\nn_points: 1e0\n{\n1 1\n}\n", "from 1 to 100000 in plain digits"},
+      {"version: 1\nn_points: 0x1\n{\n1 1\n}\n", "from 1 to 100000 in plain digits"},
+      {"version: 1\nn_points: 1 1\n{\n1 1\n}\n", "from 1 to 100000 in plain digits"},
+      {"version: 1\nn_points: 100001\n{\n1 1\n}\n", "from 1 to 100000 in plain digits"},
+      {"version: 1\nn_points:\n{\n1 1\n}\n", "from 1 to 100000 in plain digits"},
       {"version: 1\nn_points: 2\n{\n1 1\n}\n", "'}' after 1 of 2 points"},
       {"version: 1\nn_points: 2\n{\n1 1\n", "file ends after 1 of 2 points"},
       {"version: 1\nn_points: 1\n{\n1 one\n}\n", "expected two numbers"},
@@ -183,6 +203,11 @@ TEST(LandmarkTrackTest, EveryMalformedJsonClassGetsItsOwnMessage) {
        "frames[5]", "a lost frame carries no points"},
       {"unknown state", [](Json& j) { j["frames"][0]["state"] = "guessed"; }, 1, "frames[0].state",
        "is not one of"},
+      {"point far outside the frame",  // x beyond 2W = 720: not of this image size
+       [](Json& j) { j["frames"][1]["points"][3][0] = 1100.5; }, 2, "frames[1].points[3]",
+       "(1100.500000, "},
+      {"point far above the frame", [](Json& j) { j["frames"][4]["points"][0][1] = -289; }, 6,
+       "frames[4].points[0]", "lies more than one frame size outside the 360x288 frame"},
       {"point model",
        [](Json& j) { j["point_count"] = 49; },
        {},
@@ -191,6 +216,42 @@ TEST(LandmarkTrackTest, EveryMalformedJsonClassGetsItsOwnMessage) {
   };
   test::expect_each_refused(example_json(), cases,
                             [](const std::string& path) { read_landmark_track(path); });
+}
+
+TEST(LandmarkTrackTest, PointsOneFrameSizeOutsideAreAcceptedBeyondRefused) {
+  // The limits themselves are accepted: a face partly out of the frame is a real track.
+  Json json = example_json();
+  json["frames"][0]["points"][0] = {-360.0, 576.0};
+  json["frames"][0]["points"][1] = {720.0, -288.0};
+  EXPECT_EQ(parse_landmark_track(json.dump(), "t.json").frames[0].points(0, 1), 720.0);
+  // image_size [1, 1] is a valid size, but no face's landmarks lie within one pixel of it.
+  json = example_json();
+  json["image_size"] = {1, 1};
+  try {
+    parse_landmark_track(json.dump(), "one-pixel.json");
+    ADD_FAILURE() << "image_size [1, 1] accepted";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.context().frame, 1);
+    EXPECT_THAT(error.what(), HasSubstr("outside the 1x1 frame of image_size"));
+  }
+}
+
+TEST(LandmarkTrackTest, PtsSequenceOfAnotherSizeIsRefusedNamingTheFileAndPoint) {
+  test::TempDir dir;
+  const FrameSequence pts((dir / "s.####.pts").string());
+  Eigen::Matrix2Xd points = Eigen::Matrix2Xd::Constant(2, 68, 100.0);
+  points(0, 4) = 249.5;  // within 2W of a frame 125 wide (x <= 250), beyond it at 120 wide
+  write_pts(pts.path(1), points);
+  EXPECT_NO_THROW(read_pts_sequence(pts, 125, 100));
+  try {
+    read_pts_sequence(pts, 120, 100);  // a wrong --size
+    FAIL();
+  } catch (const Error& error) {
+    EXPECT_EQ(error.context().file, pts.path(1));
+    EXPECT_EQ(error.context().field, "point 5");
+    EXPECT_THAT(error.what(), HasSubstr("(250.000000, 100.500000) lies more than one frame size "
+                                        "outside the 120x100 frame of --size"));
+  }
 }
 
 TEST(LandmarkTrackTest, InvalidJsonSyntaxNamesTheFile) {

@@ -3,6 +3,8 @@
 #include <OpenImageIO/filesystem.h>
 #include <OpenImageIO/imageio.h>
 
+#include <new>
+
 #include "mien/atomic_file.hpp"
 #include "mien/error.hpp"
 
@@ -87,7 +89,25 @@ Image read_image(const std::string& path) {
 
   image.attributes = header.attributes;
 
-  image.pixels.resize(image.value_count());
+  // The data window is the header's word, and a damaged or hostile header can announce
+  // anything: 2e9 × 2e9 ended in std::bad_alloc, naming no file. Bounded before allocating
+  // (docs/reliability.md, "Input sizes"), and a refusal by the allocator within the bound
+  // names the file too.
+  const uint64_t values = static_cast<uint64_t>(spec.width) * static_cast<uint64_t>(spec.height) *
+                          static_cast<uint64_t>(spec.nchannels);
+  const std::string window = std::to_string(spec.width) + " x " + std::to_string(spec.height) +
+                             " x " + std::to_string(spec.nchannels) + " channels";
+  if (values > kMaxImageValues)
+    throw Error(where, "the data window, " + window + ", is larger than the " +
+                           std::to_string(kMaxImageValues) +
+                           " values (4 GiB as float) mien reads; the header is damaged or the "
+                           "image is not a frame");
+  try {
+    image.pixels.resize(image.value_count());
+  } catch (const std::bad_alloc&) {
+    throw Error(where, "not enough memory for the data window, " + window + " (" +
+                           std::to_string(values * sizeof(float) >> 20) + " MiB as float)");
+  }
   if (!input->read_image(0, 0, 0, spec.nchannels, OIIO::TypeDesc::FLOAT, image.pixels.data()))
     throw Error(where, "cannot read pixels (truncated or corrupt file?): " + input->geterror());
   input->close();

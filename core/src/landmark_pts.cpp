@@ -1,7 +1,9 @@
 // iBUG .pts landmark files (the 300-W / Multi-PIE annotation format).
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 
@@ -27,6 +29,24 @@ bool next_line(std::istream& in, std::string& line, int& number) {
   return false;
 }
 
+// A .pts file holds 68 or 66 points; far more is not a landmark file (and sizes the
+// allocation before the points are read).
+constexpr int kMaxPtsPoints = 100000;
+
+// N of "n_points: N": plain decimal digits, 1 to kMaxPtsPoints, nothing before or after
+// but spaces; -1 otherwise. sscanf's %d took a sign, skipped any leading space and wrapped
+// on overflow ("n_points: 4294967364" read as 68).
+int point_count(const std::string& text) {
+  const size_t first = text.find_first_not_of(" \t");
+  if (first == std::string::npos || text[first] < '1' || text[first] > '9') return -1;
+  const char* begin = text.data() + first;
+  const char* end = text.data() + text.size();
+  int count = 0;
+  const auto [after, error] = std::from_chars(begin, end, count);
+  if (error != std::errc() || after != end || count > kMaxPtsPoints) return -1;
+  return count;
+}
+
 }  // namespace
 
 Eigen::Matrix2Xd read_pts(const std::string& path) { return parse_pts(read_text_file(path), path); }
@@ -41,11 +61,10 @@ Eigen::Matrix2Xd parse_pts(const std::string& text, const std::string& path) {
   if (!next_line(in, line, number) || line != "version: 1") fail("expected 'version: 1'");
   if (!next_line(in, line, number) || line.rfind("n_points:", 0) != 0)
     fail("expected 'n_points: N'");
-  int count = 0;
-  char extra = 0;
-  if (std::sscanf(line.c_str(), "n_points: %d %c", &count, &extra) != 1 || count <= 0 ||
-      count > 100000)
-    fail("expected 'n_points: N' with N a positive number");
+  const int count = point_count(line.substr(std::strlen("n_points:")));
+  if (count < 0)
+    fail("expected 'n_points: N' with N a whole number from 1 to " + std::to_string(kMaxPtsPoints) +
+         " in plain digits, not '" + line.substr(0, 40) + "'");
   if (!next_line(in, line, number) || line != "{") fail("expected '{'");
   Eigen::Matrix2Xd points(2, count);
   for (int k = 0; k < count; ++k) {
@@ -99,6 +118,16 @@ LandmarkTrack read_pts_sequence(const FrameSequence& sequence, int image_width, 
       record.points = read_pts(sequence.path(frame));
     } catch (const Error& error) {
       throw Error({error.context().file, frame, error.context().field}, error.message());
+    }
+    const Eigen::Index far = first_point_far_outside(record.points, image_width, image_height);
+    if (far >= 0) {
+      // As the file writes it: 1-based point number and coordinates.
+      const Eigen::Vector2d p = to_pts_coordinates(record.points.col(far));
+      throw Error({sequence.path(frame), frame, "point " + std::to_string(far + 1)},
+                  "(" + std::to_string(p.x()) + ", " + std::to_string(p.y()) +
+                      ") lies more than one frame size outside the " + std::to_string(image_width) +
+                      "x" + std::to_string(image_height) +
+                      " frame of --size: the landmarks are not of this image size");
     }
     if (track.frames.empty()) {
       track.point_count = static_cast<int>(record.points.cols());

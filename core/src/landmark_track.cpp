@@ -21,6 +21,13 @@ TrackState parse_state(const std::string& text, const Fields& fields, const std:
   fields.fail(path, "'" + text + "' is not one of detected, tracked, lost");
 }
 
+std::string far_outside_message(const Eigen::Vector2d& point, const LandmarkTrack& track) {
+  return "(" + std::to_string(point.x()) + ", " + std::to_string(point.y()) +
+         ") lies more than one frame size outside the " + std::to_string(track.image_width) + "x" +
+         std::to_string(track.image_height) +
+         " frame of image_size: the landmarks are not of this image size";
+}
+
 LandmarkFrame parse_frame(const Json& record, const LandmarkTrack& track, const Fields& file_fields,
                           size_t index) {
   const std::string path = Fields::index("frames", index);
@@ -54,6 +61,11 @@ LandmarkFrame parse_frame(const Json& record, const LandmarkTrack& track, const 
     frame.points(0, k) = fields.number(points[k][0], point_path + "[0]");
     frame.points(1, k) = fields.number(points[k][1], point_path + "[1]");
   }
+  const Eigen::Index far =
+      first_point_far_outside(frame.points, track.image_width, track.image_height);
+  if (far >= 0)
+    fields.fail(Fields::index(path + ".points", static_cast<size_t>(far)),
+                far_outside_message(frame.points.col(far), track));
   if (fields.has(record, "confidence")) {
     frame.confidence = fields.vector(record, "confidence", path, track.point_count);
     for (int k = 0; k < track.point_count; ++k)
@@ -75,6 +87,15 @@ const char* track_state_name(TrackState state) {
       break;
   }
   return "lost";
+}
+
+Eigen::Index first_point_far_outside(const Eigen::Matrix2Xd& points, int width, int height) {
+  const double w = width, h = height;
+  for (Eigen::Index k = 0; k < points.cols(); ++k) {
+    const double x = points(0, k), y = points(1, k);
+    if (x < -w || x > 2 * w || y < -h || y > 2 * h) return k;
+  }
+  return -1;
 }
 
 const LandmarkFrame* LandmarkTrack::find(int frame) const {

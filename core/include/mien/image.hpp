@@ -3,6 +3,7 @@
 // kept so that a half-float EXR written back is bit-identical.
 #pragma once
 
+#include <cstdint>
 #include <map>
 #include <string>
 #include <vector>
@@ -66,8 +67,13 @@ struct ImageHeader {
 // Reads the header of the first subimage only. Throws mien::Error naming the file.
 ImageHeader read_image_header(const std::string& path);
 
+// The most channel values an image read may hold: 2^30, 4 GiB as float (a 16384 × 16384
+// RGBA frame; an 8K RGBA frame is an eighth of it). Bounds what a file's header can make
+// read_image allocate.
+constexpr uint64_t kMaxImageValues = uint64_t{1} << 30;
+
 // Reads the first subimage. Throws mien::Error naming the file when it cannot be opened,
-// is not an image, or is truncated.
+// is not an image, is truncated, or its data window holds more than kMaxImageValues values.
 Image read_image(const std::string& path);
 
 // Writes atomically: to a temporary file in the same folder, then renamed over `path`, so

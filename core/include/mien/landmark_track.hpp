@@ -37,9 +37,15 @@ struct LandmarkTrack {
   const LandmarkFrame* find(int frame) const;
 };
 
+// The index of the first point more than one frame size outside a width × height frame
+// (x outside [−W, 2W] or y outside [−H, 2H]), or -1. Such points are not of this image size
+// (a wrong --size for .pts files, another shot's track, image_size [1, 1]), and the readers
+// refuse them (docs/reliability.md, "Implausible values").
+Eigen::Index first_point_far_outside(const Eigen::Matrix2Xd& points, int width, int height);
+
 // Throw mien::Error naming the file, the frame and the field on any fault: wrong schema
 // or version, missing field, non-finite number, wrong point count, repeated or unordered
-// frames, confidence outside [0, 1].
+// frames, confidence outside [0, 1], a point more than one frame size outside the frame.
 LandmarkTrack read_landmark_track(const std::string& path);
 // The same from text in memory; `name` stands for the file in error messages.
 LandmarkTrack parse_landmark_track(const std::string& text, const std::string& name);
@@ -51,7 +57,8 @@ Eigen::Matrix2Xd read_pts(const std::string& path);
 Eigen::Matrix2Xd parse_pts(const std::string& text, const std::string& name);
 void write_pts(const std::string& path, const Eigen::Matrix2Xd& points);  // atomic
 
-// All frames of a .pts sequence found on disk; the image size must come from elsewhere.
+// All frames of a .pts sequence found on disk; the image size must come from elsewhere
+// (and a point more than one frame size outside it is refused, naming the file).
 LandmarkTrack read_pts_sequence(const FrameSequence& sequence, int image_width, int image_height);
 // One .pts per frame that has points; frames without points get no file. Holds the
 // sequence's SequenceLock while it writes, so of two concurrent writers one complete run wins.
