@@ -21,7 +21,18 @@ fail() {
   echo "not ok - $1: $2"
   failures=$((failures + 1))
 }
-# expect NAME STATUS FRAGMENT COMMAND...: exit STATUS, FRAGMENT in the output, no file changed.
+# Whether the text holds each part of FRAGMENT split at " ... ", in that order.
+holds() {
+  local text=$1 rest=$2 part
+  while [[ -n $rest ]]; do
+    part=${rest%% ... *}
+    [[ $text == *"$part"* ]] || return 1
+    text=${text#*"$part"}
+    [[ $rest == *" ... "* ]] && rest=${rest#*" ... "} || rest=""
+  done
+}
+# expect NAME STATUS FRAGMENT COMMAND...: exit STATUS, FRAGMENT in the output (its parts
+# split at " ... ", in order), no file changed.
 expect() {
   local name=$1 status=$2 fragment=$3
   shift 3
@@ -32,7 +43,7 @@ expect() {
   after=$(snapshot)
   if [[ $code != "$status" ]]; then
     fail "$name" "exit status $code, expected $status; output: $output"
-  elif [[ $output != *"$fragment"* ]]; then
+  elif ! holds "$output" "$fragment"; then
     fail "$name" "the message lacks '$fragment': $output"
   elif [[ $before != "$after" ]]; then
     fail "$name" "files changed: $(diff <(echo "$before") <(echo "$after") | head -5)"
@@ -82,6 +93,27 @@ tiny_model() {
     cat payload.bin
   } >"$3"
   rm payload.bin
+}
+
+# A fit sidecar of two frames for the model file $1 (E = I = 1), with β of frame 2 as $2.
+fit_json() {
+  local crc frame
+  crc=$(od -An -tx4 -j60 -N4 "$1" | tr -d ' ')  # the header's payload CRC-32
+  frame='"pose":{"pitch_degrees":0,"yaw_degrees":0,"roll_degrees":0,"scale":1,"translation":[180,144]},"residual_px":0.5,"pose_interpolated":false'
+  printf '{"schema":"mien.fit","version":1,"model":{"name":"tiny","checksum":"%s","expression_modes":1,' "$crc"
+  printf '"identity_modes":1},"landmarks":{"file":"track.json","checksum":"00000000"},"frame_range":[1,2],'
+  printf '"image_size":[360,288],"options":{},"gamma":[0],"stop_reason":"catalogue","frames":['
+  printf '{"frame":1,"beta":[0.5],%s},{"frame":2,"beta":[%s],%s}],"energies":[]}\n' "$frame" "$2" "$frame"
+}
+# An EXR whose header announces a WIDTH x HEIGHT data window: a real 4x4 file from oiiotool,
+# its dataWindow attribute rewritten, and room for the longer chunk table appended.
+huge_exr() {
+  local at
+  oiiotool --pattern constant:color=0.5 4x4 1 -d half --compression zip -o "$3" || return 1
+  at=$(grep -obUaP 'dataWindow\x00box2i\x00' "$3" | cut -d: -f1)
+  { le32 0; le32 0; le32 $(($1 - 1)); le32 $(($2 - 1)); } |
+    dd of="$3" bs=1 seek=$((at + 21)) conv=notrunc status=none  # name, type, size: 21 bytes
+  truncate -s +$((($2 + 15) / 16 * 8)) "$3"
 }
 
 landmarks_json >track.json
@@ -196,6 +228,63 @@ echo "# 13. implausible values"
 landmarks_json | sed 's/"image_size":\[360,288\]/"image_size":[2000000000,2000000000]/' >huge-size.json
 expect "image_size [2e9, 2e9]" 1 "image_size: must be two whole numbers from 1 to 1000000" \
   "$mien" landmarks convert huge-size.json -o hs.json
+landmarks_json | sed 's/"image_size":\[360,288\]/"image_size":[1,1]/' >one-pixel.json
+expect "image_size [1, 1]" 1 "one-pixel.json: frame 1: frames[0].points[0]: (100.500000, 120.250000) lies more than one frame size outside the 1x1 frame" \
+  "$mien" landmarks convert one-pixel.json -o op.json
+landmarks_json | sed 's/"frame":2,"points":\[\[100.5,120.25\]/"frame":2,"points":[[1460.5,120.25]/' >far.json
+expect "landmarks 1,000 px outside the frame" 1 "far.json: frame 2: frames[1].points[0]: (1460.500000, 120.250000) lies more than one frame size outside the 360x288" \
+  "$mien" landmarks convert far.json -o far2.json
+expect ".pts of another --size" 1 "pts/shot.0001.pts: frame 1: point 1: (101.000000, 120.750000) lies more than one frame size outside the 36x28 frame of --size" \
+  "$mien" landmarks convert 'pts/shot.####.pts' --size 36x28 -o small.json
+tiny_model 68 1 tiny.mienmodel   # a valid model: 3 vertices, E = I = 1
+fit_json tiny.mienmodel 0.25 >good.fit.json
+fit_json tiny.mienmodel 1e308 >huge-beta.fit.json
+expect "fit with beta 1e308" 1 "huge-beta.fit.json: frame 2: frames[1].beta[0]: is 1000000 ... beyond the ±1e6" \
+  "$mien" expressions --fit huge-beta.fit.json --model tiny.mienmodel
+fit_json tiny.mienmodel null >null-beta.fit.json
+expect "fit with a non-finite beta (null)" 1 "frames[1].beta[0]: is null (NaN or infinity cannot be stored" \
+  "$mien" expressions --fit null-beta.fit.json --model tiny.mienmodel
+fit_json tiny.mienmodel 1e400 >inf-beta.fit.json
+expect "fit with beta 1e400 (infinite as a double)" 1 "inf-beta.fit.json: not valid JSON" \
+  "$mien" expressions --fit inf-beta.fit.json --model tiny.mienmodel
+printf '{"schema":"mien.edit","version":1,"ease_frames":2000000000,"edits":[{"type":"magnitude","alpha":0.5}]}\n' >ease.edit.json
+expect "edit with ease_frames 2e9" 1 "ease.edit.json: ease_frames: must be 0 to 100000 frames" \
+  "$mien" retime --fit good.fit.json --edit ease.edit.json --model tiny.mienmodel -o r.json
+
+echo "# 14. messages name the file the user gave"
+mkdir -p huge
+huge_exr 100000 100000 huge/plate.0001.exr
+expect "EXR with a 100000 x 100000 data window (seq info --pixels)" 1 \
+  "huge/plate.0001.exr: the data window, 100000 x 100000 x 1 channels, is larger than the 1073741824 values" \
+  "$mien" seq info 'huge/plate.####.exr' --pixels
+expect "EXR with a 100000 x 100000 data window (track)" 1 \
+  "huge/plate.0001.exr: frame 1: the data window, 100000 x 100000 x 1 channels, is larger" \
+  "$mien" track 'huge/plate.####.exr' -o huge.json
+mkdir -p dir.fit.json dir.edit.json
+expect "directory as landmarks (fit)" 1 "dir.json: is a directory, not a file" \
+  "$mien" fit --landmarks dir.json --out d.fit.json --model tiny.mienmodel
+expect "directory as fit (expressions)" 1 "dir.fit.json: is a directory, not a file" \
+  "$mien" expressions --fit dir.fit.json --model tiny.mienmodel
+expect "directory as fit (retime)" 1 "dir.fit.json: is a directory, not a file" \
+  "$mien" retime --fit dir.fit.json --alpha 0.5 -o r.json --model tiny.mienmodel
+expect "directory as edit file" 1 "dir.edit.json: is a directory, not a file" \
+  "$mien" retime --fit good.fit.json --edit dir.edit.json -o r.json --model tiny.mienmodel
+expect "directory as model (fit)" 1 "dir.mienmodel: is a directory, not a file" \
+  "$mien" fit --landmarks track.json --out d.fit.json --model dir.mienmodel
+expect "model render into a missing folder" 1 "no/such/r.png: cannot write: the folder 'no/such' does not exist" \
+  "$mien" model render tiny.mienmodel -o no/such/r.png
+expect "fit --plot into a missing folder" 1 "no/such/p.png: cannot write: the folder 'no/such' does not exist" \
+  "$mien" fit --landmarks track.json --out d.fit.json --plot no/such/p.png --model tiny.mienmodel
+expect "track --overlay into a missing folder" 1 "no/such/o.0001.png: cannot write: the folder 'no/such' does not exist" \
+  "$mien" track 'plates/plate.####.exr' -o t.json --overlay 'no/such/o.####.png'
+
+echo "# 5. .pts point counts"
+mkdir -p pts-count
+for count in 4294967364 +68 068 6.8e1; do
+  sed "s/^n_points: 68\$/n_points: $count/" pts/shot.0001.pts >pts-count/shot.0001.pts
+  expect ".pts with n_points: $count" 1 "pts-count/shot.0001.pts: frame 1: line 2: expected 'n_points: N' with N a whole number from 1 to 100000 in plain digits" \
+    "$mien" landmarks convert 'pts-count/shot.####.pts' --size 360x288 -o c.json
+done
 
 echo "# 12. numeric flags"
 fit=("$mien" fit --landmarks track.json --out o.json --model model.mienmodel)
