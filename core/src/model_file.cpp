@@ -167,7 +167,10 @@ void write_face_model(const std::string& path, const FaceModel& model) {
 }
 
 FaceModel read_face_model(const std::string& path) {
-  const std::string buffer = read_text_file(path, kMaxModelFileBytes);
+  return parse_face_model(read_text_file(path, kMaxModelFileBytes), path);
+}
+
+FaceModel parse_face_model(const std::string& buffer, const std::string& path) {
 
   Header h{};
   if (buffer.size() < sizeof h)

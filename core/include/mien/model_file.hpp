@@ -14,6 +14,9 @@ namespace mien {
 // this build does not read, sizes that do not add up to the file's size, a truncated
 // file, a checksum mismatch, or indices outside the mesh.
 FaceModel read_face_model(const std::string& path);
+// The same from the file's bytes in memory (the fuzzer's entry point); `name` stands for
+// the file in error messages.
+FaceModel parse_face_model(const std::string& bytes, const std::string& name);
 
 // Writes atomically (temporary file, then rename).
 void write_face_model(const std::string& path, const FaceModel& model);
