@@ -50,7 +50,7 @@ set_tests_properties(data_checksum_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}
 # mien flow and mien blend on real footage: threads, the identity edit, refusals of bad input.
 add_test(NAME pixel_stages_cli_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pixel_stages_cli_test.sh $<TARGET_FILE:mien>)
-set_tests_properties(pixel_stages_cli_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}")
+set_tests_properties(pixel_stages_cli_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}" LABELS concurrency)
 
 # The bad-input catalogue of issue 17: each case against the real command line.
 add_test(NAME bad_input_catalogue

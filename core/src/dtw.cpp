@@ -46,8 +46,11 @@ using Choice = std::uint16_t;  // per cell: step · holds + repeat state of the 
 // storage (each dimension contiguous over frames).
 // Blocks of 8 frames keep their sums in registers over all dimensions. The function is
 // compiled for AVX-512, AVX2 and baseline x86-64 and the loader picks what the CPU has: the
-// distances are most of the DTW's time, and farm machines differ.
-#if defined(__x86_64__) && defined(__GNUC__)
+// distances are most of the DTW's time, and farm machines differ. Not under ThreadSanitizer
+// (GCC's -fsanitize=thread): the clones' resolver runs while the loader relocates the
+// program, before TSan's runtime is set up, and its instrumented entry crashed every `mien`
+// command with SIGSEGV before main.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_THREAD__)
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
 void band_costs(const double* source, Eigen::Index length, Eigen::Index dimension,
@@ -151,8 +154,8 @@ struct DtwRow {
 // One frame of the DP: the row of cells j = first .. first + width − 1 from the previous
 // row, given each cell's local cost `here`. Writes, per cell, the code of the advance that
 // reached its state 0 (step · holds + repeat state it left). Plain loops over contiguous
-// cells, compiled per instruction set like band_costs.
-#if defined(__x86_64__) && defined(__GNUC__)
+// cells, compiled per instruction set like band_costs (and not under TSan either).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_THREAD__)
 __attribute__((target_clones("avx512f", "avx2", "default")))
 #endif
 void dtw_row(DtwRow& previous, DtwRow& current, const double* here, int first, int width,

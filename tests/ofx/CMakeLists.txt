@@ -2,13 +2,19 @@
 find_package(GTest 1.12 REQUIRED CONFIG)
 include(GoogleTest)
 
-# mien_ofx_test(name sources... [LIBRARIES libs...])
+# mien_ofx_test(name sources... [LIBRARIES libs...] [CONCURRENT])
+# CONCURRENT: the suite runs code on several threads; it gets the label `concurrency`, the
+# set the ThreadSanitizer build runs (scripts/test.sh).
 function(mien_ofx_test name)
-  cmake_parse_arguments(ARG "" "" "LIBRARIES" ${ARGN})
+  cmake_parse_arguments(ARG "CONCURRENT" "" "LIBRARIES" ${ARGN})
   add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
   target_link_libraries(${name} PRIVATE mien_ofx_sdk mien_warnings GTest::gtest GTest::gtest_main
                         ${ARG_LIBRARIES})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  if(ARG_CONCURRENT)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS concurrency)
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 mien_ofx_test(ofx_sdk_strings_test ofx_sdk_strings_test.cpp)
@@ -28,7 +34,7 @@ add_library(mien_render_fixture STATIC render_fixture.cpp ${PROJECT_SOURCE_DIR}/
 target_compile_definitions(mien_render_fixture PUBLIC ${MIEN_RENDER_TEST_DEFINES})
 target_link_libraries(mien_render_fixture PUBLIC mien_core GTest::gtest nlohmann_json::nlohmann_json
                       PRIVATE mien_warnings)
-mien_ofx_test(mien_render_test mien_render_test.cpp LIBRARIES mien_render_fixture)
+mien_ofx_test(mien_render_test mien_render_test.cpp LIBRARIES mien_render_fixture CONCURRENT)
 # The test runs these: build them first.
 add_dependencies(mien_render_test mien-render MienTestEffects MienTestGain)
 
@@ -43,11 +49,11 @@ add_test(NAME ofx_bundle_exports_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bundle_exports_test.sh ${MIEN_OFX_PLUGIN_DIR}
                  ${mien_ofx_bundles})
 
-mien_ofx_test(support_gain_test support_gain_test.cpp LIBRARIES mien_render_fixture)
+mien_ofx_test(support_gain_test support_gain_test.cpp LIBRARIES mien_render_fixture CONCURRENT)
 add_dependencies(support_gain_test mien-render MienTestEffects MienTestGain)
 
 mien_ofx_test(sidecar_cache_test sidecar_cache_test.cpp ${PROJECT_SOURCE_DIR}/tests/test_support.cpp
-              LIBRARIES mien_ofx_support mien_core)
+              LIBRARIES mien_ofx_support mien_core CONCURRENT)
 
 # The support layer in a host that offers NULL suites (its property sets are the host's).
 mien_ofx_test(partial_host_test partial_host_test.cpp ${PROJECT_SOURCE_DIR}/tools/mien-render/property_set.cpp
@@ -63,4 +69,12 @@ mien_ofx_test(support_params_test support_params_test.cpp LIBRARIES mien_ofx_sup
 add_test(NAME pixel_nodes_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pixel_nodes_test.sh $<TARGET_FILE:mien>
                  $<TARGET_FILE:mien-render> ${MIEN_OFX_PLUGIN_DIR})
-set_tests_properties(pixel_nodes_test PROPERTIES ENVIRONMENT "MIEN_CACHE_DEFAULT=${MIEN_DATA_DIR}")
+set_tests_properties(pixel_nodes_test PROPERTIES ENVIRONMENT "MIEN_CACHE_DEFAULT=${MIEN_DATA_DIR}"
+                     LABELS concurrency)
+
+# Everything the tests labelled `concurrency` run (they render on several threads: mien flow
+# and blend --threads, mien-render --threads, the multithread suite, the sidecar cache), so
+# that the ThreadSanitizer build of scripts/test.sh builds these and nothing else.
+add_custom_target(concurrency_tests)
+add_dependencies(concurrency_tests mien mien-render MienExpressionFlow MienBoundaryBlend
+                 MienTestEffects MienTestGain mien_render_test support_gain_test sidecar_cache_test)
