@@ -16,8 +16,10 @@ bash "$repo_root/scripts/build-model.sh"
 MIEN_BUILD_DIR="${MIEN_BUILD_DIR:-$repo_root/build}-x86-64" bash "$repo_root/scripts/build.sh" \
   -DMIEN_X86_LEVEL=x86-64 -DMIEN_BUILD_TESTS=OFF -DMIEN_BUILD_BENCH=OFF
 
-# Every parser's libFuzzer target, for a bounded time each (MIEN_FUZZ_SECONDS).
-bash "$repo_root/scripts/fuzz.sh" "${MIEN_FUZZ_SECONDS:-50}"
+# Every parser's libFuzzer target, for a bounded time each (MIEN_FUZZ_SECONDS). 30 s each
+# keeps the whole CI under 60 minutes on 2 cores now that the TSan step and the node-graph
+# suites run too; longer runs locally with scripts/fuzz.sh.
+bash "$repo_root/scripts/fuzz.sh" "${MIEN_FUZZ_SECONDS:-30}"
 echo "test.sh: setup, build and fuzzing took $((SECONDS - start)) s; now the test suites"
 
 # The whole suite again under AddressSanitizer + UndefinedBehaviorSanitizer, in its own tree
