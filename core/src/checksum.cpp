@@ -3,6 +3,7 @@
 #include <zlib.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <vector>
 
@@ -15,6 +16,9 @@ uint32_t crc32_of(const void* data, size_t size) {
 }
 
 uint32_t crc32_of_file(const std::string& path) {
+  // As text_file.cpp words it: a directory opens as a stream and fails only on reading.
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) throw Error({path, {}, {}}, "is a directory, not a file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error({path, {}, {}}, "cannot open to checksum");
   uLong crc = crc32_z(0, nullptr, 0);
