@@ -86,12 +86,14 @@ class TrackLandmarks : public Effect {
     }
     if (track.frames.empty())
       throw mien::Error({{}, {}, kOfxImageEffectSimpleSourceClipName}, "the host gave no Source frame to track");
-    mien::write_landmark_track(path, track);
-    revision_.set_value(revision_.value(time) + 1);  // the output changed: hosts re-render
     int lost = 0;
     for (const mien::LandmarkFrame& frame : track.frames) lost += frame.state == mien::TrackState::lost;
+    // As `mien track`: no face anywhere is an error, and the file on disk stays as it was.
     if (lost == static_cast<int>(track.frames.size()))
-      throw mien::Error({path, {}, {}}, "no face was found in any frame (" + std::to_string(lost) + " frames)");
+      throw mien::Error({path, {}, {}}, "no face was found in any of the " + std::to_string(lost) +
+                                            " frames; the landmark file was not changed");
+    mien::write_landmark_track(path, track);
+    revision_.set_value(revision_.value(time) + 1);  // the output changed: hosts re-render
     if (lost > 0)
       post_message(handle(), kOfxMessageWarning,
                    "Tracked " + std::to_string(track.frames.size()) + " frames; the face was lost in " +
