@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <memory>
 
-#include "mien/boundary_blend.hpp"
 #include "mien/cache_paths.hpp"
 #include "mien/error.hpp"
 #include "mien/fit_stage.hpp"
@@ -20,6 +19,7 @@
 #include "mien/ofx/params.hpp"
 #include "mien/ofx/progress.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
+#include "mien/ofx/source_copy.hpp"
 #include "mien/overlay.hpp"
 
 namespace {
@@ -95,14 +95,9 @@ class FitFace : public Effect {
   }
 
   void render(const RenderArguments& args) override {
-    const Image output = output_.fetch(args.time), source = source_.fetch(args.time);
-    if (!output) throw mien::Error({}, "the host gave no output image");
-    if (!source) throw mien::Error({{}, static_cast<int>(args.time), kOfxImageEffectSimpleSourceClipName}, "no Source image");
-    const OfxRectD rod = source_.region_of_definition(args.time);
-    const int frame_height = static_cast<int>(std::lround((rod.y2 - rod.y1) * args.render_scale.y));
-    const mien::ImageView out = to_core_view(output.view(), frame_height);
-    const mien::Rect roi = mien::intersect(to_core_rect(args.window, frame_height), out.bounds);
-    mien::copy_pixels(to_core_view(source.view(), frame_height), out, roi);
+    const SourceCopy copy = copy_source_to_output(source_, output_, args, args.time);
+    const mien::ImageView& out = copy.view;
+    const mien::Rect& roi = copy.roi;
     const std::string fit_path = fit_file_.value(args.time);
     if (fit_path.empty() || !std::filesystem::exists(fit_path)) {
       set_persistent_message(handle(), kOfxMessageWarning, "Not fitted yet: choose a fit file and press Fit.");

@@ -9,7 +9,6 @@
 #include <filesystem>
 #include <memory>
 
-#include "mien/boundary_blend.hpp"
 #include "mien/cache_paths.hpp"
 #include "mien/edit_frames.hpp"
 #include "mien/error.hpp"
@@ -21,6 +20,7 @@
 #include "mien/ofx/effect.hpp"
 #include "mien/ofx/params.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
+#include "mien/ofx/source_copy.hpp"
 #include "mien/retime_stage.hpp"
 
 namespace {
@@ -104,16 +104,9 @@ class RetimeDtw : public Effect {
 
   // For hosts that render instead of honouring the identity.
   void render(const RenderArguments& args) override {
-    const double j = source_time(args.time);
-    const Image output = output_.fetch(args.time), source = source_.fetch(j);
-    if (!output) throw mien::Error({}, "the host gave no output image");
-    if (!source) throw mien::Error({{}, static_cast<int>(j), kOfxImageEffectSimpleSourceClipName}, "no Source image at the retimed frame");
-    const OfxRectD rod = source_.region_of_definition(args.time);
-    const int frame_height = static_cast<int>(std::lround((rod.y2 - rod.y1) * args.render_scale.y));
-    const mien::ImageView out = to_core_view(output.view(), frame_height);
-    mien::copy_pixels(to_core_view(source.view(), frame_height), out,
-                      mien::intersect(to_core_rect(args.window, frame_height), out.bounds));
+    copy_source_to_output(source_, output_, args, source_time(args.time));
   }
+
 
  private:
   // map(t) from the retime sidecar, checked fresh against its fit; t outside it.

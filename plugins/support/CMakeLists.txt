@@ -13,6 +13,7 @@ add_library(mien_ofx_support STATIC
   src/params.cpp
   src/progress.cpp
   src/sidecar_cache.cpp
+  src/source_copy.cpp
   src/property_set.cpp
   src/suites.cpp
   src/threading.cpp

@@ -8,7 +8,6 @@
 #include <memory>
 #include <optional>
 
-#include "mien/boundary_blend.hpp"
 #include "mien/error.hpp"
 #include "mien/landmark_track.hpp"
 #include "mien/landmark_tracker.hpp"
@@ -19,6 +18,7 @@
 #include "mien/ofx/messages.hpp"
 #include "mien/ofx/params.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
+#include "mien/ofx/source_copy.hpp"
 #include "mien/overlay.hpp"
 
 namespace {
@@ -101,14 +101,9 @@ class TrackLandmarks : public Effect {
   }
 
   void render(const RenderArguments& args) override {
-    const Image output = output_.fetch(args.time), source = source_.fetch(args.time);
-    if (!output) throw mien::Error({}, "the host gave no output image");
-    if (!source) throw mien::Error({{}, static_cast<int>(args.time), kOfxImageEffectSimpleSourceClipName}, "no Source image");
-    const OfxRectD rod = source_.region_of_definition(args.time);
-    const int frame_height = static_cast<int>(std::lround((rod.y2 - rod.y1) * args.render_scale.y));
-    const mien::ImageView out = to_core_view(output.view(), frame_height);
-    const mien::Rect roi = mien::intersect(to_core_rect(args.window, frame_height), out.bounds);
-    mien::copy_pixels(to_core_view(source.view(), frame_height), out, roi);
+    const SourceCopy copy = copy_source_to_output(source_, output_, args, args.time);
+    const mien::ImageView& out = copy.view;
+    const mien::Rect& roi = copy.roi;
     if (!show_overlay_.value(args.time)) return;
     const std::string path = landmarks_file_.value(args.time);
     if (path.empty() || !std::filesystem::exists(path)) {
