@@ -4,7 +4,7 @@
 # seeds are binary and written by the real model writer, fuzz/model_fuzz_seeds.cpp, into
 # build-fuzz/seeds/model/). Any crash, sanitizer report, leak or exception other than
 # mien::Error fails the run; the input that caused it is left in build-fuzz/ (crash-*).
-# Usage: fuzz.sh [SECONDS per target, default 50: 6 targets in the 5 minutes 5 took at 60]
+# Usage: fuzz.sh [SECONDS per target, default 50; CI gives each 30]
 set -euo pipefail
 repo_root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 seconds=${1:-50}

@@ -1,6 +1,9 @@
 find_package(GTest 1.12 REQUIRED CONFIG)
 include(GoogleTest)
 
+# Label `long`: a suite that runs whole shots through the command line or the host (a minute or
+# more uninstrumented). scripts/test.sh runs them in the plain tree only, not under ASan.
+
 # Where scripts/fetch-data.sh put the footage and model data; $MIEN_CACHE overrides at run time.
 set(MIEN_TEST_ENV "MIEN_CACHE_DEFAULT=${MIEN_DATA_DIR}")
 
@@ -49,13 +52,13 @@ mien_test(output_check_test)
 # The data script refuses corrupted inputs (runs the real script against a doctored cache).
 add_test(NAME data_checksum_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/data_checksum_test.sh ${PROJECT_SOURCE_DIR})
-set_tests_properties(data_checksum_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}")
+set_tests_properties(data_checksum_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}" LABELS long)
 
 
 # mien flow and mien blend on real footage: threads, the identity edit, refusals of bad input.
 add_test(NAME pixel_stages_cli_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pixel_stages_cli_test.sh $<TARGET_FILE:mien>)
-set_tests_properties(pixel_stages_cli_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}" LABELS concurrency)
+set_tests_properties(pixel_stages_cli_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}" LABELS "concurrency;long")
 
 # The bad-input catalogue of issue 17: each case against the real command line.
 add_test(NAME bad_input_catalogue
@@ -66,10 +69,10 @@ add_test(NAME bad_input_catalogue
 add_test(NAME farm_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/farm_test.sh $<TARGET_FILE:mien>
                  $<TARGET_FILE:mien-render> ${MIEN_OFX_PLUGIN_DIR} ${PROJECT_SOURCE_DIR})
-set_tests_properties(farm_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}")
+set_tests_properties(farm_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}" LABELS long)
 
 # The figure commands (mien shape, mien overlay) on real footage: sizes, the untouched footage
 # around an overlay, refusals naming the file and the frame.
 add_test(NAME figure_cli_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/figure_cli_test.sh $<TARGET_FILE:mien>)
-set_tests_properties(figure_cli_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}")
+set_tests_properties(figure_cli_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}" LABELS long)

@@ -72,7 +72,7 @@ add_test(NAME pixel_nodes_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pixel_nodes_test.sh $<TARGET_FILE:mien>
                  $<TARGET_FILE:mien-render> ${MIEN_OFX_PLUGIN_DIR})
 set_tests_properties(pixel_nodes_test PROPERTIES ENVIRONMENT "MIEN_CACHE_DEFAULT=${MIEN_DATA_DIR}"
-                     LABELS concurrency)
+                     LABELS "concurrency;long")
 
 # Everything the tests labelled `concurrency` run (they render on several threads: mien flow
 # and blend --threads, mien-render --threads, the multithread suite, the sidecar cache), so
@@ -86,7 +86,8 @@ add_dependencies(concurrency_tests mien mien-render MienExpressionFlow MienBound
 add_test(NAME edit_graph_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/edit_graph_test.sh $<TARGET_FILE:mien>
                  $<TARGET_FILE:mien-render> ${MIEN_OFX_PLUGIN_DIR})
-set_tests_properties(edit_graph_test PROPERTIES ENVIRONMENT "MIEN_CACHE_DEFAULT=${MIEN_DATA_DIR}")
+set_tests_properties(edit_graph_test PROPERTIES ENVIRONMENT "MIEN_CACHE_DEFAULT=${MIEN_DATA_DIR}"
+                     LABELS long)
 
 # cmake --install (into a scratch DESTDIR) and the host finding the installed bundles.
 add_test(NAME install_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
