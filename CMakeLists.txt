@@ -17,6 +17,7 @@ set(MIEN_DATA_DIR "$ENV{HOME}/.cache/mien" CACHE PATH
     "Cache folder prepared by scripts/fetch-data.sh (tests and benchmarks read footage there)")
 
 include(cmake/CpuLevel.cmake)
+include(cmake/PrecompiledHeaders.cmake)
 
 find_program(CCACHE_PROGRAM ccache)
 if(CCACHE_PROGRAM)

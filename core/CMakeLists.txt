@@ -64,10 +64,12 @@ target_link_libraries(mien_core
   PRIVATE mien_warnings Ceres::ceres OpenImageIO::OpenImageIO dlib::dlib ZLIB::ZLIB Threads::Threads
           opencv_core opencv_imgproc opencv_video)
 set_target_properties(mien_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
+mien_precompile_common_headers(mien_core)
 # The DTW's row kernels take square roots in vector registers only when sqrt may skip errno
 # (the roots are of sums of squares, never negative; nothing reads errno).
-set_source_files_properties(src/dtw.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+set_source_files_properties(src/dtw.cpp PROPERTIES COMPILE_OPTIONS -fno-math-errno
+                            SKIP_PRECOMPILE_HEADERS ON)
 # The CPU check runs on the machines the build's x86-64 level refuses (cmake/CpuLevel.cmake).
-set_source_files_properties(src/cpu_level.cpp PROPERTIES
+set_source_files_properties(src/cpu_level.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON
   COMPILE_OPTIONS "$<$<BOOL:${MIEN_X86_LEVEL_IN_USE}>:-march=x86-64>"
   COMPILE_DEFINITIONS "MIEN_X86_LEVEL_NAME=\"${MIEN_X86_LEVEL_IN_USE}\"")

@@ -16,7 +16,7 @@ start=$SECONDS
 
 bash "$repo_root/scripts/setup-deps.sh"
 bash "$repo_root/scripts/fetch-data.sh" --frames "$frames"
-bash "$repo_root/scripts/build.sh"
+bash "$repo_root/scripts/build.sh" -DMIEN_BUILD_BENCH=ON  # with the benchmarks (closed_loop.sh runs two); CI leaves them out
 bash "$repo_root/scripts/build-model.sh"
 setup_seconds=$((SECONDS - start))
 

@@ -84,9 +84,8 @@ echo "== Fig. 5: alpha 0.5 and the DTW map, retime defaults"
 
 echo "== Fig. 6: exaggerating the smile by the expression flow alone (alpha 2, no retiming)"
 f6=2440  # the smile half-way up (strength 0.05 against 2376's -0.57)
-# No retiming: `mien retime` refuses --band 0 (docs/retime.md still offers it), so a 1-frame
-# band whose every step away costs far more than any expression distance; checked below.
-edit fig6 "$fit" "$franck" "$f6" --alpha 2 --neutral-frame 2376 --band 1 --bias 1000
+# No retiming: --band 0 is the identity map (docs/retime.md), the expression flow alone.
+edit fig6 "$fit" "$franck" "$f6" --alpha 2 --neutral-frame 2376 --band 0
 grep -q ": 0 of 160 take another source frame" "$out/fig6/retime.log" ||
   { echo "paper_figures: error: the Fig. 6 retime moved frames ($out/fig6/retime.log)" >&2; exit 1; }
 "$mien" shape render --fit "$fit" --frame "$f6" -o "$out/fig6/shape-original.png" --yaw 15 --width 240 --height 300

@@ -8,6 +8,10 @@ build_dir=${MIEN_BUILD_DIR:-$repo_root/build}
 cache=${MIEN_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/mien}
 jobs=${MIEN_JOBS:-$(nproc)}
 
+# ccache caches compilations that use precompiled headers (cmake/PrecompiledHeaders.cmake) only
+# when told that their time stamps and the headers' macros may be trusted.
+export CCACHE_SLOPPINESS=${CCACHE_SLOPPINESS:-pch_defines,time_macros,include_file_mtime,include_file_ctime}
+
 mkdir -p "$build_dir"
 cmake -S "$repo_root" -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE="${MIEN_BUILD_TYPE:-Release}" \
   -DMIEN_DATA_DIR="$cache" "$@" >"$build_dir/configure.log" 2>&1 ||

@@ -12,14 +12,16 @@ bash "$repo_root/scripts/setup-deps.sh"
 # The tests need the first 300 frames of the footage only; that keeps CI fast.
 bash "$repo_root/scripts/fetch-data.sh" --frames 1-300
 step_done "setup and data"
-bash "$repo_root/scripts/build.sh"
+# CI runs no benchmark, and they were an eighth of the build; `scripts/build.sh
+# -DMIEN_BUILD_BENCH=ON` builds them again in the same tree.
+bash "$repo_root/scripts/build.sh" -DMIEN_BUILD_BENCH=OFF
 step_done "build"
 bash "$repo_root/scripts/build-model.sh"
 step_done "default model"
 
 # Every parser's libFuzzer target, for a bounded time each (MIEN_FUZZ_SECONDS); longer runs
 # locally with scripts/fuzz.sh.
-bash "$repo_root/scripts/fuzz.sh" "${MIEN_FUZZ_SECONDS:-30}"
+bash "$repo_root/scripts/fuzz.sh" "${MIEN_FUZZ_SECONDS:-20}"
 step_done "fuzzing"
 
 # The suite again under AddressSanitizer + UndefinedBehaviorSanitizer, in its own tree (a

@@ -7,6 +7,12 @@ include(GoogleTest)
 # Where scripts/fetch-data.sh put the footage and model data; $MIEN_CACHE overrides at run time.
 set(MIEN_TEST_ENV "MIEN_CACHE_DEFAULT=${MIEN_DATA_DIR}")
 
+# The tests share one precompiled header (cmake/PrecompiledHeaders.cmake, with gtest and gmock):
+# each is one or two sources, too few to pay for a header of its own.
+add_library(mien_test_headers STATIC test_headers_anchor.cpp)
+target_link_libraries(mien_test_headers PRIVATE mien_core mien_warnings GTest::gtest GTest::gmock)
+target_precompile_headers(mien_test_headers PRIVATE ${MIEN_COMMON_HEADERS} <gtest/gtest.h> <gmock/gmock.h>)
+
 # mien_test(name [extra sources or libraries...])
 function(mien_test name)
   set(sources ${name}.cpp test_support.cpp)
@@ -20,6 +26,7 @@ function(mien_test name)
   endforeach()
   add_executable(${name} ${sources})
   target_link_libraries(${name} PRIVATE mien_core mien_warnings GTest::gtest GTest::gmock GTest::gtest_main ${libraries})
+  target_precompile_headers(${name} REUSE_FROM mien_test_headers)
   gtest_discover_tests(${name} PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}" DISCOVERY_TIMEOUT 60)
 endfunction()
 

@@ -27,7 +27,8 @@ add_executable(mien
 )
 target_compile_definitions(mien PRIVATE MIEN_VERSION="${PROJECT_VERSION}")
 target_link_libraries(mien PRIVATE mien_core mien_warnings nlohmann_json::nlohmann_json opencv_core opencv_imgproc)
-set_source_files_properties(mien/cpu_guard.cpp PROPERTIES
+mien_precompile_common_headers(mien)
+set_source_files_properties(mien/cpu_guard.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON
   COMPILE_OPTIONS "$<$<BOOL:${MIEN_X86_LEVEL_IN_USE}>:-march=x86-64>")
 add_subdirectory(mien-render)
 
