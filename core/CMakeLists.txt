@@ -52,6 +52,7 @@ add_library(mien_core
   src/rotated_view.cpp
   src/sequence_lock.cpp
   src/shot_shapes.cpp
+  src/square_pixels.cpp
   src/text_file.cpp
   src/trajectory_pca.cpp
   src/warp.cpp

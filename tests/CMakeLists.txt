@@ -39,6 +39,7 @@ mien_test(jaw_width_test)
 mien_test(landmark_track_test)
 mien_test(landmark_tracker_test rotated_frames.cpp opencv_core opencv_imgproc)
 mien_test(mls_test)
+mien_test(pixel_aspect_test opencv_core opencv_imgproc)
 mien_test(shot_shapes_test)
 mien_test(sidecar_test)
 mien_test(stage_test synthetic_shot.cpp)
@@ -56,6 +57,11 @@ set_tests_properties(data_checksum_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}
 add_test(NAME pixel_stages_cli_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pixel_stages_cli_test.sh $<TARGET_FILE:mien>)
 set_tests_properties(pixel_stages_cli_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}" LABELS concurrency)
+
+# Non-square pixels (issue 15): an anamorphic franck tracked, fitted and edited by identity.
+add_test(NAME pixel_aspect_cli_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pixel_aspect_cli_test.sh $<TARGET_FILE:mien>)
+set_tests_properties(pixel_aspect_cli_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}")
 
 # The bad-input catalogue of issue 17: each case against the real command line.
 add_test(NAME bad_input_catalogue

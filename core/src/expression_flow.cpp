@@ -146,13 +146,19 @@ FlowMesh build_flow_mesh(const FlowTopology& topology, const FlowFaces& faces,
   const Eigen::Matrix2Xd target_at_target_pose = project(faces.target_pose, target);
   const Eigen::Matrix3d rotation = rotation_matrix(faces.target_pose);
   const double limit_px = options.max_residual_cm * faces.target_pose.scale;
+  const double aspect = faces.target_pose.pixel_aspect;
 
   FlowMesh mesh;
   mesh.source = source_in_source;
   mesh.target.resize(3, target.cols());
   for (Eigen::Index v = 0; v < target.cols(); ++v) {
-    const Eigen::Vector2d residual = target_at_target_pose.col(v) - source_at_target_pose.col(v);
-    mesh.target.col(v).head<2>() = source_at_target_pose.col(v) + limit_residual(residual, limit_px);
+    Eigen::Vector2d residual = target_at_target_pose.col(v) - source_at_target_pose.col(v);
+    // The limit is a length on the face (cm × scale, square pixels): measured on non-square
+    // frame pixels it would stretch with the aspect, so x is made square and back around it.
+    if (aspect != 1) residual.x() *= aspect;
+    residual = limit_residual(residual, limit_px);
+    if (aspect != 1) residual.x() /= aspect;
+    mesh.target.col(v).head<2>() = source_at_target_pose.col(v) + residual;
     mesh.target(2, v) = (rotation * target.col(v)).z();
   }
   return mesh;

@@ -127,6 +127,8 @@ Problem make_problem(const FaceModel& model, const LandmarkTrack& track,
         record && record->points.cols() == group.size()) {
       check_inside_frame(*record, track);
       f.points = record->points;
+      // The camera is square (pose.hpp): the fit works in square units, x times the aspect.
+      if (track.pixel_aspect != 1) f.points.row(0) *= track.pixel_aspect;
       f.weights = group;
       if (record->confidence) f.weights.array() *= record->confidence->array();
       f.observed = (f.weights.array() > 0).any();
@@ -216,21 +218,26 @@ Descent coordinate_descent(const Problem& problem, State& state, const FitOption
   return d;
 }
 
-double rms_residual(const Problem& problem, const State& state, int t) {
+// In the frame's own pixels (the fit's residuals are square units: x divided back).
+double rms_residual(const Problem& problem, const State& state, int t, double pixel_aspect) {
   const fitting::FrameLandmarks& f = problem.frames[t];
   if (!f.observed) return 0;
-  const Eigen::VectorXd r2 =
-      fitting::residuals(problem, state, t).colwise().squaredNorm().transpose();
+  Eigen::Matrix2Xd residuals = fitting::residuals(problem, state, t);
+  if (pixel_aspect != 1) residuals.row(0) /= pixel_aspect;
+  const Eigen::VectorXd r2 = residuals.colwise().squaredNorm().transpose();
   return std::sqrt((r2.array() * f.weights.array()).sum() / f.weights.sum());
 }
 
-void write_frames(const Problem& problem, const State& state, FitResult& result) {
+// The frames of `state` (square units) as the result gives them: poses and residuals in the
+// frame's pixels of aspect `pixel_aspect`.
+void write_frames(const Problem& problem, const State& state, double pixel_aspect,
+                  FitResult& result) {
   for (int t = 0; t < problem.frame_count(); ++t) {
     FitFrame frame;
     frame.frame = problem.frames[t].frame;
     frame.beta = state.beta[t];
-    frame.pose = state.pose[t];
-    frame.residual_px = rms_residual(problem, state, t);
+    frame.pose = with_pixel_aspect(state.pose[t], pixel_aspect);
+    frame.residual_px = rms_residual(problem, state, t, pixel_aspect);
     frame.pose_interpolated = state.pose_interpolated[t];
     frame.landmark_vertices = state.vertices[t];
     result.frames.push_back(frame);
@@ -332,11 +339,11 @@ FitOptions default_fit_options(FitMethod method) {
 
 // The result of one descent over `problem`.
 FitResult descent_result(FitMethod method, const Problem& problem, const State& state,
-                         Descent&& descent) {
+                         double pixel_aspect, Descent&& descent) {
   FitResult result;
   result.method = method;
   result.gamma = state.gamma;
-  write_frames(problem, state, result);
+  write_frames(problem, state, pixel_aspect, result);
   result.energies = std::move(descent.energies);
   result.step_seconds = std::move(descent.seconds);
   result.iterations = descent.iterations;
@@ -354,7 +361,7 @@ FitResult fit_shot(const FaceModel& model, const LandmarkTrack& track, const Fit
   if (options.method == FitMethod::joint) {
     State state = fitting::initial_state(problem, model.mean_identity());
     Descent descent = coordinate_descent(problem, state, options, progress);
-    return descent_result(options.method, problem, state, std::move(descent));
+    return descent_result(options.method, problem, state, track.pixel_aspect, std::move(descent));
   }
 
   if (options.method == FitMethod::first_frame_identity) {
@@ -370,7 +377,7 @@ FitResult fit_shot(const FaceModel& model, const LandmarkTrack& track, const Fit
     rest.fit_identity = false;
     State state = fitting::initial_state(rest, first_state.gamma);
     Descent descent = coordinate_descent(rest, state, options, progress);
-    return descent_result(options.method, rest, state, std::move(descent));
+    return descent_result(options.method, rest, state, track.pixel_aspect, std::move(descent));
   }
 
   // Per frame ([22]): each observed frame alone, with its own γ and no temporal terms.
@@ -412,7 +419,7 @@ FitResult fit_shot(const FaceModel& model, const LandmarkTrack& track, const Fit
     add(after, descent.energies.back());
     for (const auto& [step, seconds] : descent.seconds) result.step_seconds[step] += seconds;
     FitResult part;
-    write_frames(one, state, part);
+    write_frames(one, state, track.pixel_aspect, part);
     result.frames[t] = part.frames[0];
     result.landmark_vertices[t] = part.landmark_vertices[0];
     result.frame_gammas.push_back(state.gamma);
@@ -423,7 +430,8 @@ FitResult fit_shot(const FaceModel& model, const LandmarkTrack& track, const Fit
   fitting::interpolate_unobserved_poses(problem, poses);
   for (int t = 0; t < problem.frame_count(); ++t)
     if (!problem.frames[t].observed)
-      result.frames[t] = {problem.frames[t].frame, model.neutral_expression(), poses.pose[t], 0.0,
+      result.frames[t] = {problem.frames[t].frame, model.neutral_expression(),
+                          with_pixel_aspect(poses.pose[t], track.pixel_aspect), 0.0,
                           true, problem.initial_vertices, {}};
   result.gamma = result.frame_gammas.front();
   result.termination = FitTermination::per_frame;
@@ -474,6 +482,7 @@ FitSidecar to_sidecar(const FitResult& result, const FaceModel& model, const Lan
   fit.last_frame = result.frames.back().frame;
   fit.image_width = track.image_width;
   fit.image_height = track.image_height;
+  fit.pixel_aspect = track.pixel_aspect;
   fit.options = {{"method", fit_method_name(options.method)},
                  {"lambda_identity", options.lambda_identity},
                  {"lambda_expression", options.lambda_expression},

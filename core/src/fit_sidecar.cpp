@@ -6,6 +6,7 @@
 #include "mien/atomic_file.hpp"
 #include "mien/checksum.hpp"
 #include "mien/error.hpp"
+#include "mien/landmark_track.hpp"
 #include "mien/text_file.hpp"
 
 namespace mien {
@@ -79,6 +80,12 @@ FitSidecar parse_fit_sidecar(const std::string& text, const std::string& path) {
   fit.image_width = size[0];
   fit.image_height = size[1];
   if (fit.last_frame < fit.first_frame) fields.fail("frame_range", "runs backwards");
+  if (fields.has(root, "pixel_aspect")) {
+    fit.pixel_aspect = fields.number(root, "pixel_aspect", "");
+    if (!(fit.pixel_aspect >= kMinPixelAspect && fit.pixel_aspect <= kMaxPixelAspect))
+      fields.fail("pixel_aspect", "is " + std::to_string(fit.pixel_aspect) +
+                                      ", outside the 0.25-4 a frame's pixel aspect lies in");
+  }
   fit.options = fields.member(root, "options", "");
   if (!fit.options.is_object()) fields.fail("options", "expected an object");
   check_options(fit.options, fields, "options");
@@ -121,6 +128,7 @@ FitSidecar parse_fit_sidecar(const std::string& text, const std::string& path) {
     frame.pose.scale = in_frame.number(pose, "scale", pose_at);
     if (frame.pose.scale <= 0) in_frame.fail(pose_at + ".scale", "must be positive");
     frame.pose.translation = in_frame.vector(pose, "translation", pose_at, 2);
+    frame.pose.pixel_aspect = fit.pixel_aspect;  // the file states it once, for every pose
     frame.residual_px = in_frame.number(frames[i], "residual_px", at);
     frame.pose_interpolated = in_frame.boolean(frames[i], "pose_interpolated", at);
     if (fields.has(frames[i], "landmark_vertices")) {
@@ -164,6 +172,9 @@ void write_fit_sidecar(const std::string& path, const FitSidecar& fit) {
   auto finite = [&](bool ok, std::optional<int> frame, const std::string& field) {
     if (!ok) throw Error({path, frame, field}, "holds a NaN or infinite value");
   };
+  if (!(fit.pixel_aspect >= kMinPixelAspect && fit.pixel_aspect <= kMaxPixelAspect))
+    throw Error({path, {}, "pixel_aspect"}, "is " + std::to_string(fit.pixel_aspect) +
+                                                ", outside the 0.25-4 a frame's pixel aspect lies in");
   finite(fit.gamma.allFinite(), {}, "gamma");
   Json frames = Json::array();
   for (const FitFrame& f : fit.frames) {
@@ -173,6 +184,11 @@ void write_fit_sidecar(const std::string& path, const FitSidecar& fit) {
         std::isfinite(p.pitch_degrees + p.yaw_degrees + p.roll_degrees + p.scale + f.residual_px) &&
             p.translation.allFinite(),
         f.frame, "pose");
+    // The file states one aspect for all poses: a pose of another would not read back.
+    if (p.pixel_aspect != fit.pixel_aspect)
+      throw Error({path, f.frame, "pose"},
+                  "has pixel aspect " + std::to_string(p.pixel_aspect) + ", the fit states " +
+                      std::to_string(fit.pixel_aspect));
     Json frame = {{"frame", f.frame},
                   {"beta", vector_json(f.beta)},
                   {"pose",
@@ -219,6 +235,7 @@ void write_fit_sidecar(const std::string& path, const FitSidecar& fit) {
       {"frames", frames},
       {"energies", energies}};
   if (!fit.termination.empty()) root["termination"] = fit.termination;
+  if (fit.pixel_aspect != 1) root["pixel_aspect"] = fit.pixel_aspect;  // square: as before
   write_file_atomic(path, root.dump(1) + "\n");
 }
 

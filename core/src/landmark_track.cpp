@@ -121,6 +121,12 @@ LandmarkTrack parse_landmark_track(const std::string& text, const std::string& p
     fields.fail("image_size", "must be two whole numbers from 1 to 1000000 [width, height]");
   track.image_width = size[0];
   track.image_height = size[1];
+  if (fields.has(root, "pixel_aspect")) {
+    track.pixel_aspect = fields.number(root, "pixel_aspect", "");
+    if (!(track.pixel_aspect >= kMinPixelAspect && track.pixel_aspect <= kMaxPixelAspect))
+      fields.fail("pixel_aspect", "is " + std::to_string(track.pixel_aspect) +
+                                      ", outside the 0.25-4 a frame's pixel aspect lies in");
+  }
   track.source = fields.text(root, "source", "");
   const Json& frames = fields.array(root, "frames", "");
   for (size_t i = 0; i < frames.size(); ++i) {
@@ -136,6 +142,9 @@ LandmarkTrack parse_landmark_track(const std::string& text, const std::string& p
 }
 
 void write_landmark_track(const std::string& path, const LandmarkTrack& track) {
+  if (!(track.pixel_aspect >= kMinPixelAspect && track.pixel_aspect <= kMaxPixelAspect))
+    throw Error({path, {}, "pixel_aspect"}, "is " + std::to_string(track.pixel_aspect) +
+                                                ", outside the 0.25-4 a frame's pixel aspect lies in");
   Json frames = Json::array();
   for (const LandmarkFrame& frame : track.frames) {
     Json record = {{"frame", frame.frame}};
@@ -158,12 +167,14 @@ void write_landmark_track(const std::string& path, const LandmarkTrack& track) {
     }
     frames.push_back(record);
   }
-  const Json root = {{"schema", kSchema},
-                     {"version", kVersion},
-                     {"point_count", track.point_count},
-                     {"image_size", {track.image_width, track.image_height}},
-                     {"source", track.source},
-                     {"frames", frames}};
+  Json root = {{"schema", kSchema},
+               {"version", kVersion},
+               {"point_count", track.point_count},
+               {"image_size", {track.image_width, track.image_height}},
+               {"source", track.source},
+               {"frames", frames}};
+  // Square pixels write nothing: the files of square-pixel shots stay byte for byte as before.
+  if (track.pixel_aspect != 1) root["pixel_aspect"] = track.pixel_aspect;
   write_file_atomic(path, root.dump(1) + "\n");
 }
 

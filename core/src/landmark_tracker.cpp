@@ -12,6 +12,7 @@
 #include "mien/error.hpp"
 #include "mien/image_coordinates.hpp"
 #include "rotated_view.hpp"
+#include "square_pixels.hpp"
 
 namespace mien {
 namespace {
@@ -105,6 +106,16 @@ Box bounds_of(const Eigen::Matrix2Xd& points) {
 
 }  // namespace
 
+double track_pixel_aspect(const Image& frame, const std::string& file, int frame_number) {
+  const double aspect = frame.pixel_aspect;
+  if (!(aspect >= kMinPixelAspect && aspect <= kMaxPixelAspect))
+    throw Error({file, frame_number, "PixelAspectRatio"},
+                "is " + std::to_string(aspect) +
+                    ", outside the 0.25-4 a frame's pixel aspect lies in: a wrong header");
+  // The header holds a float (0.914 is 0.91399997...): six digits say it and read back alike.
+  return std::round(aspect * 1e6) / 1e6;
+}
+
 PixelEncoding encoding_of(const Image& image) {
   return image.file_pixel_type == PixelType::half || image.file_pixel_type == PixelType::float32
              ? PixelEncoding::linear
@@ -125,15 +136,23 @@ struct LandmarkTracker::State {
   // box reaches above the eyebrows), so a face first found rolled still gets a usual box.
   Eigen::Vector4d box_from_bounds{0.09, -0.15, 0.96, 1.03};
 
-  // The frame at the working scale (upsampled so that detection sees small faces).
+  // The frame at the working scale: in square pixels (the detector and predictor know no
+  // other), then upsampled so that detection sees small faces.
   struct Working {
     GrayImage gray;
-    int levels = 0;  // pyramid_up steps taken
+    double x_scale = 1;  // square-pixel x per frame x (the frame's pixel aspect, rounded)
+    int levels = 0;      // pyramid_up steps taken
+
+    // Image coordinates of the frame -> working coordinates.
+    Eigen::Vector2d from_frame(const Eigen::Vector2d& p) const {
+      return Eigen::Vector2d(p.x() * x_scale, p.y()) * std::pow(2.0, levels);
+    }
   };
 
   Working prepare(const Image& frame) const {
     Working working;
     working.gray = to_gray(frame);
+    working.x_scale = resample_to_square_pixels(working.gray, frame.pixel_aspect);
     const int min_side = options.detection_min_side;
     while (min_side > 0 && std::min(working.gray.nr(), working.gray.nc()) < min_side &&
            working.levels < 3) {
@@ -220,6 +239,7 @@ struct LandmarkTracker::State {
       const dlib::pyramid_down<2> pyramid;
       for (int level = 0; level < working.levels; ++level) q = pyramid.point_down(q);
       out.points.col(k) = from_pixel_index({q.x(), q.y()});
+      if (working.x_scale != 1) out.points(0, k) /= working.x_scale;  // square pixels -> frame's
     }
     return out;
   }
@@ -349,8 +369,9 @@ LandmarkFrame LandmarkTracker::detect(const Image& frame, int frame_number,
   const State::Working working = state_->prepare(frame);
   std::optional<Box> prefer;
   if (near_box) {
-    const double s = std::pow(2.0, working.levels);
-    prefer = Box{(*near_box)(0) * s, (*near_box)(1) * s, (*near_box)(2) * s, (*near_box)(3) * s};
+    const Eigen::Vector2d low = working.from_frame(near_box->head<2>()),
+                          high = working.from_frame(near_box->tail<2>());
+    prefer = Box{low.x(), low.y(), high.x(), high.y()};
   }
   // The caller says where the face is: accept weaker detections there (turned faces score
   // below dlib's default threshold; breakingbad's scores -0.18).
@@ -360,9 +381,8 @@ LandmarkFrame LandmarkTracker::detect(const Image& frame, int frame_number,
 LandmarkFrame LandmarkTracker::track(const Image& frame, int frame_number) {
   State& s = *state_;
   const State::Working working = s.prepare(frame);
-  const double scale = std::pow(2.0, working.levels);
   const std::optional<Eigen::Vector2d> follow =
-      s.options.follow_point ? std::optional<Eigen::Vector2d>(*s.options.follow_point * scale)
+      s.options.follow_point ? std::optional<Eigen::Vector2d>(working.from_frame(*s.options.follow_point))
                              : std::nullopt;
   if (!s.last_points || s.options.detect_every_frame)
     return s.detect(working, frame_number, s.last_box, follow);
@@ -392,10 +412,17 @@ LandmarkTrack track_sequence(const FrameSequence& sequence, const std::vector<in
     if (track.frames.empty()) {
       track.image_width = frame.display_window.width;
       track.image_height = frame.display_window.height;
+      track.pixel_aspect = track_pixel_aspect(frame, sequence.path(frame_number), frame_number);
     } else if (frame.display_window.width != track.image_width ||
                frame.display_window.height != track.image_height) {
       throw Error({sequence.path(frame_number), frame_number, "display window"},
                   "frame size differs from the sequence's first frame");
+    } else if (track_pixel_aspect(frame, sequence.path(frame_number), frame_number) !=
+               track.pixel_aspect) {
+      throw Error({sequence.path(frame_number), frame_number, "PixelAspectRatio"},
+                  "pixel aspect " + std::to_string(frame.pixel_aspect) +
+                      " differs from the sequence's first frame's " +
+                      std::to_string(track.pixel_aspect) + ": one track is one shot");
     }
     track.frames.push_back(tracker.track(frame, frame_number));
     ++done;

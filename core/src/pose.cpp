@@ -67,7 +67,17 @@ Eigen::Matrix<double, 2, 3> projection_matrix(const Pose& pose) {
   Eigen::Matrix<double, 2, 3> p;
   p.row(0) = pose.scale * r.row(0);
   p.row(1) = -pose.scale * r.row(1);
+  // Only when the pixels are not square: with 1, the matrix stays bit for bit what it was.
+  if (pose.pixel_aspect != 1) p.row(0) /= pose.pixel_aspect;
   return p;
+}
+
+Pose with_pixel_aspect(const Pose& square, double pixel_aspect) {
+  Pose pose = square;
+  if (pixel_aspect == 1) return pose;
+  pose.translation.x() /= pixel_aspect;
+  pose.pixel_aspect = pixel_aspect;
+  return pose;
 }
 
 Eigen::Matrix2Xd project(const Pose& pose, const Eigen::Matrix3Xd& points) {

@@ -70,10 +70,12 @@ class TrackLandmarks : public Effect {
       const int width = static_cast<int>(std::lround((rod.x2 - rod.x1) / image.view().pixel_aspect));
       const int height = static_cast<int>(std::lround(rod.y2 - rod.y1));
       mien::Image frame = to_core_image(image.view(), width, height);
+      frame.pixel_aspect = static_cast<float>(image.view().pixel_aspect);  // the tracker squares it
       if (display_encoded) frame.file_pixel_type = mien::PixelType::uint8;  // encoding_of(): display-referred
       if (track.frames.empty()) {
         track.image_width = width;
         track.image_height = height;
+        track.pixel_aspect = mien::track_pixel_aspect(frame, {}, static_cast<int>(t));
       } else if (width != track.image_width || height != track.image_height) {
         throw mien::Error({{}, static_cast<int>(t), kOfxImageEffectSimpleSourceClipName},
                           "the frame's size differs from the first frame's: one track is one shot");

@@ -72,6 +72,9 @@ int run_fit(const std::vector<std::string>& args) {
       "px\n",
       fit.sidecar.first_frame, fit.sidecar.last_frame, fit.summary.observed,
       fit.summary.interpolated, fit.summary.reprojection_rms_px);
+  if (fit.sidecar.pixel_aspect != 1)
+    std::printf("pixel aspect %g: fitted in square units, poses and RMS in the frame's pixels\n",
+                fit.sidecar.pixel_aspect);
   if (fit.result.termination == FitTermination::iteration_cap)
     std::printf("warning: the fit stopped at its cap of %d iterations before converging (last "
                 "relative decrease %.2g, tolerance %.2g); the sidecar is usable, --iterations N "

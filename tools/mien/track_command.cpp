@@ -97,13 +97,17 @@ int run_track(const std::vector<std::string>& args) {
   write_landmark_track(out, track);
   std::printf("wrote %s: %zu frames (%d detected, %d tracked, %zu lost)\n", out.c_str(),
               track.frames.size(), detected, tracked, lost.size());
+  if (track.pixel_aspect != 1)
+    std::printf("pixel aspect %g: tracked in square pixels, points in the frame's pixels\n",
+                track.pixel_aspect);
   if (!lost.empty())
     std::fprintf(stderr, "mien: warning: no face in %zu of %zu frames: %s\n", lost.size(),
                  track.frames.size(), format_frame_range(lost).c_str());
   std::vector<double> widths;
   for (const auto& frame : track.frames)
     if (frame.points.cols() > 0)
-      widths.push_back(frame.points.row(0).maxCoeff() - frame.points.row(0).minCoeff());
+      widths.push_back((frame.points.row(0).maxCoeff() - frame.points.row(0).minCoeff()) *
+                       track.pixel_aspect);  // in the square pixels the predictor sees
   std::nth_element(widths.begin(), widths.begin() + widths.size() / 2, widths.end());
   if (widths[widths.size() / 2] < kSmallestFaceWidth)
     std::fprintf(stderr,

@@ -130,6 +130,10 @@ struct FitResult {
 // options.validate() is called first. `progress` is called after every iteration of the
 // joint and first-frame fits, and after every frame of the per-frame baseline (iteration =
 // frames done, max_iterations = frames).
+// A track of non-square pixels (track.pixel_aspect ≠ 1) is fitted in square units (x times
+// the aspect: the weak-perspective camera is square, and a face is not squeezed by the
+// pixels it is filmed in); the poses returned carry the aspect (Pose::pixel_aspect), so they
+// project to the frame's pixels, and residual_px is in the frame's pixels too.
 FitResult fit_shot(const FaceModel& model, const LandmarkTrack& track,
                    const FitOptions& options = {}, const FitProgress& progress = {});
 

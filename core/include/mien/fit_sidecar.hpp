@@ -51,6 +51,9 @@ struct FitSidecar {
   int last_frame = 0;
   int image_width = 0;
   int image_height = 0;
+  // Width / height of a frame pixel (the landmark track's): every frame's pose carries it
+  // (Pose::pixel_aspect). Optional top-level "pixel_aspect", absent = 1, written only when not.
+  double pixel_aspect = 1;
   nlohmann::json options =
       nlohmann::json::object();  // the fit's options (λ's, weights, iterations)
   Eigen::VectorXd gamma;
@@ -64,7 +67,9 @@ struct FitSidecar {
 
 // Throw mien::Error naming the file, the frame and the field: wrong schema or version,
 // missing field, non-finite number, coefficient counts that differ from the declared
-// modes, frames missing, repeated or outside [first_frame, last_frame].
+// modes, frames missing, repeated or outside [first_frame, last_frame], a pixel aspect
+// outside [kMinPixelAspect, kMaxPixelAspect] (landmark_track.hpp). The poses read carry
+// the sidecar's pixel aspect.
 FitSidecar read_fit_sidecar(const std::string& path);
 // The same from text in memory; `name` stands for the file in error messages.
 FitSidecar parse_fit_sidecar(const std::string& text, const std::string& name);

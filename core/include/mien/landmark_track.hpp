@@ -15,6 +15,11 @@
 
 namespace mien {
 
+// The pixel aspects a track or fit may state: anamorphic 2× and DV/phone 0.9-1.5 lie well
+// inside; a value beyond is a wrong header or a typed-in mistake, not footage.
+constexpr double kMinPixelAspect = 0.25;
+constexpr double kMaxPixelAspect = 4.0;
+
 enum class TrackState { detected, tracked, lost };
 const char* track_state_name(TrackState state);
 
@@ -30,6 +35,10 @@ struct LandmarkTrack {
   int point_count = 68;  // 68 or 66
   int image_width = 0;   // of the full-resolution frame the coordinates refer to
   int image_height = 0;
+  // Width / height of a frame pixel (the frames' PixelAspectRatio). The points stay in the
+  // frame's own pixels whatever it is; consumers that need square units (the fit) multiply
+  // x by it. Optional "pixel_aspect" in the file, written only when not 1.
+  double pixel_aspect = 1;
   std::string source;                 // free text: tracker and model, or "pts" for imported files
   std::vector<LandmarkFrame> frames;  // ascending frame numbers, no repeats
 
@@ -45,7 +54,8 @@ Eigen::Index first_point_far_outside(const Eigen::Matrix2Xd& points, int width, 
 
 // Throw mien::Error naming the file, the frame and the field on any fault: wrong schema
 // or version, missing field, non-finite number, wrong point count, repeated or unordered
-// frames, confidence outside [0, 1], a point more than one frame size outside the frame.
+// frames, confidence outside [0, 1], a point more than one frame size outside the frame,
+// a pixel aspect outside [kMinPixelAspect, kMaxPixelAspect].
 LandmarkTrack read_landmark_track(const std::string& path);
 // The same from text in memory; `name` stands for the file in error messages.
 LandmarkTrack parse_landmark_track(const std::string& text, const std::string& name);

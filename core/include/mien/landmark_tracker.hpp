@@ -9,6 +9,10 @@
 // vanished face moves a lot. confidence = exp(-(shift / (0.04 · face size))²); below
 // `lost_confidence` the frame is detected afresh, and with no face found it is lost
 // (confidence 0, no points).
+//
+// Frames whose pixels are not square (Image::pixel_aspect ≠ 1) are resampled horizontally
+// to square pixels before detection and prediction (the detector and predictor were trained
+// on square-pixel faces); the points are mapped back to the frame's own pixels.
 #pragma once
 
 #include <Eigen/Core>
@@ -73,6 +77,11 @@ class LandmarkTracker {
   struct State;
   std::unique_ptr<State> state_;
 };
+
+// The pixel aspect a track of `frame` states (docs/formats.md): the frame's, to six digits.
+// Throws mien::Error naming file and frame when it lies outside [kMinPixelAspect,
+// kMaxPixelAspect] (a zero, NaN or absurd PixelAspectRatio header).
+double track_pixel_aspect(const Image& frame, const std::string& file, int frame_number);
 
 // Progress of a long run: frames done of total; return false to cancel.
 using TrackProgress = std::function<bool(int done, int total)>;

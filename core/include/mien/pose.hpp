@@ -3,6 +3,12 @@
 //     x = scale · F · (R X)_xy + translation,   F = diag(1, −1)  (image y points down),
 // with R = Rz(roll) · Ry(yaw) · Rx(pitch). Scale is pixels per cm; translation is in image
 // coordinates (image_coordinates.hpp).
+//
+// Non-square pixels (anamorphic, DV, phone footage): the camera itself is square, so scale
+// counts square pixels (the frame's rows) per cm, and a frame pixel is `pixel_aspect` of
+// those wide; projecting divides the x of scale · F · (R X) by it before adding the
+// translation, which stays in the frame's own pixels. The fit runs with 1 on landmarks
+// already made square and sets the aspect on the poses it returns (docs/fitting.md).
 #pragma once
 
 #include <Eigen/Core>
@@ -15,17 +21,23 @@ struct Pose {
   double roll_degrees = 0;
   double scale = 1;
   Eigen::Vector2d translation = Eigen::Vector2d::Zero();
+  double pixel_aspect = 1;  // width / height of a frame pixel; 1: square pixels
 };
 
 Eigen::Matrix3d rotation_matrix(const Pose& pose);
-// The 2 × 3 matrix scale · F · R(0:2, :).
+// The 2 × 3 matrix diag(1 / pixel_aspect, 1) · scale · F · R(0:2, :).
 Eigen::Matrix<double, 2, 3> projection_matrix(const Pose& pose);
+// The pose `square` (pixel_aspect 1, fitted to landmarks whose x was multiplied by
+// `pixel_aspect`) as one that projects to the frame's own pixels: the same scale and angles,
+// x of the translation divided by the aspect. The identity for 1.
+Pose with_pixel_aspect(const Pose& square, double pixel_aspect);
 // Projects 3 × K model points to 2 × K image points.
 Eigen::Matrix2Xd project(const Pose& pose, const Eigen::Matrix3Xd& points);
 
 // Closed-form scaled-orthographic estimate (Hartley & Zisserman's affine camera, then the
 // nearest scaled rotation): the least-squares affine map of the weighted points, its two
-// rows orthonormalised by SVD. Used to start the Levenberg–Marquardt pose fit.
+// rows orthonormalised by SVD. Used to start the Levenberg–Marquardt pose fit. It and
+// fit_pose work in square pixels: they read and return poses of pixel_aspect 1.
 Pose estimate_pose_linear(const Eigen::Matrix3Xd& model_points,
                           const Eigen::Matrix2Xd& image_points, const Eigen::VectorXd& weights);
 
