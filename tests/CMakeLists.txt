@@ -71,7 +71,7 @@ set_tests_properties(pixel_stages_cli_test PROPERTIES ENVIRONMENT "${MIEN_TEST_E
 # Non-square pixels (issue 15): an anamorphic franck tracked, fitted and edited by identity.
 add_test(NAME pixel_aspect_cli_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pixel_aspect_cli_test.sh $<TARGET_FILE:mien>)
-set_tests_properties(pixel_aspect_cli_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}")
+set_tests_properties(pixel_aspect_cli_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}" LABELS long)
 
 # The bad-input catalogue of issue 17: each case against the real command line.
 add_test(NAME bad_input_catalogue
