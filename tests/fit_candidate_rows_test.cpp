@@ -35,7 +35,9 @@ TEST(FitCandidateRowsTest, EqualsTheModelsRowsInBothLayouts) {
                                     candidates[48], model.contour_right().back()};
     const fitting::CandidateRows& at = rows.for_identity(gamma);
     SCOPED_TRACE(name);
-    EXPECT_LT(relative(at.expression_basis(frame), model.expression_basis(gamma, frame)), 1e-12);
+    Eigen::MatrixXd transposed;
+    at.expression_basis_transposed(frame, transposed);
+    EXPECT_LT(relative(transposed, model.expression_basis(gamma, frame).transpose()), 1e-12);
     EXPECT_LT(relative(at.mean_rows(frame), model.mean_rows(frame)), 1e-12);
     EXPECT_LT(relative(at.vertices(beta, frame), model.vertices(beta, gamma, frame)), 1e-12);
     EXPECT_LT(relative(at.identity_basis(beta, frame), model.identity_basis(beta, frame)), 1e-12);
@@ -43,6 +45,8 @@ TEST(FitCandidateRowsTest, EqualsTheModelsRowsInBothLayouts) {
     const std::vector<int> outside = {candidates[30], model.contour_left()[2]};
     EXPECT_LT(relative(at.identity_basis(beta, outside), model.identity_basis(beta, outside)),
               1e-12);
+    at.expression_basis_transposed(outside, transposed);
+    EXPECT_LT(relative(transposed, model.expression_basis(gamma, outside).transpose()), 1e-12);
   }
 }
 
@@ -53,22 +57,30 @@ TEST(FitCandidateRowsTest, BatchedIdentityRowsEqualThoseOfEachFrame) {
   const fitting::CandidateRows rows(model, candidates);
   std::mt19937 random(5);
   std::normal_distribution<double> normal(0, 1);
-  // Seven frames; landmark 2 moves along the chain in some of them, as contours do.
+  // Seven frames; landmark 3 moves along the chain in some of them, as contours do. Landmarks
+  // 0-2 stay on consecutive candidates (one product for the three) and landmark 4 on one
+  // elsewhere.
   std::vector<Eigen::VectorXd> beta(7, Eigen::VectorXd(model.expression_modes()));
-  std::vector<std::vector<int>> vertices(7, {candidates[30], candidates[8], candidates[0]});
+  std::vector<std::vector<int>> vertices(
+      7, {candidates[30], candidates[31], candidates[32], candidates[0], candidates[8]});
   for (int t = 0; t < 7; ++t) {
     for (Eigen::Index i = 0; i < beta[t].size(); ++i) beta[t](i) = normal(random);
-    if (t % 3 == 1) vertices[t][2] = model.contour_right()[t];
+    if (t % 3 == 1) vertices[t][3] = model.contour_right()[t];
   }
-  std::vector<Eigen::MatrixXd> batch;
-  rows.identity_bases(beta, vertices, 2, 7, batch);  // frames 2..6
+  Eigen::MatrixXd batch;
+  rows.identity_bases_transposed(beta, vertices, 2, 7, batch);  // frames 2..6
+  ASSERT_EQ(batch.cols(), 5);
   for (int t = 2; t < 7; ++t)
-    EXPECT_LT(relative(batch[t - 2], model.identity_basis(beta[t], vertices[t])), 1e-12)
+    EXPECT_LT(relative(rows.batch_frame(batch, t - 2),
+                       model.identity_basis(beta[t], vertices[t]).transpose()),
+              1e-12)
         << "frame " << t;
   // A frame with a vertex outside the candidates: the whole batch falls back, same rows.
   vertices[4][1] = model.contour_left()[2];
-  rows.identity_bases(beta, vertices, 2, 7, batch);
-  EXPECT_LT(relative(batch[2], model.identity_basis(beta[4], vertices[4])), 1e-12);
+  rows.identity_bases_transposed(beta, vertices, 2, 7, batch);
+  EXPECT_LT(relative(rows.batch_frame(batch, 2),
+                     model.identity_basis(beta[4], vertices[4]).transpose()),
+            1e-12);
 }
 
 }  // namespace

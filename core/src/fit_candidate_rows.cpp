@@ -14,9 +14,9 @@ CandidateRows::CandidateRows(const FaceModel& model, const std::vector<int>& ver
   mean_ = model.mean_rows(vertices_);
   const int E = model.expression_modes(), I = model.identity_modes();
   const auto U = static_cast<Eigen::Index>(vertices_.size());
-  identity_slabs_.resize(3 * I, E * U);
+  identity_slabs_.resize(3 * I * U, E);
   for (Eigen::Index u = 0; u < U; ++u)
-    identity_slabs_.middleCols(u * E, E) = model.identity_map(vertices_[u]);
+    identity_slabs_.middleRows(3 * I * u, 3 * I) = model.identity_map(vertices_[u]);
 }
 
 const CandidateRows& CandidateRows::for_identity(const Eigen::VectorXd& gamma) const {
@@ -39,13 +39,16 @@ bool CandidateRows::covers(const std::vector<int>& vertex_ids) const {
   });
 }
 
-Eigen::MatrixXd CandidateRows::expression_basis(const std::vector<int>& vertex_ids) const {
-  if (!covers(vertex_ids)) return model_->expression_basis(gamma_, vertex_ids);
-  Eigen::MatrixXd rows(3 * static_cast<Eigen::Index>(vertex_ids.size()), basis_.rows());
+void CandidateRows::expression_basis_transposed(const std::vector<int>& vertex_ids,
+                                                Eigen::MatrixXd& out) const {
+  if (!covers(vertex_ids)) {
+    out = model_->expression_basis(gamma_, vertex_ids).transpose();
+    return;
+  }
+  out.resize(basis_.rows(), 3 * static_cast<Eigen::Index>(vertex_ids.size()));
   for (size_t k = 0; k < vertex_ids.size(); ++k)
-    rows.middleRows<3>(3 * static_cast<Eigen::Index>(k)) =
-        basis_.middleCols<3>(3 * static_cast<Eigen::Index>(index_of_[vertex_ids[k]])).transpose();
-  return rows;
+    out.middleCols<3>(3 * static_cast<Eigen::Index>(k)) =
+        basis_.middleCols<3>(3 * static_cast<Eigen::Index>(index_of_[vertex_ids[k]]));
 }
 
 Eigen::VectorXd CandidateRows::mean_rows(const std::vector<int>& vertex_ids) const {
@@ -72,11 +75,11 @@ Eigen::Matrix3Xd CandidateRows::vertices(const Eigen::VectorXd& beta,
 Eigen::MatrixXd CandidateRows::identity_basis(const Eigen::VectorXd& beta,
                                               const std::vector<int>& vertex_ids) const {
   if (!covers(vertex_ids)) return model_->identity_basis(beta, vertex_ids);
-  const int E = model_->expression_modes(), I = model_->identity_modes();
+  const int I = model_->identity_modes();
   Eigen::MatrixXd basis(3 * static_cast<Eigen::Index>(vertex_ids.size()), I);
   for (size_t k = 0; k < vertex_ids.size(); ++k) {
-    const auto slab =
-        identity_slabs_.middleCols(static_cast<Eigen::Index>(index_of_[vertex_ids[k]]) * E, E);
+    const auto slab = identity_slabs_.middleRows(
+        3 * I * static_cast<Eigen::Index>(index_of_[vertex_ids[k]]), 3 * I);
     for (int c = 0; c < 3; ++c)
       basis.row(3 * static_cast<Eigen::Index>(k) + c).noalias() =
           (slab.middleRows(c * I, I) * beta).transpose();
@@ -84,27 +87,56 @@ Eigen::MatrixXd CandidateRows::identity_basis(const Eigen::VectorXd& beta,
   return basis;
 }
 
-void CandidateRows::identity_bases(const std::vector<Eigen::VectorXd>& beta,
-                                   const std::vector<std::vector<int>>& vertex_ids, int begin,
-                                   int end, std::vector<Eigen::MatrixXd>& out) const {
+Eigen::Map<const Eigen::MatrixXd> CandidateRows::batch_frame(const Eigen::MatrixXd& batch,
+                                                             Eigen::Index j) const {
+  const int I = model_->identity_modes();
+  return {batch.col(j).data(), I, batch.rows() / I};
+}
+
+void CandidateRows::identity_bases_transposed(const std::vector<Eigen::VectorXd>& beta,
+                                              const std::vector<std::vector<int>>& vertex_ids,
+                                              int begin, int end, Eigen::MatrixXd& out) const {
   const int E = model_->expression_modes(), I = model_->identity_modes();
   const int n = end - begin;
-  out.resize(std::max<size_t>(out.size(), static_cast<size_t>(n)));
+  if (n <= 0) return;
+  const auto K = static_cast<Eigen::Index>(vertex_ids[begin].size());
+  const Eigen::Index slab_rows = 3 * I;  // one vertex's identity rows, x's then y's then z's
+  out.resize(slab_rows * K, n);
   bool all_covered = true;
   for (int t = begin; t < end; ++t) all_covered = all_covered && covers(vertex_ids[t]);
-  if (!all_covered || n <= 0) {
-    for (int t = begin; t < end; ++t) out[t - begin] = identity_basis(beta[t], vertex_ids[t]);
+  if (!all_covered) {
+    for (int j = 0; j < n; ++j)
+      Eigen::Map<Eigen::MatrixXd>(out.col(j).data(), I, 3 * K) =
+          identity_basis(beta[begin + j], vertex_ids[begin + j]).transpose();
     return;
   }
-  const auto K = static_cast<Eigen::Index>(vertex_ids[begin].size());
-  for (int j = 0; j < n; ++j) out[j].resize(3 * K, I);
   Eigen::MatrixXd betas(E, n);
   for (int j = 0; j < n; ++j) betas.col(j) = beta[begin + j];
+  const auto candidate = [&](int j, Eigen::Index k) {
+    return static_cast<Eigen::Index>(index_of_[vertex_ids[begin + j][k]]);
+  };
+  const auto shared = [&](Eigen::Index k) {  // landmark k on one vertex in the whole batch
+    for (int j = 1; j < n; ++j)
+      if (vertex_ids[begin + j][k] != vertex_ids[begin][k]) return false;
+    return true;
+  };
 
   Eigen::MatrixXd gathered, rows;
   std::vector<int> frames;  // of the current group, relative to begin
   std::vector<char> done(static_cast<size_t>(n));
-  for (Eigen::Index k = 0; k < K; ++k) {
+  for (Eigen::Index k = 0; k < K;) {
+    if (shared(k)) {
+      // The run of shared landmarks from k whose candidates follow each other (the
+      // landmarks' own vertices come first among the candidates, in landmark order).
+      Eigen::Index last = k;
+      while (last + 1 < K && shared(last + 1) && candidate(0, last + 1) == candidate(0, last) + 1)
+        ++last;
+      const Eigen::Index count = last - k + 1;
+      out.middleRows(slab_rows * k, slab_rows * count).noalias() =
+          identity_slabs_.middleRows(slab_rows * candidate(0, k), slab_rows * count) * betas;
+      k = last + 1;
+      continue;
+    }
     std::fill(done.begin(), done.end(), 0);
     for (int first = 0; first < n; ++first) {
       if (done[first]) continue;
@@ -113,19 +145,13 @@ void CandidateRows::identity_bases(const std::vector<Eigen::VectorXd>& beta,
       frames.clear();
       for (int j = first; j < n; ++j)
         if (!done[j] && vertex_ids[begin + j][k] == vertex) frames.push_back(j), done[j] = 1;
-      const auto slab =
-          identity_slabs_.middleCols(static_cast<Eigen::Index>(index_of_[vertex]) * E, E);
-      if (static_cast<int>(frames.size()) == n) {
-        rows.noalias() = slab * betas;
-      } else {
-        gathered.resize(E, static_cast<Eigen::Index>(frames.size()));
-        for (size_t i = 0; i < frames.size(); ++i) gathered.col(i) = betas.col(frames[i]);
-        rows.noalias() = slab * gathered;
-      }
+      gathered.resize(E, static_cast<Eigen::Index>(frames.size()));
+      for (size_t i = 0; i < frames.size(); ++i) gathered.col(i) = betas.col(frames[i]);
+      rows.noalias() = identity_slabs_.middleRows(slab_rows * candidate(first, k), slab_rows) * gathered;
       for (size_t i = 0; i < frames.size(); ++i)
-        for (int c = 0; c < 3; ++c)
-          out[frames[i]].row(3 * k + c) = rows.col(i).segment(c * I, I).transpose();
+        out.col(frames[i]).segment(slab_rows * k, slab_rows) = rows.col(i);
     }
+    ++k;
   }
 }
 

@@ -70,13 +70,17 @@ bool JointLevenbergMarquardt::step(const Problem& problem, State& state, bool se
   Eigen::VectorXd grad_gamma =
       problem.lambda_identity * (state.gamma.tail(i_free) - problem.identity_centre);
 
-  Eigen::MatrixXd stacked(2 * k_count, n + i_free), normal(n + i_free, n + i_free);
+  // The frame's Jacobian, transposed ((n + I_free) × 2K: landmark k's two rows, scaled by √w,
+  // are columns 2k and 2k + 1, so that each is written contiguously), and its residual.
+  Eigen::MatrixXd& jacobian_t = jacobian_t_;
+  jacobian_t.resize(n + i_free, 2 * k_count);
+  Eigen::MatrixXd normal(n + i_free, n + i_free);
   Eigen::VectorXd stacked_residual(2 * k_count), gradient(n + i_free);
   constexpr int kBatch = CandidateRows::kBatchFrames;
   for (int t = 0; t < count; ++t) {
     if (t % kBatch == 0)
-      problem.candidate_rows.identity_bases(state.beta, state.vertices, t,
-                                            std::min(count, t + kBatch), identity_rows_);
+      problem.candidate_rows.identity_bases_transposed(state.beta, state.vertices, t,
+                                                       std::min(count, t + kBatch), identity_rows_);
     const Eigen::Index row = static_cast<Eigen::Index>(t) * n;
     Eigen::MatrixXd& diagonal = a.block(t, t);
     diagonal.bottomRightCorner(e_free, e_free).diagonal().array() += problem.lambda_expression;
@@ -90,39 +94,46 @@ bool JointLevenbergMarquardt::step(const Problem& problem, State& state, bool se
     const Eigen::Matrix<double, 2, 3> p = projection_matrix(pose);
     Eigen::Matrix3d d_pitch, d_yaw, d_roll;
     rotation_derivatives(pose, d_pitch, d_yaw, d_roll);
-    const Eigen::MatrixXd expression =
-        problem.rows(state.gamma).expression_basis(state.vertices[t]);  // 3K × E
-    const Eigen::MatrixXd& identity = identity_rows_[t % kBatch];       // 3K × I
-    const Eigen::VectorXd mean = problem.rows(state.gamma).mean_rows(state.vertices[t]);
-    const Eigen::VectorXd shape = mean + expression * state.beta[t];
-    // Every landmark's two rows, scaled by √w, into one matrix: the normal equations of the
-    // frame are then one product (68 rank-2 updates were most of the step's time).
-    stacked.setZero();
-    stacked_residual.setZero();
+    const CandidateRows& rows = problem.rows(state.gamma);
+    rows.expression_basis_transposed(state.vertices[t], expression_t_);          // E × 3K
+    const auto identity_t = problem.candidate_rows.batch_frame(identity_rows_, t % kBatch);  // I × 3K
+    const Eigen::Matrix3Xd shape = rows.vertices(state.beta[t], state.vertices[t]);
     for (int k = 0; k < k_count; ++k) {
       const double w = weights[t](k);
-      if (w <= 0) continue;
+      if (w <= 0) {
+        jacobian_t.middleCols<2>(2 * k).setZero();
+        stacked_residual.segment<2>(2 * k).setZero();
+        continue;
+      }
       const double root = std::sqrt(w);
-      const Eigen::Vector3d x = shape.segment<3>(3 * k);
+      const Eigen::Vector3d x = shape.col(k);
       const Eigen::Vector2d residual = p * x + pose.translation - problem.frames[t].points.col(k);
       const auto flip_scale = [&](const Eigen::Vector3d& v) {
-        return Eigen::Vector2d(pose.scale * v.x(), -pose.scale * v.y());
+        return Eigen::RowVector2d(pose.scale * v.x(), -pose.scale * v.y());
       };
-      auto jacobian = stacked.middleRows<2>(2 * k);
-      jacobian.col(0) = root * flip_scale(d_pitch * x);
-      jacobian.col(1) = root * flip_scale(d_yaw * x);
-      jacobian.col(2) = root * flip_scale(d_roll * x);
-      jacobian.col(3) = root * (p * x) / pose.scale;
-      jacobian.col(4) = Eigen::Vector2d(root, 0);
-      jacobian.col(5) = Eigen::Vector2d(0, root);
-      jacobian.middleCols(6, e_free).noalias() = root * p * expression.block(3 * k, f, 3, e_free);
-      jacobian.rightCols(i_free).noalias() = root * p * identity.block(3 * k, f, 3, i_free);
+      auto jacobian = jacobian_t.middleCols<2>(2 * k);
+      jacobian.row(0) = root * flip_scale(d_pitch * x);
+      jacobian.row(1) = root * flip_scale(d_yaw * x);
+      jacobian.row(2) = root * flip_scale(d_roll * x);
+      jacobian.row(3) = root * (p * x).transpose() / pose.scale;
+      jacobian.row(4) = Eigen::RowVector2d(root, 0);
+      jacobian.row(5) = Eigen::RowVector2d(0, root);
+      // √w p · (the landmark's 3 basis rows), as three column operations on the transposed bases.
+      const auto e_cols = expression_t_.middleCols<3>(3 * k).bottomRows(e_free);
+      const auto i_cols = identity_t.middleCols<3>(3 * k).bottomRows(i_free);
+      for (int r = 0; r < 2; ++r) {
+        const Eigen::RowVector3d q = root * p.row(r);
+        jacobian.col(r).segment(6, e_free) =
+            q(0) * e_cols.col(0) + q(1) * e_cols.col(1) + q(2) * e_cols.col(2);
+        jacobian.col(r).tail(i_free) =
+            q(0) * i_cols.col(0) + q(1) * i_cols.col(1) + q(2) * i_cols.col(2);
+      }
       stacked_residual.segment<2>(2 * k) = root * residual;
     }
     // JᵀJ: its lower triangle only (half the flops), which is all the blocks keep.
     normal.setZero();
-    normal.selfadjointView<Eigen::Lower>().rankUpdate(stacked.transpose());
-    gradient.noalias() = stacked.transpose() * stacked_residual;
+    normal.selfadjointView<Eigen::Lower>().rankUpdate(jacobian_t);
+    gradient.noalias() = jacobian_t * stacked_residual;
     diagonal.triangularView<Eigen::Lower>() += normal.topLeftCorner(n, n);
     border.middleRows(row, n) += normal.bottomLeftCorner(i_free, n).transpose();
     corner.triangularView<Eigen::Lower>() += normal.bottomRightCorner(i_free, i_free);

@@ -118,7 +118,9 @@ class JointLevenbergMarquardt {
   Eigen::MatrixXd border_;  // B: frames × free γ
   Eigen::MatrixXd solved_;  // L⁻¹ [B  a], A = L Lᵀ
   Eigen::VectorXd gradient_frames_;
-  std::vector<Eigen::MatrixXd> identity_rows_;  // V ×β β_t at the landmarks, for a batch of frames
+  Eigen::MatrixXd identity_rows_;  // (V ×β β_t)ᵀ at the landmarks, for a batch of frames
+  Eigen::MatrixXd expression_t_;  // (V ×γ γ)ᵀ at one frame's landmarks
+  Eigen::MatrixXd jacobian_t_;    // one frame's Jacobian, transposed
 };
 
 }  // namespace mien::fitting

@@ -13,17 +13,21 @@
 namespace mien::fitting {
 namespace {
 
-// For frame t: the 2K × n matrix M (projection of `basis`, 3K × n) and the 2K vector of
-// what is fixed (projected mean + translation − observation), so residual = M c + offset.
+// For frame t: Mᵀ, the projection of the transposed basis `basis_t` (n × 3K) as n × 2K (the
+// columns 2k, 2k + 1 are landmark k's two rows of M), and the 2K vector of what is fixed
+// (projected mean + translation − observation), so residual = M c + offset.
 void projected_system(const Problem& problem, const State& state, int t,
-                      const Eigen::MatrixXd& basis, Eigen::MatrixXd& m, Eigen::VectorXd& offset) {
+                      const Eigen::Ref<const Eigen::MatrixXd>& basis_t, Eigen::MatrixXd& m_t,
+                      Eigen::VectorXd& offset) {
   const int k_count = problem.landmark_count();
   const Eigen::Matrix<double, 2, 3> p = projection_matrix(state.pose[t]);
   const Eigen::VectorXd mean = problem.rows(state.gamma).mean_rows(state.vertices[t]);
-  m.resize(2 * k_count, basis.cols());
+  m_t.resize(basis_t.rows(), 2 * k_count);
   offset.resize(2 * k_count);
   for (int k = 0; k < k_count; ++k) {
-    m.middleRows(2 * k, 2).noalias() = p * basis.middleRows(3 * k, 3);
+    for (int r = 0; r < 2; ++r)
+      m_t.col(2 * k + r) = p(r, 0) * basis_t.col(3 * k) + p(r, 1) * basis_t.col(3 * k + 1) +
+                           p(r, 2) * basis_t.col(3 * k + 2);
     offset.segment<2>(2 * k) =
         p * mean.segment<3>(3 * k) + state.pose[t].translation - problem.frames[t].points.col(k);
   }
@@ -32,18 +36,19 @@ void projected_system(const Problem& problem, const State& state, int t,
 // Adds the frame's weighted normal equations for the free coefficients (fixed ones move to
 // the right-hand side): A += Mfᵀ Ω Mf, b −= Mfᵀ Ω (offset + Mc c_fixed). Only A's lower
 // triangle is formed (half the flops), which is all the solvers read.
-void accumulate(const Eigen::MatrixXd& m, const Eigen::VectorXd& offset,
+void accumulate(const Eigen::MatrixXd& m_t, const Eigen::VectorXd& offset,
                 const Eigen::VectorXd& weights, const Eigen::VectorXd& coefficients, int free_begin,
                 Eigen::Ref<Eigen::MatrixXd> a, Eigen::Ref<Eigen::VectorXd> b) {
-  const Eigen::Index free = m.cols() - free_begin;
+  const Eigen::Index free = m_t.rows() - free_begin;
   Eigen::VectorXd fixed = offset;
-  if (free_begin > 0) fixed.noalias() += m.leftCols(free_begin) * coefficients.head(free_begin);
-  Eigen::VectorXd root_omega(m.rows());
+  if (free_begin > 0)
+    fixed.noalias() += m_t.topRows(free_begin).transpose() * coefficients.head(free_begin);
+  Eigen::VectorXd root_omega(m_t.cols());
   for (Eigen::Index k = 0; k < weights.size(); ++k)
     root_omega(2 * k) = root_omega(2 * k + 1) = std::sqrt(weights(k));
-  const Eigen::MatrixXd weighted = root_omega.asDiagonal() * m.rightCols(free);  // Ω^½ Mf
-  a.selfadjointView<Eigen::Lower>().rankUpdate(weighted.transpose());
-  b.noalias() -= weighted.transpose() * (root_omega.asDiagonal() * fixed);
+  const Eigen::MatrixXd weighted_t = m_t.bottomRows(free) * root_omega.asDiagonal();  // (Ω^½ Mf)ᵀ
+  a.selfadjointView<Eigen::Lower>().rankUpdate(weighted_t);
+  b.noalias() -= weighted_t * (root_omega.asDiagonal() * fixed);
 }
 
 }  // namespace
@@ -134,18 +139,18 @@ void fit_identity(const Problem& problem, State& state) {
   Eigen::MatrixXd a = problem.lambda_identity * Eigen::MatrixXd::Identity(free, free);
   Eigen::VectorXd b = problem.lambda_identity * problem.identity_centre;
   const auto weights = effective_weights(problem, state);
-  Eigen::MatrixXd m;
+  Eigen::MatrixXd m_t, identity_rows;
   Eigen::VectorXd offset;
   constexpr int kBatch = CandidateRows::kBatchFrames;
-  std::vector<Eigen::MatrixXd> identity_rows;
   const int count = problem.frame_count();
   for (int t = 0; t < count; ++t) {
     if (t % kBatch == 0)
-      problem.candidate_rows.identity_bases(state.beta, state.vertices, t,
-                                            std::min(count, t + kBatch), identity_rows);
+      problem.candidate_rows.identity_bases_transposed(state.beta, state.vertices, t,
+                                                       std::min(count, t + kBatch), identity_rows);
     if (!problem.frames[t].observed) continue;
-    projected_system(problem, state, t, identity_rows[t % kBatch], m, offset);
-    accumulate(m, offset, weights[t], state.gamma, f, a, b);
+    projected_system(problem, state, t, problem.candidate_rows.batch_frame(identity_rows, t % kBatch),
+                     m_t, offset);
+    accumulate(m_t, offset, weights[t], state.gamma, f, a, b);
   }
   state.gamma.tail(free) = a.ldlt().solve(b);
 }
@@ -158,16 +163,16 @@ void fit_expressions(const Problem& problem, State& state) {
   BlockBandedMatrix a(count, free, temporal ? 2 : 0);
   Eigen::VectorXd b = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(count) * free);
   const auto weights = effective_weights(problem, state);
-  Eigen::MatrixXd m;
+  Eigen::MatrixXd basis_t, m_t;
   Eigen::VectorXd offset;
   for (int t = 0; t < count; ++t) {
     a.add_identity(t, t, problem.lambda_expression);
     b.segment(static_cast<Eigen::Index>(t) * free, free) =
         problem.lambda_expression * problem.expression_centre;
     if (!problem.frames[t].observed) continue;
-    projected_system(problem, state, t,
-                     problem.rows(state.gamma).expression_basis(state.vertices[t]), m, offset);
-    accumulate(m, offset, weights[t], state.beta[t], f, a.block(t, t),
+    problem.rows(state.gamma).expression_basis_transposed(state.vertices[t], basis_t);
+    projected_system(problem, state, t, basis_t, m_t, offset);
+    accumulate(m_t, offset, weights[t], state.beta[t], f, a.block(t, t),
                b.segment(static_cast<Eigen::Index>(t) * free, free));
   }
   // λ1 K1ᵀK1 ⊗ I and λ2 K2ᵀK2 ⊗ I (Eq. 20-23), row by row of K1 and K2.
