@@ -84,6 +84,10 @@ TEST(BandedSolverTest, RefactorisingReusesTheObjectWithoutStaleState) {
   factor.forward_in_place(y);
   const Eigen::MatrixXd oracle = b.transpose() * damped.ldlt().solve(b);
   EXPECT_LT((y.transpose() * y - oracle).norm() / oracle.norm(), 1e-10);
+  // Row-major right-hand sides (the joint fit's border): the same numbers.
+  BlockBandedCholesky::RowMajorMatrix row_major = b;
+  factor.forward_in_place(row_major);
+  EXPECT_LT((Eigen::MatrixXd(row_major) - y).norm() / y.norm(), 1e-14);
   factor.backward_in_place(y);
   EXPECT_LT((y - x).norm() / x.norm(), 1e-12);
   factor.factorize(other_shape);

@@ -97,14 +97,28 @@ void BlockBandedCholesky::solve_in_place(Eigen::Ref<Eigen::MatrixXd> x) const {
   backward_in_place(x);
 }
 
-void BlockBandedCholesky::forward_in_place(Eigen::Ref<Eigen::MatrixXd> x) const {
-  const int blocks = l_.blocks(), n = l_.block_size(), w = l_.bandwidth();
+namespace {
+
+// B ← L⁻¹ B, block row by block row, for either storage order of B.
+template <typename Rhs>
+void forward_substitution(const BlockBandedMatrix& l, Rhs& x) {
+  const int blocks = l.blocks(), n = l.block_size(), w = l.bandwidth();
   const auto rows = [&](int i) { return x.middleRows(static_cast<Eigen::Index>(i) * n, n); };
   for (int i = 0; i < blocks; ++i) {
     auto xi = rows(i);
-    for (int k = std::max(0, i - w); k < i; ++k) xi.noalias() -= l_.block(i, k) * rows(k);
-    l_.block(i, i).triangularView<Eigen::Lower>().solveInPlace(xi);
+    for (int k = std::max(0, i - w); k < i; ++k) xi.noalias() -= l.block(i, k) * rows(k);
+    l.block(i, i).triangularView<Eigen::Lower>().solveInPlace(xi);
   }
+}
+
+}  // namespace
+
+void BlockBandedCholesky::forward_in_place(Eigen::Ref<Eigen::MatrixXd> x) const {
+  forward_substitution(l_, x);
+}
+
+void BlockBandedCholesky::forward_in_place(Eigen::Ref<RowMajorMatrix> x) const {
+  forward_substitution(l_, x);
 }
 
 void BlockBandedCholesky::backward_in_place(Eigen::Ref<Eigen::MatrixXd> x) const {

@@ -62,7 +62,7 @@ bool JointLevenbergMarquardt::step(const Problem& problem, State& state, bool se
     a = BlockBandedMatrix(count, n, temporal ? 2 : 0);
   else
     a.set_zero();
-  Eigen::MatrixXd& border = border_;
+  BlockBandedCholesky::RowMajorMatrix& border = border_;
   border.setZero(static_cast<Eigen::Index>(count) * n, i_free);
   Eigen::MatrixXd corner = problem.lambda_identity * Eigen::MatrixXd::Identity(i_free, i_free);
   Eigen::VectorXd& grad_frames = gradient_frames_;

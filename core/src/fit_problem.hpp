@@ -115,8 +115,10 @@ class JointLevenbergMarquardt {
   double damping_ = 1e-5;
   BlockBandedMatrix frames_{0, 0, 0};  // A: frame blocks (pose, free β) of JᵀJ + priors
   BlockBandedCholesky factor_;
-  Eigen::MatrixXd border_;  // B: frames × free γ
-  Eigen::MatrixXd solved_;  // L⁻¹ [B  a], A = L Lᵀ
+  // B: frames × free γ, and L⁻¹ [B  a] (A = L Lᵀ): row-major, so that a frame's rows are
+  // contiguous for the forward substitution with their I + 1 right-hand sides.
+  BlockBandedCholesky::RowMajorMatrix border_;
+  BlockBandedCholesky::RowMajorMatrix solved_;
   Eigen::VectorXd gradient_frames_;
   Eigen::MatrixXd identity_rows_;  // (V ×β β_t)ᵀ at the landmarks, for a batch of frames
   Eigen::MatrixXd expression_t_;  // (V ×γ γ)ᵀ at one frame's landmarks

@@ -62,6 +62,11 @@ class BlockBandedCholesky {
   // (L⁻¹B)ᵀ(L⁻¹B), the forward half is all that is needed.)
   void forward_in_place(Eigen::Ref<Eigen::MatrixXd> b) const;
   void backward_in_place(Eigen::Ref<Eigen::MatrixXd> b) const;
+  // The forward half for right-hand sides stored row-major, where a block's rows are one
+  // contiguous piece of memory. (The joint fit's I + 1 right-hand sides over T frames,
+  // column-major, put each block's I + 1 columns T·n apart: a page per column and block.)
+  using RowMajorMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  void forward_in_place(Eigen::Ref<RowMajorMatrix> b) const;
 
  private:
   BlockBandedMatrix l_{0, 0, 0};  // diagonal blocks hold their Cholesky factor (lower)
