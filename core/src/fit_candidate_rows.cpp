@@ -65,9 +65,14 @@ Eigen::Matrix3Xd CandidateRows::vertices(const Eigen::VectorXd& beta,
   if (!covers(vertex_ids)) return model_->vertices(beta, gamma_, vertex_ids);
   Eigen::Matrix3Xd points(3, static_cast<Eigen::Index>(vertex_ids.size()));
   for (size_t k = 0; k < vertex_ids.size(); ++k) {
+    // Three dot products: a 3 × E matrix–vector product went through Eigen's general GEMV,
+    // whose set-up cost more than its 3E multiplications (the energy and the contour step
+    // evaluate every frame's landmarks and chains this way).
     const Eigen::Index row = 3 * static_cast<Eigen::Index>(index_of_[vertex_ids[k]]);
     points.col(static_cast<Eigen::Index>(k)) =
-        mean_.segment<3>(row) + basis_.middleCols<3>(row).transpose() * beta;
+        mean_.segment<3>(row) + Eigen::Vector3d(basis_.col(row).dot(beta),
+                                                basis_.col(row + 1).dot(beta),
+                                                basis_.col(row + 2).dot(beta));
   }
   return points;
 }

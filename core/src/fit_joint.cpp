@@ -62,8 +62,10 @@ bool JointLevenbergMarquardt::step(const Problem& problem, State& state, bool se
     a = BlockBandedMatrix(count, n, temporal ? 2 : 0);
   else
     a.set_zero();
+  // Each frame's rows of the border are assigned once below (zeroing all of it first was a
+  // pass over T·n·I doubles, 18 MB at T = 1,000 and I = 51, for every step).
   BlockBandedCholesky::RowMajorMatrix& border = border_;
-  border.setZero(static_cast<Eigen::Index>(count) * n, i_free);
+  border.resize(static_cast<Eigen::Index>(count) * n, i_free);
   Eigen::MatrixXd corner = problem.lambda_identity * Eigen::MatrixXd::Identity(i_free, i_free);
   Eigen::VectorXd& grad_frames = gradient_frames_;
   grad_frames.setZero(static_cast<Eigen::Index>(count) * n);
@@ -88,6 +90,7 @@ bool JointLevenbergMarquardt::step(const Problem& problem, State& state, bool se
         problem.lambda_expression * (state.beta[t].tail(e_free) - problem.expression_centre);
     if (!problem.frames[t].observed) {
       diagonal.topLeftCorner<6, 6>().diagonal().array() += 1.0;  // no data: the pose step stays 0
+      border.middleRows(row, n).setZero();
       continue;
     }
     const Pose& pose = state.pose[t];
@@ -135,7 +138,7 @@ bool JointLevenbergMarquardt::step(const Problem& problem, State& state, bool se
     normal.selfadjointView<Eigen::Lower>().rankUpdate(jacobian_t);
     gradient.noalias() = jacobian_t * stacked_residual;
     diagonal.triangularView<Eigen::Lower>() += normal.topLeftCorner(n, n);
-    border.middleRows(row, n) += normal.bottomLeftCorner(i_free, n).transpose();
+    border.middleRows(row, n) = normal.bottomLeftCorner(i_free, n).transpose();
     corner.triangularView<Eigen::Lower>() += normal.bottomRightCorner(i_free, i_free);
     grad_frames.segment(row, n) += gradient.head(n);
     grad_gamma += gradient.tail(i_free);
