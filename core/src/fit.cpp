@@ -88,7 +88,10 @@ Problem make_problem(const FaceModel& model, const LandmarkTrack& track,
   problem.identity_centre = model.mean_identity().tail(model.identity_modes() - problem.free_begin);
   problem.update_contours = options.contour_rule != ContourRule::fixed;
   problem.contour_visible_only = options.contour_rule == ContourRule::visible;
-  if (problem.update_contours) {
+  // Only the visible rule reads the chains' normals. They come from the whole neutral mean
+  // face, a contraction of the whole 3N × E × I core (230 MB with I = 51, 4 % of a converged
+  // fit of 1,000 frames and more of a short one): not for the other rules.
+  if (problem.contour_visible_only) {
     const Eigen::Matrix3Xd normals =
         model.vertex_normals(model.shape(model.neutral_expression(), model.mean_identity()));
     problem.contour_right_normals = normals(Eigen::all, model.contour_right());

@@ -28,7 +28,7 @@ struct Problem {
   std::vector<int> contour_left;       // and on the left chain
   // Normals of the chains' vertices on the neutral mean face (3 × chain length): which side
   // of the face a pose turns away, so that a contour landmark is matched only to vertices
-  // facing the camera (the visible silhouette, §3.1.2).
+  // facing the camera (the visible silhouette, §3.1.2). Empty for the other rules.
   Eigen::Matrix3Xd contour_right_normals;
   Eigen::Matrix3Xd contour_left_normals;
   bool contour_visible_only = false;  // as FitOptions' default rule (chain)
