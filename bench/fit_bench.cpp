@@ -1,6 +1,7 @@
 // The joint fit's cost: frames per second of the fit at 5 iterations and to convergence, at
-// T = 100, 1,000 and 10,000 on the default model (linear in T: time(10,000)/time(1,000) ≈ 10), the
-// cost of each step per frame, and the banded expression solve against the dense TE × TE oracle.
+// T = 100, 1,000 and 10,000 on the default model or MIEN_FIT_BENCH_MODEL's (linear in T:
+// time(10,000)/time(1,000) ≈ 10), the cost of each step per frame, and the banded expression
+// solve against the dense TE × TE oracle.
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Cholesky>
@@ -14,8 +15,12 @@
 
 namespace {
 
+// The default model, or the model file MIEN_FIT_BENCH_MODEL names: the speed of one model is
+// stated as a ratio to another measured in the same session (docs/model.md, "What it costs").
 const mien::FaceModel& model() {
   static const mien::FaceModel m = [] {
+    if (const char* file = std::getenv("MIEN_FIT_BENCH_MODEL"); file && *file)
+      return mien::read_face_model(file);
     const char* cache = std::getenv("MIEN_CACHE");
     return mien::read_face_model((std::filesystem::path(cache && *cache ? cache : MIEN_DATA_DIR) /
                                   "models/default.mienmodel")
