@@ -28,7 +28,7 @@ struct Problem {
   std::vector<int> contour_left;       // and on the left chain
   // Normals of the chains' vertices on the neutral mean face (3 × chain length): which side
   // of the face a pose turns away, so that a contour landmark is matched only to vertices
-  // facing the camera (the visible silhouette, §3.1.2).
+  // facing the camera (the visible silhouette, §3.1.2). Empty for the other rules.
   Eigen::Matrix3Xd contour_right_normals;
   Eigen::Matrix3Xd contour_left_normals;
   bool contour_visible_only = false;  // as FitOptions' default rule (chain)
@@ -115,10 +115,14 @@ class JointLevenbergMarquardt {
   double damping_ = 1e-5;
   BlockBandedMatrix frames_{0, 0, 0};  // A: frame blocks (pose, free β) of JᵀJ + priors
   BlockBandedCholesky factor_;
-  Eigen::MatrixXd border_;  // B: frames × free γ
-  Eigen::MatrixXd solved_;  // L⁻¹ [B  a], A = L Lᵀ
+  // B: frames × free γ, and L⁻¹ [B  a] (A = L Lᵀ): row-major, so that a frame's rows are
+  // contiguous for the forward substitution with their I + 1 right-hand sides.
+  BlockBandedCholesky::RowMajorMatrix border_;
+  BlockBandedCholesky::RowMajorMatrix solved_;
   Eigen::VectorXd gradient_frames_;
-  std::vector<Eigen::MatrixXd> identity_rows_;  // V ×β β_t at the landmarks, for a batch of frames
+  Eigen::MatrixXd identity_rows_;  // (V ×β β_t)ᵀ at the landmarks, for a batch of frames
+  Eigen::MatrixXd expression_t_;  // (V ×γ γ)ᵀ at one frame's landmarks
+  Eigen::MatrixXd jacobian_t_;    // one frame's Jacobian, transposed
 };
 
 }  // namespace mien::fitting
