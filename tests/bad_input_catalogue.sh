@@ -38,7 +38,9 @@ expect() {
   shift 3
   local before after output code
   before=$(snapshot)
-  output=$(timeout 60 "$@" 2>&1)
+  # A guard against hangs, not a time limit: under ASan at -O1 on 2 loaded cores, tracking 3
+  # frames without a face (each searched upright and turned ±30°, ±60°) took over a minute.
+  output=$(timeout 600 "$@" 2>&1)
   code=$?
   after=$(snapshot)
   if [[ $code != "$status" ]]; then
