@@ -22,7 +22,7 @@ int main(int argc, char** argv) {
   if (argc < 3) {
     std::fprintf(stderr,
                  "usage: fit_crossval MODEL TRACK.json [k] [λγ λβ λ1 λ2] [iterations] [mouth|jaw] "
-                 "[visible|chain|fixed]\n");
+                 "[visible|chain|fixed] [landmark bias px]\n");
     return 2;
   }
   const FaceModel model = read_face_model(test::model_path(argv[1]).string());
@@ -39,6 +39,7 @@ int main(int argc, char** argv) {
   // frame before (the fit could not match it in its own frame), so every rule is judged alike.
   const bool jaw = argc > 9 && std::string(argv[9]) == "jaw";
   if (argc > 10) options.contour_rule = parse_contour_rule(argv[10], "contour rule (argument 10)");
+  if (argc > 11) options.landmark_bias_px = std::atof(argv[11]);
   const std::string contours = contour_rule_name(options.contour_rule);
 
   auto held_out = [&](size_t index, int point) {

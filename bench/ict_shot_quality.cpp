@@ -4,7 +4,7 @@
 // fitted model's own, and prints every method's figures against that truth. The baselines run
 // to convergence.
 //   ict_shot_quality MODEL.mienmodel [frames 300] [noise 1] [baseline iterations 200] [smile 1]
-//                    [truth additive50]
+//                    [truth additive50] [joint λγ] [σ_b, every method]
 // With smile 0 every frame is neutral: the identity alone, without the difference between ICT's
 // expressions (the same delta on every face) and the model's (transferred onto each identity).
 #include <Eigen/QR>
@@ -66,6 +66,8 @@ int main(int argc, char** argv) {
     FitOptions o = default_fit_options(m);
     o.landmark_sigma_px = so.noise_px;
     if (m != FitMethod::joint) o.max_iterations = baseline_iterations;
+    if (m == FitMethod::joint && argc > 7) o.lambda_identity = std::atof(argv[7]);
+    if (argc > 8) o.landmark_bias_px = std::atof(argv[8]);
     const auto start = std::chrono::steady_clock::now();
     const FitResult r = fit_shot(model, shot.track, o);
     const double seconds =
@@ -85,17 +87,19 @@ int main(int argc, char** argv) {
     }
     const std::vector<Eigen::VectorXd> gammas =
         m == FitMethod::per_frame ? r.frame_gammas : std::vector{r.gamma};
-    double aligned = 0, raw = 0;
+    double aligned = 0, raw = 0, mahalanobis = 0;
     for (const auto& g : gammas) {
+      mahalanobis += (g - model.mean_identity()).squaredNorm() / gammas.size();
       const Eigen::Matrix3Xd neutral = model.shape(model.neutral_expression(), g);
       aligned += test::shape_error_mm(neutral, truth_neutral, true) / gammas.size();
       raw += test::shape_error_mm(neutral, truth_neutral, false) / gammas.size();
     }
     std::printf(
         "%-22s identity %.3f mm aligned (%.3f raw) | landmarks %.3f px | beta RMS %.4f | jitter "
-        "%.4f (truth %.4f) | %d iterations (cap %d) | %.1f s\n",
+        "%.4f (truth %.4f) | |γ - mean|² %.1f (truth %.1f) | %d iterations (cap %d) | %.1f s\n",
         fit_method_name(m), aligned, raw, std::sqrt(landmarks / (r.frames.size() * 68.0)),
         std::sqrt(beta / (r.frames.size() * model.expression_modes())), test::jitter(trajectory),
-        test::jitter(truth_beta), r.iterations, o.max_iterations, seconds);
+        test::jitter(truth_beta), mahalanobis, (shot.gamma - truth.mean_identity()).squaredNorm(),
+        r.iterations, o.max_iterations, seconds);
   }
 }

@@ -36,7 +36,7 @@ step_done "fuzzing"
 # 16 minutes with these in and about 6 without.
 asan_skip='^(FitTest\.(DefaultModelFitsIctGeneratedShots|ReachesTheConvergedMinimum|JointFitBeatsBothBaselines)'
 asan_skip+='|ModelTest\.(BilinearModel|DeformationTransfer|DefaultModelsNeutral)'
-asan_skip+='|LandmarkTrackerTest\.(RolledFace|FranckTrack)|JawWidthTest\.TrainingIdentities|Menpo/)'
+asan_skip+='|LandmarkTrackerTest\.(RolledFace|FranckTrack)|RealShotFitTest\.|JawWidthTest\.TrainingIdentities|Menpo/)'
 asan_dir="${MIEN_BUILD_DIR:-$repo_root/build}-asan"
 MIEN_BUILD_DIR="$asan_dir" bash "$repo_root/scripts/build.sh" -DMIEN_SANITIZE=address,undefined \
   -DMIEN_X86_LEVEL=x86-64 -DMIEN_BUILD_BENCH=OFF

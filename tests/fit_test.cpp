@@ -86,11 +86,22 @@ struct Scenario {
   Figures figures;
 };
 
+// The options for a shot of the exact model: its landmarks' error is the generator's noise,
+// independent per frame by construction, so σ is that noise and σ_b, the error a real tracker
+// repeats in every frame, is 0. (The default σ_b = 0.5 px is for real footage, docs/fitting.md;
+// on the clean shot it costs 0.58 -> 0.99 mm of identity, on the ICT-generated shots below
+// 0.73 -> 0.84 mm.)
+FitOptions exact_shot_options(FitMethod method, double noise_px = 1.0) {
+  FitOptions options = default_fit_options(method);
+  options.landmark_sigma_px = noise_px;
+  options.landmark_bias_px = 0;
+  return options;
+}
+
 Scenario run(const FaceModel& model, test::SyntheticShotOptions shot_options, FitMethod method) {
   Scenario s;
   s.shot = test::make_synthetic_shot(model, shot_options);
-  FitOptions options = default_fit_options(method);
-  options.landmark_sigma_px = shot_options.noise_px;
+  const FitOptions options = exact_shot_options(method, shot_options.noise_px);
   s.fit = fit_shot(model, s.shot.track, options);
   s.figures = measure(model, s.shot, s.fit);
   return s;
@@ -202,7 +213,7 @@ TEST(FitTest, MissingFramesAreCarriedByTheTemporalTerms) {
 
 TEST(FitTest, ReachesTheConvergedMinimumWithinTwentyIterations) {
   // The converged minimum: the same fit run until no step lowers the energy.
-  FitOptions long_run = default_fit_options(FitMethod::joint);
+  FitOptions long_run = exact_shot_options(FitMethod::joint);
   long_run.max_iterations = 100;
   long_run.relative_tolerance = 0;
   const FitResult converged = fit_shot(exact_model(), clean_joint().shot.track, long_run);
@@ -217,7 +228,7 @@ TEST(FitTest, ReachesTheConvergedMinimumWithinTwentyIterations) {
 
 TEST(FitTest, DeterministicForTheSameInput) {
   const FitResult again =
-      fit_shot(exact_model(), clean_joint().shot.track, default_fit_options(FitMethod::joint));
+      fit_shot(exact_model(), clean_joint().shot.track, exact_shot_options(FitMethod::joint));
   EXPECT_EQ(again.gamma, clean_joint().fit.gamma);
   EXPECT_EQ(again.frames.back().beta, clean_joint().fit.frames.back().beta);
 }
@@ -267,7 +278,7 @@ TEST(FitTest, VisibleOnlyContourMatchingFollowsTheSilhouette) {
     double identity_mm = 0;
   };
   auto fit_with = [&](bool visible_only) {
-    FitOptions options = default_fit_options(FitMethod::joint);
+    FitOptions options = exact_shot_options(FitMethod::joint);
     options.contour_rule = visible_only ? ContourRule::visible : ContourRule::chain;
     const FitResult fit = fit_shot(model, shot.track, options);
     expect_monotone(fit);
@@ -328,8 +339,9 @@ TEST(FitTest, DefaultModelFitsIctGeneratedShots) {
   const Scenario joint = fit_ict_shot(ict, FitMethod::joint, cap);
   expect_monotone(joint.fit);
   const Figures& f = joint.figures;
-  EXPECT_LE(f.identity_aligned_mm, 1.0);  // measured 0.73 (the earlier default: 2.51)
-  EXPECT_LE(f.landmark_rms_px, 0.5);      // measured 0.37 (1.01)
+  // At the default σ_b = 0.5 px (at σ_b = 0: 0.73 mm, 0.37 px; the earlier model 2.51, 1.01).
+  EXPECT_LE(f.identity_aligned_mm, 1.0);  // measured 0.84
+  EXPECT_LE(f.landmark_rms_px, 0.5);      // measured 0.39
   // The baselines run to convergence: alone, a turned frame stops at the 20-iteration cap
   // (here the per-frame fits take up to 18, the first-frame fit 6).
   const Scenario per_frame = fit_ict_shot(ict, FitMethod::per_frame, kBaselineIterations);
@@ -337,10 +349,11 @@ TEST(FitTest, DefaultModelFitsIctGeneratedShots) {
       fit_ict_shot(ict, FitMethod::first_frame_identity, kBaselineIterations);
   EXPECT_LT(per_frame.fit.iterations, kBaselineIterations) << "a per-frame fit hit the cap";
   EXPECT_LT(first_frame.fit.iterations, kBaselineIterations) << "hit the cap";
-  // Measured 0.73 against 2.06 mm (0.36×) and 1.47 mm (0.50×; the goal names no ratio to
-  // the first-frame baseline, 0.35× held only inside the earlier model's own space).
+  // Measured 0.84 against 2.06 mm (0.41×) and 1.38 mm (0.60×; the goal names no ratio to
+  // the first-frame baseline, 0.35× held only inside the earlier model's own space; at
+  // σ_b = 0 0.36× and 0.50×: a prior for real footage costs this shot some of its advantage).
   EXPECT_LE(f.identity_aligned_mm, 0.5 * per_frame.figures.identity_aligned_mm);
-  EXPECT_LE(f.identity_aligned_mm, 0.6 * first_frame.figures.identity_aligned_mm);
+  EXPECT_LE(f.identity_aligned_mm, 0.65 * first_frame.figures.identity_aligned_mm);
 }
 
 TEST(FitTest, DefaultModelOnIctGeneratedShotsKeepsTheTruthsJitter) {
@@ -352,7 +365,7 @@ TEST(FitTest, DefaultModelOnIctGeneratedShotsKeepsTheTruthsJitter) {
   const Figures& f = joint.figures;
   EXPECT_GE(f.jitter, 0.5 * f.truth_jitter) << "frozen";  // measured 0.96× the truth's
   EXPECT_LE(f.jitter, 2.0 * f.truth_jitter) << "noisy";
-  EXPECT_LE(f.landmark_rms_px, 0.5);  // measured 0.40 (identity 0.95 mm)
+  EXPECT_LE(f.landmark_rms_px, 0.5);  // measured 0.41 (identity 0.98 mm; σ_b = 0: 0.40, 0.95)
 }
 
 // Issue 17, item 9: two frames 1e5 apart made the fit allocate every frame between them

@@ -65,6 +65,15 @@ void check_inside_frame(const LandmarkFrame& frame, const LandmarkTrack& track) 
   }
 }
 
+// λγ (σ² + T σ_b²) over the problem's T observed frames: the identity prior as strong as
+// the evidence the landmarks' systematic error leaves (FitOptions::landmark_bias_px).
+void weigh_identity_prior(Problem& problem) {
+  int observed = 0;
+  for (const fitting::FrameLandmarks& f : problem.frames) observed += f.observed;
+  problem.lambda_identity =
+      problem.identity_prior_noise + observed * problem.identity_prior_per_frame;
+}
+
 // The problem over the track's whole frame range (every frame, observed or not).
 Problem make_problem(const FaceModel& model, const LandmarkTrack& track,
                      const FitOptions& options) {
@@ -75,9 +84,11 @@ Problem make_problem(const FaceModel& model, const LandmarkTrack& track,
   const double variance = options.landmark_sigma_px * options.landmark_sigma_px;
   // The expression terms count β in units of a whole named expression, so that one set of
   // λ's means the same on every model: 1 in the additive layout (blendshape weights), about
-  // 1/55 in the default bilinear model (whitened coefficients, a full smile ≈ 7.4 units).
+  // 1/41.6 in the default bilinear model (whitened coefficients, a full smile ≈ 7.4 units).
   const double expression_unit = 1.0 / model.mean_squared_expression_delta();
-  problem.lambda_identity = options.lambda_identity * variance;
+  problem.identity_prior_noise = options.lambda_identity * variance;
+  problem.identity_prior_per_frame =
+      options.lambda_identity * options.landmark_bias_px * options.landmark_bias_px;
   problem.lambda_expression = options.lambda_expression * variance * expression_unit;
   problem.lambda_velocity = options.lambda_velocity * variance * expression_unit;
   problem.lambda_acceleration = options.lambda_acceleration * variance * expression_unit;
@@ -140,6 +151,7 @@ Problem make_problem(const FaceModel& model, const LandmarkTrack& track,
     problem.frames.push_back(std::move(f));
   }
   if (!any) throw Error({{}, {}, "landmarks"}, "no frame of the track has landmarks");
+  weigh_identity_prior(problem);
   return problem;
 }
 
@@ -252,6 +264,7 @@ void write_frames(const Problem& problem, const State& state, double pixel_aspec
 Problem slice(const Problem& whole, int begin, int end) {
   Problem part = whole;
   part.frames.assign(whole.frames.begin() + begin, whole.frames.begin() + end);
+  weigh_identity_prior(part);
   return part;
 }
 
@@ -319,6 +332,7 @@ void FitOptions::validate() const {
   check(weights.contour, 0, 1e6, "weights.contour");
   check(weights.other, 0, 1e6, "weights.other");
   check(huber_sigmas, 0, 100, "huber_sigmas");
+  check(landmark_bias_px, 0, 100, "landmark_bias_px");
   check(relative_tolerance, 0, 1, "relative_tolerance");
   if (max_iterations < 1 || max_iterations > 100000)
     throw Error({{}, {}, "max_iterations"}, "must be 1 to 100000");
@@ -492,6 +506,7 @@ FitSidecar to_sidecar(const FitResult& result, const FaceModel& model, const Lan
                  {"lambda_velocity", options.lambda_velocity},
                  {"lambda_acceleration", options.lambda_acceleration},
                  {"landmark_sigma_px", options.landmark_sigma_px},
+                 {"landmark_bias_px", options.landmark_bias_px},
                  {"weights",
                   {{"brows", options.weights.brows},
                    {"contour", options.weights.contour},

@@ -32,7 +32,11 @@ struct Problem {
   Eigen::Matrix3Xd contour_right_normals;
   Eigen::Matrix3Xd contour_left_normals;
   bool contour_visible_only = false;  // as FitOptions' default rule (chain)
-  double lambda_identity = 0;  // λγ, λβ, λ1, λ2 already scaled by σ²
+  // λγ, λβ, λ1, λ2 already scaled by σ². λγ counts the shot's observed frames too:
+  // λγ (σ² + T σ_b²) (FitOptions::landmark_bias_px), from its two parts below.
+  double lambda_identity = 0;
+  double identity_prior_noise = 0;      // λγ σ²
+  double identity_prior_per_frame = 0;  // λγ σ_b², once per observed frame
   double lambda_expression = 0;
   double lambda_velocity = 0;
   double lambda_acceleration = 0;

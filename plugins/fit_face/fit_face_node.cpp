@@ -60,6 +60,7 @@ class FitFace : public Effect {
         lambda_expression_(handle, "lambda_expression"),
         lambda_velocity_(handle, "lambda_velocity"),
         lambda_acceleration_(handle, "lambda_acceleration"),
+        landmark_bias_(handle, "landmark_bias_px"),
         huber_(handle, "huber_sigmas"),
         contours_(handle, "contours"),
         iterations_(handle, "iterations"),
@@ -77,6 +78,7 @@ class FitFace : public Effect {
     options.lambda_expression = lambda_expression_.value(time);
     options.lambda_velocity = lambda_velocity_.value(time);
     options.lambda_acceleration = lambda_acceleration_.value(time);
+    options.landmark_bias_px = landmark_bias_.value(time);
     options.huber_sigmas = huber_.value(time);
     options.contour_rule = static_cast<mien::ContourRule>(contours_.value(time));
     options.max_iterations = iterations_.value(time);
@@ -132,7 +134,8 @@ class FitFace : public Effect {
 
   Clip source_, output_;
   StringParam landmarks_file_, fit_file_, model_file_;
-  DoubleParam sigma_, lambda_identity_, lambda_expression_, lambda_velocity_, lambda_acceleration_, huber_;
+  DoubleParam sigma_, lambda_identity_, lambda_expression_, lambda_velocity_, lambda_acceleration_, landmark_bias_,
+      huber_;
   ChoiceParam contours_;
   IntParam iterations_;
   BoolParam show_overlay_;
@@ -160,6 +163,9 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
                        "smoothness of the expressions in time: first differences (λ1)");
   params.define_double("lambda_acceleration", "λ acceleration", defaults.lambda_acceleration, 0, 1e12,
                        "smoothness in time: second differences (λ2); lower both for fast speech");
+  params.define_double("landmark_bias_px", "Systematic error (px)", defaults.landmark_bias_px, 0, 100,
+                       "the landmarks' error that repeats in every frame: the identity prior counts it once per "
+                       "frame, so a long shot's identity stays a plausible face; 0 for synthetic shots");
   params.define_double("huber_sigmas", "Robust width (σ)", defaults.huber_sigmas, 0, 100,
                        "Huber loss width in units of the noise; 0: least squares");
   params.define_choice("contours", "Jaw-line matching", contour_options(), static_cast<int>(defaults.contour_rule),

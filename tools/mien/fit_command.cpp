@@ -20,10 +20,13 @@ const char* kUsage =
     "N]\n"
     "                [--lambda-identity X] [--lambda-expression X] [--lambda-velocity X] "
     "[--lambda-acceleration X]\n"
-    "                [--huber-sigmas X] [--contours visible|chain|fixed] [--plot ENERGIES.png] "
-    "[--quiet]\n"
+    "                [--landmark-bias PX] [--huber-sigmas X] [--contours visible|chain|fixed]\n"
+    "                [--plot ENERGIES.png] [--quiet]\n"
     "  --model    a .mienmodel file, or 'default' for $MIEN_CACHE/models/default.mienmodel\n"
     "  --sigma    the landmarks' noise in pixels (the λ's scale with σ²; default 1)\n"
+    "  --landmark-bias  the landmarks' error that repeats in every frame, in pixels: the\n"
+    "             identity prior counts it once per frame (default 0.5; 0: the prior\n"
+    "             does not grow with the shot's length, right for synthetic shots only)\n"
     "  --contours how jaw landmarks find their vertex each iteration: among all jaw-line\n"
     "             vertices of their side (chain, default), among those facing the camera\n"
     "             (visible), or not at all, ICT's fixed vertices (fixed); see docs/fitting.md\n";
@@ -43,7 +46,8 @@ int run_fit(const std::vector<std::string>& args) {
   const Arguments a(args,
                     {"landmarks", "out", "model", "method", "sigma", "iterations",
                      "lambda-identity", "lambda-expression", "lambda-velocity",
-                     "lambda-acceleration", "huber-sigmas", "contours", "plot"},
+                     "lambda-acceleration", "landmark-bias", "huber-sigmas", "contours",
+                     "plot"},
                     {"quiet"});
   const std::string landmarks_path = a.require("landmarks"), out = a.require("out");
   // Every flag is checked before the model and the track are read.
@@ -56,6 +60,7 @@ int run_fit(const std::vector<std::string>& args) {
   options.lambda_velocity = a.get_double("lambda-velocity", options.lambda_velocity, 0, 1e12);
   options.lambda_acceleration =
       a.get_double("lambda-acceleration", options.lambda_acceleration, 0, 1e12);
+  options.landmark_bias_px = a.get_double("landmark-bias", options.landmark_bias_px, 0, 100);
   options.huber_sigmas = a.get_double("huber-sigmas", options.huber_sigmas, 0, 100);
   if (a.has("contours")) options.contour_rule = parse_contour_rule(a.get("contours", ""), "--contours");
   const std::string model_file = resolve_model_path(a.get("model", "default"));

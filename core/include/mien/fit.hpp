@@ -58,6 +58,14 @@ struct FitOptions {
   double lambda_velocity = 1000.0;   // λ1 (first differences of β)
   double lambda_acceleration = 1e6;  // λ2 (second differences of β)
   double landmark_sigma_px = 1.0;    // σ: the landmarks' noise, in pixels
+  // σ_b: the part of each landmark's error, in pixels, that one subject repeats in every
+  // frame (where the tracker puts a point against where the model has its vertex; weak
+  // perspective of a face close to the camera), so that it does not average out over frames.
+  // The identity prior is weighed λγ (σ² + T σ_b²) over T observed frames, not λγ σ²: the
+  // landmarks of T frames tell γ no more than that error allows. Without it a real shot's
+  // evidence for γ grew with T and the identity absorbed the error (franck's smile:
+  // ‖γ − γ̄‖² = 1,343 where a real face has about 50; bulging brow and ears). docs/fitting.md.
+  double landmark_bias_px = 0.5;
   LandmarkWeights weights;
   // Huber loss on each landmark's 2D residual, at huber_sigmas · σ; 0 for plain least squares.
   double huber_sigmas = 3.0;
@@ -77,8 +85,9 @@ struct FitOptions {
   double relative_tolerance = 1e-6;
 
   // Throws mien::Error naming the option (its field name here) when one is out of range or
-  // not finite: σ > 0; λ's, weights and the Huber width ≥ 0 (Huber at most 100 σ); at least
-  // one iteration. fit_shot calls it; a CLI or node may call it before reading any file.
+  // not finite: σ > 0; λ's, weights, σ_b and the Huber width ≥ 0 (Huber at most 100 σ,
+  // σ_b at most 100 px); at least one iteration.
+  // fit_shot calls it; a CLI or node may call it before reading any file.
   void validate() const;
 };
 
