@@ -40,6 +40,7 @@ int main(int argc, char** argv) {
   const bool jaw = argc > 9 && std::string(argv[9]) == "jaw";
   if (argc > 10) options.contour_rule = parse_contour_rule(argv[10], "contour rule (argument 10)");
   if (argc > 11) options.landmark_bias_px = std::atof(argv[11]);
+  if (argc > 12) options.contour_settle_iterations = std::atoi(argv[12]);
   const std::string contours = contour_rule_name(options.contour_rule);
 
   auto held_out = [&](size_t index, int point) {

@@ -83,5 +83,24 @@ TEST(RealShotFitTest, WithoutTheSystematicErrorTheIdentityAbsorbsIt) {
   EXPECT_GT(squared_distance(s.first, s.second), 1000);
 }
 
+// Issue 15: every long real shot stopped at the 20-iteration cap, jaw landmarks re-matching in
+// almost every iteration. With the contours settled after 12 iterations the fit converges
+// under the cap, to an energy within a fraction of a percent of re-matching to the end.
+TEST(RealShotFitTest, ConvergesWithinTheDefaultCapNearTheFullyRematchedMinimum) {
+  const LandmarkTrack& track = franck_track();  // 300 frames
+  const FitResult settled = fit_shot(default_model(), track, default_fit_options(FitMethod::joint));
+  FitOptions rematched_options = default_fit_options(FitMethod::joint);
+  rematched_options.contour_settle_iterations = 0;
+  rematched_options.max_iterations = 100;
+  const FitResult rematched = fit_shot(default_model(), track, rematched_options);
+  const double e_settled = settled.energies.back().total, e_rematched = rematched.energies.back().total;
+  std::printf("settled: %d iterations, E %.1f (%s); re-matched to the end: %d iterations, E %.1f\n",
+              settled.iterations, e_settled, fit_termination_name(settled.termination),
+              rematched.iterations, e_rematched);
+  EXPECT_NE(settled.termination, FitTermination::iteration_cap);  // measured 15 iterations
+  EXPECT_GT(rematched.iterations, 20);                           // measured 31
+  EXPECT_LE(e_settled, 1.01 * e_rematched);                     // measured +0.23 %
+}
+
 }  // namespace
 }  // namespace mien

@@ -186,11 +186,17 @@ Descent coordinate_descent(const Problem& problem, State& state, const FitOption
   fitting::JointLevenbergMarquardt joint;
   bool stalled = false;
   int contours_changed = 0;
+  bool settled_contours = false;  // FitOptions::contour_settle_iterations passed
   const std::vector<std::pair<const char*, std::function<void()>>> joint_steps = {
-      {"contour", [&] { contours_changed = fitting::update_contours(problem, state); }},
+      {"contour",
+       [&] {
+         contours_changed = settled_contours ? 0 : fitting::update_contours(problem, state);
+       }},
       {"joint", [&] { stalled = !joint.step(problem, state, contours_changed == 0); }},
   };
   for (int iteration = 1; iteration <= options.max_iterations; ++iteration) {
+    settled_contours = options.contour_settle_iterations > 0 &&
+                       iteration > options.contour_settle_iterations;
     for (const auto& [name, step] :
          iteration <= options.coordinate_iterations ? steps : joint_steps) {
       const auto start = Clock::now();
@@ -336,6 +342,8 @@ void FitOptions::validate() const {
   check(relative_tolerance, 0, 1, "relative_tolerance");
   if (max_iterations < 1 || max_iterations > 100000)
     throw Error({{}, {}, "max_iterations"}, "must be 1 to 100000");
+  if (contour_settle_iterations < 0 || contour_settle_iterations > 100000)
+    throw Error({{}, {}, "contour_settle_iterations"}, "must be 0 to 100000");
   if (coordinate_iterations < 0 || coordinate_iterations > max_iterations)
     throw Error({{}, {}, "coordinate_iterations"}, "must be 0 to max_iterations");
 }
@@ -513,6 +521,7 @@ FitSidecar to_sidecar(const FitResult& result, const FaceModel& model, const Lan
                    {"other", options.weights.other}}},
                  {"huber_sigmas", options.huber_sigmas},
                  {"contours", contour_rule_name(options.contour_rule)},
+                 {"contour_settle_iterations", options.contour_settle_iterations},
                  {"max_iterations", options.max_iterations},
                  {"relative_tolerance", options.relative_tolerance}};
   fit.gamma = result.gamma;

@@ -63,6 +63,7 @@ class FitFace : public Effect {
         landmark_bias_(handle, "landmark_bias_px"),
         huber_(handle, "huber_sigmas"),
         contours_(handle, "contours"),
+        contour_settle_(handle, "contour_settle_iterations"),
         iterations_(handle, "iterations"),
         show_overlay_(handle, "show_overlay"),
         revision_(handle, "revision") {}
@@ -81,6 +82,7 @@ class FitFace : public Effect {
     options.landmark_bias_px = landmark_bias_.value(time);
     options.huber_sigmas = huber_.value(time);
     options.contour_rule = static_cast<mien::ContourRule>(contours_.value(time));
+    options.contour_settle_iterations = contour_settle_.value(time);
     options.max_iterations = iterations_.value(time);
     const std::string model_path = model_path_at(time);
     const auto model = models_.get(model_path);
@@ -137,7 +139,7 @@ class FitFace : public Effect {
   DoubleParam sigma_, lambda_identity_, lambda_expression_, lambda_velocity_, lambda_acceleration_, landmark_bias_,
       huber_;
   ChoiceParam contours_;
-  IntParam iterations_;
+  IntParam contour_settle_, iterations_;
   BoolParam show_overlay_;
   IntParam revision_;
   SidecarCache<mien::FaceModel> models_{[](const std::string& path) { return mien::read_face_model(path); }};
@@ -171,6 +173,8 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
   params.define_choice("contours", "Jaw-line matching", contour_options(), static_cast<int>(defaults.contour_rule),
                        "how jaw landmarks find their vertex: among the whole jaw chain of their side (chain), only "
                        "vertices facing the camera (visible), or fixed vertices (fixed)");
+  params.define_int("contour_settle_iterations", "Settle jaw after", defaults.contour_settle_iterations, 0, 100000,
+                    "iterations after which the jaw landmarks keep their vertices (0: re-matched every iteration)");
   params.define_int("iterations", "Iterations", defaults.max_iterations, 1, 100000, "the fit's iteration cap");
   params.define_bool("show_overlay", "Show fit", true, "draw the fit over Source");
   define_analyse_button(params, kFitButton, "Fit", "fit the landmark file and write the fit file");

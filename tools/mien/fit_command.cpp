@@ -21,6 +21,7 @@ const char* kUsage =
     "                [--lambda-identity X] [--lambda-expression X] [--lambda-velocity X] "
     "[--lambda-acceleration X]\n"
     "                [--landmark-bias PX] [--huber-sigmas X] [--contours visible|chain|fixed]\n"
+    "                [--contour-settle N]\n"
     "                [--plot ENERGIES.png] [--quiet]\n"
     "  --model    a .mienmodel file, or 'default' for $MIEN_CACHE/models/default.mienmodel\n"
     "  --sigma    the landmarks' noise in pixels (the λ's scale with σ²; default 1)\n"
@@ -29,7 +30,9 @@ const char* kUsage =
     "             does not grow with the shot's length, right for synthetic shots only)\n"
     "  --contours how jaw landmarks find their vertex each iteration: among all jaw-line\n"
     "             vertices of their side (chain, default), among those facing the camera\n"
-    "             (visible), or not at all, ICT's fixed vertices (fixed); see docs/fitting.md\n";
+    "             (visible), or not at all, ICT's fixed vertices (fixed); see docs/fitting.md\n"
+    "  --contour-settle  iterations after which the jaw landmarks keep their vertices (default\n"
+    "             12; 0: re-matched in every iteration)\n";
 
 FitMethod parse_method(const std::string& text) {
   if (text == "joint") return FitMethod::joint;
@@ -47,7 +50,7 @@ int run_fit(const std::vector<std::string>& args) {
                     {"landmarks", "out", "model", "method", "sigma", "iterations",
                      "lambda-identity", "lambda-expression", "lambda-velocity",
                      "lambda-acceleration", "landmark-bias", "huber-sigmas", "contours",
-                     "plot"},
+                     "contour-settle", "plot"},
                     {"quiet"});
   const std::string landmarks_path = a.require("landmarks"), out = a.require("out");
   // Every flag is checked before the model and the track are read.
@@ -62,6 +65,8 @@ int run_fit(const std::vector<std::string>& args) {
       a.get_double("lambda-acceleration", options.lambda_acceleration, 0, 1e12);
   options.landmark_bias_px = a.get_double("landmark-bias", options.landmark_bias_px, 0, 100);
   options.huber_sigmas = a.get_double("huber-sigmas", options.huber_sigmas, 0, 100);
+  options.contour_settle_iterations =
+      a.get_int("contour-settle", options.contour_settle_iterations, 0, 100000);
   if (a.has("contours")) options.contour_rule = parse_contour_rule(a.get("contours", ""), "--contours");
   const std::string model_file = resolve_model_path(a.get("model", "default"));
   std::vector<std::string> outputs = {out};

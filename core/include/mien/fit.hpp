@@ -75,6 +75,13 @@ struct FitOptions {
   // though it wins on the synthetic silhouette test (docs/fitting.md). In `visible` the
   // current vertex always competes, so that the step stays monotone.
   ContourRule contour_rule = ContourRule::chain;
+  // After this many iterations the jaw landmarks keep their vertices (0: re-matched in every
+  // iteration). On real shots some landmark re-matched in almost every iteration, each move
+  // setting off further joint steps of 0.01 % each: franck's 4,998 frames took 64 iterations,
+  // 300 frames 24-31, all past the cap of 20. Settled after 12 they converge in 15-17 (the
+  // whole clip: 15) to an E within 0.2-0.3 % (cap12: 2.8 %), held-out jaw and mouth
+  // unchanged to 0.3 % (docs/fitting.md, "Convergence on a long real shot").
+  int contour_settle_iterations = 12;
   // Iterations of Algorithm 1 proper before the joint Levenberg–Marquardt refinement takes
   // over (each later iteration: contour re-matching, then one LM step in all unknowns).
   int coordinate_iterations = 1;
