@@ -26,6 +26,7 @@ add_library(mien_core
   src/fit_joint.cpp
   src/fit_sidecar.cpp
   src/fit_stage.cpp
+  src/fit_guided_track.cpp
   src/fit_steps.cpp
   src/frame_sequence.cpp
   src/hosvd.cpp
@@ -36,6 +37,7 @@ add_library(mien_core
   src/landmark_pts.cpp
   src/landmark_tracker.cpp
   src/landmark_track.cpp
+  src/track_refinement.cpp
   src/model_builder.cpp
   src/mesh_render.cpp
   src/mls.cpp

@@ -2,6 +2,7 @@
 
 #include "json_fields.hpp"
 #include "mien/atomic_file.hpp"
+#include "mien/checksum.hpp"
 #include "mien/error.hpp"
 #include "mien/text_file.hpp"
 
@@ -75,6 +76,29 @@ LandmarkFrame parse_frame(const Json& record, const LandmarkTrack& track, const 
   return frame;
 }
 
+FileReference parse_reference(const Json& refined, const std::string& key, const Fields& fields,
+                              const std::string& path) {
+  const std::string where = "refined." + key;
+  const Json& object = fields.member(refined, key, "refined");
+  if (!object.is_object()) fields.fail(where, "expected an object");
+  return {fields.text(object, "file", where),
+          parse_hex32(fields.text(object, "checksum", where), path, where + ".checksum")};
+}
+
+TrackRefinement parse_refinement(const Json& root, const Fields& fields, const std::string& path) {
+  const Json& refined = fields.member(root, "refined", "");
+  if (!refined.is_object()) fields.fail("refined", "expected an object");
+  TrackRefinement r;
+  r.fit = parse_reference(refined, "fit", fields, path);
+  r.landmarks = parse_reference(refined, "landmarks", fields, path);
+  r.sigma_px = fields.number(refined, "sigma_px", "refined");
+  if (!(r.sigma_px > 0)) fields.fail("refined.sigma_px", "must be positive");
+  const Json& repredicted = fields.array(refined, "repredicted", "refined");
+  for (size_t i = 0; i < repredicted.size(); ++i)
+    r.repredicted.push_back(fields.integer(repredicted[i], Fields::index("refined.repredicted", i)));
+  return r;
+}
+
 }  // namespace
 
 const char* track_state_name(TrackState state) {
@@ -128,6 +152,7 @@ LandmarkTrack parse_landmark_track(const std::string& text, const std::string& p
                                       ", outside the 0.25-4 a frame's pixel aspect lies in");
   }
   track.source = fields.text(root, "source", "");
+  if (fields.has(root, "refined")) track.refinement = parse_refinement(root, fields, path);
   const Json& frames = fields.array(root, "frames", "");
   for (size_t i = 0; i < frames.size(); ++i) {
     LandmarkFrame frame = parse_frame(frames[i], track, fields, i);
@@ -175,6 +200,12 @@ void write_landmark_track(const std::string& path, const LandmarkTrack& track) {
                {"frames", frames}};
   // Square pixels write nothing: the files of square-pixel shots stay byte for byte as before.
   if (track.pixel_aspect != 1) root["pixel_aspect"] = track.pixel_aspect;
+  if (const auto& r = track.refinement)
+    root["refined"] = {{"fit", {{"file", r->fit.path}, {"checksum", hex32(r->fit.checksum)}}},
+                       {"landmarks",
+                        {{"file", r->landmarks.path}, {"checksum", hex32(r->landmarks.checksum)}}},
+                       {"sigma_px", r->sigma_px},
+                       {"repredicted", r->repredicted}};
   write_file_atomic(path, root.dump(1) + "\n");
 }
 

@@ -393,6 +393,21 @@ LandmarkFrame LandmarkTracker::track(const Image& frame, int frame_number) {
   return s.detect(working, frame_number, s.last_box, {});
 }
 
+LandmarkFrame LandmarkTracker::predict_from(const Image& frame, int frame_number,
+                                            const Eigen::Matrix2Xd& guess) {
+  if (guess.cols() != 68)
+    throw Error({{}, frame_number, "guess"}, "the predictor starts from 68 points, not " +
+                                                 std::to_string(guess.cols()));
+  State& s = *state_;
+  const State::Working working = s.prepare(frame);
+  Eigen::Matrix2Xd points(2, guess.cols());
+  for (Eigen::Index k = 0; k < guess.cols(); ++k) points.col(k) = working.from_frame(guess.col(k));
+  s.last_points = points;
+  s.last_roll = eye_line_angle(points);
+  const State::Prediction p = s.predict_tracked(working);
+  return s.finish(working, p.points, frame_number, TrackState::tracked, p.confidence);
+}
+
 LandmarkTrack track_sequence(const FrameSequence& sequence, const std::vector<int>& frames,
                              const TrackerOptions& options, const TrackProgress& progress) {
   LandmarkTracker tracker(options);

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mien/frame_sequence.hpp"
+#include "mien/provenance.hpp"
 
 namespace mien {
 
@@ -31,6 +32,16 @@ struct LandmarkFrame {
   std::optional<TrackState> state;            // how the tracker got the points
 };
 
+// A track whose confidences were re-weighted (and some frames predicted again) from a joint
+// fit of an earlier track (fit_guided_track.hpp): which fit, which track it refined, and what
+// it did. Optional "refined" object in the file (docs/formats.md).
+struct TrackRefinement {
+  FileReference fit;        // the fit sidecar whose residuals were used
+  FileReference landmarks;  // the track that fit was made from, refined here
+  double sigma_px = 0;      // the noise scale σ of c_fit = exp(-(r / 3σ)²)
+  std::vector<int> repredicted;  // frames predicted again from the fit's box and kept
+};
+
 struct LandmarkTrack {
   int point_count = 68;  // 68 or 66
   int image_width = 0;   // of the full-resolution frame the coordinates refer to
@@ -41,6 +52,7 @@ struct LandmarkTrack {
   double pixel_aspect = 1;
   std::string source;                 // free text: tracker and model, or "pts" for imported files
   std::vector<LandmarkFrame> frames;  // ascending frame numbers, no repeats
+  std::optional<TrackRefinement> refinement;  // set by the fit-guided refinement only
 
   // The record of a frame, or nullptr when the track has none.
   const LandmarkFrame* find(int frame) const;

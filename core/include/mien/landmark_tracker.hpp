@@ -64,6 +64,10 @@ class LandmarkTracker {
   // The next frame of the sequence (frames must come in order; a jump resets nothing, the
   // previous box is still the best guess). Never throws for a frame without a face.
   LandmarkFrame track(const Image& frame, int frame_number);
+  // Predict `frame` afresh from the box that `guess` (68 points, frame coordinates, e.g. the
+  // joint fit's projected landmarks) gives, as a tracked frame is predicted from the previous
+  // frame's points (roll compensation included); the tracker then follows this answer.
+  LandmarkFrame predict_from(const Image& frame, int frame_number, const Eigen::Matrix2Xd& guess);
   // Forget the followed face (the next frame is detected as a first frame).
   void reset();
 
