@@ -4,8 +4,11 @@
 // Too much temporal smoothing cannot follow speech; too little lets β chase the tracker's
 // noise. Reported: held-out mouth RMS, kept interior and mouth RMS, β jitter.
 //
-// usage: fit_crossval MODEL TRACK.json [k=5] [λγ λβ λ1 λ2]  (λ's for σ = 1; default the
-// joint fit's)
+// usage: fit_crossval MODEL TRACK.json [k=5] [λγ λβ λ1 λ2] [iterations] [mouth|jaw]
+//        [visible|chain|fixed] [GRADE.json]  (λ's for σ = 1; default the joint fit's)
+// GRADE.json: the held-out points are graded against this track's points instead of TRACK's
+// (same frames): a track refined by the fit (mien track --refine-with) is fitted, and graded
+// against the original, so that it is not graded against its own output.
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -22,7 +25,7 @@ int main(int argc, char** argv) {
   if (argc < 3) {
     std::fprintf(stderr,
                  "usage: fit_crossval MODEL TRACK.json [k] [λγ λβ λ1 λ2] [iterations] [mouth|jaw] "
-                 "[visible|chain|fixed]\n");
+                 "[visible|chain|fixed] [GRADE.json]\n");
     return 2;
   }
   const FaceModel model = read_face_model(test::model_path(argv[1]).string());
@@ -40,6 +43,19 @@ int main(int argc, char** argv) {
   const bool jaw = argc > 9 && std::string(argv[9]) == "jaw";
   if (argc > 10) options.contour_rule = parse_contour_rule(argv[10], "contour rule (argument 10)");
   const std::string contours = contour_rule_name(options.contour_rule);
+  const LandmarkTrack grade = argc > 11 ? read_landmark_track(argv[11]) : track;
+  if (grade.frames.size() != track.frames.size()) {
+    std::fprintf(stderr, "%s has %zu frames, %s %zu: not the same shot\n", argv[11],
+                 grade.frames.size(), argv[2], track.frames.size());
+    return 1;
+  }
+  for (size_t i = 0; i < grade.frames.size(); ++i)
+    if (grade.frames[i].frame != track.frames[i].frame ||
+        grade.frames[i].points.cols() != track.frames[i].points.cols()) {
+      std::fprintf(stderr, "frame %d: %s and %s differ in frames or points\n",
+                   track.frames[i].frame, argv[11], argv[2]);
+      return 1;
+    }
 
   auto held_out = [&](size_t index, int point) {
     return index % static_cast<size_t>(k) == static_cast<size_t>(k / 2) &&
@@ -61,7 +77,7 @@ int main(int argc, char** argv) {
   int held_count = 0, kept_count = 0, mouth_count = 0;
   std::vector<Eigen::VectorXd> betas;
   for (size_t i = 0; i < track.frames.size(); ++i) {
-    const LandmarkFrame& frame = track.frames[i];
+    const LandmarkFrame& frame = grade.frames[i];
     const size_t t = static_cast<size_t>(frame.frame - track.frames.front().frame);
     betas.push_back(result.frames[t].beta);
     if (frame.points.cols() == 0) continue;
@@ -85,10 +101,10 @@ int main(int argc, char** argv) {
       "lambda %g %g %g %g | %s, contours %s | held-out %.3f px | kept interior %.3f px, mouth %.3f "
       "px | jitter "
       "%.4f | %d "
-      "iterations, %s\n",
+      "iterations, %s%s%s\n",
       options.lambda_identity, options.lambda_expression, options.lambda_velocity,
       options.lambda_acceleration, jaw ? "jaw" : "mouth", contours.c_str(),
       std::sqrt(held_sum / std::max(1, held_count)), std::sqrt(kept_sum / std::max(1, kept_count)),
       std::sqrt(mouth_sum / std::max(1, mouth_count)), test::jitter(betas), result.iterations,
-      result.stop_reason.c_str());
+      result.stop_reason.c_str(), argc > 11 ? " | graded against " : "", argc > 11 ? argv[11] : "");
 }

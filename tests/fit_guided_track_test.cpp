@@ -130,9 +130,14 @@ TEST(FitGuidedTrack, RegionsBelowTheThresholdAskForReprediction) {
   frame.confidence.segment(48, 20).setConstant(0.25);  // the mouth: mean 0.25
   EXPECT_TRUE(needs_reprediction(frame, 68));
   const std::vector<double> means = region_confidences(frame.confidence, 68);
-  EXPECT_STREQ(region_name(4), "mouth");
-  EXPECT_DOUBLE_EQ(means[4], 0.25);
+  EXPECT_STREQ(region_name(5), "mouth");
+  EXPECT_DOUBLE_EQ(means[5], 0.25);
   EXPECT_DOUBLE_EQ(means[0], 1.0);
+  // One side of the jaw (points 0-7 of the right side and the chin 8) drifted alone.
+  frame.confidence.setOnes();
+  frame.confidence.head(8).setZero();
+  EXPECT_TRUE(needs_reprediction(frame, 68));
+  EXPECT_NEAR(region_confidences(frame.confidence, 68)[0], 1.0 / 9, 1e-12);
 }
 
 TEST(FitGuidedTrack, RefusesAFitOfAnotherTrack) {

@@ -16,9 +16,17 @@ namespace {
 // point with Gaussian noise σ per axis from its truth is 1.1774 σ.
 constexpr double kRayleighMedian = 1.1774100225154747;
 
-constexpr ibug68::Range kRegions[] = {ibug68::kJaw, ibug68::kBrows, ibug68::kNose, ibug68::kEyes,
+// The jaw is two regions, one per side with the chin in both: the drift seen on franck's
+// turns is the far side's alone (1133: 11 of 17 jaw points below 0.3, the whole jaw's mean
+// 0.33, the far side's far below), and the near side's good points would hide it.
+constexpr ibug68::Range kRegions[] = {{ibug68::kJawRight.first, ibug68::kChin},
+                                      {ibug68::kChin, ibug68::kJawLeft.last},
+                                      ibug68::kBrows,
+                                      ibug68::kNose,
+                                      ibug68::kEyes,
                                       ibug68::kMouth};
-constexpr const char* kRegionNames[] = {"jaw", "brows", "nose", "eyes", "mouth"};
+constexpr const char* kRegionNames[] = {"jaw (right side)", "jaw (left side)", "brows",
+                                        "nose",             "eyes",            "mouth"};
 
 const FitFrame* fitted_frame(const FitSidecar& fit, int frame) {
   if (frame < fit.first_frame || frame > fit.last_frame) return nullptr;

@@ -21,13 +21,16 @@ namespace fs = std::filesystem;
 const char* kUsage =
     "usage: mien edit SOURCE.####.exr [RANGE] -o EDITED.####.exr (--alpha A | --edit EDIT.json)\n"
     "                 [--components a+b] [--frames F-L] [--neutral shot|model | --neutral-frame N]\n"
-    "                 [--landmarks TRACK.json] [--model default|FILE] [--work DIR] [--threads N] [--fps 25]\n"
+    "                 [--landmarks TRACK.json] [--refine] [--model default|FILE] [--work DIR] [--threads N]\n"
+    "                 [--fps 25]\n"
     "  RANGE        the shot's frames, e.g. 1001-1100 (default: every frame on disk)\n"
     "  --alpha etc. the edit, as `mien retime` takes it (A < 1 suppresses, A > 1 exaggerates)\n"
     "  --landmarks  use this track instead of tracking the shot\n"
+    "  --refine     track, fit, refine the track with the fit (mien track --refine-with), fit again;\n"
+    "               off by default: on franck it did not lower the held-out jaw error (docs/tracking.md)\n"
     "  --work       where the sidecars, the flow frames and the preview go (default: the output's\n"
     "               folder, subfolder mien_edit); every stage's own checks apply to them\n"
-    "Writes WORK/landmarks.json, fit.json, retime.json (+ retime.png), flow/flow.####.exr,\n"
+    "Writes WORK/landmarks.json (with --refine also fit.unrefined.json, landmarks.refined.json), fit.json, retime.json (+ retime.png), flow/flow.####.exr,\n"
     "the edited frames, WORK/contact_sheet.png and, when ffmpeg is present, WORK/before_after.mp4.\n";
 
 const Command& stage(const std::string& name) {
@@ -50,7 +53,8 @@ int run_edit(const std::vector<std::string>& args) {
     return 0;
   }
   const Arguments a(args, {"out", "alpha", "edit", "components", "frames", "neutral", "neutral-frame", "landmarks",
-                           "model", "work", "threads", "fps"});
+                           "model", "work", "threads", "fps"},
+                    {"refine"});
   if (a.positional().empty() || a.positional().size() > 2)
     throw Error({{}, {}, "edit"}, std::string("\n") + kUsage);
   if (a.has("edit") == a.has("alpha")) throw Error({{}, {}, "--edit"}, "give either --edit FILE or --alpha A");
@@ -72,6 +76,14 @@ int run_edit(const std::vector<std::string>& args) {
   if (landmarks.empty()) {
     landmarks = in_work("landmarks.json");
     run_stage("track", {source.pattern(), range, "-o", landmarks});
+  }
+  if (a.has("refine")) {
+    // The first fit keeps its own name: the refined track records it (provenance).
+    run_stage("fit", {"--landmarks", landmarks, "--model", model, "--out", in_work("fit.unrefined.json"), "--quiet"});
+    const std::string refined = in_work("landmarks.refined.json");
+    run_stage("track", {source.pattern(), range, "--refine-with", in_work("fit.unrefined.json"), "--landmarks",
+                        landmarks, "--model", model, "-o", refined});
+    landmarks = refined;
   }
   run_stage("fit", {"--landmarks", landmarks, "--model", model, "--out", in_work("fit.json"), "--quiet"});
   std::vector<std::string> retime = {"--fit", in_work("fit.json"), "--model", model, "-o", in_work("retime.json"),

@@ -8,10 +8,15 @@
 #include "frame_pool.hpp"
 #include "mien/error.hpp"
 #include "mien/frame_sequence.hpp"
+#include "mien/fit_guided_track.hpp"
+#include "mien/fit_sidecar.hpp"
 #include "mien/landmark_tracker.hpp"
+#include "mien/model_file.hpp"
+#include "mien/provenance.hpp"
 #include "mien/overlay.hpp"
 #include "mien/output_check.hpp"
 #include "mien/sequence_lock.hpp"
+#include "model_path.hpp"
 #include "progress.hpp"
 
 namespace mien::cli {
@@ -21,24 +26,81 @@ const char* kUsage =
     "usage: mien track PATTERN [RANGE] -o TRACK.json [--overlay REVIEW.####.png] [--predictor "
     "FILE]\n"
     "                  [--follow X,Y] [--detect-every-frame] [--threads N]\n"
+    "       mien track PATTERN [RANGE] --refine-with FIT.json -o REFINED.json [--landmarks TRACK.json]\n"
+    "                  [--model default|FILE] [--overlay REVIEW.####.png] [--predictor FILE]\n"
     "  PATTERN     the frames, e.g. shot.####.exr; RANGE e.g. 1001-1100 (default: every frame on "
     "disk)\n"
     "  --overlay   also write each frame with its points drawn, for review\n"
     "  --predictor a dlib 68-point shape predictor (default: libdlib-data's)\n"
     "  --follow    with several faces, follow the one nearest this point of the first frame\n"
-    "  --threads   overlay frames written at once (default 0: one per core)\n";
+    "  --threads   overlay frames written at once (default 0: one per core)\n"
+    "  --refine-with  a joint fit of the track (mien fit): each point's confidence times\n"
+    "              exp(-(r/3 sigma)^2), r its distance from the fit's landmark; frames where a\n"
+    "              region's mean falls below 0.3 are predicted again from the fit's box. Fit the\n"
+    "              result again. The track refined is the fit's own (--landmarks: its path)\n";
 
 // The face's width (x extent of its points) below which a warning says the landmarks will be
 // coarse: dlib's detector scans 80 px windows, and the predictor was trained on faces at least
 // that size; smaller faces are upsampled, which adds no detail.
 constexpr double kSmallestFaceWidth = 80.0;
 
+// --overlay: each frame with its points drawn, for review.
+void write_overlays(const Arguments& a, const FrameSequence& sequence, const LandmarkTrack& track,
+                    int threads) {
+  if (!a.has("overlay")) return;
+    const FrameSequence overlay(a.get("overlay", ""));
+    const SequenceLock lock(overlay);  // of two runs writing these overlays, one complete run wins
+    // Each overlay frame is independent: read, drawn and written on `threads` threads.
+    std::vector<int> numbers;
+    for (const auto& frame : track.frames) numbers.push_back(frame.frame);
+    for_each_frame(numbers, threads, "overlay", [&](int number) {
+      write_image(overlay.path(number),
+                  draw_landmarks(read_image(sequence.path(number)), *track.find(number)));
+    });
+    std::printf("wrote overlays %s\n", overlay.pattern().c_str());
+}
+
+// `--refine-with FIT.json`: the fit's own track re-weighted by the fit's residuals, drifted
+// frames predicted again (fit_guided_track.hpp). Refuses a fit of another track or model.
+void refine(const Arguments& a, const FrameSequence& sequence, const TrackerOptions& options,
+            const std::string& out, int threads) {
+  const std::string fit_path = a.get("refine-with", "");
+  const FitSidecar fit = read_fit_sidecar(fit_path);
+  std::string track_path = a.get("landmarks", "");
+  if (track_path.empty()) {
+    const std::optional<std::string> found =
+        locate_reference({fit.landmarks_file, fit.landmarks_checksum}, fit_path);
+    if (!found)
+      throw Error({fit_path, {}, "landmarks.file"},
+                  "the track it was fitted to (" + fit.landmarks_file +
+                      ") is not found; give it with --landmarks");
+    track_path = *found;
+  }
+  const std::string model_file = resolve_model_path(a.get("model", "default"));
+  check_outputs({fit_path, track_path, model_file, options.predictor_path}, {out});
+  const FaceModel model = read_face_model(model_file);
+  RefineReport report;
+  const LandmarkTrack refined =
+      refine_track_with_fit(sequence, track_path, fit, fit_path, model, options, &report);
+  write_landmark_track(out, refined);
+  std::printf("wrote %s: %s refined with %s (sigma %.2f px): %zu frames with a region below %.1f, "
+              "%zu predicted again (mean residual on the %zu: %.2f -> %.2f px)\n",
+              out.c_str(), track_path.c_str(), fit_path.c_str(), refined.refinement->sigma_px,
+              report.flagged.size(), kRepredictConfidence, report.repredicted.size(),
+              report.flagged.size(), report.mean_residual_before, report.mean_residual_after);
+  if (!report.repredicted.empty())
+    std::printf("predicted again: %s\n", format_frame_range(report.repredicted).c_str());
+  std::printf("fit it again: mien fit --landmarks %s ...\n", out.c_str());
+  write_overlays(a, sequence, refined, threads);
+}
+
 int run_track(const std::vector<std::string>& args) {
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
     std::cout << kUsage;
     return 0;
   }
-  const Arguments a(args, {"out", "overlay", "predictor", "follow", "threads"},
+  const Arguments a(args, {"out", "overlay", "predictor", "follow", "threads", "refine-with",
+                            "landmarks", "model"},
                     {"detect-every-frame"});
   const int threads = thread_count(a.get_int("threads", 0, 0, 256));
   if (a.positional().empty() || a.positional().size() > 2)
@@ -70,6 +132,10 @@ int run_track(const std::vector<std::string>& args) {
     options.follow_point =
         Eigen::Vector2d(parse_double(text.substr(0, comma), "--follow (x)", -1e6, 1e6),
                         parse_double(text.substr(comma + 1), "--follow (y)", -1e6, 1e6));
+  }
+  if (a.has("refine-with")) {
+    refine(a, sequence, options, out, threads);
+    return 0;
   }
   ProgressBar bar("track");
   const LandmarkTrack track = track_sequence(sequence, frames, options, [&](int done, int total) {
@@ -116,18 +182,7 @@ int run_track(const std::vector<std::string>& args) {
                  "(upsampled pixels add no detail)\n",
                  widths[widths.size() / 2], kSmallestFaceWidth);
 
-  if (a.has("overlay")) {
-    const FrameSequence overlay(a.get("overlay", ""));
-    const SequenceLock lock(overlay);  // of two runs writing these overlays, one complete run wins
-    // Each overlay frame is independent: read, drawn and written on `threads` threads.
-    std::vector<int> numbers;
-    for (const auto& frame : track.frames) numbers.push_back(frame.frame);
-    for_each_frame(numbers, threads, "overlay", [&](int number) {
-      write_image(overlay.path(number),
-                  draw_landmarks(read_image(sequence.path(number)), *track.find(number)));
-    });
-    std::printf("wrote overlays %s\n", overlay.pattern().c_str());
-  }
+  write_overlays(a, sequence, track, threads);
   return 0;
 }
 

@@ -13,7 +13,8 @@
 //
 // Re-prediction (refine_track_with_fit, which needs the frames): a frame where one facial
 // region's (jaw, brows, eyes, nose, mouth) mean c_fit is below 0.3 is predicted again by the
-// shape predictor from the box of the fit's projected landmarks, and the new answer is kept
+// shape predictor (the jaw counts as two regions, one per side: drift is the far side's)
+// from the box of the fit's projected landmarks, and the new answer is kept
 // when it agrees better with the fit (lower mean residual); its points get c_fit too.
 #pragma once
 
@@ -75,7 +76,8 @@ Eigen::VectorXd residual_confidence(const Eigen::VectorXd& r, double sigma_px);
 // without residuals (lost, or outside the fit) unchanged.
 LandmarkTrack with_fit_confidence(const LandmarkTrack& track, const TrackResiduals& residuals);
 
-// Mean c_fit of each facial region (jaw, brows, nose, eyes, mouth, in that order) of a frame
+// Mean c_fit of each facial region (the jaw's right side 0-8 and left side 8-16, brows, nose,
+// eyes, mouth, in that order) of a frame
 // of a 68- or 66-point track; the name of each with region_name.
 std::vector<double> region_confidences(const Eigen::VectorXd& confidence, int point_count);
 const char* region_name(size_t region);
