@@ -54,7 +54,10 @@ DriftShot make_drift_shot() {
 }
 
 FitSidecar fit_of(const LandmarkTrack& track, FitResult* result = nullptr) {
-  const FitOptions options = default_fit_options(FitMethod::joint);
+  // The exact model's shot: its noise is independent per frame, so σ_b = 0 (fit_test.cpp,
+  // exact_shot_options; at the default 0.5 px the undrifted points' lowest c_fit is 0.89).
+  FitOptions options = default_fit_options(FitMethod::joint);
+  options.landmark_bias_px = 0;
   FitResult fit = fit_shot(exact_model(), track, options);
   FitSidecar sidecar = to_sidecar(fit, exact_model(), track, options);
   if (result) *result = std::move(fit);
