@@ -31,6 +31,14 @@ add_executable(fit_crossval fit_crossval.cpp ${PROJECT_SOURCE_DIR}/tests/synthet
 target_include_directories(fit_crossval PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(fit_crossval PRIVATE mien_core mien_warnings)
 
+# `--smoothing auto` against the defaults on a real track: λ's chosen, held-out mouth RMS
+# (converged), jitter, jawOpen against the inner-lip gap, time ratio (docs/fitting.md):
+# fit_smoothing MODEL TRACK.json
+add_executable(fit_smoothing fit_smoothing.cpp ${PROJECT_SOURCE_DIR}/tests/held_out.cpp ${PROJECT_SOURCE_DIR}/tests/synthetic_shot.cpp
+                             ${PROJECT_SOURCE_DIR}/tests/test_support.cpp)
+target_include_directories(fit_smoothing PRIVATE ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(fit_smoothing PRIVATE mien_core mien_warnings)
+
 # The pixel stages per frame against an EXR read + write of the same frame (docs/blend.md).
 # It renders its scene with the tests' helpers, so it needs the tests' GoogleTest.
 if(MIEN_BUILD_TESTS)

@@ -25,6 +25,7 @@ add_library(mien_core
   src/fit_energy.cpp
   src/fit_joint.cpp
   src/fit_sidecar.cpp
+  src/fit_smoothing.cpp
   src/fit_stage.cpp
   src/fit_steps.cpp
   src/frame_sequence.cpp

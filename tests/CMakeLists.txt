@@ -41,6 +41,7 @@ mien_test(expression_edit_test)
 mien_test(expression_flow_test face_render.cpp)
 mien_test(frame_sequence_test)
 mien_test(fit_test synthetic_shot.cpp)
+mien_test(fit_smoothing_test synthetic_shot.cpp held_out.cpp)
 mien_test(fit_candidate_rows_test)
 # The fit's private row cache is tested from core/src directly.
 target_include_directories(fit_candidate_rows_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)

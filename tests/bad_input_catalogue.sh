@@ -296,6 +296,9 @@ expect "--sigma nan" 1 "--sigma: 'nan' is not a finite number" "${fit[@]}" --sig
 expect "--lambda-identity inf" 1 "--lambda-identity: 'inf' is not a finite number" "${fit[@]}" --lambda-identity inf
 expect "--huber-sigmas nan" 1 "--huber-sigmas: 'nan' is not a finite number" "${fit[@]}" --huber-sigmas nan
 expect "repeated --sigma" 1 "--sigma: is given more than once" "${fit[@]}" --sigma 1 --sigma 2
+expect "--smoothing fast" 1 "--smoothing: 'fast' is not one of default, auto" "${fit[@]}" --smoothing fast
+expect "--smoothing auto with --method per_frame" 1 "--smoothing: auto chooses the joint fit's temporal" \
+  "${fit[@]}" --smoothing auto --method per_frame
 expect "--size 99999999999x5" 1 "--size (width): '99999999999' is out of range" \
   "$mien" landmarks convert 'pts/shot.####.pts' --size 99999999999x5 -o s.json
 expect "render --width 4294967297" 1 "--width: '4294967297' is out of range" \

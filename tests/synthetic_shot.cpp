@@ -23,7 +23,7 @@ SyntheticShot make_synthetic_shot(const FaceModel& model, const SyntheticShotOpt
   shot.track.source = "synthetic";
   for (int t = 0; t < T; ++t) {
     const double u = static_cast<double>(t) / (T - 1);
-    const double smile = std::pow(std::sin(M_PI * u), 2);  // 0 -> 1 -> 0, smooth
+    const double smile = std::pow(std::sin(M_PI * options.smile_cycles * u), 2);  // 0 -> 1 -> 0
     shot.beta.push_back(model.mix_expressions({{"mouthSmile_L", 0.8 * smile},
                                                {"mouthSmile_R", 0.8 * smile},
                                                {"cheekSquint_L", 0.4 * smile},

@@ -2,7 +2,7 @@
 // ground truth of the fitting tests and benchmarks.
 //
 // T frames; γ random; β goes neutral -> strong smile (mouthSmile ≈ 0.8, cheekSquint ≈ 0.4,
-// jawOpen ≈ 0.3) -> neutral; yaw sweeps ±35°, pitch ±10°, roll ±15°; the face is about
+// jawOpen ≈ 0.3) -> neutral (or that, smile_cycles times); yaw sweeps ±35°, pitch ±10°, roll ±15°; the face is about
 // 300 px wide. Landmarks are the model's iBUG-68 vertices projected (the jaw points are
 // ICT's jawline vertices, on the contour chains), plus Gaussian noise; options
 // drop frames or move points far away (outliers).
@@ -23,6 +23,10 @@ struct SyntheticShotOptions {
   double missing_fraction = 0.0;  // whole frames without landmarks
   double outlier_fraction = 0.0;  // points moved 10-30 px
   unsigned seed = 1;
+  // Smiles over the shot: 1 is the slow smile above; more make the truth's expressions fast
+  // (15 in 120 frames: one every 8 frames, speech-like at 25 fps), what the temporal λ's
+  // must follow rather than smooth away.
+  double smile_cycles = 1;
 };
 
 struct SyntheticShot {

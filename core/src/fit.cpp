@@ -444,6 +444,33 @@ FitResult fit_shot(const FaceModel& model, const LandmarkTrack& track, const Fit
   return result;
 }
 
+FitResult fit_shot_from(const FaceModel& model, const LandmarkTrack& track,
+                        const FitOptions& options, const FitResult& start,
+                        const FitProgress& progress) {
+  options.validate();
+  if (options.method != FitMethod::joint || start.method != FitMethod::joint)
+    throw Error({{}, {}, "method"}, "a warm start needs the joint fit");
+  const Problem problem = make_problem(model, track, options);
+  const int frames = problem.frame_count();
+  if (static_cast<int>(start.frames.size()) != frames || start.frames.front().frame != problem.frames.front().frame)
+    throw Error({{}, {}, "frames"}, "the warm start covers another frame range than the track");
+  State state;
+  state.gamma = start.gamma;
+  for (int t = 0; t < frames; ++t) {
+    const FitFrame& frame = start.frames[static_cast<size_t>(t)];
+    state.beta.push_back(frame.beta);
+    // Back to the square units the descent works in (with_pixel_aspect undone).
+    Pose square = frame.pose;
+    square.translation.x() *= square.pixel_aspect;
+    square.pixel_aspect = 1;
+    state.pose.push_back(square);
+    state.pose_interpolated.push_back(frame.pose_interpolated);
+    state.vertices.push_back(start.landmark_vertices[static_cast<size_t>(t)]);
+  }
+  Descent descent = coordinate_descent(problem, state, options, progress);
+  return descent_result(options.method, problem, state, track.pixel_aspect, std::move(descent));
+}
+
 std::string FitResult::brief_report() const {
   char text[256];
   const double first = energies.empty() ? 0 : energies.front().total,

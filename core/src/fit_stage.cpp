@@ -25,18 +25,37 @@ FitSummary summarize_fit(const std::vector<FitFrame>& frames) {
 
 FitStageResult fit_landmarks_file(const FaceModel& model, const std::string& model_label,
                                   const std::string& landmarks_path, const FitOptions& options,
-                                  const FitProgress& progress) {
+                                  const FitProgress& progress, SmoothingMode smoothing,
+                                  const SmoothingSearchOptions& search) {
   options.validate();
+  if (smoothing == SmoothingMode::automatic) search.validate();
   const FileReference landmarks = reference_to(landmarks_path);
   const LandmarkTrack track = read_landmark_track(landmarks_path);
   FitStageResult out;
+  FitOptions fitted = options;
   try {
-    out.result = fit_shot(model, track, options, progress);
+    if (smoothing == SmoothingMode::automatic) {
+      out.smoothing = choose_smoothing(model, track, options, search, progress);
+      if (out.smoothing->cancelled) {
+        out.result.termination = FitTermination::cancelled;
+        out.result.stop_reason = "cancelled while choosing the smoothing";
+        return out;
+      }
+      fitted.lambda_velocity = out.smoothing->lambda_velocity;
+      fitted.lambda_acceleration = out.smoothing->lambda_acceleration;
+    }
+    // A search over the whole shot leaves the chosen λ's solution (without its held-out
+    // points): the final fit starts there rather than from the mean face.
+    out.result = out.smoothing && out.smoothing->whole_shot
+                     ? fit_shot_from(model, track, fitted, out.smoothing->whole_shot_fit, progress)
+                     : fit_shot(model, track, fitted, progress);
   } catch (const Error& error) {
     if (!error.context().file.empty()) throw;
     throw Error({landmarks_path, error.context().frame, error.context().field}, error.message());
   }
-  out.sidecar = to_sidecar(out.result, model, track, options);
+  if (out.smoothing) out.smoothing->whole_shot_fit = {};  // served its purpose; large
+  out.sidecar = to_sidecar(out.result, model, track, fitted);
+  if (out.smoothing) out.sidecar.options["smoothing"] = smoothing_record(*out.smoothing, search);
   const std::string name = model.name();
   out.sidecar.model_name = name.empty() ? model_label : name;
   out.sidecar.landmarks_file = landmarks.path;

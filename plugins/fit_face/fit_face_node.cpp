@@ -38,6 +38,13 @@ constexpr const char* kDescription =
     "point by a red residual line. A warning stays on the node when the fit stopped at its "
     "iteration cap; a fit older than its landmark file is an error (fit again).";
 
+// The choices of the smoothing parameter, in core's enum order.
+const std::vector<std::string>& smoothing_options() {
+  static const std::vector<std::string> options =
+      enum_options({mien::SmoothingMode::given, mien::SmoothingMode::automatic}, mien::smoothing_mode_name);
+  return options;
+}
+
 // The choices of the contour parameter, in core's enum order.
 const std::vector<std::string>& contour_options() {
   static const std::vector<std::string> options =
@@ -62,6 +69,7 @@ class FitFace : public Effect {
         lambda_acceleration_(handle, "lambda_acceleration"),
         huber_(handle, "huber_sigmas"),
         contours_(handle, "contours"),
+        smoothing_(handle, "smoothing"),
         iterations_(handle, "iterations"),
         show_overlay_(handle, "show_overlay"),
         revision_(handle, "revision") {}
@@ -82,10 +90,15 @@ class FitFace : public Effect {
     options.max_iterations = iterations_.value(time);
     const std::string model_path = model_path_at(time);
     const auto model = models_.get(model_path);
-    Progress progress(handle(), "Fitting the face");
+    // auto ignores the λ velocity and acceleration params: it chooses them (the choice is in
+    // the fit file's options, "smoothing").
+    const auto smoothing = static_cast<mien::SmoothingMode>(smoothing_.value(time));
+    Progress progress(handle(), smoothing == mien::SmoothingMode::automatic ? "Choosing the smoothing, then fitting"
+                                                                             : "Fitting the face");
     const mien::FitStageResult fit = mien::fit_landmarks_file(
         *model, model_path, landmarks, options,
-        [&](int iteration, int cap, double) { return progress.update(static_cast<double>(iteration) / cap); });
+        [&](int iteration, int cap, double) { return progress.update(static_cast<double>(iteration) / cap); },
+        smoothing);
     if (fit.result.termination == mien::FitTermination::cancelled) {
       post_message(handle(), kOfxMessageMessage, "Fit cancelled: the fit file was not changed.");
       return;
@@ -133,7 +146,7 @@ class FitFace : public Effect {
   Clip source_, output_;
   StringParam landmarks_file_, fit_file_, model_file_;
   DoubleParam sigma_, lambda_identity_, lambda_expression_, lambda_velocity_, lambda_acceleration_, huber_;
-  ChoiceParam contours_;
+  ChoiceParam contours_, smoothing_;
   IntParam iterations_;
   BoolParam show_overlay_;
   IntParam revision_;
@@ -160,6 +173,10 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
                        "smoothness of the expressions in time: first differences (λ1)");
   params.define_double("lambda_acceleration", "λ acceleration", defaults.lambda_acceleration, 0, 1e12,
                        "smoothness in time: second differences (λ2); lower both for fast speech");
+  params.define_choice("smoothing", "Smoothing", smoothing_options(), static_cast<int>(mien::SmoothingMode::given),
+                       "the temporal λ's: the two above (default), or chosen for this shot by held-out mouth "
+                       "landmarks (auto: a search of a few seconds before the fit; λ velocity and acceleration "
+                       "are then ignored, the choice is written to the fit file)");
   params.define_double("huber_sigmas", "Robust width (σ)", defaults.huber_sigmas, 0, 100,
                        "Huber loss width in units of the noise; 0: least squares");
   params.define_choice("contours", "Jaw-line matching", contour_options(), static_cast<int>(defaults.contour_rule),

@@ -1,5 +1,6 @@
 // `mien fit --landmarks shot.landmarks.json --model default --out shot.fit.json`: the joint
 // fit of Algorithm 1 (or a baseline) with a Ceres-style summary.
+#include <cstdio>
 #include <iostream>
 
 #include "arguments.hpp"
@@ -20,13 +21,17 @@ const char* kUsage =
     "N]\n"
     "                [--lambda-identity X] [--lambda-expression X] [--lambda-velocity X] "
     "[--lambda-acceleration X]\n"
-    "                [--huber-sigmas X] [--contours visible|chain|fixed] [--plot ENERGIES.png] "
-    "[--quiet]\n"
+    "                [--huber-sigmas X] [--contours visible|chain|fixed] [--smoothing default|auto]\n"
+    "                [--plot ENERGIES.png] [--quiet]\n"
     "  --model    a .mienmodel file, or 'default' for $MIEN_CACHE/models/default.mienmodel\n"
     "  --sigma    the landmarks' noise in pixels (the λ's scale with σ²; default 1)\n"
     "  --contours how jaw landmarks find their vertex each iteration: among all jaw-line\n"
     "             vertices of their side (chain, default), among those facing the camera\n"
-    "             (visible), or not at all, ICT's fixed vertices (fixed); see docs/fitting.md\n";
+    "             (visible), or not at all, ICT's fixed vertices (fixed); see docs/fitting.md\n"
+    "  --smoothing the temporal λ's (velocity, acceleration): the defaults (default), or chosen\n"
+    "             for this shot by held-out mouth landmarks (auto: a search of a few seconds, its\n"
+    "             candidates on stderr, the choice in the sidecar); explicit --lambda-velocity or\n"
+    "             --lambda-acceleration win over auto (no search)\n";
 
 FitMethod parse_method(const std::string& text) {
   if (text == "joint") return FitMethod::joint;
@@ -43,7 +48,7 @@ int run_fit(const std::vector<std::string>& args) {
   const Arguments a(args,
                     {"landmarks", "out", "model", "method", "sigma", "iterations",
                      "lambda-identity", "lambda-expression", "lambda-velocity",
-                     "lambda-acceleration", "huber-sigmas", "contours", "plot"},
+                     "lambda-acceleration", "huber-sigmas", "contours", "smoothing", "plot"},
                     {"quiet"});
   const std::string landmarks_path = a.require("landmarks"), out = a.require("out");
   // Every flag is checked before the model and the track are read.
@@ -58,12 +63,22 @@ int run_fit(const std::vector<std::string>& args) {
       a.get_double("lambda-acceleration", options.lambda_acceleration, 0, 1e12);
   options.huber_sigmas = a.get_double("huber-sigmas", options.huber_sigmas, 0, 100);
   if (a.has("contours")) options.contour_rule = parse_contour_rule(a.get("contours", ""), "--contours");
+  SmoothingMode smoothing = parse_smoothing_mode(a.get("smoothing", "default"), "--smoothing");
+  if (smoothing == SmoothingMode::automatic && options.method != FitMethod::joint)
+    throw Error({{}, {}, "--smoothing"}, "auto chooses the joint fit's temporal λ's; --method " +
+                                             std::string(fit_method_name(options.method)) + " has none to choose");
+  if (smoothing == SmoothingMode::automatic && (a.has("lambda-velocity") || a.has("lambda-acceleration"))) {
+    std::fprintf(stderr, "mien fit: --lambda-velocity/--lambda-acceleration given: they win over "
+                         "--smoothing auto, no search\n");
+    smoothing = SmoothingMode::given;
+  }
   const std::string model_file = resolve_model_path(a.get("model", "default"));
   std::vector<std::string> outputs = {out};
   if (a.has("plot")) outputs.push_back(a.get("plot", ""));
   check_outputs({landmarks_path, model_file}, outputs);
   const FaceModel model = read_face_model(model_file);
-  const FitStageResult fit = fit_landmarks_file(model, model_file, landmarks_path, options);
+  const FitStageResult fit = fit_landmarks_file(model, model_file, landmarks_path, options, {}, smoothing);
+  if (fit.smoothing) std::fputs(smoothing_report(*fit.smoothing).c_str(), stderr);
   write_fit_sidecar(out, fit.sidecar);
 
   std::cout << (a.has("quiet") ? fit.result.brief_report() + "\n" : fit.result.full_report());

@@ -137,6 +137,16 @@ struct FitResult {
 FitResult fit_shot(const FaceModel& model, const LandmarkTrack& track,
                    const FitOptions& options = {}, const FitProgress& progress = {});
 
+// The joint fit started from `start` (an earlier joint fit of the same track range: its γ,
+// β_t, poses and landmark vertices) instead of the mean face: what a search over the λ's
+// (fit_smoothing.hpp) uses to fit each candidate from its neighbour's solution in a few
+// iterations. options.coordinate_iterations rounds of Algorithm 1 come first, as in fit_shot
+// (0 goes straight to the joint step). Throws mien::Error when the method is not joint or
+// `start` covers another frame range.
+FitResult fit_shot_from(const FaceModel& model, const LandmarkTrack& track,
+                        const FitOptions& options, const FitResult& start,
+                        const FitProgress& progress = {});
+
 // The sidecar record of a fit (model and landmark provenance filled by the caller).
 FitSidecar to_sidecar(const FitResult& result, const FaceModel& model, const LandmarkTrack& track,
                       const FitOptions& options);
