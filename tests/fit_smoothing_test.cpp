@@ -139,6 +139,23 @@ TEST(FitSmoothingTest, AutoKeepsTheSyntheticShotsJitterAndRecordsTheChoice) {
   EXPECT_FALSE(plain.sidecar.options.contains("smoothing"));
 }
 
+// A shot longer than 3 windows of 150 frames is searched on those windows only, and still
+// finds the fast truth's smaller λ's.
+TEST(FitSmoothingTest, LongShotIsSearchedOnWindows) {
+  test::SyntheticShotOptions options;
+  options.frames = 600;
+  options.smile_cycles = 75;  // as fast as 15 in 120 frames
+  const test::SyntheticShot long_shot = test::make_synthetic_shot(exact_model(), options);
+  const SmoothingChoice choice =
+      choose_smoothing(exact_model(), long_shot.track, default_fit_options(FitMethod::joint));
+  std::printf("600 frames, fast:\n%s", smoothing_report(choice).c_str());
+  EXPECT_FALSE(choice.whole_shot);
+  EXPECT_EQ(choice.sample_frames, 450);
+  EXPECT_EQ(choice.held_out_points, 3 * 30 * 20);  // every 5th frame of each window, 20 mouth points
+  EXPECT_TRUE(choice.whole_shot_fit.frames.empty());
+  EXPECT_LE(choice.lambda_acceleration, 0.25 * default_fit_options(FitMethod::joint).lambda_acceleration);
+}
+
 TEST(FitSmoothingTest, CancelDuringTheSearchFitsNothing) {
   const test::TempDir dir;
   const std::string track = (dir / "shot.landmarks.json").string();
@@ -167,6 +184,14 @@ TEST(FitSmoothingTest, BadValuesAreRefusedNamingTheOption) {
   SmoothingSearchOptions search;
   search.hold_out_every = 1;  // every frame held out: nothing left to fit the mouth with
   EXPECT_THROW(search.validate(), Error);
+  // A warm start from another frame range is refused, not misread.
+  const FitResult& start = searched(1).choice.whole_shot_fit;
+  ASSERT_EQ(start.frames.size(), 120u);
+  test::SyntheticShotOptions short_shot;
+  short_shot.frames = 40;
+  EXPECT_THROW(fit_shot_from(exact_model(), test::make_synthetic_shot(exact_model(), short_shot).track,
+                             default_fit_options(FitMethod::joint), start),
+               Error);
 }
 
 }  // namespace

@@ -2,9 +2,9 @@
 // ground truth of the fitting tests and benchmarks.
 //
 // T frames; γ random; β goes neutral -> strong smile (mouthSmile ≈ 0.8, cheekSquint ≈ 0.4,
-// jawOpen ≈ 0.3) -> neutral (or that, smile_cycles times); yaw sweeps ±35°, pitch ±10°, roll ±15°; the face is about
-// 300 px wide. Landmarks are the model's iBUG-68 vertices projected (the jaw points are
-// ICT's jawline vertices, on the contour chains), plus Gaussian noise; options
+// jawOpen ≈ 0.3) -> neutral (smile_cycles times); yaw sweeps ±35°, pitch ±10°, roll ±15°;
+// the face is about 300 px wide. Landmarks are the model's iBUG-68 vertices projected (the
+// jaw points are ICT's jawline vertices, on the contour chains), plus Gaussian noise; options
 // drop frames or move points far away (outliers).
 #pragma once
 

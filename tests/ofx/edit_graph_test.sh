@@ -5,6 +5,7 @@
 #    value, at 1 thread and at 4;
 #  - Retime DTW's output at t is Source at map(t);
 #  - the overlay nodes render at render scale 0.5 (frames half the size);
+#  - Fit Face with Smoothing auto records its search in the fit file;
 #  - a stale fit (its landmarks tracked again) and a fit used with another model are clear
 #    errors naming the node, with exit status 1 and no output frame; the host does not crash;
 #  - mien-render --list shows the five nodes.
@@ -90,6 +91,22 @@ JSON
   fail "the proxy overlay is not 180x144: $(oiiotool --info "$scratch/graph/overlay/o.0003.exr" 2>&1)"
 oiiotool "$scratch/graph/source/franck.0003.exr" --resize 180x144 -o "$scratch/half_plate.exr"
 same_pixels "$scratch/graph/overlay/o.0003.exr" "$scratch/half_plate.exr" && fail "the overlay drew nothing"
+
+# Fit Face with Smoothing auto: the search runs in the node, its choice is in the fit file.
+cat >"$scratch/graph/auto.graph.json" <<JSON
+{"schema": "mien-render-graph", "version": 1, "frames": "1-12", "frame_rate": 25,
+ "nodes": [
+  {"name": "plate", "read": "source/franck.####.exr"},
+  {"name": "fit", "plugin": "org.mien.FitFace", "inputs": {"Source": "plate"},
+   "params": {"landmarks_file": "franck.landmarks.json", "fit_file": "auto.fit.json", "smoothing": "auto"},
+   "press": ["fit"]},
+  {"name": "out", "write": "auto/a.####.exr", "input": "fit"}
+ ]}
+JSON
+(cd "$scratch/graph" && "$render" --plugin-path "$plugins" auto.graph.json --frames 1-1) >"$scratch/log" 2>&1 ||
+  fail "the auto-smoothing graph failed: $(cat "$scratch/log")"
+grep -q '"mode": *"auto"' "$scratch/graph/auto.fit.json" 2>/dev/null ||
+  fail "Fit Face with smoothing auto wrote no search record: $(head -c 600 "$scratch/graph/auto.fit.json" 2>&1)"
 
 # Stale: the landmarks tracked again (other bytes) after the fit. The render fails naming
 # the node and the file; nothing is written.
