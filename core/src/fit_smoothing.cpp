@@ -260,10 +260,10 @@ std::string smoothing_report(const SmoothingChoice& choice) {
   }
   std::snprintf(line, sizeof line,
                 "smoothing: auto chose lambda-velocity %g, lambda-acceleration %g from %zu candidates "
-                "(%d held-out points, %s of %d frames, %.2f s)\n",
+                "(%d held-out points; %s %d frames; %.2f s)\n",
                 choice.lambda_velocity, choice.lambda_acceleration, choice.candidates.size(),
-                choice.held_out_points, choice.whole_shot ? "the whole shot" : "windows", choice.sample_frames,
-                choice.seconds);
+                choice.held_out_points, choice.whole_shot ? "the whole shot," : "windows of the shot,",
+                choice.sample_frames, choice.seconds);
   out += line;
   return out;
 }
