@@ -1,5 +1,6 @@
 // `mien fit --landmarks shot.landmarks.json --model default --out shot.fit.json`: the joint
 // fit of Algorithm 1 (or a baseline) with a Ceres-style summary.
+#include <cstdio>
 #include <iostream>
 
 #include "arguments.hpp"
@@ -21,7 +22,7 @@ const char* kUsage =
     "                [--lambda-identity X] [--lambda-expression X] [--lambda-velocity X] "
     "[--lambda-acceleration X]\n"
     "                [--landmark-bias PX] [--huber-sigmas X] [--contours visible|chain|fixed]\n"
-    "                [--contour-settle N]\n"
+    "                [--contour-settle N] [--smoothing default|auto]\n"
     "                [--plot ENERGIES.png] [--quiet]\n"
     "  --model    a .mienmodel file, or 'default' for $MIEN_CACHE/models/default.mienmodel\n"
     "  --sigma    the landmarks' noise in pixels (the λ's scale with σ²; default 1)\n"
@@ -32,7 +33,11 @@ const char* kUsage =
     "             vertices of their side (chain, default), among those facing the camera\n"
     "             (visible), or not at all, ICT's fixed vertices (fixed); see docs/fitting.md\n"
     "  --contour-settle  iterations after which the jaw landmarks keep their vertices (default\n"
-    "             12; 0: re-matched in every iteration)\n";
+    "             12; 0: re-matched in every iteration)\n"
+    "  --smoothing the temporal λ's (velocity, acceleration): the defaults (default), or chosen\n"
+    "             for this shot by held-out mouth landmarks (auto: a search of a few seconds, its\n"
+    "             candidates on stderr, the choice in the sidecar); explicit --lambda-velocity or\n"
+    "             --lambda-acceleration win over auto (no search)\n";
 
 FitMethod parse_method(const std::string& text) {
   if (text == "joint") return FitMethod::joint;
@@ -50,7 +55,7 @@ int run_fit(const std::vector<std::string>& args) {
                     {"landmarks", "out", "model", "method", "sigma", "iterations",
                      "lambda-identity", "lambda-expression", "lambda-velocity",
                      "lambda-acceleration", "landmark-bias", "huber-sigmas", "contours",
-                     "contour-settle", "plot"},
+                     "contour-settle", "smoothing", "plot"},
                     {"quiet"});
   const std::string landmarks_path = a.require("landmarks"), out = a.require("out");
   // Every flag is checked before the model and the track are read.
@@ -68,12 +73,22 @@ int run_fit(const std::vector<std::string>& args) {
   options.contour_settle_iterations =
       a.get_int("contour-settle", options.contour_settle_iterations, 0, 100000);
   if (a.has("contours")) options.contour_rule = parse_contour_rule(a.get("contours", ""), "--contours");
+  SmoothingMode smoothing = parse_smoothing_mode(a.get("smoothing", "default"), "--smoothing");
+  if (smoothing == SmoothingMode::automatic && options.method != FitMethod::joint)
+    throw Error({{}, {}, "--smoothing"}, "auto chooses the joint fit's temporal λ's; --method " +
+                                             std::string(fit_method_name(options.method)) + " has none to choose");
+  if (smoothing == SmoothingMode::automatic && (a.has("lambda-velocity") || a.has("lambda-acceleration"))) {
+    std::fprintf(stderr, "mien fit: --lambda-velocity/--lambda-acceleration given: they win over "
+                         "--smoothing auto, no search\n");
+    smoothing = SmoothingMode::given;
+  }
   const std::string model_file = resolve_model_path(a.get("model", "default"));
   std::vector<std::string> outputs = {out};
   if (a.has("plot")) outputs.push_back(a.get("plot", ""));
   check_outputs({landmarks_path, model_file}, outputs);
   const FaceModel model = read_face_model(model_file);
-  const FitStageResult fit = fit_landmarks_file(model, model_file, landmarks_path, options);
+  const FitStageResult fit = fit_landmarks_file(model, model_file, landmarks_path, options, {}, smoothing);
+  if (fit.smoothing) std::fputs(smoothing_report(*fit.smoothing).c_str(), stderr);
   write_fit_sidecar(out, fit.sidecar);
 
   std::cout << (a.has("quiet") ? fit.result.brief_report() + "\n" : fit.result.full_report());
