@@ -27,6 +27,7 @@ add_library(mien_core
   src/fit_sidecar.cpp
   src/fit_stage.cpp
   src/fit_steps.cpp
+  src/frame_rate.cpp
   src/frame_sequence.cpp
   src/hosvd.cpp
   src/ict_facekit.cpp

@@ -40,6 +40,7 @@ mien_test(dtw_test)
 mien_test(expression_edit_test)
 mien_test(expression_flow_test face_render.cpp)
 mien_test(frame_sequence_test)
+mien_test(frame_rate_test)
 mien_test(fit_test synthetic_shot.cpp)
 mien_test(fit_candidate_rows_test)
 # The fit's private row cache is tested from core/src directly.

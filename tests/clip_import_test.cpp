@@ -28,6 +28,9 @@ TEST(ClipImportTest, FranckFramesAreBitIdenticalToTheDataScripts) {
   EXPECT_EQ(info.range, "tv");
   EXPECT_FALSE(info.matrix_tagged);
   EXPECT_DOUBLE_EQ(info.pixel_aspect, 1.0);
+  ASSERT_TRUE(info.frames_per_second);
+  EXPECT_EQ(info.frames_per_second->numerator, 25);  // ffprobe's avg_frame_rate, 25/1
+  EXPECT_EQ(info.frames_per_second->denominator, 1);
   test::TempDir dir;
   const FrameSequence out((dir / "franck.####.exr").string());
   int calls = 0;
@@ -41,6 +44,10 @@ TEST(ClipImportTest, FranckFramesAreBitIdenticalToTheDataScripts) {
     const Image mine = read_image(out.path(frame));
     const Image script = read_image(test::footage_frame("franck", frame).string());
     EXPECT_EQ(mine.file_pixel_type, PixelType::half);
+    // The stream's rate in every frame's header (the data script's frames state none).
+    ASSERT_TRUE(mine.frames_per_second) << "frame " << frame;
+    EXPECT_EQ(mine.frames_per_second->numerator, 25);
+    EXPECT_EQ(mine.frames_per_second->denominator, 1);
     EXPECT_EQ(mine.channels, script.channels);
     ASSERT_EQ(mine.pixels.size(), script.pixels.size());
     size_t differing = 0;

@@ -9,8 +9,10 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <climits>
 #include <cstring>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <vector>
 
 #include "mien/error.hpp"
@@ -128,6 +130,24 @@ double ratio(const std::string& text, char separator, double otherwise) {
   }
 }
 
+// "30000/1001" as whole numbers, or nothing when ffprobe has no rate ("0/0") or more than
+// an int holds.
+std::optional<FrameRateRatio> whole_ratio(const std::string& text) {
+  const size_t at = text.find('/');
+  if (at == std::string::npos) return std::nullopt;
+  try {
+    size_t used_n = 0, used_d = 0;
+    const long long n = std::stoll(text.substr(0, at), &used_n),
+                    d = std::stoll(text.substr(at + 1), &used_d);
+    if (used_n != at || used_d != text.size() - at - 1 || n <= 0 || d <= 0 || n > INT_MAX ||
+        d > INT_MAX)
+      return std::nullopt;
+    return FrameRateRatio{static_cast<int>(n), static_cast<int>(d)};
+  } catch (const std::exception&) {
+    return std::nullopt;
+  }
+}
+
 std::string text_field(const nlohmann::json& stream, const char* name) {
   const auto it = stream.find(name);
   return it != stream.end() && it->is_string() ? it->get<std::string>() : std::string();
@@ -166,6 +186,7 @@ ClipInfo probe_clip(const std::string& clip) {
   if (info.width <= 0 || info.height <= 0 || info.frame_count <= 0)
     throw Error({clip, {}, {}}, "its video stream has no pictures ffprobe can count");
   info.frame_rate = ratio(text_field(stream, "avg_frame_rate"), '/', 0);
+  info.frames_per_second = whole_ratio(text_field(stream, "avg_frame_rate"));
   info.pixel_aspect = ratio(text_field(stream, "sample_aspect_ratio"), ':', 1);
 
   const std::string space = text_field(stream, "color_space"),
@@ -233,6 +254,7 @@ void convert_clip(const std::string& clip, const ClipInfo& info, const FrameSequ
     image.channels = {"R", "G", "B", "A"};
     image.file_pixel_type = PixelType::half;
     image.pixel_aspect = static_cast<float>(info.pixel_aspect);
+    image.frames_per_second = info.frames_per_second;  // the stream's rate, for track and retime
     image.pixels.assign(image.value_count(), 1.0f);  // alpha 1: opaque
     std::vector<float> values(static_cast<size_t>(info.width) * info.height * 3);
     linear.get_pixels(OIIO::ROI::All(), OIIO::TypeDesc::FLOAT, values.data());

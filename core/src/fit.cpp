@@ -486,6 +486,7 @@ FitSidecar to_sidecar(const FitResult& result, const FaceModel& model, const Lan
   fit.image_width = track.image_width;
   fit.image_height = track.image_height;
   fit.pixel_aspect = track.pixel_aspect;
+  fit.frame_rate = track.frame_rate;  // for the retime's limits in seconds
   fit.options = {{"method", fit_method_name(options.method)},
                  {"lambda_identity", options.lambda_identity},
                  {"lambda_expression", options.lambda_expression},

@@ -6,6 +6,7 @@
 #include "mien/atomic_file.hpp"
 #include "mien/checksum.hpp"
 #include "mien/error.hpp"
+#include "mien/frame_rate.hpp"
 #include "mien/landmark_track.hpp"
 #include "mien/text_file.hpp"
 
@@ -85,6 +86,10 @@ FitSidecar parse_fit_sidecar(const std::string& text, const std::string& path) {
     if (!(fit.pixel_aspect >= kMinPixelAspect && fit.pixel_aspect <= kMaxPixelAspect))
       fields.fail("pixel_aspect", "is " + std::to_string(fit.pixel_aspect) +
                                       ", outside the 0.25-4 a frame's pixel aspect lies in");
+  }
+  if (fields.has(root, "frame_rate")) {
+    fit.frame_rate = fields.number(root, "frame_rate", "");
+    require_valid_frame_rate(*fit.frame_rate, {path, {}, "frame_rate"});
   }
   fit.options = fields.member(root, "options", "");
   if (!fit.options.is_object()) fields.fail("options", "expected an object");
@@ -175,6 +180,7 @@ void write_fit_sidecar(const std::string& path, const FitSidecar& fit) {
   if (!(fit.pixel_aspect >= kMinPixelAspect && fit.pixel_aspect <= kMaxPixelAspect))
     throw Error({path, {}, "pixel_aspect"}, "is " + std::to_string(fit.pixel_aspect) +
                                                 ", outside the 0.25-4 a frame's pixel aspect lies in");
+  if (fit.frame_rate) require_valid_frame_rate(*fit.frame_rate, {path, {}, "frame_rate"});
   finite(fit.gamma.allFinite(), {}, "gamma");
   Json frames = Json::array();
   for (const FitFrame& f : fit.frames) {
@@ -236,6 +242,7 @@ void write_fit_sidecar(const std::string& path, const FitSidecar& fit) {
       {"energies", energies}};
   if (!fit.termination.empty()) root["termination"] = fit.termination;
   if (fit.pixel_aspect != 1) root["pixel_aspect"] = fit.pixel_aspect;  // square: as before
+  if (fit.frame_rate) root["frame_rate"] = *fit.frame_rate;            // unknown: as before
   write_file_atomic(path, root.dump(1) + "\n");
 }
 

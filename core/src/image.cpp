@@ -39,6 +39,12 @@ ImageHeader header_of(const OIIO::ImageInput& input) {
   header.display_window = {spec.full_x, spec.full_y, spec.full_width, spec.full_height};
   header.channels = spec.channelnames;
   header.pixel_aspect = spec.get_float_attribute("PixelAspectRatio", 1.0f);
+  // OpenEXR's standard attribute is framesPerSecond; newer OIIO names it FramesPerSecond, 2.4
+  // passes the file's name through. The search ignores case, so it finds either.
+  if (const OIIO::ParamValue* rate = spec.find_attribute("FramesPerSecond", OIIO::TypeRational)) {
+    const int* ratio = static_cast<const int*>(rate->data());
+    header.frames_per_second = FrameRateRatio{ratio[0], ratio[1]};
+  }
   header.pixel_type = pixel_type_of(spec.format);
   header.format = input.format_name();
   for (const OIIO::ParamValue& attribute : spec.extra_attribs)
@@ -85,6 +91,7 @@ Image read_image(const std::string& path) {
   image.display_window = header.display_window;
   image.channels = header.channels;
   image.pixel_aspect = header.pixel_aspect;
+  image.frames_per_second = header.frames_per_second;
   image.file_pixel_type = header.pixel_type;
 
   image.attributes = header.attributes;
@@ -139,6 +146,10 @@ void write_image(const std::string& path, const Image& image) {
   spec.full_height = image.display_window.height;
   spec.channelnames = image.channels;
   spec.attribute("PixelAspectRatio", image.pixel_aspect);
+  if (image.frames_per_second) {
+    const int ratio[2] = {image.frames_per_second->numerator, image.frames_per_second->denominator};
+    spec.attribute("framesPerSecond", OIIO::TypeRational, ratio);  // OpenEXR's own name
+  }
   spec.attribute("compression", "zip");
   for (const auto& [name, value] : image.attributes) spec.attribute(name, value);
 

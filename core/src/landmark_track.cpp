@@ -3,6 +3,7 @@
 #include "json_fields.hpp"
 #include "mien/atomic_file.hpp"
 #include "mien/error.hpp"
+#include "mien/frame_rate.hpp"
 #include "mien/text_file.hpp"
 
 namespace mien {
@@ -127,6 +128,10 @@ LandmarkTrack parse_landmark_track(const std::string& text, const std::string& p
       fields.fail("pixel_aspect", "is " + std::to_string(track.pixel_aspect) +
                                       ", outside the 0.25-4 a frame's pixel aspect lies in");
   }
+  if (fields.has(root, "frame_rate")) {
+    track.frame_rate = fields.number(root, "frame_rate", "");
+    require_valid_frame_rate(*track.frame_rate, {path, {}, "frame_rate"});
+  }
   track.source = fields.text(root, "source", "");
   const Json& frames = fields.array(root, "frames", "");
   for (size_t i = 0; i < frames.size(); ++i) {
@@ -145,6 +150,7 @@ void write_landmark_track(const std::string& path, const LandmarkTrack& track) {
   if (!(track.pixel_aspect >= kMinPixelAspect && track.pixel_aspect <= kMaxPixelAspect))
     throw Error({path, {}, "pixel_aspect"}, "is " + std::to_string(track.pixel_aspect) +
                                                 ", outside the 0.25-4 a frame's pixel aspect lies in");
+  if (track.frame_rate) require_valid_frame_rate(*track.frame_rate, {path, {}, "frame_rate"});
   Json frames = Json::array();
   for (const LandmarkFrame& frame : track.frames) {
     Json record = {{"frame", frame.frame}};
@@ -175,6 +181,8 @@ void write_landmark_track(const std::string& path, const LandmarkTrack& track) {
                {"frames", frames}};
   // Square pixels write nothing: the files of square-pixel shots stay byte for byte as before.
   if (track.pixel_aspect != 1) root["pixel_aspect"] = track.pixel_aspect;
+  // Unknown writes nothing, as before the field existed.
+  if (track.frame_rate) root["frame_rate"] = *track.frame_rate;
   write_file_atomic(path, root.dump(1) + "\n");
 }
 

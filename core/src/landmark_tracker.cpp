@@ -10,6 +10,7 @@
 #include <cmath>
 
 #include "mien/error.hpp"
+#include "mien/frame_rate.hpp"
 #include "mien/image_coordinates.hpp"
 #include "rotated_view.hpp"
 #include "square_pixels.hpp"
@@ -402,12 +403,31 @@ LandmarkTrack track_sequence(const FrameSequence& sequence, const std::vector<in
                  std::to_string(DLIB_MINOR_VERSION) + " frontal_face_detector + shape_predictor " +
                  options.predictor_path;
   int done = 0;
+  std::optional<FrameRateRatio> first_rate;  // the first frame's framesPerSecond, if it has one
   for (int frame_number : frames) {
     Image frame;
     try {
       frame = read_image(sequence.path(frame_number));
     } catch (const Error& error) {
       throw Error({error.context().file, frame_number, error.context().field}, error.message());
+    }
+    if (frame.frames_per_second)
+      require_valid_frame_rate(*frame.frames_per_second,
+                               {sequence.path(frame_number), frame_number, "FramesPerSecond"});
+    if (track.frames.empty()) {
+      first_rate = frame.frames_per_second;
+      if (first_rate) track.frame_rate = first_rate->value();
+    } else if (frame.frames_per_second != first_rate) {
+      // A rate that changes (or appears, or goes) inside the range: frames of two clips.
+      const auto said = [](const std::optional<FrameRateRatio>& rate) {
+        return rate ? std::to_string(rate->numerator) + "/" + std::to_string(rate->denominator) +
+                          " fps"
+                    : std::string("none");
+      };
+      throw Error({sequence.path(frame_number), frame_number, "FramesPerSecond"},
+                  "frame rate " + said(frame.frames_per_second) + " differs from the first frame's (" +
+                      std::to_string(frames.front()) + ": " + said(first_rate) +
+                      "): one track is one shot");
     }
     if (track.frames.empty()) {
       track.image_width = frame.display_window.width;

@@ -9,6 +9,7 @@
 #include <optional>
 
 #include "mien/error.hpp"
+#include "mien/frame_rate.hpp"
 #include "mien/landmark_track.hpp"
 #include "mien/landmark_tracker.hpp"
 #include "mien/ofx/analyse.hpp"
@@ -94,6 +95,9 @@ class TrackLandmarks : public Effect {
     if (lost == static_cast<int>(track.frames.size()))
       throw mien::Error({path, {}, {}}, "no face was found in any of the " + std::to_string(lost) +
                                             " frames; the landmark file was not changed");
+    // The host's rate of the Source clip, as `mien track` states the frames' framesPerSecond:
+    // Fit Face carries it to Retime DTW, whose limits are in seconds. 0: the host does not say.
+    if (const double rate = source_.frame_rate(); mien::is_valid_frame_rate(rate)) track.frame_rate = rate;
     mien::write_landmark_track(path, track);
     revision_.set_value(revision_.value(time) + 1);  // the output changed: hosts re-render
     if (lost > 0)

@@ -6,6 +6,7 @@
 #include <cstdlib>
 
 #include "mien/error.hpp"
+#include "mien/frame_rate.hpp"
 
 namespace mien::cli {
 namespace {
@@ -89,6 +90,13 @@ int Arguments::get_int(const std::string& name, int fallback, int low, int high)
 double Arguments::get_double(const std::string& name, double fallback, double low,
                              double high) const {
   return has(name) ? parse_double(get(name, ""), "--" + name, low, high) : fallback;
+}
+
+std::optional<double> frame_rate_option(const Arguments& a) {
+  if (!a.has("fps")) return std::nullopt;
+  const double fps = parse_double(a.get("fps", ""), "--fps", 0, 1e6);
+  require_valid_frame_rate(fps, {{}, {}, "--fps"});
+  return fps;
 }
 
 std::vector<std::string> Arguments::all(const std::string& name) const {

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -39,5 +40,10 @@ class Arguments {
 // Whole-text number parsing with the checks above; `what` names the option in errors.
 int parse_int(const std::string& text, const std::string& what, int low, int high);
 double parse_double(const std::string& text, const std::string& what, double low, double high);
+
+// `--fps R`, the one meaning every command gives it (track, fit, retime, edit): the shot's
+// frames per second, positive and finite, overriding or supplying the rate the frames or the
+// sidecar state. Absent: nothing.
+std::optional<double> frame_rate_option(const Arguments& a);
 
 }  // namespace mien::cli

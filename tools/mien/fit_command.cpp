@@ -7,6 +7,7 @@
 #include "fit_plot.hpp"
 #include "mien/error.hpp"
 #include "mien/fit_stage.hpp"
+#include "mien/frame_rate.hpp"
 #include "mien/model_file.hpp"
 #include "mien/output_check.hpp"
 #include "model_path.hpp"
@@ -22,11 +23,14 @@ const char* kUsage =
     "[--lambda-acceleration X]\n"
     "                [--huber-sigmas X] [--contours visible|chain|fixed] [--plot ENERGIES.png] "
     "[--quiet]\n"
+    "                [--fps R]\n"
     "  --model    a .mienmodel file, or 'default' for $MIEN_CACHE/models/default.mienmodel\n"
     "  --sigma    the landmarks' noise in pixels (the λ's scale with σ²; default 1)\n"
     "  --contours how jaw landmarks find their vertex each iteration: among all jaw-line\n"
     "             vertices of their side (chain, default), among those facing the camera\n"
-    "             (visible), or not at all, ICT's fixed vertices (fixed); see docs/fitting.md\n";
+    "             (visible), or not at all, ICT's fixed vertices (fixed); see docs/fitting.md\n"
+    "  --fps      the shot's frames per second, stated in the fit for the retime (default: the\n"
+    "             track's frame_rate; none: unknown)\n";
 
 FitMethod parse_method(const std::string& text) {
   if (text == "joint") return FitMethod::joint;
@@ -43,9 +47,10 @@ int run_fit(const std::vector<std::string>& args) {
   const Arguments a(args,
                     {"landmarks", "out", "model", "method", "sigma", "iterations",
                      "lambda-identity", "lambda-expression", "lambda-velocity",
-                     "lambda-acceleration", "huber-sigmas", "contours", "plot"},
+                     "lambda-acceleration", "huber-sigmas", "contours", "plot", "fps"},
                     {"quiet"});
   const std::string landmarks_path = a.require("landmarks"), out = a.require("out");
+  const std::optional<double> fps = frame_rate_option(a);
   // Every flag is checked before the model and the track are read.
   FitOptions options = default_fit_options(parse_method(a.get("method", "joint")));
   // The ranges as FitOptions::validate() states them, checked here so the flag is named.
@@ -63,7 +68,8 @@ int run_fit(const std::vector<std::string>& args) {
   if (a.has("plot")) outputs.push_back(a.get("plot", ""));
   check_outputs({landmarks_path, model_file}, outputs);
   const FaceModel model = read_face_model(model_file);
-  const FitStageResult fit = fit_landmarks_file(model, model_file, landmarks_path, options);
+  FitStageResult fit = fit_landmarks_file(model, model_file, landmarks_path, options);
+  if (fps) fit.sidecar.frame_rate = fps;  // overrides or supplies the track's
   write_fit_sidecar(out, fit.sidecar);
 
   std::cout << (a.has("quiet") ? fit.result.brief_report() + "\n" : fit.result.full_report());
@@ -75,6 +81,9 @@ int run_fit(const std::vector<std::string>& args) {
   if (fit.sidecar.pixel_aspect != 1)
     std::printf("pixel aspect %g: fitted in square units, poses and RMS in the frame's pixels\n",
                 fit.sidecar.pixel_aspect);
+  if (fit.sidecar.frame_rate)
+    std::printf("frame rate %s fps (%s)\n", format_frame_rate(*fit.sidecar.frame_rate).c_str(),
+                fps ? "--fps" : "the track's");
   if (fit.result.termination == FitTermination::iteration_cap)
     std::printf("warning: the fit stopped at its cap of %d iterations before converging (last "
                 "relative decrease %.2g, tolerance %.2g); the sidecar is usable, --iterations N "

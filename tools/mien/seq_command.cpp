@@ -8,6 +8,7 @@
 #include "command.hpp"
 #include "mien/clip_import.hpp"
 #include "mien/error.hpp"
+#include "mien/frame_rate.hpp"
 #include "mien/frame_sequence.hpp"
 #include "mien/output_check.hpp"
 #include "mien/sequence_lock.hpp"
@@ -71,6 +72,12 @@ int info(const std::vector<std::string>& args) {
               h.data_window.x, h.data_window.y,
               h.data_window == h.display_window ? " (the display window)" : "");
   std::printf("channels     %s\n", join(h.channels).c_str());
+  if (h.frames_per_second)
+    std::printf("frame rate   %s fps (framesPerSecond %d/%d)\n",
+                format_frame_rate(h.frames_per_second->value()).c_str(),
+                h.frames_per_second->numerator, h.frames_per_second->denominator);
+  else
+    std::printf("frame rate   not stated (mien track --fps R states it)\n");
   if (!info.differing_frames.empty())
     std::printf(
         "differ       frames %s have another resolution, channels or data window than frame %d\n",
@@ -118,7 +125,12 @@ int convert(const std::vector<std::string>& args) {
     return true;
   });
   bar.finish();
-  std::printf("wrote %s: frames %d-%d\n", out.pattern().c_str(), first, last);
+  if (info.frames_per_second)
+    std::printf("wrote %s: frames %d-%d, framesPerSecond %d/%d\n", out.pattern().c_str(), first,
+                last, info.frames_per_second->numerator, info.frames_per_second->denominator);
+  else
+    std::printf("wrote %s: frames %d-%d, no frame rate (the stream states none)\n",
+                out.pattern().c_str(), first, last);
   return 0;
 }
 

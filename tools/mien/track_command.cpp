@@ -7,6 +7,7 @@
 #include "command.hpp"
 #include "frame_pool.hpp"
 #include "mien/error.hpp"
+#include "mien/frame_rate.hpp"
 #include "mien/frame_sequence.hpp"
 #include "mien/landmark_tracker.hpp"
 #include "mien/overlay.hpp"
@@ -20,13 +21,15 @@ namespace {
 const char* kUsage =
     "usage: mien track PATTERN [RANGE] -o TRACK.json [--overlay REVIEW.####.png] [--predictor "
     "FILE]\n"
-    "                  [--follow X,Y] [--detect-every-frame] [--threads N]\n"
+    "                  [--follow X,Y] [--detect-every-frame] [--threads N] [--fps R]\n"
     "  PATTERN     the frames, e.g. shot.####.exr; RANGE e.g. 1001-1100 (default: every frame on "
     "disk)\n"
     "  --overlay   also write each frame with its points drawn, for review\n"
     "  --predictor a dlib 68-point shape predictor (default: libdlib-data's)\n"
     "  --follow    with several faces, follow the one nearest this point of the first frame\n"
-    "  --threads   overlay frames written at once (default 0: one per core)\n";
+    "  --threads   overlay frames written at once (default 0: one per core)\n"
+    "  --fps       the shot's frames per second, stated in the track (default: the frames'\n"
+    "              framesPerSecond, which mien seq convert writes; none: unknown)\n";
 
 // The face's width (x extent of its points) below which a warning says the landmarks will be
 // coarse: dlib's detector scans 80 px windows, and the predictor was trained on faces at least
@@ -38,7 +41,7 @@ int run_track(const std::vector<std::string>& args) {
     std::cout << kUsage;
     return 0;
   }
-  const Arguments a(args, {"out", "overlay", "predictor", "follow", "threads"},
+  const Arguments a(args, {"out", "overlay", "predictor", "follow", "threads", "fps"},
                     {"detect-every-frame"});
   const int threads = thread_count(a.get_int("threads", 0, 0, 256));
   if (a.positional().empty() || a.positional().size() > 2)
@@ -49,6 +52,7 @@ int run_track(const std::vector<std::string>& args) {
   if (frames.empty())
     throw Error({sequence.pattern(), {}, {}}, "no frames on disk match this pattern");
   const std::string out = a.require("out");
+  const std::optional<double> fps = frame_rate_option(a);
   require_frames_on_disk(sequence, frames);  // before minutes of work, not after
 
   TrackerOptions options;
@@ -72,7 +76,7 @@ int run_track(const std::vector<std::string>& args) {
                         parse_double(text.substr(comma + 1), "--follow (y)", -1e6, 1e6));
   }
   ProgressBar bar("track");
-  const LandmarkTrack track = track_sequence(sequence, frames, options, [&](int done, int total) {
+  LandmarkTrack track = track_sequence(sequence, frames, options, [&](int done, int total) {
     bar.update(done, total);
     return true;
   });
@@ -94,12 +98,21 @@ int run_track(const std::vector<std::string>& args) {
     throw Error({sequence.pattern(), {}, {}}, "no face found in any of the " +
                                                   std::to_string(lost.size()) + " frames (" +
                                                   format_frame_range(lost) + "); no track written");
+  const std::optional<double> header_fps = track.frame_rate;
+  if (fps) track.frame_rate = fps;
   write_landmark_track(out, track);
   std::printf("wrote %s: %zu frames (%d detected, %d tracked, %zu lost)\n", out.c_str(),
               track.frames.size(), detected, tracked, lost.size());
   if (track.pixel_aspect != 1)
     std::printf("pixel aspect %g: tracked in square pixels, points in the frame's pixels\n",
                 track.pixel_aspect);
+  if (track.frame_rate)
+    std::printf("frame rate %s fps (%s)\n", format_frame_rate(*track.frame_rate).c_str(),
+                !fps ? "the frames' framesPerSecond"
+                : header_fps ? ("--fps; the frames state " + format_frame_rate(*header_fps)).c_str()
+                             : "--fps");
+  else
+    std::printf("frame rate unknown: the frames state none (--fps R states it for the retime)\n");
   if (!lost.empty())
     std::fprintf(stderr, "mien: warning: no face in %zu of %zu frames: %s\n", lost.size(),
                  track.frames.size(), format_frame_range(lost).c_str());

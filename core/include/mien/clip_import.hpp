@@ -3,14 +3,17 @@
 // 16-bit, for deeper sources) R'G'B' with the stream's matrix and range; OpenImageIO's
 // sRGB -> linear conversion (the one oiiotool --colorconvert sRGB linear runs) removes the
 // transfer curve; primaries stay as they are (Rec.709/sRGB); alpha 1; half float, ZIP. The
-// clip's sample aspect ratio becomes the frames' PixelAspectRatio.
+// clip's sample aspect ratio becomes the frames' PixelAspectRatio, its average frame rate
+// their framesPerSecond (what `mien track` carries into the track).
 //
 // ffmpeg and ffprobe are run as programs from PATH (never through a shell).
 #pragma once
 
 #include <functional>
+#include <optional>
 #include <string>
 
+#include "mien/frame_rate.hpp"
 #include "mien/frame_sequence.hpp"
 
 namespace mien {
@@ -19,6 +22,9 @@ struct ClipInfo {
   int width = 0, height = 0;
   int frame_count = 0;      // decoded pictures (video packets, as ffprobe counts them)
   double frame_rate = 0;    // frames per second (average)
+  // The same as ffprobe's ratio (30000/1001), which the frames' framesPerSecond states;
+  // absent when the stream has no average rate ("0/0").
+  std::optional<FrameRateRatio> frames_per_second;
   double pixel_aspect = 1;  // sample aspect ratio; 1 when the stream states none
   std::string codec;
   // YCbCr -> R'G'B' as ffmpeg's scale filter names them. The rule: the stream's tags when

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,6 +55,10 @@ struct FitSidecar {
   // Width / height of a frame pixel (the landmark track's): every frame's pose carries it
   // (Pose::pixel_aspect). Optional top-level "pixel_aspect", absent = 1, written only when not.
   double pixel_aspect = 1;
+  // Frames per second of the shot (the landmark track's, or `mien fit --fps`): what the
+  // retime converts its limits in seconds with. Optional top-level "frame_rate", positive and
+  // finite; absent = unknown, written only when known.
+  std::optional<double> frame_rate;
   nlohmann::json options =
       nlohmann::json::object();  // the fit's options (λ's, weights, iterations)
   Eigen::VectorXd gamma;
@@ -68,7 +73,8 @@ struct FitSidecar {
 // Throw mien::Error naming the file, the frame and the field: wrong schema or version,
 // missing field, non-finite number, coefficient counts that differ from the declared
 // modes, frames missing, repeated or outside [first_frame, last_frame], a pixel aspect
-// outside [kMinPixelAspect, kMaxPixelAspect] (landmark_track.hpp). The poses read carry
+// outside [kMinPixelAspect, kMaxPixelAspect] (landmark_track.hpp), a frame rate that is not
+// a positive finite number (the writer refuses the same). The poses read carry
 // the sidecar's pixel aspect.
 FitSidecar read_fit_sidecar(const std::string& path);
 // The same from text in memory; `name` stands for the file in error messages.

@@ -5,8 +5,11 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "mien/frame_rate.hpp"
 
 namespace mien {
 
@@ -28,6 +31,10 @@ struct Image {
   Rect display_window;                // the frame they belong to; may differ from the data window
   std::vector<std::string> channels;  // e.g. R, G, B, A
   float pixel_aspect = 1.0f;
+  // The rate the sequence plays at, as the file states it (OpenEXR's standard rational
+  // framesPerSecond, "FramesPerSecond" in newer OIIO); absent: the file states none. Written
+  // back, as framesPerSecond, when set.
+  std::optional<FrameRateRatio> frames_per_second;
   PixelType file_pixel_type = PixelType::float32;  // what the file held / what a write stores
   std::vector<float> pixels;  // interleaved channels, rows top to bottom over the data window
   // The file's string attributes whose names start with "mien:" (provenance of a stage's
@@ -54,6 +61,7 @@ struct ImageHeader {
   std::vector<std::string> channels;
   PixelType pixel_type = PixelType::float32;
   float pixel_aspect = 1.0f;
+  std::optional<FrameRateRatio> frames_per_second;  // as Image::frames_per_second
   std::string format;  // OIIO's format name: "openexr", "png", ...
   std::map<std::string, std::string> attributes;  // as Image::attributes
   // Same frame layout: windows, channels, pixel type and aspect (the format may differ).

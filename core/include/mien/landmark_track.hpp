@@ -39,6 +39,10 @@ struct LandmarkTrack {
   // frame's own pixels whatever it is; consumers that need square units (the fit) multiply
   // x by it. Optional "pixel_aspect" in the file, written only when not 1.
   double pixel_aspect = 1;
+  // Frames per second of the shot (the frames' framesPerSecond, or `mien track --fps`), for
+  // the retime's limits in seconds; absent: unknown. Optional "frame_rate" in the file,
+  // positive and finite, written only when known.
+  std::optional<double> frame_rate;
   std::string source;                 // free text: tracker and model, or "pts" for imported files
   std::vector<LandmarkFrame> frames;  // ascending frame numbers, no repeats
 
@@ -55,7 +59,8 @@ Eigen::Index first_point_far_outside(const Eigen::Matrix2Xd& points, int width, 
 // Throw mien::Error naming the file, the frame and the field on any fault: wrong schema
 // or version, missing field, non-finite number, wrong point count, repeated or unordered
 // frames, confidence outside [0, 1], a point more than one frame size outside the frame,
-// a pixel aspect outside [kMinPixelAspect, kMaxPixelAspect].
+// a pixel aspect outside [kMinPixelAspect, kMaxPixelAspect], a frame rate that is not a
+// positive finite number (the writer refuses the same, naming the field).
 LandmarkTrack read_landmark_track(const std::string& path);
 // The same from text in memory; `name` stands for the file in error messages.
 LandmarkTrack parse_landmark_track(const std::string& text, const std::string& name);

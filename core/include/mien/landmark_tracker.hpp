@@ -87,7 +87,10 @@ double track_pixel_aspect(const Image& frame, const std::string& file, int frame
 using TrackProgress = std::function<bool(int done, int total)>;
 
 // Tracks `frames` of `sequence` in order. Throws mien::Error for unreadable frames (naming
-// file and frame); returns the frames tracked so far when cancelled.
+// file and frame); returns the frames tracked so far when cancelled. The track's frame_rate
+// is the frames' framesPerSecond, absent when they state none; a rate that is not positive,
+// or that differs from the first frame's (present in one frame, absent in another included),
+// is refused naming the frame.
 LandmarkTrack track_sequence(const FrameSequence& sequence, const std::vector<int>& frames,
                              const TrackerOptions& options, const TrackProgress& progress = {});
 

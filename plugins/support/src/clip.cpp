@@ -24,6 +24,8 @@ bool Clip::connected() const { return props_.get_int_or(kOfxImageClipPropConnect
 
 double Clip::pixel_aspect() const { return props_.get_double_or(kOfxImagePropPixelAspectRatio, 1.0); }
 
+double Clip::frame_rate() const { return props_.get_double_or(kOfxImageEffectPropFrameRate, 0.0); }
+
 Premultiplication Clip::premultiplication() const {
   return premultiplication_from(props_.get_string_or(kOfxImageEffectPropPreMultiplication, kOfxImageOpaque));
 }

@@ -21,6 +21,9 @@ class Clip {
   const std::string& name() const { return name_; }
   bool connected() const;
   double pixel_aspect() const;
+  // Frames per second (kOfxImageEffectPropFrameRate: for an input clip, the clip's rate);
+  // 0 when the host does not say.
+  double frame_rate() const;
   Premultiplication premultiplication() const;
   OfxRangeD frame_range() const;
   // Canonical coordinates.

@@ -1,0 +1,231 @@
+// The shot's frame rate travelling with the data (issue 15): the EXR header's framesPerSecond,
+// the landmark track's and the fit's optional frame_rate (round trips, refusals), and a rate
+// that changes inside one sequence refused naming the frame; a 50 fps copy of franck 2376-2455
+// (the same frames, the header saying 50) carries its rate into the fit.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "mien/error.hpp"
+#include "mien/face_model.hpp"
+#include "mien/fit.hpp"
+#include "mien/fit_sidecar.hpp"
+#include "mien/frame_rate.hpp"
+#include "mien/frame_sequence.hpp"
+#include "mien/image.hpp"
+#include "mien/landmark_track.hpp"
+#include "mien/landmark_tracker.hpp"
+#include "mien/model_file.hpp"
+#include "test_support.hpp"
+
+namespace mien {
+namespace {
+
+using ::testing::HasSubstr;
+using ::testing::Not;
+using Json = nlohmann::json;
+
+const FaceModel& model() {
+  static const FaceModel m = read_face_model(test::model_path("default").string());
+  return m;
+}
+
+FrameSequence franck() {
+  return FrameSequence((test::data_cache() / "footage/franck/franck.####.exr").string());
+}
+
+// Copies of franck's frames whose headers state `rates[i]` (nullopt: no rate).
+FrameSequence copies_at(const test::TempDir& dir, const std::vector<int>& frames,
+                        const std::vector<std::optional<FrameRateRatio>>& rates) {
+  const FrameSequence out((dir / "copy.####.exr").string());
+  for (size_t i = 0; i < frames.size(); ++i) {
+    Image image = read_image(franck().path(frames[i]));
+    image.frames_per_second = rates[std::min(i, rates.size() - 1)];
+    write_image(out.path(frames[i]), image);
+  }
+  return out;
+}
+
+TEST(FrameRateTest, ExrHeaderKeepsTheRationalRateUnderOpenExrsName) {
+  test::TempDir dir;
+  Image image = read_image(franck().path(1));
+  ASSERT_FALSE(image.frames_per_second) << "the data script's frames state no rate";
+  image.frames_per_second = FrameRateRatio{30000, 1001};
+  write_image((dir / "ntsc.exr").string(), image);
+  const ImageHeader header = read_image_header((dir / "ntsc.exr").string());
+  ASSERT_TRUE(header.frames_per_second);
+  EXPECT_EQ(header.frames_per_second->numerator, 30000);  // exact, not 29.97
+  EXPECT_EQ(header.frames_per_second->denominator, 1001);
+  EXPECT_EQ(read_image((dir / "ntsc.exr").string()).frames_per_second->numerator, 30000);
+  // OpenEXR's standard attribute (ImfStandardAttributes.h: framesPerSecond, a rational).
+  EXPECT_THAT(test::file_bytes(dir / "ntsc.exr"),
+              HasSubstr(std::string("framesPerSecond\0rational", 24)));
+  image.frames_per_second.reset();
+  write_image((dir / "none.exr").string(), image);
+  EXPECT_FALSE(read_image_header((dir / "none.exr").string()).frames_per_second);
+  EXPECT_THAT(test::file_bytes(dir / "none.exr"), Not(HasSubstr("PerSecond")));
+  // 50/2 and 25/1 are one rate.
+  EXPECT_EQ((FrameRateRatio{50, 2}), (FrameRateRatio{25, 1}));
+  EXPECT_NE((FrameRateRatio{25, 1}), (FrameRateRatio{30, 1}));
+}
+
+LandmarkTrack small_track(std::optional<double> rate) {
+  LandmarkTrack track;
+  track.image_width = 360;
+  track.image_height = 288;
+  track.frame_rate = rate;
+  track.source = "test";
+  LandmarkFrame frame;
+  frame.frame = 7;
+  frame.points = Eigen::Matrix2Xd::Constant(2, 68, 100.25);
+  track.frames.push_back(frame);
+  return track;
+}
+
+TEST(FrameRateTest, TrackStatesTheRateOnlyWhenKnownAndOldTracksReadBackByteForByte) {
+  test::TempDir dir;
+  const std::string path = (dir / "a.landmarks.json").string();
+  const double ntsc = 30000.0 / 1001.0;
+  write_landmark_track(path, small_track(ntsc));
+  EXPECT_THAT(test::file_bytes(path), HasSubstr("\"frame_rate\": 29.97002997002997"));
+  ASSERT_TRUE(read_landmark_track(path).frame_rate);
+  EXPECT_EQ(*read_landmark_track(path).frame_rate, ntsc);  // the double, bit for bit
+  // Unknown: no field, and a track written before the field existed reads and writes back
+  // to the same bytes.
+  write_landmark_track(path, small_track(std::nullopt));
+  const std::string before = test::file_bytes(path);
+  EXPECT_THAT(before, Not(HasSubstr("frame_rate")));
+  const LandmarkTrack back = read_landmark_track(path);
+  EXPECT_FALSE(back.frame_rate);
+  write_landmark_track((dir / "b.landmarks.json").string(), back);
+  EXPECT_EQ(test::file_bytes(dir / "b.landmarks.json"), before);
+}
+
+TEST(FrameRateTest, NanNegativeOrZeroRateInATrackIsRefusedNamingFileAndField) {
+  Json valid = {{"schema", "mien.landmarks"}, {"version", 1},       {"point_count", 68},
+                {"image_size", {360, 288}},   {"source", "test"}, {"frames", Json::array()}};
+  for (const Json& bad : {Json(-25.0), Json(0), Json(nullptr), Json("25"), Json(-1e-300)}) {
+    Json doc = valid;
+    doc["frame_rate"] = bad;  // null is what nlohmann writes for a NaN
+    const Error error = test::refusal(doc.dump(), read_landmark_track);
+    EXPECT_EQ(error.context().field, "frame_rate") << bad;
+  }
+  test::TempDir dir;
+  for (double bad : {std::nan(""), -25.0, std::numeric_limits<double>::infinity()}) {
+    try {
+      write_landmark_track((dir / "t.json").string(), small_track(bad));
+      ADD_FAILURE() << "wrote a track at " << bad << " fps";
+    } catch (const Error& error) {
+      EXPECT_EQ(error.context().field, "frame_rate");
+      EXPECT_EQ(error.context().file, (dir / "t.json").string());
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir / "t.json")) << "nothing written";
+  }
+}
+
+TEST(FrameRateTest, ARateThatChangesInsideTheSequenceIsRefusedNamingTheFrame) {
+  test::TempDir dir;
+  const std::vector<int> frames = {1, 2, 3};
+  const FrameSequence changing = copies_at(dir, frames, {FrameRateRatio{25, 1}, FrameRateRatio{50, 2},
+                                                         FrameRateRatio{30, 1}});
+  try {
+    track_sequence(changing, frames, {});
+    ADD_FAILURE() << "a track of 25, 25 and 30 fps frames was made";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.context().frame, 3);  // 50/2 is 25: frame 2 agrees
+    EXPECT_EQ(error.context().file, changing.path(3));
+    EXPECT_EQ(error.context().field, "FramesPerSecond");
+    EXPECT_THAT(error.message(), HasSubstr("30/1"));
+  }
+  test::TempDir other;
+  const FrameSequence half_stated = copies_at(other, frames, {FrameRateRatio{25, 1}, std::nullopt});
+  try {
+    track_sequence(half_stated, frames, {});
+    ADD_FAILURE() << "a track of frames with and without a rate was made";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.context().frame, 2);
+  }
+  test::TempDir zero;
+  const FrameSequence broken = copies_at(zero, {1}, {FrameRateRatio{0, 1}});
+  try {
+    track_sequence(broken, {1}, {});
+    ADD_FAILURE() << "a 0 fps header was accepted";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.context().frame, 1);
+    EXPECT_EQ(error.context().field, "FramesPerSecond");
+  }
+}
+
+// franck 2376-2455 (the rise of the main job's smile and its peak at 2449), copied with
+// framesPerSecond 50/1, tracked and fitted once for the tests below.
+class Franck50Fps : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = new test::TempDir;
+    std::vector<int> frames;
+    for (int f = 2376; f <= 2455; ++f) frames.push_back(f);
+    const FrameSequence fifty = copies_at(*dir_, frames, {FrameRateRatio{50, 1}});
+    track_ = new LandmarkTrack(track_sequence(fifty, frames, {}));
+    fit_ = new FitSidecar(to_sidecar(fit_shot(model(), *track_), model(), *track_, {}));
+  }
+  static void TearDownTestSuite() {
+    delete fit_;
+    delete track_;
+    delete dir_;
+  }
+  static test::TempDir* dir_;
+  static LandmarkTrack* track_;
+  static FitSidecar* fit_;
+};
+test::TempDir* Franck50Fps::dir_ = nullptr;
+LandmarkTrack* Franck50Fps::track_ = nullptr;
+FitSidecar* Franck50Fps::fit_ = nullptr;
+
+TEST_F(Franck50Fps, TheRateGoesFromTheFramesThroughTheTrackIntoTheFitSidecar) {
+  ASSERT_TRUE(track_->frame_rate);
+  EXPECT_EQ(*track_->frame_rate, 50.0);
+  ASSERT_TRUE(fit_->frame_rate);
+  EXPECT_EQ(*fit_->frame_rate, 50.0);
+  test::TempDir dir;
+  write_fit_sidecar((dir / "a.fit.json").string(), *fit_);
+  EXPECT_THAT(test::file_bytes(dir / "a.fit.json"), HasSubstr("\"frame_rate\": 50.0"));
+  const FitSidecar back = read_fit_sidecar((dir / "a.fit.json").string());
+  ASSERT_TRUE(back.frame_rate);
+  EXPECT_EQ(*back.frame_rate, 50.0);
+  write_fit_sidecar((dir / "b.fit.json").string(), back);
+  EXPECT_EQ(test::file_bytes(dir / "b.fit.json"), test::file_bytes(dir / "a.fit.json"));
+  // Without a rate (a fit made before the field): no field, the same bytes back.
+  FitSidecar unknown = *fit_;
+  unknown.frame_rate.reset();
+  write_fit_sidecar((dir / "c.fit.json").string(), unknown);
+  EXPECT_THAT(test::file_bytes(dir / "c.fit.json"), Not(HasSubstr("frame_rate")));
+  write_fit_sidecar((dir / "d.fit.json").string(), read_fit_sidecar((dir / "c.fit.json").string()));
+  EXPECT_EQ(test::file_bytes(dir / "d.fit.json"), test::file_bytes(dir / "c.fit.json"));
+}
+
+TEST_F(Franck50Fps, NanOrNegativeRateInAFitIsRefusedNamingFileAndField) {
+  test::TempDir dir;
+  write_fit_sidecar((dir / "a.fit.json").string(), *fit_);
+  const Json valid = Json::parse(test::file_bytes(dir / "a.fit.json"));
+  for (const Json& bad : {Json(-50.0), Json(0.0), Json(nullptr), Json(true)}) {
+    Json doc = valid;
+    doc["frame_rate"] = bad;
+    const Error error = test::refusal(doc.dump(1), read_fit_sidecar);
+    EXPECT_EQ(error.context().field, "frame_rate") << bad;
+  }
+  FitSidecar nan = *fit_;
+  nan.frame_rate = std::nan("");
+  try {
+    write_fit_sidecar((dir / "nan.fit.json").string(), nan);
+    ADD_FAILURE() << "a NaN frame rate was written";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.context().field, "frame_rate");
+    EXPECT_EQ(error.context().file, (dir / "nan.fit.json").string());
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "nan.fit.json"));
+}
+
+}  // namespace
+}  // namespace mien
