@@ -41,11 +41,13 @@ int main(int argc, char** argv) {
         R"({"schema": "mien.edit", "version": 1, "edits": [)" + edit + "}]}", "edit");
     std::printf("| band/step/hold/bias/weight | longest hold | largest jump | farthest from t | max (used − target) | max abs | RMS |\n");
     for (int k = 6; k < argc; ++k) {
-      mien::RetimeOptions options;
-      mien::DtwOptions& dtw = options.dtw;
+      mien::DtwOptions dtw;
+      double weight = mien::RetimeOptions().component_weight;
       if (std::sscanf(argv[k], "%d/%d/%d/%lf/%lf", &dtw.band, &dtw.max_step, &dtw.max_hold,
-                      &dtw.bias, &options.component_weight) < 4)
+                      &dtw.bias, &weight) < 4)
         throw mien::Error({{}, {}, argv[k]}, "expected BAND/STEP/HOLD/BIAS[/WEIGHT]");
+      mien::RetimeOptions options(dtw);  // the settings are in frames, whatever the fit's rate
+      options.component_weight = weight;
       const mien::RetimeSidecar retime = mien::retime_shot(fit, model, spec, options);
       int hold = 1, longest = 1, jump = 0, farthest = 0;
       double worst = -1e300, worst_abs = 0, squares = 0;  // worst: the largest overshoot, used − target

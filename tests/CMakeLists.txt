@@ -73,6 +73,9 @@ set_tests_properties(pixel_stages_cli_test PROPERTIES ENVIRONMENT "${MIEN_TEST_E
 add_test(NAME pixel_aspect_cli_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pixel_aspect_cli_test.sh $<TARGET_FILE:mien>)
 set_tests_properties(pixel_aspect_cli_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}" LABELS long)
+add_test(NAME frame_rate_cli_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/frame_rate_cli_test.sh $<TARGET_FILE:mien>)
+set_tests_properties(frame_rate_cli_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}" LABELS long)
 
 # The bad-input catalogue of issue 17: each case against the real command line.
 add_test(NAME bad_input_catalogue

@@ -1,7 +1,8 @@
 // The shot's frame rate travelling with the data (issue 15): the EXR header's framesPerSecond,
-// the landmark track's and the fit's optional frame_rate (round trips, refusals), and a rate
-// that changes inside one sequence refused naming the frame; a 50 fps copy of franck 2376-2455
-// (the same frames, the header saying 50) carries its rate into the fit.
+// the landmark track's and the fit's optional frame_rate (round trips, refusals), a rate that
+// changes inside one sequence refused naming the frame, and the retime's limits in seconds
+// converted with it: a 50 fps copy of franck 2376-2455 (the same frames, the header saying 50)
+// retimes with twice the frame limits of the 25 fps shot, whose retime stays as it was.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -18,6 +19,7 @@
 #include "mien/landmark_track.hpp"
 #include "mien/landmark_tracker.hpp"
 #include "mien/model_file.hpp"
+#include "mien/retime.hpp"
 #include "test_support.hpp"
 
 namespace mien {
@@ -158,6 +160,81 @@ TEST(FrameRateTest, ARateThatChangesInsideTheSequenceIsRefusedNamingTheFrame) {
   }
 }
 
+TEST(FrameRateTest, LimitsInSecondsBecomeFramesAtTheShotsRate) {
+  const RetimeOptions defaults;
+  // Unknown: 25 fps assumed, today's frames, and a warning naming the assumption and --fps.
+  const RetimeLimits unknown = retime_limits(defaults, std::nullopt);
+  EXPECT_EQ(unknown.frame_rate, 25.0);
+  EXPECT_EQ(unknown.frame_rate_source, FrameRateSource::assumed);
+  EXPECT_EQ(unknown.dtw.band, 50);
+  EXPECT_EQ(unknown.dtw.max_step, 6);
+  EXPECT_EQ(unknown.dtw.max_hold, 11);  // shown 12 times: 0.48 s
+  ASSERT_EQ(unknown.warnings.size(), 1u);
+  EXPECT_THAT(unknown.warnings[0], HasSubstr("assume 25 fps"));
+  EXPECT_THAT(unknown.warnings[0], HasSubstr("--fps"));
+  const RetimeLimits stated = retime_limits(defaults, 25.0);
+  EXPECT_EQ(stated.frame_rate_source, FrameRateSource::fit);
+  EXPECT_TRUE(stated.warnings.empty());
+  EXPECT_EQ(stated.dtw.max_hold, 11);
+  const RetimeLimits fifty = retime_limits(defaults, 50.0);
+  EXPECT_EQ(fifty.dtw.band, 100);
+  EXPECT_EQ(fifty.dtw.max_step, 12);
+  EXPECT_EQ(fifty.dtw.max_hold, 23);  // shown 24 times: 0.48 s
+  const RetimeLimits ntsc = retime_limits(defaults, 30000.0 / 1001.0);
+  EXPECT_EQ(ntsc.dtw.band, 60);     // 59.94
+  EXPECT_EQ(ntsc.dtw.max_step, 7);  // 7.19
+  EXPECT_EQ(ntsc.dtw.max_hold, 13);  // 14.39 shown: 14 × 33.4 ms = 0.47 s
+  // --fps overrides the fit's; frames given win over their durations.
+  RetimeOptions given;
+  given.frame_rate = 50;
+  given.max_hold_frames = 4;
+  const RetimeLimits mixed = retime_limits(given, 25.0);
+  EXPECT_EQ(mixed.frame_rate_source, FrameRateSource::option);
+  EXPECT_EQ(mixed.dtw.band, 100);
+  EXPECT_EQ(mixed.dtw.max_hold, 4);
+  // Constructed from DtwOptions (the trade-off bench, the older tests): frames as given.
+  DtwOptions wide;
+  wide.band = wide.max_step = wide.max_hold = 30;
+  const RetimeLimits as_given = retime_limits(RetimeOptions(wide), 50.0);
+  EXPECT_EQ(as_given.dtw.band, 30);
+  EXPECT_EQ(as_given.dtw.max_step, 30);
+  EXPECT_EQ(as_given.dtw.max_hold, 30);
+  // 240 fps slow motion: 0.48 s is 115 frames (114 holds), beyond the DTW's 100: clamped, said.
+  const RetimeLimits slow = retime_limits(defaults, 240.0);
+  EXPECT_EQ(slow.dtw.max_hold, 100);
+  EXPECT_EQ(slow.dtw.max_step, 58);
+  ASSERT_EQ(slow.warnings.size(), 1u);
+  EXPECT_THAT(slow.warnings[0], HasSubstr("max_hold"));
+  // A band of some seconds is never the identity map's 0; a band of 0 s is.
+  RetimeOptions narrow;
+  narrow.seconds.band = 0.01;
+  EXPECT_EQ(retime_limits(narrow, 25.0).dtw.band, 1);
+  narrow.seconds.band = 0;
+  EXPECT_EQ(retime_limits(narrow, 25.0).dtw.band, 0);
+  // Refusals name the option.
+  RetimeOptions bad;
+  bad.frame_rate = -50;
+  EXPECT_THROW(retime_limits(bad, std::nullopt), Error);
+  bad = RetimeOptions{};
+  bad.seconds.max_hold = std::nan("");
+  try {
+    retime_limits(bad, 25.0);
+    ADD_FAILURE() << "a NaN hold was accepted";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.context().field, "max_hold_seconds");
+  }
+}
+
+// The longest run of one source frame in a retime's map (output frames).
+int longest_hold(const RetimeSidecar& retime) {
+  int longest = 1, run = 1;
+  for (size_t t = 1; t < retime.frames.size(); ++t) {
+    run = retime.frames[t].source_frame == retime.frames[t - 1].source_frame ? run + 1 : 1;
+    longest = std::max(longest, run);
+  }
+  return longest;
+}
+
 // franck 2376-2455 (the rise of the main job's smile and its peak at 2449), copied with
 // framesPerSecond 50/1, tracked and fitted once for the tests below.
 class Franck50Fps : public ::testing::Test {
@@ -174,6 +251,11 @@ class Franck50Fps : public ::testing::Test {
     delete fit_;
     delete track_;
     delete dir_;
+  }
+  static EditSpec half_smile() {
+    return parse_edit_spec(R"({"schema": "mien.edit", "version": 1, "edits": [
+        {"type": "magnitude", "alpha": 0.5, "neutral_frame": 2376}]})",
+                           "edit.json");
   }
   static test::TempDir* dir_;
   static LandmarkTrack* track_;
@@ -225,6 +307,44 @@ TEST_F(Franck50Fps, NanOrNegativeRateInAFitIsRefusedNamingFileAndField) {
     EXPECT_EQ(error.context().file, (dir / "nan.fit.json").string());
   }
   EXPECT_FALSE(std::filesystem::exists(dir / "nan.fit.json"));
+}
+
+TEST_F(Franck50Fps, FiftyFramesPerSecondRetimeWithTwiceTheFrameLimits) {
+  const RetimeSidecar at50 = retime_shot(*fit_, model(), half_smile());
+  const Json& dtw50 = at50.edit.at("dtw");
+  EXPECT_EQ(dtw50.at("frame_rate"), 50.0);
+  EXPECT_EQ(dtw50.at("frame_rate_from"), "fit");
+  EXPECT_EQ(dtw50.at("band"), 100);
+  EXPECT_EQ(dtw50.at("max_step"), 12);
+  EXPECT_EQ(dtw50.at("max_hold"), 23);
+  // The same frames as a 25 fps shot that states no rate: today's limits, and the very map
+  // the frame defaults gave before the limits were in seconds.
+  FitSidecar unknown = *fit_;
+  unknown.frame_rate.reset();
+  const RetimeSidecar at25 = retime_shot(unknown, model(), half_smile());
+  const Json& dtw25 = at25.edit.at("dtw");
+  EXPECT_EQ(dtw25.at("frame_rate"), 25.0);
+  EXPECT_EQ(dtw25.at("frame_rate_from"), "assumed");
+  EXPECT_EQ(dtw25.at("band"), 50);
+  EXPECT_EQ(dtw25.at("max_step"), 6);
+  EXPECT_EQ(dtw25.at("max_hold"), 11);
+  DtwOptions frames_before;  // band 50, max_step 6, max_hold 11
+  const RetimeSidecar before = retime_shot(unknown, model(), half_smile(), frames_before);
+  ASSERT_EQ(before.frames.size(), at25.frames.size());
+  for (size_t t = 0; t < before.frames.size(); ++t)
+    EXPECT_EQ(at25.frames[t].source_frame, before.frames[t].source_frame) << t;
+  const int hold50 = longest_hold(at50), hold25 = longest_hold(at25);
+  int jump50 = 0;
+  for (size_t t = 1; t < at50.frames.size(); ++t)
+    jump50 = std::max(jump50, at50.frames[t].source_frame - at50.frames[t - 1].source_frame);
+  std::printf("franck 2376-2455, alpha 0.5: longest hold %d frames at 50 fps (%.2f s), %d at 25 "
+              "fps (%.2f s); largest step at 50 fps %d frames\n",
+              hold50, hold50 / 50.0, hold25, hold25 / 25.0, jump50);
+  EXPECT_LE(hold50, 24) << "0.48 s at 50 fps";
+  EXPECT_LE(hold25, 12) << "0.48 s at 25 fps";
+  EXPECT_LE(jump50, 12) << "0.24 s at 50 fps";
+  // Measured: 12, twice the 6 frames 0.24 s is at 25 fps: the doubled limit is used.
+  EXPECT_GT(jump50, 6) << "the 50 fps map steps no further than the 25 fps limits allow";
 }
 
 }  // namespace

@@ -9,10 +9,93 @@
 
 namespace mien {
 
+namespace {
+
+// DtwOptions::validate()'s ranges: a converted limit beyond them is clamped (and said).
+constexpr int kMaxBand = 100000, kMaxStep = 100, kMaxHold = 100;
+
+void check_seconds(double value, const char* field, bool positive) {
+  if (!std::isfinite(value) || value < 0 || value > 1e5 || (positive && value == 0))
+    throw Error({{}, {}, field}, std::string("must be ") + (positive ? "above 0" : "from 0") +
+                                     " to 1e5 seconds");
+}
+
+}  // namespace
+
 void RetimeOptions::validate() const {
   if (!std::isfinite(component_weight) || component_weight < 0 || component_weight > 1e6)
     throw Error({{}, {}, "component_weight"}, "must be from 0 to 1e6");
+  check_seconds(seconds.band, "band_seconds", false);
+  check_seconds(seconds.max_jump, "max_jump_seconds", true);
+  check_seconds(seconds.max_hold, "max_hold_seconds", false);
+  if (frame_rate) require_valid_frame_rate(*frame_rate, {{}, {}, "frame_rate"});
+  // The frames as given, in the DTW's own ranges (its messages name the option).
+  DtwOptions given = dtw;
+  if (band_frames) given.band = *band_frames;
+  if (max_step_frames) given.max_step = *max_step_frames;
+  if (max_hold_frames) given.max_hold = *max_hold_frames;
   dtw.validate();
+  given.validate();
+}
+
+const char* frame_rate_source_name(FrameRateSource source) {
+  switch (source) {
+    case FrameRateSource::option:
+      return "option";
+    case FrameRateSource::fit:
+      return "fit";
+    case FrameRateSource::assumed:
+      break;
+  }
+  return "assumed";
+}
+
+RetimeLimits retime_limits(const RetimeOptions& options,
+                           const std::optional<double>& fit_frame_rate) {
+  options.validate();
+  RetimeLimits limits;
+  if (options.frame_rate) {
+    limits.frame_rate = *options.frame_rate;
+    limits.frame_rate_source = FrameRateSource::option;
+  } else if (fit_frame_rate) {
+    limits.frame_rate = *fit_frame_rate;
+    limits.frame_rate_source = FrameRateSource::fit;
+  } else {
+    limits.warnings.push_back("the fit states no frame rate: the retime's limits in seconds assume " +
+                              format_frame_rate(kAssumedFrameRate) +
+                              " fps (--fps R gives the shot's; mien seq convert and mien track "
+                              "--fps carry it into the sidecars)");
+  }
+  const double fps = limits.frame_rate;
+  // Each duration in frames, clamped to the DTW's range with a warning when it falls beyond.
+  const auto convert = [&](double seconds, long frames, int low, int high, const char* name) {
+    if (frames < low) frames = low;
+    if (frames > high) {
+      limits.warnings.push_back(std::string(name) + ": " + format_frame_rate(seconds) + " s at " +
+                                format_frame_rate(fps) + " fps is " + std::to_string(frames) +
+                                " frames, beyond the DTW's " + std::to_string(high) +
+                                "; it runs with " + std::to_string(high));
+      frames = high;
+    }
+    return static_cast<int>(frames);
+  };
+  limits.dtw = options.dtw;
+  const RetimeLimitsInSeconds& s = options.seconds;
+  // A band of some seconds is at least one frame: 0 would mean the identity map.
+  limits.dtw.band = options.band_frames
+                        ? *options.band_frames
+                        : convert(s.band, std::lround(s.band * fps), s.band > 0 ? 1 : 0, kMaxBand,
+                                  "band");
+  limits.dtw.max_step = options.max_step_frames
+                            ? *options.max_step_frames
+                            : convert(s.max_jump, std::lround(s.max_jump * fps), 1, kMaxStep,
+                                      "max_step");
+  // A frame shown n times in a row is held n − 1 times.
+  limits.dtw.max_hold = options.max_hold_frames
+                            ? *options.max_hold_frames
+                            : convert(s.max_hold, std::lround(s.max_hold * fps) - 1, 0, kMaxHold,
+                                      "max_hold");
+  return limits;
 }
 
 RetimeSidecar retime_shot(const FitSidecar& fit, const FaceModel& model, const EditSpec& spec,
@@ -28,10 +111,11 @@ RetimeSidecar retime_shot(const FitSidecar& fit, const FaceModel& model, const E
                   "frame " + std::to_string(end->frame) +
                       " has no landmarks, and the retime map starts and ends on the shot's first "
                       "and last frames: fit a range that begins and ends on tracked frames");
+  const RetimeLimits limits = retime_limits(options, fit.frame_rate);
   const EditedShot edited = apply_edits(spec, fit, model);
   if (edited_out) *edited_out = edited;
   // A lost frame's β is interpolated, not measured: never copy its face anywhere.
-  DtwOptions dtw = options.dtw;
+  DtwOptions dtw = limits.dtw;
   dtw.excluded.assign(fit.frames.size(), false);
   for (size_t j = 0; j < fit.frames.size(); ++j) dtw.excluded[j] = fit.frames[j].pose_interpolated;
   // Distances in units of one whole named expression (as the fit's λ's), so that the bias
@@ -82,7 +166,9 @@ RetimeSidecar retime_shot(const FitSidecar& fit, const FaceModel& model, const E
                         {"max_step", dtw.max_step},
                         {"max_hold", dtw.max_hold},
                         {"bias", dtw.bias},
-                        {"component_weight", options.component_weight}};
+                        {"component_weight", options.component_weight},
+                        {"frame_rate", limits.frame_rate},
+                        {"frame_rate_from", frame_rate_source_name(limits.frame_rate_source)}};
   retime.source_first = fit.first_frame;
   retime.source_last = fit.last_frame;
   retime.cost = warp.cost;

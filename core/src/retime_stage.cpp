@@ -31,6 +31,7 @@ RetimeStageResult retime_fit_file(const FaceModel& model, const std::string& fit
   out.sidecar.fit_file = fit_reference.path;
   out.sidecar.fit_checksum = fit_reference.checksum;
   out.summary = summarize_retime(out.sidecar);
+  out.limits = retime_limits(options, fit.frame_rate);  // as retime_shot ran: same inputs
   return out;
 }
 

@@ -13,11 +13,13 @@
 #include "mien/edit_frames.hpp"
 #include "mien/error.hpp"
 #include "mien/expression_edit.hpp"
+#include "mien/frame_rate.hpp"
 #include "mien/model_file.hpp"
 #include "mien/ofx/analyse.hpp"
 #include "mien/ofx/clip.hpp"
 #include "mien/ofx/core_view.hpp"
 #include "mien/ofx/effect.hpp"
+#include "mien/ofx/messages.hpp"
 #include "mien/ofx/params.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
 #include "mien/ofx/source_copy.hpp"
@@ -49,8 +51,8 @@ const std::vector<std::string> kNeutralOptions = {"a frame of the shot (automati
 // Parameters that define the retime: a change rewrites the sidecar.
 const char* const kRetimeParams[] = {"fit_file", "retime_file", "model_file", "edit", "edit_file", "alpha",
                                      "whole_shot", "first_frame", "last_frame", "neutral", "neutral_frame",
-                                     "components", "key_frame", "training_identity", "ease", "band",
-                                     "max_step", "max_hold", "bias", "component_weight"};
+                                     "components", "key_frame", "training_identity", "ease", "band_seconds",
+                                     "max_jump_seconds", "max_hold_seconds", "bias", "component_weight"};
 
 class RetimeDtw : public Effect {
  public:
@@ -68,6 +70,9 @@ class RetimeDtw : public Effect {
         alpha_(handle, "alpha"),
         bias_(handle, "bias"),
         component_weight_(handle, "component_weight"),
+        band_seconds_(handle, "band_seconds"),
+        max_jump_seconds_(handle, "max_jump_seconds"),
+        max_hold_seconds_(handle, "max_hold_seconds"),
         whole_shot_(handle, "whole_shot"),
         first_frame_(handle, "first_frame"),
         last_frame_(handle, "last_frame"),
@@ -75,9 +80,6 @@ class RetimeDtw : public Effect {
         key_frame_(handle, "key_frame"),
         training_identity_(handle, "training_identity"),
         ease_(handle, "ease"),
-        band_(handle, "band"),
-        max_step_(handle, "max_step"),
-        max_hold_(handle, "max_hold"),
         revision_(handle, "revision") {}
 
   void changed_param(const std::string& name, const std::string& reason, double time) override {
@@ -87,9 +89,13 @@ class RetimeDtw : public Effect {
     const std::string fit_path = fit_file_.value(time), out = retime_file_.value(time);
     if (fit_path.empty() || out.empty()) return;  // not set up yet: nothing to retime
     const auto model = models_.get(model_path_at(time));
-    const mien::RetimeStageResult retime = mien::retime_fit_file(*model, fit_path, edit_at(time), options_at(time));
+    const mien::RetimeStageResult retime =
+        mien::retime_fit_file(*model, fit_path, edit_at(time), options_at(time, fit_path));
     mien::write_retime_sidecar(out, retime.sidecar);
     revision_.set_value(revision_.value(time) + 1);
+    // The rate assumed (neither the fit nor the host states one) or a limit clamped: said.
+    for (const std::string& warning : retime.limits.warnings)
+      post_message(handle(), kOfxMessageWarning, "Retime DTW: " + warning);
   }
 
   // Frame t shows Source at map(t): the host fetches it (no pixel copied here).
@@ -157,11 +163,16 @@ class RetimeDtw : public Effect {
     return spec;
   }
 
-  mien::RetimeOptions options_at(double time) const {
+  // The limits in seconds, converted with the fit's frame rate or, when the fit states none,
+  // the Source clip's as the host gives it (mien retime assumes 25 fps there instead).
+  mien::RetimeOptions options_at(double time, const std::string& fit_path) {
     mien::RetimeOptions options;
-    options.dtw.band = band_.value(time);
-    options.dtw.max_step = max_step_.value(time);
-    options.dtw.max_hold = max_hold_.value(time);
+    options.seconds.band = band_seconds_.value(time);
+    options.seconds.max_jump = max_jump_seconds_.value(time);
+    options.seconds.max_hold = max_hold_seconds_.value(time);
+    if (!fits_.get(fit_path)->frame_rate)
+      if (const double host = source_.frame_rate(); mien::is_valid_frame_rate(host))
+        options.frame_rate = host;
     options.dtw.bias = bias_.value(time);
     options.component_weight = component_weight_.value(time);
     return options;
@@ -174,10 +185,9 @@ class RetimeDtw : public Effect {
   Clip source_, output_;
   StringParam fit_file_, retime_file_, model_file_, edit_file_, components_;
   ChoiceParam edit_, neutral_;
-  DoubleParam alpha_, bias_, component_weight_;
+  DoubleParam alpha_, bias_, component_weight_, band_seconds_, max_jump_seconds_, max_hold_seconds_;
   BoolParam whole_shot_;
-  IntParam first_frame_, last_frame_, neutral_frame_, key_frame_, training_identity_, ease_, band_, max_step_,
-      max_hold_, revision_;
+  IntParam first_frame_, last_frame_, neutral_frame_, key_frame_, training_identity_, ease_, revision_;
   SidecarCache<mien::FaceModel> models_{[](const std::string& path) { return mien::read_face_model(path); }};
   SidecarCache<mien::FitSidecar> fits_{[](const std::string& path) { return mien::read_fit_sidecar(path); }};
   SidecarCache<mien::RetimeSidecar> retimes_{[](const std::string& path) { return mien::read_retime_sidecar(path); }};
@@ -211,9 +221,14 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
                     "replace: the frame whose expression the section passes through; the minimum: none");
   params.define_int("training_identity", "Training identity", 0, 0, 100000, "identity: the model's training identity");
   params.define_int("ease", "Ease (frames)", 4, 0, 100000, "frames over which a section's edit eases in and out");
-  params.define_int("band", "DTW band", defaults.dtw.band, 0, 100000, "frames either side of t the map may reach");
-  params.define_int("max_step", "Largest jump", defaults.dtw.max_step, 1, 100, "the map's largest forward step");
-  params.define_int("max_hold", "Longest hold", defaults.dtw.max_hold, 0, 100, "most repeats of one source frame");
+  // In seconds, at the fit's frame rate or else the host's (docs/retime.md): 2 s, 0.24 s and
+  // 0.48 s are 50, 6 and 12 frames (max_hold 11) at 25 fps.
+  params.define_double("band_seconds", "DTW band (s)", defaults.seconds.band, 0, 1e5,
+                       "how far from t the map may draw, in seconds; 0: the identity map");
+  params.define_double("max_jump_seconds", "Largest jump (s)", defaults.seconds.max_jump, 1e-6, 1e5,
+                       "the map's largest forward step, in seconds (at least one frame)");
+  params.define_double("max_hold_seconds", "Longest hold (s)", defaults.seconds.max_hold, 0, 1e5,
+                       "the longest one source frame shows, in seconds");
   params.define_double("bias", "Nearness bias", defaults.dtw.bias, 0, 1e6, "cost of a whole band away from t (§5.4)");
   params.define_double("component_weight", "Component weight", defaults.component_weight, 0, 1e6,
                        "with named expressions: how much more their part of the distance counts");

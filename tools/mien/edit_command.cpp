@@ -6,10 +6,13 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <optional>
 
 #include "arguments.hpp"
 #include "command.hpp"
 #include "mien/error.hpp"
+#include "mien/fit_sidecar.hpp"
+#include "mien/frame_rate.hpp"
 #include "mien/frame_sequence.hpp"
 #include "preview.hpp"
 
@@ -21,10 +24,13 @@ namespace fs = std::filesystem;
 const char* kUsage =
     "usage: mien edit SOURCE.####.exr [RANGE] -o EDITED.####.exr (--alpha A | --edit EDIT.json)\n"
     "                 [--components a+b] [--frames F-L] [--neutral shot|model | --neutral-frame N]\n"
-    "                 [--landmarks TRACK.json] [--model default|FILE] [--work DIR] [--threads N] [--fps 25]\n"
+    "                 [--landmarks TRACK.json] [--model default|FILE] [--work DIR] [--threads N] [--fps R]\n"
     "  RANGE        the shot's frames, e.g. 1001-1100 (default: every frame on disk)\n"
     "  --alpha etc. the edit, as `mien retime` takes it (A < 1 suppresses, A > 1 exaggerates)\n"
     "  --landmarks  use this track instead of tracking the shot\n"
+    "  --fps        the shot's frames per second: the retime's limits in seconds and the preview\n"
+    "               movie's rate (default: the frames' framesPerSecond through the track and fit;\n"
+    "               none: 25, which the retime says it assumed)\n"
     "  --work       where the sidecars, the flow frames and the preview go (default: the output's\n"
     "               folder, subfolder mien_edit); every stage's own checks apply to them\n"
     "Writes WORK/landmarks.json, fit.json, retime.json (+ retime.png), flow/flow.####.exr,\n"
@@ -60,7 +66,11 @@ int run_edit(const std::vector<std::string>& args) {
       a.positional().size() == 2 ? parse_frame_range(a.positional()[1]) : source.discover();
   if (frames.empty()) throw Error({source.pattern(), {}, {}}, "no frames on disk match this pattern");
   const std::string range = format_frame_range(frames);
-  const double fps = a.get_double("fps", 25, 1, 1000);
+  const std::optional<double> fps = frame_rate_option(a);
+  // Every stage that states or uses the rate gets the one given (the track and the fit state
+  // it, the retime converts its limits with the fit's).
+  std::vector<std::string> fps_args;
+  if (fps) fps_args = {"--fps", a.get("fps", "")};
   const std::string threads = std::to_string(a.get_int("threads", 0, 0, 1024));
   const std::string model = a.get("model", "default");
   const fs::path work = a.has("work") ? fs::path(a.get("work", "")) : fs::path(out.pattern()).parent_path() / "mien_edit";
@@ -71,9 +81,13 @@ int run_edit(const std::vector<std::string>& args) {
   std::string landmarks = a.get("landmarks", "");
   if (landmarks.empty()) {
     landmarks = in_work("landmarks.json");
-    run_stage("track", {source.pattern(), range, "-o", landmarks});
+    std::vector<std::string> track = {source.pattern(), range, "-o", landmarks};
+    track.insert(track.end(), fps_args.begin(), fps_args.end());
+    run_stage("track", track);
   }
-  run_stage("fit", {"--landmarks", landmarks, "--model", model, "--out", in_work("fit.json"), "--quiet"});
+  std::vector<std::string> fit = {"--landmarks", landmarks, "--model", model, "--out", in_work("fit.json"), "--quiet"};
+  fit.insert(fit.end(), fps_args.begin(), fps_args.end());  // a given --landmarks may state none
+  run_stage("fit", fit);
   std::vector<std::string> retime = {"--fit", in_work("fit.json"), "--model", model, "-o", in_work("retime.json"),
                                      "--plot", in_work("retime.png")};
   for (const char* option : {"alpha", "edit", "components", "frames", "neutral", "neutral-frame"})
@@ -88,8 +102,11 @@ int run_edit(const std::vector<std::string>& args) {
   std::printf("== preview\n");
   write_contact_sheet(source, out, frames, in_work("contact_sheet.png"));
   std::printf("wrote %s (six frames: source above, edit below)\n", in_work("contact_sheet.png").c_str());
-  if (write_before_after_movie(source, out, frames, in_work("before_after.mp4"), fps))
-    std::printf("wrote %s (source | edit, %g fps)\n", in_work("before_after.mp4").c_str(), fps);
+  // The movie plays at the shot's rate: the one the fit states (given or from the frames).
+  const double movie_fps = read_fit_sidecar(in_work("fit.json")).frame_rate.value_or(kAssumedFrameRate);
+  if (write_before_after_movie(source, out, frames, in_work("before_after.mp4"), movie_fps))
+    std::printf("wrote %s (source | edit, %s fps)\n", in_work("before_after.mp4").c_str(),
+                format_frame_rate(movie_fps).c_str());
   else
     std::printf("no before_after.mp4: ffmpeg is not installed\n");
   std::printf("edited %s frames %s -> %s\n", source.pattern().c_str(), range.c_str(), out.pattern().c_str());

@@ -6,6 +6,7 @@
 #include "arguments.hpp"
 #include "command.hpp"
 #include "mien/error.hpp"
+#include "mien/frame_rate.hpp"
 #include "mien/model_file.hpp"
 #include "mien/output_check.hpp"
 #include "mien/frame_sequence.hpp"
@@ -21,16 +22,21 @@ const char* kUsage =
     "usage: mien retime --fit FIT.json (--edit EDIT.json | --alpha A [--frames F-L] [--components "
     "a+b]\n"
     "                   [--neutral-frame N | --neutral shot|model]) -o RETIME.json\n"
-    "                   [--model default|FILE] [--band 50] [--max-step 6] [--max-hold 11] "
-    "[--bias 1]\n"
+    "                   [--model default|FILE] [--fps R] [--band-seconds 2] [--max-jump-seconds "
+    "0.24]\n"
+    "                   [--max-hold-seconds 0.48] [--band N] [--max-step N] [--max-hold N] [--bias "
+    "1]\n"
     "                   [--component-weight 10] [--ease 4] [--plot RETIME.png]\n"
     "  --alpha etc.  a magnitude edit (Eq. 25) without writing an edit file: A < 1 suppresses, A > "
     "1 exaggerates\n"
     "  --components  named expressions to scale, a+b (a,b is accepted too)\n"
     "  --neutral     shot (default): scale about a frame of the shot (printed), model: about the\n"
     "                model's neutral; --neutral-frame N: about frame N\n"
-    "  DTW limits are in frames (defaults: at 25 fps a frame holds at most 0.48 s, jumps at\n"
-    "  most 0.24 s); frames whose landmarks were lost are never copied\n";
+    "  DTW limits are durations, converted with the shot's frame rate (--fps R, else the fit's\n"
+    "  frame_rate, else 25 fps assumed, with a warning): a source frame shows at most 0.48 s,\n"
+    "  the map jumps at most 0.24 s at once and draws from at most 2 s away. --band, --max-step,\n"
+    "  --max-hold give a limit in frames instead (not with its -seconds flag). Frames whose\n"
+    "  landmarks were lost are never copied\n";
 
 // The magnitude edit the flags describe (the same fields an edit file holds).
 EditSpec edit_from_flags(const Arguments& a) {
@@ -69,19 +75,32 @@ int run_retime(const std::vector<std::string>& args) {
   }
   const Arguments a(
       args, {"fit", "edit", "out", "model", "alpha", "frames", "components", "neutral-frame", "neutral",
-             "component-weight",
+             "component-weight", "fps", "band-seconds", "max-jump-seconds", "max-hold-seconds",
              "band", "max-step", "max-hold", "bias", "ease", "plot"});
   const std::string fit_path = a.require("fit"), out = a.require("out");
   if (a.has("edit") == a.has("alpha"))
     throw Error({{}, {}, "--edit"}, "give either --edit FILE or --alpha A");
   // Every flag is checked before the model and the fit are read.
   RetimeOptions options;
-  DtwOptions& dtw = options.dtw;
   options.component_weight = a.get_double("component-weight", options.component_weight, 0, 1e6);
-  dtw.band = a.get_int("band", dtw.band, 0, 100000);  // 0: the identity map
-  dtw.max_step = a.get_int("max-step", dtw.max_step, 1, 100);
-  dtw.max_hold = a.get_int("max-hold", dtw.max_hold, 0, 100);
-  dtw.bias = a.get_double("bias", dtw.bias, 0, 1e6);
+  options.frame_rate = frame_rate_option(a);
+  // Each limit in seconds or in frames, not both: which one wins would be a guess.
+  for (const char* limit : {"band", "max-hold"})
+    if (a.has(limit) && a.has(std::string(limit) + "-seconds"))
+      throw Error({{}, {}, std::string("--") + limit},
+                  std::string("give --") + limit + " (frames) or --" + limit +
+                      "-seconds, not both");
+  if (a.has("max-step") && a.has("max-jump-seconds"))
+    throw Error({{}, {}, "--max-step"},
+                "give --max-step (frames) or --max-jump-seconds, not both");
+  RetimeLimitsInSeconds& seconds = options.seconds;
+  seconds.band = a.get_double("band-seconds", seconds.band, 0, 1e5);
+  seconds.max_jump = a.get_double("max-jump-seconds", seconds.max_jump, 1e-6, 1e5);
+  seconds.max_hold = a.get_double("max-hold-seconds", seconds.max_hold, 0, 1e5);
+  if (a.has("band")) options.band_frames = a.get_int("band", 0, 0, 100000);  // 0: the identity map
+  if (a.has("max-step")) options.max_step_frames = a.get_int("max-step", 0, 1, 100);
+  if (a.has("max-hold")) options.max_hold_frames = a.get_int("max-hold", 0, 0, 100);
+  options.dtw.bias = a.get_double("bias", options.dtw.bias, 0, 1e6);
   const std::optional<EditSpec> flags_edit =
       a.has("alpha") ? std::optional<EditSpec>(edit_from_flags(a)) : std::nullopt;
   const std::string model_file = resolve_model_path(a.get("model", "default"));
@@ -116,6 +135,15 @@ int run_retime(const std::vector<std::string>& args) {
                       : "the tracked frame at the 10th percentile of the edited components' "
                         "strength");
   }
+  const RetimeLimits& limits = stage.limits;
+  for (const std::string& warning : limits.warnings)
+    std::fprintf(stderr, "mien: warning: %s\n", warning.c_str());
+  std::printf("DTW limits at %s fps (%s): band %d, max step %d, max hold %d frames\n",
+              format_frame_rate(limits.frame_rate).c_str(),
+              limits.frame_rate_source == FrameRateSource::option ? "--fps"
+              : limits.frame_rate_source == FrameRateSource::fit  ? "the fit's"
+                                                                   : "assumed",
+              limits.dtw.band, limits.dtw.max_step, limits.dtw.max_hold);
   write_retime_sidecar(out, stage.sidecar);
   std::printf(
       "retimed frames %d-%d: %d of %zu take another source frame (at most %d frames away), DTW "

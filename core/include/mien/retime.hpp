@@ -2,17 +2,46 @@
 // t -> j onto the shot's own expressions, as one retime sidecar.
 #pragma once
 
+#include <optional>
+#include <string>
+#include <vector>
+
 #include "mien/dtw.hpp"
 #include "mien/expression_edit.hpp"
 #include "mien/face_model.hpp"
 #include "mien/fit_sidecar.hpp"
+#include "mien/frame_rate.hpp"
 #include "mien/retime_sidecar.hpp"
 
 namespace mien {
 
+// The map's limits as durations (docs/retime.md): converted to frames with the shot's frame
+// rate, so that a 50 fps shot gets twice the frames a 25 fps one does. The defaults are the
+// limits chosen on franck and cap12 at 25 fps (band 50, max_step 6, max_hold 11 frames).
+struct RetimeLimitsInSeconds {
+  double band = 2.0;       // how far from t the map may draw: band = round(2 s · fps)
+  double max_jump = 0.24;  // largest step at once: max_step = round(0.24 s · fps), at least 1
+  double max_hold = 0.48;  // longest a source frame shows: max_hold = round(0.48 s · fps) − 1
+};
+
 struct RetimeOptions {
-  RetimeOptions(const DtwOptions& dtw = {}) : dtw(dtw) {}  // NOLINT: a DtwOptions is enough
+  RetimeOptions() = default;
+  // The limits in frames, as given: `dtw`'s band, max_step and max_hold win over the
+  // durations whatever the frame rate (the tests' and the trade-off bench's settings).
+  RetimeOptions(const DtwOptions& dtw)  // NOLINT: a DtwOptions is enough
+      : dtw(dtw), band_frames(dtw.band), max_step_frames(dtw.max_step),
+        max_hold_frames(dtw.max_hold) {}
+  // The bias and the other settings of the DTW. Its band, max_step and max_hold are NOT read:
+  // the limits come from `seconds` at the frame rate, or from the *_frames below when set
+  // (retime_limits()).
   DtwOptions dtw;
+  RetimeLimitsInSeconds seconds;
+  // A limit in frames: when set, it wins over its duration (`mien retime --max-hold N`).
+  std::optional<int> band_frames, max_step_frames, max_hold_frames;
+  // The shot's frames per second, overriding the fit's frame_rate (`--fps`, the host's rate
+  // in the Retime DTW node when the fit states none). Neither: kAssumedFrameRate, and the
+  // result says it was assumed.
+  std::optional<double> frame_rate;
   // With magnitude edits of named components: DTW distances count the part of β − β' that lies
   // in the span of those components' expression deltas this many times (1: plain ‖β' − β‖),
   // so that the chosen faces match the edited expression first and the rest second
@@ -20,11 +49,33 @@ struct RetimeOptions {
   // target strength to about 40 % of the plain distance's).
   double component_weight = 10;
 
-  // Throws mien::Error naming the option (component_weight 0 to 1e6, and dtw.validate()).
+  // Throws mien::Error naming the option: component_weight 0 to 1e6, the durations finite and
+  // 0 to 1e5 s (max_jump above 0), a frame_rate positive and finite, the *_frames in
+  // DtwOptions' ranges, and dtw.validate().
   void validate() const;
 };
 
-// The sidecar's fit_file and fit_checksum are left for the caller, who knows the file.
+// Where the frame rate a retime ran with came from.
+enum class FrameRateSource { option, fit, assumed };
+const char* frame_rate_source_name(FrameRateSource source);  // "option", "fit", "assumed"
+
+// What a retime runs with: the frame rate, and the DTW options with the limits in frames.
+struct RetimeLimits {
+  double frame_rate = kAssumedFrameRate;
+  FrameRateSource frame_rate_source = FrameRateSource::assumed;
+  DtwOptions dtw;
+  // For the user: the assumed rate (naming --fps), and limits that the conversion put beyond
+  // the DTW's range (at 240 fps 0.48 s is 114 frames; the DTW holds at most 100), clamped.
+  std::vector<std::string> warnings;
+};
+// The rate is options.frame_rate, else `fit_frame_rate`, else kAssumedFrameRate; each limit
+// is its *_frames when set, else its duration in frames at that rate (a positive band at
+// least 1 frame), clamped to DtwOptions' ranges. Throws as options.validate().
+RetimeLimits retime_limits(const RetimeOptions& options, const std::optional<double>& fit_frame_rate);
+
+// The sidecar's fit_file and fit_checksum are left for the caller, who knows the file. The
+// limits are retime_limits(options, fit.frame_rate); the sidecar's edit.dtw records them in
+// frames with the frame rate and where it came from, so that a rerun is exact.
 // Frames whose landmarks were lost (pose_interpolated) are never source frames (dtw.excluded
 // is set from the fit); the map is pinned to the shot's ends, so a lost first or last frame
 // is refused with mien::Error naming it. `edited`, when given, receives the targets and the

@@ -22,6 +22,7 @@ struct RetimeStageResult {
   RetimeSidecar sidecar;  // ready to write
   EditedShot edited;      // targets, and each edit's neutral frame
   RetimeSummary summary;
+  RetimeLimits limits;    // the frame rate and the limits in frames it ran with, and warnings
 };
 
 // Reads the fit at `fit_path`, refuses it when it was made with another model or is stale
