@@ -6,7 +6,7 @@
 # the fuzzer's coverage, instead of the whole core: the rest is the fit, the tracker and the
 # model builder, three quarters of the fuzz build's time, and no parser reaches it. A parser
 # that comes to call more of core fails to link here; add the source it names.
-set(mien_parser_sources atomic_file checksum error expression_edit face_model fit_sidecar
+set(mien_parser_sources atomic_file checksum error expression_edit face_model fit_sidecar frame_rate
     frame_sequence image landmark_pts landmark_track model_file retime_sidecar sequence_lock
     text_file)
 list(TRANSFORM mien_parser_sources PREPEND ${PROJECT_SOURCE_DIR}/core/src/)

@@ -40,6 +40,7 @@ mien_test(dtw_test)
 mien_test(expression_edit_test)
 mien_test(expression_flow_test face_render.cpp)
 mien_test(frame_sequence_test)
+mien_test(frame_rate_test)
 mien_test(fit_test synthetic_shot.cpp)
 mien_test(real_shot_fit_test)
 mien_test(fit_guided_track_test synthetic_shot.cpp)
@@ -75,6 +76,9 @@ set_tests_properties(pixel_stages_cli_test PROPERTIES ENVIRONMENT "${MIEN_TEST_E
 add_test(NAME pixel_aspect_cli_test
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/pixel_aspect_cli_test.sh $<TARGET_FILE:mien>)
 set_tests_properties(pixel_aspect_cli_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}" LABELS long)
+add_test(NAME frame_rate_cli_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/frame_rate_cli_test.sh $<TARGET_FILE:mien>)
+set_tests_properties(frame_rate_cli_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}" LABELS long)
 
 # The bad-input catalogue of issue 17: each case against the real command line.
 add_test(NAME bad_input_catalogue

@@ -4,6 +4,7 @@
 #include "mien/atomic_file.hpp"
 #include "mien/checksum.hpp"
 #include "mien/error.hpp"
+#include "mien/frame_rate.hpp"
 #include "mien/text_file.hpp"
 
 namespace mien {
@@ -151,6 +152,10 @@ LandmarkTrack parse_landmark_track(const std::string& text, const std::string& p
       fields.fail("pixel_aspect", "is " + std::to_string(track.pixel_aspect) +
                                       ", outside the 0.25-4 a frame's pixel aspect lies in");
   }
+  if (fields.has(root, "frame_rate")) {
+    track.frame_rate = fields.number(root, "frame_rate", "");
+    require_valid_frame_rate(*track.frame_rate, {path, {}, "frame_rate"});
+  }
   track.source = fields.text(root, "source", "");
   if (fields.has(root, "refined")) track.refinement = parse_refinement(root, fields, path);
   const Json& frames = fields.array(root, "frames", "");
@@ -170,6 +175,7 @@ void write_landmark_track(const std::string& path, const LandmarkTrack& track) {
   if (!(track.pixel_aspect >= kMinPixelAspect && track.pixel_aspect <= kMaxPixelAspect))
     throw Error({path, {}, "pixel_aspect"}, "is " + std::to_string(track.pixel_aspect) +
                                                 ", outside the 0.25-4 a frame's pixel aspect lies in");
+  if (track.frame_rate) require_valid_frame_rate(*track.frame_rate, {path, {}, "frame_rate"});
   Json frames = Json::array();
   for (const LandmarkFrame& frame : track.frames) {
     Json record = {{"frame", frame.frame}};
@@ -206,6 +212,8 @@ void write_landmark_track(const std::string& path, const LandmarkTrack& track) {
                         {{"file", r->landmarks.path}, {"checksum", hex32(r->landmarks.checksum)}}},
                        {"sigma_px", r->sigma_px},
                        {"repredicted", r->repredicted}};
+  // Unknown writes nothing, as before the field existed.
+  if (track.frame_rate) root["frame_rate"] = *track.frame_rate;
   write_file_atomic(path, root.dump(1) + "\n");
 }
 

@@ -8,6 +8,7 @@
 #include "fit_plot.hpp"
 #include "mien/error.hpp"
 #include "mien/fit_stage.hpp"
+#include "mien/frame_rate.hpp"
 #include "mien/model_file.hpp"
 #include "mien/output_check.hpp"
 #include "model_path.hpp"
@@ -22,7 +23,7 @@ const char* kUsage =
     "                [--lambda-identity X] [--lambda-expression X] [--lambda-velocity X] "
     "[--lambda-acceleration X]\n"
     "                [--landmark-bias PX] [--huber-sigmas X] [--contours visible|chain|fixed]\n"
-    "                [--contour-settle N] [--smoothing default|auto]\n"
+    "                [--contour-settle N] [--smoothing default|auto] [--fps R]\n"
     "                [--plot ENERGIES.png] [--quiet]\n"
     "  --model    a .mienmodel file, or 'default' for $MIEN_CACHE/models/default.mienmodel\n"
     "  --sigma    the landmarks' noise in pixels (the λ's scale with σ²; default 1)\n"
@@ -37,7 +38,9 @@ const char* kUsage =
     "  --smoothing the temporal λ's (velocity, acceleration): the defaults (default), or chosen\n"
     "             for this shot by held-out mouth landmarks (auto: a search of a few seconds, its\n"
     "             candidates on stderr, the choice in the sidecar); explicit --lambda-velocity or\n"
-    "             --lambda-acceleration win over auto (no search)\n";
+    "             --lambda-acceleration win over auto (no search)\n"
+    "  --fps      the shot's frames per second, stated in the fit for the retime (default: the\n"
+    "             track's frame_rate; none: unknown)\n";
 
 FitMethod parse_method(const std::string& text) {
   if (text == "joint") return FitMethod::joint;
@@ -55,9 +58,10 @@ int run_fit(const std::vector<std::string>& args) {
                     {"landmarks", "out", "model", "method", "sigma", "iterations",
                      "lambda-identity", "lambda-expression", "lambda-velocity",
                      "lambda-acceleration", "landmark-bias", "huber-sigmas", "contours",
-                     "contour-settle", "smoothing", "plot"},
+                     "contour-settle", "smoothing", "plot", "fps"},
                     {"quiet"});
   const std::string landmarks_path = a.require("landmarks"), out = a.require("out");
+  const std::optional<double> fps = frame_rate_option(a);
   // Every flag is checked before the model and the track are read.
   FitOptions options = default_fit_options(parse_method(a.get("method", "joint")));
   // The ranges as FitOptions::validate() states them, checked here so the flag is named.
@@ -87,8 +91,9 @@ int run_fit(const std::vector<std::string>& args) {
   if (a.has("plot")) outputs.push_back(a.get("plot", ""));
   check_outputs({landmarks_path, model_file}, outputs);
   const FaceModel model = read_face_model(model_file);
-  const FitStageResult fit = fit_landmarks_file(model, model_file, landmarks_path, options, {}, smoothing);
+  FitStageResult fit = fit_landmarks_file(model, model_file, landmarks_path, options, {}, smoothing);
   if (fit.smoothing) std::fputs(smoothing_report(*fit.smoothing).c_str(), stderr);
+  if (fps) fit.sidecar.frame_rate = fps;  // overrides or supplies the track's
   write_fit_sidecar(out, fit.sidecar);
 
   std::cout << (a.has("quiet") ? fit.result.brief_report() + "\n" : fit.result.full_report());
@@ -100,6 +105,9 @@ int run_fit(const std::vector<std::string>& args) {
   if (fit.sidecar.pixel_aspect != 1)
     std::printf("pixel aspect %g: fitted in square units, poses and RMS in the frame's pixels\n",
                 fit.sidecar.pixel_aspect);
+  if (fit.sidecar.frame_rate)
+    std::printf("frame rate %s fps (%s)\n", format_frame_rate(*fit.sidecar.frame_rate).c_str(),
+                fps ? "--fps" : "the track's");
   if (fit.result.termination == FitTermination::iteration_cap)
     std::printf("warning: the fit stopped at its cap of %d iterations before converging (last "
                 "relative decrease %.2g, tolerance %.2g); the sidecar is usable, --iterations N "
