@@ -175,8 +175,13 @@ void record(Descent& d, int iteration, const std::string& step, const fitting::E
 Descent coordinate_descent(const Problem& problem, State& state, const FitOptions& options,
                            const FitProgress& progress = {}) {
   Descent d;
-  double previous = fitting::energy(problem, state).total();
-  record(d, 0, "initial", fitting::energy(problem, state));
+  // The energy of `state`. A step that knows it sets `known` (the joint step evaluates its
+  // accepted trial; contours that did not move leave it): every evaluation is a pass over
+  // all frames' landmarks, and half of them used to repeat the one before.
+  fitting::Energy current = fitting::energy(problem, state);
+  bool known = false;
+  double previous = current.total();
+  record(d, 0, "initial", current);
   const std::vector<std::pair<const char*, std::function<void()>>> steps = {
       {"pose", [&] { fitting::fit_poses(problem, state); }},
       {"contour", [&] { fitting::update_contours(problem, state); }},
@@ -191,8 +196,13 @@ Descent coordinate_descent(const Problem& problem, State& state, const FitOption
       {"contour",
        [&] {
          contours_changed = settled_contours ? 0 : fitting::update_contours(problem, state);
+         known = contours_changed == 0;
        }},
-      {"joint", [&] { stalled = !joint.step(problem, state, contours_changed == 0); }},
+      {"joint",
+       [&] {
+         stalled = !joint.step(problem, state, contours_changed == 0, current);
+         known = true;
+       }},
   };
   for (int iteration = 1; iteration <= options.max_iterations; ++iteration) {
     settled_contours = options.contour_settle_iterations > 0 &&
@@ -200,9 +210,11 @@ Descent coordinate_descent(const Problem& problem, State& state, const FitOption
     for (const auto& [name, step] :
          iteration <= options.coordinate_iterations ? steps : joint_steps) {
       const auto start = Clock::now();
+      known = false;
       step();
       d.seconds[name] += std::chrono::duration<double>(Clock::now() - start).count();
-      record(d, iteration, name, fitting::energy(problem, state));
+      if (!known) current = fitting::energy(problem, state);
+      record(d, iteration, name, current);
     }
     d.iterations = iteration;
     const double total = d.energies.back().total;

@@ -44,7 +44,8 @@ Pose moved(const Pose& pose, const Eigen::Ref<const Eigen::VectorXd>& step) {
 
 }  // namespace
 
-bool JointLevenbergMarquardt::step(const Problem& problem, State& state, bool settled) {
+bool JointLevenbergMarquardt::step(const Problem& problem, State& state, bool settled,
+                                   Energy& current) {
   const FaceModel& model = *problem.model;
   const int f = problem.free_begin;
   const int e_free = model.expression_modes() - f;
@@ -162,7 +163,7 @@ bool JointLevenbergMarquardt::step(const Problem& problem, State& state, bool se
   }
 
   corner.triangularView<Eigen::StrictlyUpper>() = corner.transpose();
-  const double before = energy(problem, state).total();
+  const double before = current.total();
   for (int attempt = 0; attempt < 12; ++attempt) {
     // Marquardt's scaling: damping × the diagonal.
     Eigen::MatrixXd damped_corner = corner;
@@ -205,8 +206,9 @@ bool JointLevenbergMarquardt::step(const Problem& problem, State& state, bool se
     }
     if (valid) {
       interpolate_unobserved_poses(problem, trial);
-      if (energy(problem, trial).total() < before) {
+      if (const Energy after = energy(problem, trial); after.total() < before) {
         state = std::move(trial);
+        current = after;
         damping_ = std::max(damping_ / (settled ? 10.0 : 3.0), 1e-12);
         return true;
       }
