@@ -223,6 +223,22 @@ TEST(FrameRateTest, LimitsInSecondsBecomeFramesAtTheShotsRate) {
   } catch (const Error& error) {
     EXPECT_EQ(error.context().field, "max_hold_seconds");
   }
+  // A limit set in `dtw` alone is not read: refused, naming the field, not silently replaced
+  // by the durations' limit.
+  bad = RetimeOptions{};
+  bad.dtw.band = 20;
+  try {
+    retime_limits(bad, 25.0);
+    ADD_FAILURE() << "an unread dtw.band was accepted";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.context().field, "dtw.band");
+    EXPECT_THAT(error.what(), HasSubstr("band_frames"));
+  }
+  bad.band_frames = 20;  // the same limit in frames: read, so accepted
+  EXPECT_EQ(retime_limits(bad, 25.0).dtw.band, 20);
+  bad = RetimeOptions{};
+  bad.dtw.max_hold = 3;
+  EXPECT_THROW(retime_limits(bad, 25.0), Error);
 }
 
 // The longest run of one source frame in a retime's map (output frames).

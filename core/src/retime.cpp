@@ -36,6 +36,18 @@ void RetimeOptions::validate() const {
   if (max_hold_frames) given.max_hold = *max_hold_frames;
   dtw.validate();
   given.validate();
+  // dtw's own limits are not read (the durations or the *_frames are): a caller who set one
+  // there would get the durations' map without a word. Refused, naming the field to set.
+  const DtwOptions defaults;
+  const auto check_unread = [](int value, int default_value, const std::optional<int>& frames,
+                               const char* field, const char* instead) {
+    if (value != default_value && (!frames || *frames != value))
+      throw Error({{}, {}, field}, std::string("is not read: set ") + instead +
+                                       " (a limit in frames) or the limit in seconds");
+  };
+  check_unread(dtw.band, defaults.band, band_frames, "dtw.band", "band_frames");
+  check_unread(dtw.max_step, defaults.max_step, max_step_frames, "dtw.max_step", "max_step_frames");
+  check_unread(dtw.max_hold, defaults.max_hold, max_hold_frames, "dtw.max_hold", "max_hold_frames");
 }
 
 const char* frame_rate_source_name(FrameRateSource source) {

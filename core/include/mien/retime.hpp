@@ -31,9 +31,9 @@ struct RetimeOptions {
   RetimeOptions(const DtwOptions& dtw)  // NOLINT: a DtwOptions is enough
       : dtw(dtw), band_frames(dtw.band), max_step_frames(dtw.max_step),
         max_hold_frames(dtw.max_hold) {}
-  // The bias and the other settings of the DTW. Its band, max_step and max_hold are NOT read:
+  // The bias and the other settings of the DTW. Its band, max_step and max_hold are not read:
   // the limits come from `seconds` at the frame rate, or from the *_frames below when set
-  // (retime_limits()).
+  // (retime_limits()); validate() refuses one changed here alone, naming the field to set.
   DtwOptions dtw;
   RetimeLimitsInSeconds seconds;
   // A limit in frames: when set, it wins over its duration (`mien retime --max-hold N`).
@@ -51,7 +51,8 @@ struct RetimeOptions {
 
   // Throws mien::Error naming the option: component_weight 0 to 1e6, the durations finite and
   // 0 to 1e5 s (max_jump above 0), a frame_rate positive and finite, the *_frames in
-  // DtwOptions' ranges, and dtw.validate().
+  // DtwOptions' ranges, dtw.validate(), and a dtw.band/max_step/max_hold changed from its
+  // default without the same *_frames (it would not be read).
   void validate() const;
 };
 
