@@ -74,15 +74,8 @@ TEST(FrameRateTest, ExrHeaderKeepsTheRationalRateUnderOpenExrsName) {
 }
 
 LandmarkTrack small_track(std::optional<double> rate) {
-  LandmarkTrack track;
-  track.image_width = 360;
-  track.image_height = 288;
+  LandmarkTrack track = test::one_frame_track(360, 288);
   track.frame_rate = rate;
-  track.source = "test";
-  LandmarkFrame frame;
-  frame.frame = 7;
-  frame.points = Eigen::Matrix2Xd::Constant(2, 68, 100.25);
-  track.frames.push_back(frame);
   return track;
 }
 

@@ -232,15 +232,8 @@ TEST(PixelAspectTest, APoseWithAnAspectProjectsTheSquarePoseDividedInX) {
 }
 
 LandmarkTrack small_track(double aspect) {
-  LandmarkTrack track;
-  track.image_width = 270;
-  track.image_height = 288;
+  LandmarkTrack track = test::one_frame_track(270, 288);
   track.pixel_aspect = aspect;
-  track.source = "test";
-  LandmarkFrame frame;
-  frame.frame = 7;
-  frame.points = Eigen::Matrix2Xd::Constant(2, 68, 100.25);
-  track.frames.push_back(frame);
   return track;
 }
 

@@ -36,6 +36,18 @@ std::string file_bytes(const fs::path& path) {
   return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
 
+LandmarkTrack one_frame_track(int image_width, int image_height) {
+  LandmarkTrack track;
+  track.image_width = image_width;
+  track.image_height = image_height;
+  track.source = "test";
+  LandmarkFrame frame;
+  frame.frame = 7;
+  frame.points = Eigen::Matrix2Xd::Constant(2, 68, 100.25);
+  track.frames.push_back(frame);
+  return track;
+}
+
 TempDir::TempDir() {
   std::random_device seed;
   path_ = fs::temp_directory_path() / ("mien-test-" + std::to_string(seed()));
