@@ -83,9 +83,7 @@ FitSidecar parse_fit_sidecar(const std::string& text, const std::string& path) {
   if (fit.last_frame < fit.first_frame) fields.fail("frame_range", "runs backwards");
   if (fields.has(root, "pixel_aspect")) {
     fit.pixel_aspect = fields.number(root, "pixel_aspect", "");
-    if (!(fit.pixel_aspect >= kMinPixelAspect && fit.pixel_aspect <= kMaxPixelAspect))
-      fields.fail("pixel_aspect", "is " + std::to_string(fit.pixel_aspect) +
-                                      ", outside the 0.25-4 a frame's pixel aspect lies in");
+    require_valid_pixel_aspect(fit.pixel_aspect, {path, {}, "pixel_aspect"});
   }
   if (fields.has(root, "frame_rate")) {
     fit.frame_rate = fields.number(root, "frame_rate", "");
@@ -177,9 +175,7 @@ void write_fit_sidecar(const std::string& path, const FitSidecar& fit) {
   auto finite = [&](bool ok, std::optional<int> frame, const std::string& field) {
     if (!ok) throw Error({path, frame, field}, "holds a NaN or infinite value");
   };
-  if (!(fit.pixel_aspect >= kMinPixelAspect && fit.pixel_aspect <= kMaxPixelAspect))
-    throw Error({path, {}, "pixel_aspect"}, "is " + std::to_string(fit.pixel_aspect) +
-                                                ", outside the 0.25-4 a frame's pixel aspect lies in");
+  require_valid_pixel_aspect(fit.pixel_aspect, {path, {}, "pixel_aspect"});
   if (fit.frame_rate) require_valid_frame_rate(*fit.frame_rate, {path, {}, "frame_rate"});
   finite(fit.gamma.allFinite(), {}, "gamma");
   Json frames = Json::array();

@@ -16,6 +16,16 @@ using json_fields::Json;
 constexpr const char* kSchema = "mien.landmarks";
 constexpr int kVersion = 1;
 
+}  // namespace
+
+void require_valid_pixel_aspect(double aspect, const ErrorContext& where, const std::string& why) {
+  if (!(aspect >= kMinPixelAspect && aspect <= kMaxPixelAspect))
+    throw Error(where, "is " + std::to_string(aspect) +
+                           ", outside the 0.25-4 a frame's pixel aspect lies in" + why);
+}
+
+namespace {
+
 TrackState parse_state(const std::string& text, const Fields& fields, const std::string& path) {
   if (text == "detected") return TrackState::detected;
   if (text == "tracked") return TrackState::tracked;
@@ -148,9 +158,7 @@ LandmarkTrack parse_landmark_track(const std::string& text, const std::string& p
   track.image_height = size[1];
   if (fields.has(root, "pixel_aspect")) {
     track.pixel_aspect = fields.number(root, "pixel_aspect", "");
-    if (!(track.pixel_aspect >= kMinPixelAspect && track.pixel_aspect <= kMaxPixelAspect))
-      fields.fail("pixel_aspect", "is " + std::to_string(track.pixel_aspect) +
-                                      ", outside the 0.25-4 a frame's pixel aspect lies in");
+    require_valid_pixel_aspect(track.pixel_aspect, {path, {}, "pixel_aspect"});
   }
   if (fields.has(root, "frame_rate")) {
     track.frame_rate = fields.number(root, "frame_rate", "");
@@ -172,9 +180,7 @@ LandmarkTrack parse_landmark_track(const std::string& text, const std::string& p
 }
 
 void write_landmark_track(const std::string& path, const LandmarkTrack& track) {
-  if (!(track.pixel_aspect >= kMinPixelAspect && track.pixel_aspect <= kMaxPixelAspect))
-    throw Error({path, {}, "pixel_aspect"}, "is " + std::to_string(track.pixel_aspect) +
-                                                ", outside the 0.25-4 a frame's pixel aspect lies in");
+  require_valid_pixel_aspect(track.pixel_aspect, {path, {}, "pixel_aspect"});
   if (track.frame_rate) require_valid_frame_rate(*track.frame_rate, {path, {}, "frame_rate"});
   Json frames = Json::array();
   for (const LandmarkFrame& frame : track.frames) {

@@ -109,10 +109,7 @@ Box bounds_of(const Eigen::Matrix2Xd& points) {
 
 double track_pixel_aspect(const Image& frame, const std::string& file, int frame_number) {
   const double aspect = frame.pixel_aspect;
-  if (!(aspect >= kMinPixelAspect && aspect <= kMaxPixelAspect))
-    throw Error({file, frame_number, "PixelAspectRatio"},
-                "is " + std::to_string(aspect) +
-                    ", outside the 0.25-4 a frame's pixel aspect lies in: a wrong header");
+  require_valid_pixel_aspect(aspect, {file, frame_number, "PixelAspectRatio"}, ": a wrong header");
   // The header holds a float (0.914 is 0.91399997...): six digits say it and read back alike.
   return std::round(aspect * 1e6) / 1e6;
 }

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "mien/error.hpp"
 #include "mien/frame_sequence.hpp"
 #include "mien/provenance.hpp"
 
@@ -20,6 +21,10 @@ namespace mien {
 // inside; a value beyond is a wrong header or a typed-in mistake, not footage.
 constexpr double kMinPixelAspect = 0.25;
 constexpr double kMaxPixelAspect = 4.0;
+// Throws mien::Error at `where` ("is A, outside the 0.25-4 a frame's pixel aspect lies in",
+// then `why` if given) unless A lies in that range; NaN never does.
+void require_valid_pixel_aspect(double aspect, const ErrorContext& where,
+                                const std::string& why = "");
 
 enum class TrackState { detected, tracked, lost };
 const char* track_state_name(TrackState state);
