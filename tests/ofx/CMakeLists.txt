@@ -66,6 +66,14 @@ add_dependencies(partial_host_test MienTestGain)
 
 mien_ofx_test(support_params_test support_params_test.cpp LIBRARIES mien_ofx_support mien_core)
 
+# The Track Landmarks node through mien-render on non-square pixels equals mien track on the
+# same frames; it states the aspect and the host's rate, and passes the plate through.
+add_test(NAME track_node_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/track_node_test.sh $<TARGET_FILE:mien>
+                 $<TARGET_FILE:mien-render> ${MIEN_OFX_PLUGIN_DIR})
+set_tests_properties(track_node_test PROPERTIES ENVIRONMENT "MIEN_CACHE_DEFAULT=${MIEN_DATA_DIR}"
+                     LABELS long)
+
 # The Expression Flow and Boundary Blend nodes through mien-render equal mien flow and mien
 # blend on franck frames 1-12; proxy 0.5; a missing sidecar names the node and the file.
 add_test(NAME pixel_nodes_test
