@@ -2,9 +2,9 @@
 # The five nodes through the headless host, on franck frames 1-12:
 #  - the demo graph's shape (Track Landmarks, Fit Face and Retime DTW pressed, then Expression
 #    Flow and Boundary Blend rendered) gives the same edited frames as `mien edit`, value for
-#    value, at 1 thread and at 4;
+#    value, at 1 thread, at 4 and in tiles of 100 x 70 (each its own output image);
 #  - Retime DTW's output at t is Source at map(t);
-#  - the overlay nodes render at render scale 0.5 (frames half the size);
+#  - the overlay nodes render at render scale 0.5 (frames half the size), and in tiles as whole;
 #  - Fit Face with Smoothing auto records its search in the fit file;
 #  - a stale fit (its landmarks tracked again) and a fit used with another model are clear
 #    errors naming the node, with exit status 1 and no output frame; the host does not crash;
@@ -52,6 +52,16 @@ for f in $(seq -f %04g 1 12); do
     fail "frame $f at 4 threads differs from 1 thread"
 done
 
+# In tiles of 100 x 70, each its own output image as tiling hosts hand them (all five nodes
+# say they support tiles): the frames one window gave.
+mv "$scratch/graph/edited" "$scratch/graph/edited_4"
+(cd "$scratch/graph" && "$render" --plugin-path "$plugins" edit.graph.json --threads 2 --skip-press --tile 100x70) \
+  >"$scratch/log" 2>&1 || fail "the edit graph in tiles failed: $(cat "$scratch/log")"
+for f in $(seq -f %04g 1 12); do
+  same_pixels "$scratch/graph/edited/franck_edited.$f.exr" "$scratch/graph/edited_1/franck_edited.$f.exr" ||
+    fail "frame $f in tiles differs from the whole frame"
+done
+
 # Retime DTW alone: frame t is Source at map(t).
 cat >"$scratch/graph/retime.graph.json" <<JSON
 {"schema": "mien-render-graph", "version": 1, "frames": "1-12", "frame_rate": 25,
@@ -91,6 +101,17 @@ JSON
   fail "the proxy overlay is not 180x144: $(oiiotool --info "$scratch/graph/overlay/o.0003.exr" 2>&1)"
 oiiotool "$scratch/graph/source/franck.0003.exr" --resize 180x144 -o "$scratch/half_plate.exr"
 same_pixels "$scratch/graph/overlay/o.0003.exr" "$scratch/half_plate.exr" && fail "the overlay drew nothing"
+# The overlays at full size, whole and in tiles: the same pixels.
+for how in whole tiled; do
+  sed "s|overlay/o|overlay_$how/o|" "$scratch/graph/overlay.graph.json" >"$scratch/graph/overlay_$how.graph.json"
+  tiles=(); [ "$how" = tiled ] && tiles=(--tile 100x70)
+  (cd "$scratch/graph" && "$render" --plugin-path "$plugins" "overlay_$how.graph.json" --frames 3-4 "${tiles[@]}") \
+    >"$scratch/log" 2>&1 || fail "the overlay graph ($how) failed: $(cat "$scratch/log")"
+done
+for f in 0003 0004; do
+  same_pixels "$scratch/graph/overlay_tiled/o.$f.exr" "$scratch/graph/overlay_whole/o.$f.exr" ||
+    fail "overlay frame $f in tiles differs from the whole frame"
+done
 
 # Fit Face with Smoothing auto: the search runs in the node, its choice is in the fit file.
 cat >"$scratch/graph/auto.graph.json" <<JSON

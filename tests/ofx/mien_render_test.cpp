@@ -300,6 +300,11 @@ TEST(MienRender, GraphErrorsNameTheNodeAndExitNonZero) {
   const RunResult proxy = run_render({valid, "--proxy", "0.3"});
   EXPECT_EQ(proxy.status, 2);
   EXPECT_NE(proxy.errors.find("--proxy takes 1, 0.5, 0.25 or another 1/N"), std::string::npos) << proxy.errors;
+  for (const char* tile : {"0x64", "64", "64x64x2", "-8x8", "64x"}) {
+    const RunResult tiled = run_render({valid, "--tile", tile});
+    EXPECT_EQ(tiled.status, 2) << tile;
+    EXPECT_NE(tiled.errors.find("--tile takes WxH"), std::string::npos) << tile << ": " << tiled.errors;
+  }
   std::ofstream(dir / "broken.json") << "{\"schema\": ";
   const RunResult broken = run_render({(dir / "broken.json").string()});
   EXPECT_EQ(broken.status, 1);

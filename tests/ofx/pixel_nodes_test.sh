@@ -56,6 +56,18 @@ for f in $(seq -f %04g 1 12); do
   same_pixels "$scratch/node_out/e.$f.exr" "$scratch/cli_out/e.$f.exr" || fail "Boundary Blend node frame $f differs from mien blend"
 done
 
+# Rendered in tiles of 100 x 70 (not dividing the 360 x 288 frame), each tile its own output
+# image as tiling hosts hand them (both nodes say they support tiles): the same frames.
+for g in flow blend; do
+  sed -e 's|/node_flow/|/tiled_flow/|' -e 's|/node_out/|/tiled_out/|' "$scratch/$g.graph.json" >"$scratch/$g.tiled.graph.json"
+  "$render" --plugin-path "$plugins" "$scratch/$g.tiled.graph.json" --threads 2 --tile 100x70 >"$scratch/log" 2>&1 ||
+    fail "$g graph in tiles: $(cat "$scratch/log")"
+done
+for f in $(seq -f %04g 1 12); do
+  same_pixels "$scratch/tiled_flow/f.$f.exr" "$scratch/node_flow/f.$f.exr" || fail "Expression Flow node frame $f differs in tiles"
+  same_pixels "$scratch/tiled_out/e.$f.exr" "$scratch/node_out/e.$f.exr" || fail "Boundary Blend node frame $f differs in tiles"
+done
+
 # At render scale 0.5 the flow node's frames are half the size and so are the displacements.
 "$render" --plugin-path "$plugins" "$scratch/flow.graph.json" --proxy 0.5 --frames 6 >"$scratch/log" 2>&1 ||
   fail "flow graph at proxy 0.5: $(cat "$scratch/log")"

@@ -24,7 +24,7 @@ PropertySet& host_properties() {
     p.set_int(kOfxImageEffectHostPropIsBackground, {1});
     p.set_int(kOfxImageEffectPropSupportsOverlays, {0});
     p.set_int(kOfxImageEffectPropSupportsMultiResolution, {1});
-    // Plug-ins may be tiled; this host always hands them whole regions of definition.
+    // Plug-ins may be tiled: whole regions of definition, or render windows of --tile WxH.
     p.set_int(kOfxImageEffectPropSupportsTiles, {1});
     p.set_int(kOfxImageEffectPropTemporalClipAccess, {1});
     p.set_string(kOfxImageEffectPropSupportedComponents, {kOfxImageComponentRGBA});

@@ -1,7 +1,7 @@
 // mien-render: a headless OpenFX host. Lists the plug-ins on the plug-in path, or renders
 // a node graph (docs/formats.md, "mien-render graph") on EXR sequences:
 //   mien-render --list [--plugin-path DIR]...
-//   mien-render GRAPH.json [--frames 1001-1100] [--threads N] [--proxy 0.5] [--keep-going]
+//   mien-render GRAPH.json [--frames 1001-1100] [--threads N] [--proxy 0.5] [--tile WxH] [--keep-going]
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -24,11 +24,14 @@ namespace {
 constexpr const char* kUsage =
     "usage: mien-render --list [--plugin-path DIR]...\n"
     "       mien-render GRAPH.json [--plugin-path DIR]... [--frames RANGE] [--threads N]\n"
-    "                   [--proxy SCALE] [--keep-going] [--press-only | --skip-press]\n"
+    "                   [--proxy SCALE] [--tile WxH] [--keep-going] [--press-only | --skip-press]\n"
     "  --plugin-path DIR  also look for *.ofx.bundle under DIR (after $OFX_PLUGIN_PATH)\n"
     "  --frames RANGE     render these frames of the graph's range, e.g. 1001-1020 (a farm chunk)\n"
     "  --threads N        frames rendered at once (default 1)\n"
     "  --proxy SCALE      render scale 1, 0.5, 0.25... (1/N); output frames are that size\n"
+    "  --tile WxH         render plug-ins that support tiles in windows of at most W x H\n"
+    "                     pixels, each its own output image, as tiling hosts do (default:\n"
+    "                     the whole frame at once)\n"
     "  --keep-going       render the other frames after one fails (the exit status is still 1)\n"
     "  --press-only       run the graph's \"press\" analyses (track, fit, retime...) and render nothing\n"
     "  --skip-press       render without running them (their sidecars are on disk: farm chunks)\n";
@@ -40,6 +43,7 @@ struct Arguments {
   std::string frames;
   unsigned threads = 1;
   int proxy_factor = 1;
+  int tile_width = 0, tile_height = 0;
   bool keep_going = false;
   bool press_only = false;
   bool skip_press = false;
@@ -81,6 +85,15 @@ Arguments parse(int argc, char** argv) {
       if (*end || scale <= 0 || scale > 1 || std::abs(factor - std::round(factor)) > 1e-9)
         usage_error("--proxy takes 1, 0.5, 0.25 or another 1/N");
       args.proxy_factor = static_cast<int>(std::round(factor));
+    } else if (arg == "--tile") {
+      const std::string v = value();
+      int w = 0, h = 0;
+      char tail = 0;
+      if (std::sscanf(v.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 1 || h < 1 || w > 100000 ||
+          h > 100000)
+        usage_error("--tile takes WxH, e.g. 256x128");
+      args.tile_width = w;
+      args.tile_height = h;
     } else if (arg == "--keep-going") {
       args.keep_going = true;
     } else if (arg == "--press-only") {
@@ -127,6 +140,8 @@ int main(int argc, char** argv) {
     RenderOptions options;
     options.threads = args.threads;
     options.proxy_factor = args.proxy_factor;
+    options.tile_width = args.tile_width;
+    options.tile_height = args.tile_height;
     options.keep_going = args.keep_going;
     options.press = !args.skip_press;
     int failed = 0;

@@ -145,6 +145,7 @@ void setup_effect(RenderNode& node, PluginCache& plugins, const ProjectFormat& p
   if (!contains(dp.get_strings(kOfxImageEffectPropSupportedPixelDepths), kOfxBitDepthFloat))
     fail(node, "the plug-in does not take float images, the only depth this host renders");
   node.multi_resolution = dp.get_int(kOfxImageEffectPropSupportsMultiResolution, 0, 1) != 0;
+  node.supports_tiles = dp.get_int(kOfxImageEffectPropSupportsTiles, 0, 1) != 0;
   node.temporal = dp.get_int(kOfxImageEffectPropTemporalClipAccess, 0, 0) != 0;
   node.thread_safety = dp.get_string(kOfxImageEffectPluginRenderThreadSafety, 0,
                                      kOfxImageEffectRenderInstanceSafe);

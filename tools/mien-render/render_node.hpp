@@ -33,6 +33,7 @@ struct RenderNode {
   std::string context;
   std::unique_ptr<Effect> instance;
   bool multi_resolution = true;
+  bool supports_tiles = true;
   bool temporal = false;
   std::string thread_safety = kOfxImageEffectRenderInstanceSafe;
   int sequential = 0;

@@ -35,6 +35,17 @@ namespace {
 thread_local void* t_job = nullptr;  // the Job of the frame this thread renders
 thread_local void* t_call = nullptr;
 
+// `window` cut into tiles of at most width × height pixels, bottom row first (0: the whole).
+std::vector<OfxRectI> tiles_of(const OfxRectI& window, int width, int height) {
+  if (width <= 0 || height <= 0) return {window};
+  std::vector<OfxRectI> tiles;
+  for (int y = window.y1; y < window.y2; y += height)
+    for (int x = window.x1; x < window.x2; x += width)
+      tiles.push_back({x, y, std::min(x + width, window.x2), std::min(y + height, window.y2)});
+  if (tiles.empty()) tiles.push_back(window);  // an empty window still renders once
+  return tiles;
+}
+
 [[noreturn]] void fail(const RenderNode& node, double time, const std::string& what) {
   throw Error({"", static_cast<int>(std::lround(time)), ""}, node.label() + ": " + what);
 }
@@ -371,38 +382,58 @@ Renderer::ImagePtr Renderer::render_effect(RenderNode& node, double time, int fa
     }
   }
 
-  call.output = make_image(window);
-  call.output->pixel_aspect = node.pixel_aspect;
-  call.output->render_scale = scale;
-  call.output->premultiplication = node.premultiplication;
-  call.output->unique_id = node.graph->name + "@" + std::to_string(time) + "/" + std::to_string(factor);
+  const ImagePtr whole = make_image(window);
+  whole->pixel_aspect = node.pixel_aspect;
+  whole->render_scale = scale;
+  whole->premultiplication = node.premultiplication;
+  whole->unique_id = node.graph->name + "@" + std::to_string(time) + "/" + std::to_string(factor);
   call.output_region = rod;
+  const std::vector<OfxRectI> windows =
+      node.supports_tiles ? tiles_of(window, options_.tile_width, options_.tile_height)
+                          : std::vector<OfxRectI>{window};
 
-  PropertySet in;
-  in.set_double(kOfxPropTime, {time});
-  in.set_string(kOfxImageEffectPropFieldToRender, {kOfxImageFieldNone});
-  in.set_int(kOfxImageEffectPropRenderWindow, {window.x1, window.y1, window.x2, window.y2});
-  in.set_double(kOfxImageEffectPropRenderScale, {scale, scale});
-  in.set_int(kOfxImageEffectPropSequentialRenderStatus, {sequential_ || options_.threads == 1});
-  in.set_int(kOfxImageEffectPropInteractiveRenderStatus, {0});
   {
     std::lock_guard<std::mutex> lock(calls_mutex_);
     calls_.push_back(&call);
   }
   void* previous_call = t_call;
   t_call = &call;
-  OfxStatus status;
+  OfxStatus status = kOfxStatOK;
   std::string why;
-  {
-    // Thread safety as declared: unsafe plug-ins render one frame at a time across all their
-    // instances, instance-safe ones one per instance, fully safe ones freely.
-    std::unique_lock<std::mutex> plugin_lock(node.plugin->unsafe_render_mutex, std::defer_lock);
-    std::unique_lock<std::mutex> instance_lock(instance.render_mutex, std::defer_lock);
-    if (node.thread_safety == kOfxImageEffectRenderUnsafe) plugin_lock.lock();
-    else if (node.thread_safety != kOfxImageEffectRenderFullySafe) instance_lock.lock();
-    ActionScope scope(&instance, kOfxImageEffectActionRender, time);
-    status = node.plugin->call(kOfxImageEffectActionRender, instance.handle(), in.handle(), nullptr);
-    if (status != kOfxStatOK) why = failure_text(&instance, scope.context(), status);
+  for (const OfxRectI& tile : windows) {
+    // A tile renders into an output image of just its window, as tiling hosts hand them;
+    // its pixels then go into the frame's.
+    if (windows.size() == 1) {
+      call.output = whole;
+    } else {
+      call.output = make_image(tile);
+      call.output->pixel_aspect = whole->pixel_aspect;
+      call.output->render_scale = whole->render_scale;
+      call.output->premultiplication = whole->premultiplication;
+      call.output->unique_id = whole->unique_id;
+    }
+    PropertySet in;
+    in.set_double(kOfxPropTime, {time});
+    in.set_string(kOfxImageEffectPropFieldToRender, {kOfxImageFieldNone});
+    in.set_int(kOfxImageEffectPropRenderWindow, {tile.x1, tile.y1, tile.x2, tile.y2});
+    in.set_double(kOfxImageEffectPropRenderScale, {scale, scale});
+    in.set_int(kOfxImageEffectPropSequentialRenderStatus, {sequential_ || options_.threads == 1});
+    in.set_int(kOfxImageEffectPropInteractiveRenderStatus, {0});
+    {
+      // Thread safety as declared: unsafe plug-ins render one frame at a time across all their
+      // instances, instance-safe ones one per instance, fully safe ones freely.
+      std::unique_lock<std::mutex> plugin_lock(node.plugin->unsafe_render_mutex, std::defer_lock);
+      std::unique_lock<std::mutex> instance_lock(instance.render_mutex, std::defer_lock);
+      if (node.thread_safety == kOfxImageEffectRenderUnsafe) plugin_lock.lock();
+      else if (node.thread_safety != kOfxImageEffectRenderFullySafe) instance_lock.lock();
+      ActionScope scope(&instance, kOfxImageEffectActionRender, time);
+      status = node.plugin->call(kOfxImageEffectActionRender, instance.handle(), in.handle(), nullptr);
+      if (status != kOfxStatOK) why = failure_text(&instance, scope.context(), status);
+    }
+    if (status != kOfxStatOK) break;
+    if (call.output != whole)
+      for (int y = tile.y1; y < tile.y2; ++y)
+        std::copy_n(call.output->pixel(tile.x1, y), 4 * (tile.x2 - tile.x1), whole->pixel(tile.x1, y));
   }
   t_call = previous_call;
   {
@@ -410,7 +441,7 @@ Renderer::ImagePtr Renderer::render_effect(RenderNode& node, double time, int fa
     calls_.erase(std::find(calls_.begin(), calls_.end(), &call));
   }
   if (status != kOfxStatOK) fail(node, time, "render failed: " + why);
-  return call.output;
+  return whole;
 }
 
 OfxStatus Renderer::get_image(Effect& instance, const std::string& clip, double time,

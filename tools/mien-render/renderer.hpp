@@ -25,6 +25,10 @@ struct RenderOptions {
   // runs them once (--press-only), then renders chunks without them (--skip-press).
   bool press = true;
   bool progress = true;     // frame counter on a terminal
+  // Tiles: render each frame of a plug-in that supports tiles as render windows of at most
+  // tile_width × tile_height pixels, each into an output image of just that window, as
+  // tiling hosts do (0: one window over the whole region of definition).
+  int tile_width = 0, tile_height = 0;
 };
 
 class Renderer : public ClipSource {
