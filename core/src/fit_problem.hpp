@@ -113,8 +113,8 @@ class JointLevenbergMarquardt {
  public:
   // One iteration; false when no step lowering the energy was found. `settled`: the contour
   // correspondences did not change since the last step (the damping may then fall fast).
-  // `energy`: the state's, on entry; on return the state's after the step.
-  bool step(const Problem& problem, State& state, bool settled, Energy& energy);
+  // `current`: the state's energy on entry, and on return the state's after the step.
+  bool step(const Problem& problem, State& state, bool settled, Energy& current);
 
  private:
   double damping_ = 1e-5;
