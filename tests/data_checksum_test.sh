@@ -6,10 +6,7 @@ set -uo pipefail
 repo=$1
 cache=${MIEN_CACHE:-${MIEN_CACHE_DEFAULT:-$HOME/.cache/mien}}
 script="$repo/scripts/fetch-data.sh"
-scratch=$(mktemp -d)
-trap 'rm -rf "$scratch"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+source "$(dirname "$0")/shell_checks.sh"
 
 # A cache made of links to the real one: verifies clean.
 mirror="$scratch/mirror"

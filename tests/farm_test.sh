@@ -8,12 +8,7 @@
 set -uo pipefail
 mien=$1 render=$2 plugins=$3 repo=$4
 cache=${MIEN_CACHE:-${MIEN_CACHE_DEFAULT:-$HOME/.cache/mien}}
-scratch=$(mktemp -d)
-trap 'rm -rf "$scratch"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-same_pixels() { idiff -q -fail 0 -failpercent 0 -warn 0 "$1" "$2" >/dev/null 2>&1; }
-step() { "$@" >"$scratch/log" 2>&1 || { echo "FAIL: $*: $(cat "$scratch/log")"; exit 1; }; }
+source "$(dirname "$0")/shell_checks.sh"
 command -v xmllint >/dev/null || { echo "FAIL: xmllint missing (apt libxml2-utils; scripts/setup-deps.sh)"; exit 1; }
 
 # cuebot resolves the DOCTYPE's URL to its own copy of the DTD; this catalog does the same

@@ -7,10 +7,7 @@
 set -uo pipefail
 mien=$1
 cache=${MIEN_CACHE:-${MIEN_CACHE_DEFAULT:-$HOME/.cache/mien}}
-scratch=$(mktemp -d)
-trap 'rm -rf "$scratch"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+source "$(dirname "$0")/shell_checks.sh"
 run() { "$mien" "$@" >"$scratch/log" 2>&1; }
 expect_refusal() { # FRAGMENT COMMAND...: non-zero exit and FRAGMENT in the message
   local fragment=$1

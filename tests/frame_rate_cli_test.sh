@@ -10,10 +10,7 @@
 set -uo pipefail
 mien=$1
 cache=${MIEN_CACHE:-${MIEN_CACHE_DEFAULT:-$HOME/.cache/mien}}
-scratch=$(mktemp -d)
-trap 'rm -rf "$scratch"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+source "$(dirname "$0")/shell_checks.sh"
 run() { "$mien" "$@" >"$scratch/log" 2>"$scratch/err"; }
 must() { run "$@" || { echo "FAIL: mien $*: $(cat "$scratch/log" "$scratch/err")"; exit 1; }; }
 has() { grep -qF -- "$2" "$1" || fail "$1 lacks '$2': $(head -c 600 "$1")"; }

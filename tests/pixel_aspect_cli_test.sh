@@ -8,11 +8,7 @@
 set -uo pipefail
 mien=$1
 cache=${MIEN_CACHE:-${MIEN_CACHE_DEFAULT:-$HOME/.cache/mien}}
-scratch=$(mktemp -d)
-trap 'rm -rf "$scratch"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-same_pixels() { idiff -q -fail 0 -failpercent 0 -warn 0 "$1" "$2" >/dev/null 2>&1; }
+source "$(dirname "$0")/shell_checks.sh"
 run() { "$mien" "$@" >"$scratch/log" 2>&1; }
 
 mkdir -p "$scratch/square" "$scratch/wide"

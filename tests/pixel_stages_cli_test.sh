@@ -7,12 +7,8 @@
 set -uo pipefail
 mien=$1
 cache=${MIEN_CACHE:-${MIEN_CACHE_DEFAULT:-$HOME/.cache/mien}}
-scratch=$(mktemp -d)
-trap 'rm -rf "$scratch"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
+source "$(dirname "$0")/shell_checks.sh"
 # Pixels, channels and windows equal, value for value (the files' DateTime may differ).
-same_pixels() { idiff -q -fail 0 -failpercent 0 -warn 0 "$1" "$2" >/dev/null 2>&1; }
 run() { "$mien" "$@" >"$scratch/log" 2>&1; }
 # expect_refusal FRAGMENT DIR COMMAND...: non-zero exit, FRAGMENT in the message, DIR left empty.
 expect_refusal() {

@@ -13,12 +13,7 @@
 set -uo pipefail
 mien=$1 render=$2 plugins=$3
 cache=${MIEN_CACHE:-${MIEN_CACHE_DEFAULT:-$HOME/.cache/mien}}
-scratch=$(mktemp -d)
-trap 'rm -rf "$scratch"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-same_pixels() { idiff -q -fail 0 -failpercent 0 -warn 0 "$1" "$2" >/dev/null 2>&1; }
-step() { "$@" >"$scratch/log" 2>&1 || { echo "FAIL: $*: $(cat "$scratch/log")"; exit 1; }; }
+source "$(dirname "$0")/../shell_checks.sh"
 
 mkdir -p "$scratch/graph/source"
 for f in $(seq 1 12); do cp "$cache/footage/franck/franck.$(printf %04d "$f").exr" "$scratch/graph/source/"; done

@@ -9,11 +9,7 @@
 set -uo pipefail
 mien=$1 render=$2 plugins=$3
 cache=${MIEN_CACHE:-${MIEN_CACHE_DEFAULT:-$HOME/.cache/mien}}
-scratch=$(mktemp -d)
-trap 'rm -rf "$scratch"' EXIT
-failures=0
-fail() { echo "FAIL: $*"; failures=$((failures + 1)); }
-step() { "$@" >"$scratch/log" 2>&1 || { echo "FAIL: $*: $(cat "$scratch/log")"; exit 1; }; }
+source "$(dirname "$0")/../shell_checks.sh"
 
 mkdir -p "$scratch/shot"
 for f in $(seq -f %04g 1 6); do
