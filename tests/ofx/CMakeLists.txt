@@ -66,12 +66,13 @@ add_dependencies(partial_host_test MienTestGain)
 
 mien_ofx_test(support_params_test support_params_test.cpp LIBRARIES mien_ofx_support mien_core)
 
-# The Track Landmarks node through mien-render on non-square pixels equals mien track on the
-# same frames; it states the aspect and the host's rate, and passes the plate through.
-add_test(NAME track_node_test
-         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/track_node_test.sh $<TARGET_FILE:mien>
+# The nodes through mien-render on non-square pixels: Track Landmarks equals mien track on the
+# same frames (the aspect and the host's rate stated, the plate passed through), the demo graph
+# equals mien edit.
+add_test(NAME anamorphic_nodes_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/anamorphic_nodes_test.sh $<TARGET_FILE:mien>
                  $<TARGET_FILE:mien-render> ${MIEN_OFX_PLUGIN_DIR})
-set_tests_properties(track_node_test PROPERTIES ENVIRONMENT "MIEN_CACHE_DEFAULT=${MIEN_DATA_DIR}"
+set_tests_properties(anamorphic_nodes_test PROPERTIES ENVIRONMENT "MIEN_CACHE_DEFAULT=${MIEN_DATA_DIR}"
                      LABELS long)
 
 # The Expression Flow and Boundary Blend nodes through mien-render equal mien flow and mien
