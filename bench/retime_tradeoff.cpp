@@ -52,16 +52,17 @@ int main(int argc, char** argv) {
       int hold = 1, longest = 1, jump = 0, farthest = 0;
       double worst = -1e300, worst_abs = 0, squares = 0;  // worst: the largest overshoot, used − target
       for (size_t t = 0; t < retime.frames.size(); ++t) {
-        const auto& f = retime.frames[t];
+        const auto& f = retime.frames[t];  // the paper's DTW: whole source frames
+        const int source_frame = f.source_before();
         const double used = mien::expression_strength(
-            model, fit.frames[static_cast<size_t>(f.source_frame - fit.first_frame)].beta, smile);
+            model, fit.frames[static_cast<size_t>(source_frame - fit.first_frame)].beta, smile);
         const double error = used - mien::expression_strength(model, f.target_beta, smile);
         worst = std::max(worst, error);
         worst_abs = std::max(worst_abs, std::abs(error));
         squares += error * error;
-        farthest = std::max(farthest, std::abs(f.source_frame - f.frame));
+        farthest = std::max(farthest, std::abs(source_frame - f.frame));
         if (t > 0) {
-          const int step = f.source_frame - retime.frames[t - 1].source_frame;
+          const int step = source_frame - retime.frames[t - 1].source_before();
           hold = step == 0 ? hold + 1 : 1;
           longest = std::max(longest, hold);
           jump = std::max(jump, step);

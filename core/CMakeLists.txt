@@ -21,6 +21,8 @@ add_library(mien_core
   src/face_model.cpp
   src/fit.cpp
   src/flow_image.cpp
+  src/flow_reach.cpp
+  src/frame_interpolation.cpp
   src/fit_candidate_rows.cpp
   src/fit_energy.cpp
   src/fit_joint.cpp
@@ -56,6 +58,7 @@ add_library(mien_core
   src/rotated_view.cpp
   src/sequence_lock.cpp
   src/shot_shapes.cpp
+  src/source_path.cpp
   src/square_pixels.cpp
   src/text_file.cpp
   src/trajectory_pca.cpp

@@ -75,18 +75,18 @@ fit=$out/franck.fit.json
 cap12_fit=$out/cap12.fit.json
 "$mien" fit --landmarks "$cap12_track" --model default --out "$cap12_fit" --plot "$figures/fig3-cap12-fit.png" --quiet
 
-echo "== Fig. 5: alpha 0.5 and the DTW map, retime defaults"
+echo "== Fig. 5: alpha 0.5 and the source positions, retime defaults (the smooth retime)"
 "$mien" retime --fit "$fit" --alpha 0.5 --neutral-frame 2376 -o "$out/fig5.retime.json" \
   --plot "$figures/fig5-franck-retime.png"
 # The paper's own picture needs DTW free to hold and skip (docs/retime.md): for comparison.
-"$mien" retime --fit "$fit" --alpha 0.5 --neutral-frame 2376 --band 100 --max-step 100 --max-hold 100 \
+"$mien" retime --fit "$fit" --alpha 0.5 --neutral-frame 2376 --retime paper --band 100 --max-step 100 --max-hold 100 \
   --bias 0.05 -o "$out/fig5-wide.retime.json" --plot "$figures/fig5-franck-retime-wide.png"
 
 echo "== Fig. 6: exaggerating the smile by the expression flow alone (alpha 2, no retiming)"
 f6=2440  # the smile half-way up (strength 0.05 against 2376's -0.57)
 # No retiming: --band 0 is the identity map (docs/retime.md), the expression flow alone.
 edit fig6 "$fit" "$franck" "$f6" --alpha 2 --neutral-frame 2376 --band 0
-grep -q ": 0 of 160 take another source frame" "$out/fig6/retime.log" ||
+grep -q ": 0 of 160 show another source position" "$out/fig6/retime.log" ||
   { echo "paper_figures: error: the Fig. 6 retime moved frames ($out/fig6/retime.log)" >&2; exit 1; }
 "$mien" shape render --fit "$fit" --frame "$f6" -o "$out/fig6/shape-original.png" --yaw 15 --width 240 --height 300
 "$mien" shape render --retime "$out/fig6/retime.json" --frame "$f6" -o "$out/fig6/shape-edited.png" --yaw 15 \
@@ -107,7 +107,7 @@ f7=2392,2420,2445,2468,2495,2520
 # The defaults (band 50, 6-frame steps) cannot leave a 115-frame section: the map is dragged
 # across the smile (docs/paper-figures.md). A band and steps as long as the section let DTW
 # hold the resting frames before it and cut once past the smile, as the paper's map does.
-edit fig7 "$fit" "$franck" "$f7" --edit "$out/fig7/edit.json" --band 120 --max-step 100 \
+edit fig7 "$fit" "$franck" "$f7" --edit "$out/fig7/edit.json" --retime paper --band 120 --max-step 100 \
   --plot "$figures/fig7-franck-replace-curves.png"
 sheet -o "$figures/fig7-franck-replace.png" --frames "$f7" --crop "$franck_crop" --width 8 \
   --row "original=$franck" --row "replaced=$out/fig7/edited.####.exr" \

@@ -173,7 +173,7 @@ TwoFrameEdit two_frame_edit(const FaceModel& model) {
   edit.retime.target_gamma = edit.fit.gamma;
   edit.retime.source_first = 10;
   edit.retime.source_last = 11;
-  for (const FitFrame& frame : edit.fit.frames) edit.retime.frames.push_back({frame.frame, frame.frame, frame.beta});
+  for (const FitFrame& frame : edit.fit.frames) edit.retime.frames.push_back({frame.frame, double(frame.frame), frame.beta, {}});
   return edit;
 }
 
@@ -184,17 +184,17 @@ TEST_F(BoundaryBlendTest, AnIdentityEditLeavesEveryFrameAloneWithoutComputingAFl
     EXPECT_TRUE(frames.leaves_alone(10));
     EXPECT_TRUE(frames.leaves_alone(11));
   }
-  edit.retime.frames[1].source_frame = 10;  // retimed: no longer left alone
+  edit.retime.frames[1].source_position = 10;  // retimed: no longer left alone
   edit.retime.frames[0].target_beta(3) += 1e-9;  // the tiniest edit counts
   const EditFrames frames(*model_, edit.fit, edit.retime, "r.json");
   EXPECT_FALSE(frames.leaves_alone(10));
   EXPECT_FALSE(frames.leaves_alone(11));
-  EXPECT_EQ(frames.source_frame(11), 10);
+  EXPECT_EQ(frames.source_position(11), 10);
 }
 
 TEST_F(BoundaryBlendTest, AnEditFromAnotherModelOrOutsideTheFitIsRefused) {
   TwoFrameEdit edit = two_frame_edit(*model_);
-  edit.retime.frames[1].source_frame = 12;
+  edit.retime.frames[1].source_position = 11.25;  // would need frame 12
   try {
     EditFrames frames(*model_, edit.fit, edit.retime, "r.json");
     ADD_FAILURE() << "accepted a source frame outside the fit";

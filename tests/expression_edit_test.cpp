@@ -55,7 +55,7 @@ TEST(ExpressionEditTest, AlphaOneChangesNothingExactly) {
   EXPECT_EQ(edited.target_gamma, fit.gamma);
   const RetimeSidecar retime =
       retime_shot(fit, model(), spec(R"([{"type": "magnitude", "alpha": 1.0}])"));
-  for (const RetimeFrame& frame : retime.frames) ASSERT_EQ(frame.source_frame, frame.frame);
+  for (const RetimeFrame& frame : retime.frames) ASSERT_EQ(frame.source_position, frame.frame);
 }
 
 TEST(ExpressionEditTest, MagnitudeFollowsEquation25) {
@@ -188,16 +188,16 @@ TEST(ExpressionEditTest, RetimeNeverCopiesAFrameWithoutLandmarks) {
   const EditSpec half = spec(R"([{"type": "magnitude", "alpha": 0.5, "neutral_frame": 1001}])");
   const RetimeSidecar before = retime_shot(fit, model(), half, wide);
   std::vector<int> lost;
-  for (const RetimeFrame& frame : before.frames)
-    if (frame.source_frame != frame.frame && frame.source_frame != 1001 &&
-        frame.source_frame != 1060)
-      lost.push_back(frame.source_frame);
+  for (const RetimeFrame& frame : before.frames)  // the paper's DTW: whole source frames
+    if (frame.source_position != frame.frame && frame.source_position != 1001 &&
+        frame.source_position != 1060)
+      lost.push_back(frame.source_before());
   ASSERT_GE(lost.size(), 5u) << "the wide map copies frames";
   for (int f : lost) fit.frames[f - 1001].pose_interpolated = true;
   const RetimeSidecar after = retime_shot(fit, model(), half, wide);
   for (const RetimeFrame& frame : after.frames)
-    EXPECT_FALSE(fit.frames[frame.source_frame - 1001].pose_interpolated)
-        << "frame " << frame.frame << " copies lost frame " << frame.source_frame;
+    EXPECT_FALSE(fit.frames[frame.source_before() - 1001].pose_interpolated)
+        << "frame " << frame.frame << " copies lost frame " << frame.source_position;
   fit.frames.back().pose_interpolated = true;
   try {
     retime_shot(fit, model(), half, wide);
@@ -220,11 +220,11 @@ RetimeFigures retime_figures(const FitSidecar& fit, const RetimeSidecar& retime,
   for (size_t t = 0; t < retime.frames.size(); ++t) {
     const RetimeFrame& frame = retime.frames[t];
     const double error =
-        expression_strength(model(), fit.frames[frame.source_frame - fit.first_frame].beta, names) -
+        expression_strength(model(), fit.frames[frame.source_before() - fit.first_frame].beta, names) -
         expression_strength(model(), frame.target_beta, names);
     figures.strength_rms += error * error / static_cast<double>(retime.frames.size());
     if (t == 0) continue;
-    const int step = frame.source_frame - retime.frames[t - 1].source_frame;
+    const int step = frame.source_before() - retime.frames[t - 1].source_before();
     hold = step == 0 ? hold + 1 : 1;
     figures.longest_hold = std::max(figures.longest_hold, hold);
     figures.largest_jump = std::max(figures.largest_jump, step);
@@ -233,7 +233,7 @@ RetimeFigures retime_figures(const FitSidecar& fit, const RetimeSidecar& retime,
   return figures;
 }
 
-TEST(ExpressionEditTest, DefaultRetimeFollowsTheEditedSmileWithShortHoldsAndJumps) {
+TEST(ExpressionEditTest, PaperRetimeFollowsTheEditedSmileWithShortHoldsAndJumps) {
   // 160 frames of talking (the jaw opens and closes every few frames, more than the smile
   // moves β) with a smile that rises over 20 frames, holds 60 and falls: halving the smile
   // should pick less smiling frames nearby, not the ones where the jaw matches, and never
@@ -255,13 +255,17 @@ TEST(ExpressionEditTest, DefaultRetimeFollowsTheEditedSmileWithShortHoldsAndJump
   const std::vector<std::string> smile = {"mouthSmile_L", "mouthSmile_R"};
   const EditSpec half = spec(
       R"([{"type": "magnitude", "alpha": 0.5, "components": ["mouthSmile_L", "mouthSmile_R"]}])");
+  // The paper's DTW (the smooth method keeps s = t wherever the flow reaches, so its source
+  // strength is not the measure: smooth_retime_test.cpp).
   DtwOptions identity;
   identity.band = 0;
   DtwOptions old;
   old.max_step = 2, old.max_hold = 2, old.bias = 0.05;
   RetimeOptions old_options(old);
   old_options.component_weight = 1;
-  const RetimeFigures now = retime_figures(fit, retime_shot(fit, model(), half), smile),
+  RetimeOptions paper;
+  paper.method = RetimeMethod::paper;
+  const RetimeFigures now = retime_figures(fit, retime_shot(fit, model(), half, paper), smile),
                       before =
                           retime_figures(fit, retime_shot(fit, model(), half, old_options), smile),
                       none = retime_figures(fit, retime_shot(fit, model(), half, identity), smile);

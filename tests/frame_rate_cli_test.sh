@@ -44,20 +44,20 @@ for shot in f25 f50; do
   must track "$scratch/$shot/franck.####.exr" $range -o "$scratch/$shot.landmarks.json"
   cp "$scratch/log" "$scratch/$shot.track.log"
   must fit --landmarks "$scratch/$shot.landmarks.json" --out "$scratch/$shot.fit.json" --quiet
-  must retime --fit "$scratch/$shot.fit.json" --alpha 0.5 --neutral-frame 2376 -o "$scratch/$shot.retime.json"
+  must retime --fit "$scratch/$shot.fit.json" --alpha 0.5 --neutral-frame 2376 --retime paper -o "$scratch/$shot.retime.json"
   cp "$scratch/log" "$scratch/$shot.retime.log"
   cp "$scratch/err" "$scratch/$shot.retime.err"
 done
 has "$scratch/f50.track.log" "frame rate 50 fps (the frames' framesPerSecond)"
 has "$scratch/f50.landmarks.json" '"frame_rate": 50.0'
 has "$scratch/f50.fit.json" '"frame_rate": 50.0'
-has "$scratch/f50.retime.log" "DTW limits at 50 fps (the fit's): band 100, max step 12, max hold 23 frames"
+has "$scratch/f50.retime.log" "paper's DTW at 50 fps (the fit's): band 100, max step 12, max hold 23 frames"
 has "$scratch/f50.retime.json" '"frame_rate": 50.0'
 has "$scratch/f50.retime.json" '"frame_rate_from": "fit"'
 has "$scratch/f50.retime.json" '"max_hold": 23'
 grep -q warning "$scratch/f50.retime.err" && fail "the 50 fps retime warned: $(cat "$scratch/f50.retime.err")"
 # The longest hold of the 50 fps map: at most 24 output frames (0.48 s).
-longest=$(grep -o '"source_frame": *[0-9]*' "$scratch/f50.retime.json" | grep -o '[0-9]*$' |
+longest=$(grep -o '"source_position": *[0-9.]*' "$scratch/f50.retime.json" | grep -o '[0-9.]*$' |
   awk 'NR > 1 && $1 == last { run++ } NR == 1 || $1 != last { run = 1 } { if (run > best) best = run; last = $1 } END { print best }')
 echo "50 fps: longest hold $longest frames"
 ((longest >= 1 && longest <= 24)) || fail "the 50 fps map holds a frame $longest times"
@@ -68,20 +68,20 @@ grep -q frame_rate "$scratch/f25.landmarks.json" "$scratch/f25.fit.json" &&
 has "$scratch/f25.track.log" "frame rate unknown"
 has "$scratch/f25.retime.err" "assume 25 fps"
 has "$scratch/f25.retime.err" "--fps"
-has "$scratch/f25.retime.log" "DTW limits at 25 fps (assumed): band 50, max step 6, max hold 11 frames"
+has "$scratch/f25.retime.log" "paper's DTW at 25 fps (assumed): band 50, max step 6, max hold 11 frames"
 has "$scratch/f25.retime.json" '"frame_rate_from": "assumed"'
 # ... and the same map the frame limits give (the defaults before they were in seconds).
-must retime --fit "$scratch/f25.fit.json" --alpha 0.5 --neutral-frame 2376 --band 50 --max-step 6 --max-hold 11 \
+must retime --fit "$scratch/f25.fit.json" --alpha 0.5 --neutral-frame 2376 --retime paper --band 50 --max-step 6 --max-hold 11 \
   -o "$scratch/frames.retime.json"
-cmp -s <(grep -o '"source_frame": *[0-9]*' "$scratch/f25.retime.json") \
-  <(grep -o '"source_frame": *[0-9]*' "$scratch/frames.retime.json") || fail "the 25 fps map moved"
+cmp -s <(grep -o '"source_position": *[0-9.]*' "$scratch/f25.retime.json") \
+  <(grep -o '"source_position": *[0-9.]*' "$scratch/frames.retime.json") || fail "the 25 fps map moved"
 
 # --fps overrides or supplies; explicit frames win; a limit in frames and seconds is refused.
-must retime --fit "$scratch/f25.fit.json" --alpha 0.5 --neutral-frame 2376 --fps 50 --max-hold 4 \
+must retime --fit "$scratch/f25.fit.json" --alpha 0.5 --neutral-frame 2376 --retime paper --fps 50 --max-hold 4 \
   -o "$scratch/option.retime.json"
-has "$scratch/log" "DTW limits at 50 fps (--fps): band 100, max step 12, max hold 4 frames"
+has "$scratch/log" "paper's DTW at 50 fps (--fps): band 100, max step 12, max hold 4 frames"
 has "$scratch/option.retime.json" '"frame_rate_from": "option"'
-run retime --fit "$scratch/f25.fit.json" --alpha 0.5 --max-hold 4 --max-hold-seconds 1 -o "$scratch/x.json" &&
+run retime --fit "$scratch/f25.fit.json" --alpha 0.5 --retime paper --max-hold 4 --max-hold-seconds 1 -o "$scratch/x.json" &&
   fail "--max-hold with --max-hold-seconds was accepted"
 has "$scratch/err" "--max-hold"
 run retime --fit "$scratch/f25.fit.json" --alpha 0.5 --fps -25 -o "$scratch/x.json" && fail "--fps -25 was accepted"

@@ -238,7 +238,7 @@ TEST(FrameRateTest, LimitsInSecondsBecomeFramesAtTheShotsRate) {
 int longest_hold(const RetimeSidecar& retime) {
   int longest = 1, run = 1;
   for (size_t t = 1; t < retime.frames.size(); ++t) {
-    run = retime.frames[t].source_frame == retime.frames[t - 1].source_frame ? run + 1 : 1;
+    run = retime.frames[t].source_position == retime.frames[t - 1].source_position ? run + 1 : 1;
     longest = std::max(longest, run);
   }
   return longest;
@@ -319,7 +319,11 @@ TEST_F(Franck50Fps, NanOrNegativeRateInAFitIsRefusedNamingFileAndField) {
 }
 
 TEST_F(Franck50Fps, FiftyFramesPerSecondRetimeWithTwiceTheFrameLimits) {
-  const RetimeSidecar at50 = retime_shot(*fit_, model(), half_smile());
+  // The paper's DTW, whose holds and jumps have limits in frames (the smooth method's speeds
+  // need no conversion).
+  RetimeOptions paper;
+  paper.method = RetimeMethod::paper;
+  const RetimeSidecar at50 = retime_shot(*fit_, model(), half_smile(), paper);
   const Json& dtw50 = at50.edit.at("dtw");
   EXPECT_EQ(dtw50.at("frame_rate"), 50.0);
   EXPECT_EQ(dtw50.at("frame_rate_from"), "fit");
@@ -330,7 +334,7 @@ TEST_F(Franck50Fps, FiftyFramesPerSecondRetimeWithTwiceTheFrameLimits) {
   // the frame defaults gave before the limits were in seconds.
   FitSidecar unknown = *fit_;
   unknown.frame_rate.reset();
-  const RetimeSidecar at25 = retime_shot(unknown, model(), half_smile());
+  const RetimeSidecar at25 = retime_shot(unknown, model(), half_smile(), paper);
   const Json& dtw25 = at25.edit.at("dtw");
   EXPECT_EQ(dtw25.at("frame_rate"), 25.0);
   EXPECT_EQ(dtw25.at("frame_rate_from"), "assumed");
@@ -341,11 +345,11 @@ TEST_F(Franck50Fps, FiftyFramesPerSecondRetimeWithTwiceTheFrameLimits) {
   const RetimeSidecar before = retime_shot(unknown, model(), half_smile(), frames_before);
   ASSERT_EQ(before.frames.size(), at25.frames.size());
   for (size_t t = 0; t < before.frames.size(); ++t)
-    EXPECT_EQ(at25.frames[t].source_frame, before.frames[t].source_frame) << t;
+    EXPECT_EQ(at25.frames[t].source_position, before.frames[t].source_position) << t;
   const int hold50 = longest_hold(at50), hold25 = longest_hold(at25);
   int jump50 = 0;
   for (size_t t = 1; t < at50.frames.size(); ++t)
-    jump50 = std::max(jump50, at50.frames[t].source_frame - at50.frames[t - 1].source_frame);
+    jump50 = std::max(jump50, at50.frames[t].source_before() - at50.frames[t - 1].source_before());
   std::printf("franck 2376-2455, alpha 0.5: longest hold %d frames at 50 fps (%.2f s), %d at 25 "
               "fps (%.2f s); largest step at 50 fps %d frames\n",
               hold50, hold50 / 50.0, hold25, hold25 / 25.0, jump50);

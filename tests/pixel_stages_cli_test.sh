@@ -25,9 +25,12 @@ for f in $(seq 1 12); do cp "$cache/footage/franck/franck.$(printf %04d "$f").ex
 shot="$scratch/shot/franck.####.exr"
 run track "$shot" $frames -o "$scratch/t.landmarks.json" || { echo "FAIL: track: $(cat "$scratch/log")"; exit 1; }
 run fit --landmarks "$scratch/t.landmarks.json" --model default --out "$scratch/t.fit.json" --quiet || { echo "FAIL: fit: $(cat "$scratch/log")"; exit 1; }
-# An exaggeration about frame 1, retimed with wide DTW limits so that frames move.
-run retime --fit "$scratch/t.fit.json" --alpha 2.0 --neutral-frame 1 --max-step 3 --max-hold 3 \
+# An exaggeration, with the smooth retime's flow reach short and its acceleration quick so
+# that in 12 frames positions between frames appear (checked), interpolated at any thread count.
+run retime --fit "$scratch/t.fit.json" --alpha 3.0 --reach-cm 0.3 --max-acceleration 25 \
   -o "$scratch/t.retime.json" || fail "retime: $(cat "$scratch/log")"
+grep -Eq '"source_position": *[0-9]+\.[0-9]*[1-9]' "$scratch/t.retime.json" ||
+  fail "the α 2.0 retime has no position between frames: the interpolation went untested"
 
 for threads in 1 2; do
   mkdir -p "$scratch/flow$threads" "$scratch/out$threads"
@@ -70,7 +73,7 @@ expect_refusal "made from another retime sidecar" "$scratch/empty" \
 # A source frame the retime needs is missing.
 mkdir -p "$scratch/gappy"
 cp "$scratch"/shot/*.exr "$scratch/gappy/"
-needed=$(grep -o '"source_frame": *[0-9]*' "$scratch/t.retime.json" | awk '{print $NF}' | sort -n | uniq | sed -n 3p)
+needed=$(grep -o '"source_position": *[0-9]*' "$scratch/t.retime.json" | awk '{print $NF}' | sort -n | uniq | sed -n 3p)
 rm "$scratch/gappy/franck.$(printf %04d "$needed").exr"
 expect_refusal "franck.$(printf %04d "$needed").exr" "$scratch/empty" \
   blend "$scratch/gappy/franck.####.exr" --retime "$scratch/t.retime.json" --flow "$scratch/flow1/f.####.exr" -o "$scratch/empty/e.####.exr"

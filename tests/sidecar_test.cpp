@@ -79,8 +79,9 @@ RetimeSidecar example_retime() {
   retime.source_first = 1001;
   retime.source_last = 1005;
   retime.cost = 1.0 / 3;
+  // Whole source frames and positions between them (quarters, halves), one frame flagged.
   for (int t = 1001; t <= 1005; ++t)
-    retime.frames.push_back({t, 1001 + (t - 1001) / 2, random_vector(random, 40)});
+    retime.frames.push_back({t, 1001 + (t - 1001) * 0.75, random_vector(random, 40), t == 1002 ? std::optional(true) : std::nullopt});
   return retime;
 }
 
@@ -281,11 +282,38 @@ TEST(SidecarTest, RetimeRoundTripIsBitForBit) {
   ASSERT_EQ(back.frames.size(), 5u);
   for (size_t i = 0; i < 5; ++i) {
     EXPECT_EQ(back.frames[i].frame, retime.frames[i].frame);
-    EXPECT_EQ(back.frames[i].source_frame, retime.frames[i].source_frame);
+    EXPECT_EQ(back.frames[i].source_position, retime.frames[i].source_position);
+    EXPECT_EQ(back.frames[i].flow_reaches, retime.frames[i].flow_reaches);
     EXPECT_EQ(back.frames[i].target_beta, retime.frames[i].target_beta);
   }
   write_retime_sidecar((dir / "b.json").string(), back);
   EXPECT_EQ(file_bytes(dir / "a.json"), file_bytes(dir / "b.json"));
+}
+
+TEST(SidecarTest, RetimeVersionOneReadsItsWholeSourceFramesAsPositions) {
+  // A version 1 sidecar as the previous build wrote it: whole `source_frame`s, no reach flags.
+  Json v1 = as_json(example_retime(), write_retime_sidecar);
+  v1["version"] = 1;
+  const int whole[5] = {1001, 1001, 1003, 1004, 1005};
+  for (size_t i = 0; i < 5; ++i) {
+    v1["frames"][i].erase("source_position");
+    v1["frames"][i].erase("flow_reaches");
+    v1["frames"][i]["source_frame"] = whole[i];
+  }
+  const RetimeSidecar old = parse_retime_sidecar(v1.dump(1), "old.json");
+  for (size_t i = 0; i < 5; ++i) {
+    EXPECT_EQ(old.frames[i].source_position, whole[i]);
+    EXPECT_TRUE(old.frames[i].whole_source());
+    EXPECT_FALSE(old.frames[i].flow_reaches.has_value());
+  }
+  // A fractional source_frame is not version 1.
+  v1["frames"][1]["source_frame"] = 1001.5;
+  try {
+    parse_retime_sidecar(v1.dump(1), "old.json");
+    ADD_FAILURE() << "a version 1 sidecar with a fractional source_frame was read";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.context().field, "frames[1].source_frame");
+  }
 }
 
 TEST(SidecarTest, EveryMalformedRetimeClassGetsItsOwnMessage) {
@@ -293,8 +321,10 @@ TEST(SidecarTest, EveryMalformedRetimeClassGetsItsOwnMessage) {
       {"wrong version", [](Json& j) { j["version"] = 0; }, {}, "version", "schema version 0"},
       {"missing edit", [](Json& j) { j.erase("edit"); }, {}, "edit", "missing"},
       {"edit not object", [](Json& j) { j["edit"] = 3; }, {}, "edit", "expected an object"},
-      {"source outside", [](Json& j) { j["frames"][2]["source_frame"] = 999; }, 1003,
-       "frames[2].source_frame", "lies outside source_range 1001-1005"},
+      {"source outside", [](Json& j) { j["frames"][2]["source_position"] = 1005.25; }, 1003,
+       "frames[2].source_position", "1005.25 lies outside source_range 1001-1005"},
+      {"reach not a flag", [](Json& j) { j["frames"][1]["flow_reaches"] = 1; }, 1002,
+       "frames[1].flow_reaches", "expected"},
       {"target length", [](Json& j) { j["frames"][1]["target_beta"].erase(0); }, 1002,
        "frames[1].target_beta", "has 39 values"},
       {"NaN target", [](Json& j) { j["frames"][4]["target_beta"][0] = nullptr; }, 1005,

@@ -17,6 +17,8 @@ add_executable(mien
   mien/model_path.cpp
   mien/opencue_spec.cpp
   mien/preview.cpp
+  mien/edit_review.cpp
+  mien/preview_command.cpp
   mien/overlay_command.cpp
   mien/progress.cpp
   mien/retime_command.cpp

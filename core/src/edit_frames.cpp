@@ -1,6 +1,7 @@
 #include "mien/edit_frames.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numeric>
 
 #include "mien/checksum.hpp"
@@ -23,7 +24,7 @@ const RetimeFrame* find_retime_frame(const RetimeSidecar& retime, int t) {
 
 bool edit_leaves_frame_alone(const FitSidecar& fit, const RetimeSidecar& retime, int t) {
   const RetimeFrame* frame = find_retime_frame(retime, t);
-  if (!frame || frame->source_frame != t || t < fit.first_frame || t > fit.last_frame) return false;
+  if (!frame || frame->source_position != t || t < fit.first_frame || t > fit.last_frame) return false;
   return retime.target_gamma == fit.gamma &&
          frame->target_beta == fit.frames[static_cast<size_t>(t - fit.first_frame)].beta;
 }
@@ -40,7 +41,9 @@ EditFrames::EditFrames(const FaceModel& model, const FitSidecar& fit, const Reti
                 "made with another model than the fit (" + hex32(retime.model_checksum) + " vs " +
                     hex32(fit.model_checksum) + ")");
   for (const RetimeFrame& frame : retime.frames) {
-    for (const int needed : {frame.frame, frame.source_frame})
+    // A position between two source frames needs both.
+    for (const int needed : {frame.frame, frame.source_before(),
+                             static_cast<int>(std::ceil(frame.source_position))})
       if (needed < fit.first_frame || needed > fit.last_frame)
         throw Error({retime_path, frame.frame, "frames"},
                     "frame " + std::to_string(needed) + " lies outside the fit's frames " +
@@ -70,7 +73,7 @@ const FitFrame& EditFrames::fit_frame(int frame) const {
   return fit_.frames[static_cast<size_t>(frame - fit_.first_frame)];
 }
 
-int EditFrames::source_frame(int t) const { return retime_frame(t).source_frame; }
+double EditFrames::source_position(int t) const { return retime_frame(t).source_position; }
 
 bool EditFrames::leaves_alone(int t) const {
   retime_frame(t);  // refuses a frame the sidecar does not hold
@@ -79,10 +82,20 @@ bool EditFrames::leaves_alone(int t) const {
 
 FlowFaces EditFrames::faces(int t) const {
   const RetimeFrame& frame = retime_frame(t);
-  const FitFrame& source = fit_frame(frame.source_frame);
+  // Between two source frames the face is theirs interpolated (frame_interpolation.hpp): its
+  // expression and pose likewise, so that the flow starts from the face the image shows.
+  const FitFrame& before = fit_frame(frame.source_before());
+  const double after_weight = frame.source_fraction();
   FlowFaces faces;
-  faces.source_shape = as_shape(mean_ + source_basis_ * source.beta);
-  faces.source_pose = source.pose;
+  if (after_weight == 0) {
+    faces.source_shape = as_shape(mean_ + source_basis_ * before.beta);
+    faces.source_pose = before.pose;
+  } else {
+    const FitFrame& after = fit_frame(frame.source_before() + 1);
+    const Eigen::VectorXd beta = (1 - after_weight) * before.beta + after_weight * after.beta;
+    faces.source_shape = as_shape(mean_ + source_basis_ * beta);
+    faces.source_pose = interpolate_pose(before.pose, after.pose, after_weight);
+  }
   faces.target_shape = as_shape(mean_ + target_basis_ * frame.target_beta);
   faces.target_pose = fit_frame(t).pose;
   return faces;

@@ -1,5 +1,7 @@
 #include "mien/flow_image.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <cstdlib>
 
 #include "mien/checksum.hpp"
@@ -21,6 +23,19 @@ int parse_int_attribute(const std::map<std::string, std::string>& attributes, co
   return static_cast<int>(value);
 }
 
+// A source position: a frame number, or a point between two written with every digit
+// (quarters and the like print exactly), e.g. "2390" or "2390.25".
+double parse_position_attribute(const std::map<std::string, std::string>& attributes, const char* name,
+                                const std::string& path) {
+  const auto found = attributes.find(name);
+  if (found == attributes.end()) throw Error({path, {}, name}, "missing (not a flow image of Mien's?)");
+  char* end = nullptr;
+  const double value = std::strtod(found->second.c_str(), &end);
+  if (found->second.empty() || *end != '\0' || !std::isfinite(value) || std::abs(value) > 2147483647.0)
+    throw Error({path, {}, name}, "'" + found->second + "' is not a source position");
+  return value;
+}
+
 }  // namespace
 
 Image make_flow_image(const ImageHeader& frame) {
@@ -35,11 +50,13 @@ Image make_flow_image(const ImageHeader& frame) {
 }
 
 std::map<std::string, std::string> flow_provenance(uint32_t retime_checksum, int frame,
-                                                   int source_frame, bool leaves_alone) {
+                                                   double source_position, bool leaves_alone) {
+  char position[32];
+  std::snprintf(position, sizeof position, "%.17g", source_position);
   return {{"mien:schema", kSchema},
           {"mien:retime_checksum", hex32(retime_checksum)},
           {"mien:frame", std::to_string(frame)},
-          {"mien:source_frame", std::to_string(source_frame)},
+          {"mien:source_frame", position},
           {"mien:leaves_alone", leaves_alone ? "1" : "0"}};
 }
 
@@ -55,7 +72,7 @@ FlowProvenance read_flow_provenance(const std::map<std::string, std::string>& at
   if (checksum == attributes.end()) throw Error({path, {}, "mien:retime_checksum"}, "missing");
   provenance.retime_checksum = parse_hex32(checksum->second, path, "mien:retime_checksum");
   provenance.frame = parse_int_attribute(attributes, "mien:frame", path);
-  provenance.source_frame = parse_int_attribute(attributes, "mien:source_frame", path);
+  provenance.source_position = parse_position_attribute(attributes, "mien:source_frame", path);
   const auto alone = attributes.find("mien:leaves_alone");
   provenance.leaves_alone = alone != attributes.end() && alone->second == "1";
   return provenance;

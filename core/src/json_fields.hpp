@@ -107,13 +107,19 @@ class Fields {
   }
   // "schema" and "version" must be exactly these.
   void expect_schema(const Json& root, const std::string& schema, int version) const {
+    expect_schema_versions(root, schema, version, version);
+  }
+  // A schema this build reads in versions `oldest` to `newest`: returns the file's version.
+  int expect_schema_versions(const Json& root, const std::string& schema, int oldest, int newest) const {
     if (!root.is_object()) fail("", "expected a JSON object at the top level");
     const std::string found = text(root, "schema", "");
     if (found != schema) fail("schema", "is '" + found + "', expected '" + schema + "'");
     const int found_version = integer(root, "version", "");
-    if (found_version != version)
-      fail("version", "schema version " + std::to_string(found_version) +
-                          ", this build reads version " + std::to_string(version));
+    if (found_version < oldest || found_version > newest)
+      fail("version", "schema version " + std::to_string(found_version) + ", this build reads version " +
+                          (oldest == newest ? std::to_string(newest)
+                                            : std::to_string(oldest) + " to " + std::to_string(newest)));
+    return found_version;
   }
 
   static std::string join(const std::string& path, const std::string& key) {

@@ -57,6 +57,17 @@ Pose pose_of(const Eigen::Matrix<double, 6, 1>& p) {
 
 }  // namespace
 
+Pose interpolate_pose(const Pose& before, const Pose& after, double after_weight) {
+  const auto mix = [&](double a, double b) { return a + after_weight * (b - a); };
+  Pose pose = before;
+  pose.pitch_degrees = mix(before.pitch_degrees, after.pitch_degrees);
+  pose.yaw_degrees = mix(before.yaw_degrees, after.yaw_degrees);
+  pose.roll_degrees = mix(before.roll_degrees, after.roll_degrees);
+  pose.scale = mix(before.scale, after.scale);
+  pose.translation = before.translation + after_weight * (after.translation - before.translation);
+  return pose;
+}
+
 Eigen::Matrix3d rotation_matrix(const Pose& pose) {
   return rotation(pose.pitch_degrees / kDegrees, pose.yaw_degrees / kDegrees,
                   pose.roll_degrees / kDegrees);

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "mien/error.hpp"
+#include "mien/source_path.hpp"
 
 namespace mien {
 
@@ -22,7 +23,27 @@ void check_seconds(double value, const char* field, bool positive) {
 
 }  // namespace
 
+const char* retime_method_name(RetimeMethod method) {
+  return method == RetimeMethod::paper ? "paper" : "smooth";
+}
+
+RetimeMethod parse_retime_method(const std::string& name) {
+  for (const RetimeMethod method : {RetimeMethod::smooth, RetimeMethod::paper})
+    if (name == retime_method_name(method)) return method;
+  throw Error({{}, {}, "retime"}, "unknown retime method '" + name + "' (smooth or paper)");
+}
+
 void RetimeOptions::validate() const {
+  reach.validate();
+  {
+    // The speeds as the source path takes them; the acceleration is per second here.
+    SourcePathOptions path;
+    path.min_speed = speed.min_speed;
+    path.max_speed = speed.max_speed;
+    path.validate();
+    if (!std::isfinite(speed.max_acceleration) || speed.max_acceleration <= 0 || speed.max_acceleration > 1e5)
+      throw Error({{}, {}, "max_acceleration"}, "must be above 0 and at most 1e5 per second");
+  }
   if (!std::isfinite(component_weight) || component_weight < 0 || component_weight > 1e6)
     throw Error({{}, {}, "component_weight"}, "must be from 0 to 1e6");
   check_seconds(seconds.band, "band_seconds", false);
@@ -107,6 +128,9 @@ RetimeLimits retime_limits(const RetimeOptions& options,
                             ? *options.max_hold_frames
                             : convert(s.max_hold, std::lround(s.max_hold * fps) - 1, 0, kMaxHold,
                                       "max_hold");
+  // The acceleration per frame, no finer than the source path's grid.
+  limits.max_acceleration_frames =
+      std::clamp(options.speed.max_acceleration / fps, 1.0 / kSubdivisions, 100.0);
   return limits;
 }
 
@@ -156,9 +180,36 @@ RetimeSidecar retime_shot(const FitSidecar& fit, const FaceModel& model, const E
       for (Eigen::VectorXd& x : *sequence)
         x += (options.component_weight - 1) * (q * (q.transpose() * x));
   }
-  DtwResult warp;
+  std::vector<double> positions;
+  double cost = 0;
+  std::vector<FrameReach> reach;
   try {
-    warp = dynamic_time_warp(target, source, dtw);
+    if (options.method == RetimeMethod::paper) {
+      const DtwResult warp = dynamic_time_warp(target, source, dtw);
+      positions.assign(warp.map.begin(), warp.map.end());
+      cost = warp.cost;
+    } else {
+      const FlowReachTable table(model, fit, edited, options.reach);
+      for (int t = 0; t < table.frames(); ++t) reach.push_back(table.reach(t, t, 0));
+      const FlowReaches reaches = [&](int t, int before, double after_weight) {
+        return table.reach(t, before, after_weight).reachable;
+      };
+      SourcePathOptions path_options;
+      path_options.band = dtw.band;
+      path_options.bias = dtw.bias;
+      path_options.min_speed = options.speed.min_speed;
+      path_options.max_speed = options.speed.max_speed;
+      path_options.max_acceleration = limits.max_acceleration_frames;
+      path_options.excluded = dtw.excluded;
+      if (dtw.band == 0) {
+        // The identity map: the expression flow alone, on every frame (lost ones too).
+        for (size_t t = 0; t < source.size(); ++t) positions.push_back(static_cast<double>(t));
+      } else {
+        const SourcePath path = smooth_source_path(target, source, reaches, path_options);
+        positions = path.position;
+        cost = path.cost;
+      }
+    }
   } catch (const Error& error) {
     std::string lost;
     for (const FitFrame& frame : fit.frames)
@@ -175,19 +226,32 @@ RetimeSidecar retime_shot(const FitSidecar& fit, const FaceModel& model, const E
   retime.identity_modes = model.identity_modes();
   retime.edit = to_json(spec);
   retime.edit["dtw"] = {{"band", dtw.band},
-                        {"max_step", dtw.max_step},
-                        {"max_hold", dtw.max_hold},
                         {"bias", dtw.bias},
                         {"component_weight", options.component_weight},
                         {"frame_rate", limits.frame_rate},
                         {"frame_rate_from", frame_rate_source_name(limits.frame_rate_source)}};
+  if (options.method == RetimeMethod::paper) {
+    retime.edit["dtw"]["max_step"] = dtw.max_step;
+    retime.edit["dtw"]["max_hold"] = dtw.max_hold;
+    retime.edit["retime"] = {{"method", retime_method_name(options.method)}};
+  } else {
+    retime.edit["retime"] = {{"method", retime_method_name(options.method)},
+                             {"min_speed", options.speed.min_speed},
+                             {"max_speed", options.speed.max_speed},
+                             {"max_acceleration_per_frame", limits.max_acceleration_frames},
+                             {"reach_max_residual_cm", options.reach.max_residual_cm},
+                             {"reach_opening_tolerance_cm", options.reach.opening_tolerance_cm}};
+  }
   retime.source_first = fit.first_frame;
   retime.source_last = fit.last_frame;
-  retime.cost = warp.cost;
+  retime.cost = cost;
   retime.target_gamma = edited.target_gamma;
-  for (size_t t = 0; t < source.size(); ++t)
-    retime.frames.push_back({fit.first_frame + static_cast<int>(t), fit.first_frame + warp.map[t],
-                             edited.target_beta[t]});
+  for (size_t t = 0; t < source.size(); ++t) {
+    RetimeFrame frame{fit.first_frame + static_cast<int>(t), fit.first_frame + positions[t], edited.target_beta[t],
+                      {}};
+    if (!reach.empty()) frame.flow_reaches = reach[t].reachable;
+    retime.frames.push_back(std::move(frame));
+  }
   return retime;
 }
 

@@ -1,5 +1,7 @@
 #include "mien/retime_sidecar.hpp"
 
+#include <cstdio>
+
 #include "json_fields.hpp"
 #include "mien/atomic_file.hpp"
 #include "mien/checksum.hpp"
@@ -13,9 +15,16 @@ using json_fields::Fields;
 using json_fields::Json;
 
 constexpr const char* kSchema = "mien.retime";
-constexpr int kVersion = 1;
+constexpr int kOldestVersion = 1;  // whole source frames (`source_frame`)
+constexpr int kVersion = 2;        // source positions, real numbers (`source_position`)
 
 }  // namespace
+
+std::string format_source_position(double position) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.10g", position);
+  return text;
+}
 
 RetimeSidecar read_retime_sidecar(const std::string& path) {
   return parse_retime_sidecar(read_text_file(path), path);
@@ -24,7 +33,7 @@ RetimeSidecar read_retime_sidecar(const std::string& path) {
 RetimeSidecar parse_retime_sidecar(const std::string& text, const std::string& path) {
   const Json root = json_fields::parse_text(text, path);
   const Fields fields(path);
-  fields.expect_schema(root, kSchema, kVersion);
+  const int version = fields.expect_schema_versions(root, kSchema, kOldestVersion, kVersion);
   RetimeSidecar retime;
   const Json& model = fields.member(root, "model", "");
   retime.model_name = fields.text(model, "name", "model");
@@ -56,12 +65,16 @@ RetimeSidecar parse_retime_sidecar(const std::string& text, const std::string& p
     if (!retime.frames.empty() && frame.frame <= retime.frames.back().frame)
       in_frame.fail(at + ".frame", frame.frame == retime.frames.back().frame ? "appears twice"
                                                                              : "is out of order");
-    frame.source_frame = in_frame.integer(frames[i], "source_frame", at);
-    if (frame.source_frame < retime.source_first || frame.source_frame > retime.source_last)
-      in_frame.fail(at + ".source_frame", std::to_string(frame.source_frame) +
-                                              " lies outside source_range " +
-                                              std::to_string(retime.source_first) + "-" +
-                                              std::to_string(retime.source_last));
+    const char* position_field = version == 1 ? "source_frame" : "source_position";
+    frame.source_position = version == 1 ? in_frame.integer(frames[i], position_field, at)
+                                         : in_frame.number(frames[i], position_field, at);
+    if (frame.source_position < retime.source_first || frame.source_position > retime.source_last)
+      in_frame.fail(at + "." + position_field, format_source_position(frame.source_position) +
+                                                   " lies outside source_range " +
+                                                   std::to_string(retime.source_first) + "-" +
+                                                   std::to_string(retime.source_last));
+    if (version >= 2 && fields.has(frames[i], "flow_reaches"))
+      frame.flow_reaches = in_frame.boolean(frames[i], "flow_reaches", at);
     frame.target_beta = in_frame.vector(frames[i], "target_beta", at, retime.expression_modes);
     retime.frames.push_back(std::move(frame));
   }
@@ -76,9 +89,12 @@ void write_retime_sidecar(const std::string& path, const RetimeSidecar& retime) 
   for (const RetimeFrame& f : retime.frames) {
     if (!f.target_beta.allFinite())
       throw Error({path, f.frame, "target_beta"}, "holds a NaN or infinite value");
-    frames.push_back({{"frame", f.frame},
-                      {"source_frame", f.source_frame},
-                      {"target_beta", json_fields::vector_json(f.target_beta)}});
+    if (!std::isfinite(f.source_position))
+      throw Error({path, f.frame, "source_position"}, "is not finite");
+    Json frame = {{"frame", f.frame}, {"source_position", f.source_position}};
+    if (f.flow_reaches) frame["flow_reaches"] = *f.flow_reaches;
+    frame["target_beta"] = json_fields::vector_json(f.target_beta);
+    frames.push_back(std::move(frame));
   }
   const Json root = {{"schema", kSchema},
                      {"version", kVersion},

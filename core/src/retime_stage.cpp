@@ -11,9 +11,13 @@ namespace mien {
 
 RetimeSummary summarize_retime(const RetimeSidecar& retime) {
   RetimeSummary summary;
-  for (const RetimeFrame& frame : retime.frames) {
-    summary.moved += frame.source_frame != frame.frame;
-    summary.largest_jump = std::max(summary.largest_jump, std::abs(frame.source_frame - frame.frame));
+  for (size_t t = 0; t < retime.frames.size(); ++t) {
+    const RetimeFrame& frame = retime.frames[t];
+    if (t > 0)
+      summary.largest_step = std::max(summary.largest_step, frame.source_position - retime.frames[t - 1].source_position);
+    summary.flow_reaches += frame.flow_reaches.value_or(false);
+    summary.moved += frame.source_position != frame.frame;
+    summary.largest_jump = std::max(summary.largest_jump, std::abs(frame.source_position - frame.frame));
   }
   return summary;
 }

@@ -89,7 +89,7 @@ class BoundaryBlend : public Effect {
     mien::BlendFrame blend;
     blend.target = to_core_view(source.view(), frame_height);
     blend.source = to_core_view(retimed.view(), frame_height);
-    blend.same_frame = retimed_frame->source_frame == frame;
+    blend.same_frame = retimed_frame->source_position == frame;
     blend.face_flow = to_core_view(flow.view(), frame_height);
     if (blend.same_frame) blend.source = blend.target;  // exactly frame t: no flow to compute
     mien::BoundaryBlendOptions options;

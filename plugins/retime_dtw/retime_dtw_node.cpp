@@ -1,9 +1,10 @@
 // org.mien.RetimeDTW: the edit's target expressions and the DTW frame map t -> j (§4), the
 // node form of `mien retime`. The edit comes from parameters (one magnitude, replacement or
 // identity edit) or an edit file; the retime sidecar is written when the user changes them
-// (DTW costs milliseconds) or presses Retime. Output at frame t is Source at frame map(t):
-// an identity at another time, so hosts fetch that frame themselves; frames outside the
-// edit pass through.
+// (the retime costs milliseconds) or presses Retime. Output at frame t is Source at source
+// position s(t): at a whole frame an identity at another time, so hosts fetch that frame
+// themselves; between two frames both interpolated by optical flow; frames outside the edit
+// pass through.
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -13,6 +14,7 @@
 #include "mien/edit_frames.hpp"
 #include "mien/error.hpp"
 #include "mien/expression_edit.hpp"
+#include "mien/frame_interpolation.hpp"
 #include "mien/frame_rate.hpp"
 #include "mien/model_file.hpp"
 #include "mien/ofx/analyse.hpp"
@@ -52,7 +54,9 @@ const std::vector<std::string> kNeutralOptions = {"a frame of the shot (automati
 const char* const kRetimeParams[] = {"fit_file", "retime_file", "model_file", "edit", "edit_file", "alpha",
                                      "whole_shot", "first_frame", "last_frame", "neutral", "neutral_frame",
                                      "components", "key_frame", "training_identity", "ease", "band_seconds",
-                                     "max_jump_seconds", "max_hold_seconds", "bias", "component_weight"};
+                                     "max_jump_seconds", "max_hold_seconds", "bias", "component_weight",
+                                     "retime_method", "min_speed", "max_speed", "max_acceleration", "reach_cm",
+                                     "opening_tolerance_cm"};
 
 class RetimeDtw : public Effect {
  public:
@@ -66,10 +70,16 @@ class RetimeDtw : public Effect {
         edit_file_(handle, "edit_file"),
         components_(handle, "components"),
         edit_(handle, "edit"),
+        method_(handle, "retime_method"),
         neutral_(handle, "neutral"),
         alpha_(handle, "alpha"),
         bias_(handle, "bias"),
         component_weight_(handle, "component_weight"),
+        min_speed_(handle, "min_speed"),
+        max_speed_(handle, "max_speed"),
+        max_acceleration_(handle, "max_acceleration"),
+        reach_cm_(handle, "reach_cm"),
+        opening_tolerance_cm_(handle, "opening_tolerance_cm"),
         band_seconds_(handle, "band_seconds"),
         max_jump_seconds_(handle, "max_jump_seconds"),
         max_hold_seconds_(handle, "max_hold_seconds"),
@@ -98,19 +108,49 @@ class RetimeDtw : public Effect {
       post_message(handle(), kOfxMessageWarning, "Retime DTW: " + warning);
   }
 
-  // Frame t shows Source at map(t): the host fetches it (no pixel copied here).
+  // Frame t shows Source at s(t). A whole source frame is an identity: the host fetches it
+  // (no pixel copied here); between two frames it is rendered from both.
   std::optional<Identity> is_identity(const RenderArguments& args) override {
-    return Identity{kOfxImageEffectSimpleSourceClipName, source_time(args.time)};
+    const double s = source_time(args.time);
+    if (s != std::floor(s)) return std::nullopt;
+    return Identity{kOfxImageEffectSimpleSourceClipName, s};
   }
 
   void frames_needed(double time, FramesNeeded& needed) override {
-    const double j = source_time(time);
-    needed.add(kOfxImageEffectSimpleSourceClipName, j, j);
+    const double s = source_time(time);
+    needed.add(kOfxImageEffectSimpleSourceClipName, std::floor(s), std::ceil(s));
   }
 
-  // For hosts that render instead of honouring the identity.
+  // The interpolation's flows are planned over the whole frame whatever the window.
+  void regions_of_interest(double time, const OfxRectD&, RegionsOfInterest& rois) override {
+    rois.set(source_.name(), source_.region_of_definition(time));
+  }
+
+  // Between two source frames, both interpolated by optical flow as `mien blend` does
+  // (frame_interpolation.hpp); a whole frame is copied, for hosts that render instead of
+  // honouring the identity.
   void render(const RenderArguments& args) override {
-    copy_source_to_output(source_, output_, args, source_time(args.time));
+    const double s = source_time(args.time);
+    if (s == std::floor(s)) {
+      copy_source_to_output(source_, output_, args, s);
+      return;
+    }
+    const Image output = output_.fetch(args.time);
+    const Image before = source_.fetch(std::floor(s)), after = source_.fetch(std::ceil(s));
+    if (!output) throw mien::Error({}, "the host gave no output image");
+    for (const auto& [image, at] : {std::pair{&before, std::floor(s)}, std::pair{&after, std::ceil(s)}})
+      if (!*image)
+        throw mien::Error({{}, static_cast<int>(at), kOfxImageEffectSimpleSourceClipName},
+                          "no Source image at frame " + std::to_string(static_cast<int>(at)) +
+                              ", which source position " + std::to_string(s) + " interpolates");
+    const OfxRectD rod = source_.region_of_definition(args.time);
+    const int frame_height = static_cast<int>(std::lround((rod.y2 - rod.y1) * args.render_scale.y));
+    const mien::ImageView out = to_core_view(output.view(), frame_height);
+    const mien::ConstImageView from = to_core_view(before.view(), frame_height),
+                               to = to_core_view(after.view(), frame_height);
+    const mien::Rect roi = mien::intersect(to_core_rect(args.window, frame_height), out.bounds);
+    const mien::FrameInterpolationPlan plan = mien::plan_frame_interpolation(from, to);
+    mien::render_interpolated_frame(from, to, s - std::floor(s), plan, out, roi);
   }
 
 
@@ -125,7 +165,7 @@ class RetimeDtw : public Effect {
     const auto fit = fits_.get(fit_path);
     mien::require_usable_retime(*retime, retime_path, *fit, fit_path, *models_.get(model_path_at(time)));
     const mien::RetimeFrame* frame = mien::find_retime_frame(*retime, static_cast<int>(std::lround(time)));
-    return frame ? frame->source_frame : time;
+    return frame ? frame->source_position : time;
   }
 
   std::string model_path_at(double time) const {
@@ -175,6 +215,12 @@ class RetimeDtw : public Effect {
         options.frame_rate = host;
     options.dtw.bias = bias_.value(time);
     options.component_weight = component_weight_.value(time);
+    options.method = static_cast<mien::RetimeMethod>(method_.value(time));
+    options.speed.min_speed = min_speed_.value(time);
+    options.speed.max_speed = max_speed_.value(time);
+    options.speed.max_acceleration = max_acceleration_.value(time);
+    options.reach.max_residual_cm = reach_cm_.value(time);
+    options.reach.opening_tolerance_cm = opening_tolerance_cm_.value(time);
     return options;
   }
 
@@ -184,8 +230,9 @@ class RetimeDtw : public Effect {
  private:
   Clip source_, output_;
   StringParam fit_file_, retime_file_, model_file_, edit_file_, components_;
-  ChoiceParam edit_, neutral_;
-  DoubleParam alpha_, bias_, component_weight_, band_seconds_, max_jump_seconds_, max_hold_seconds_;
+  ChoiceParam edit_, method_, neutral_;
+  DoubleParam alpha_, bias_, component_weight_, min_speed_, max_speed_, max_acceleration_, reach_cm_,
+      opening_tolerance_cm_, band_seconds_, max_jump_seconds_, max_hold_seconds_;
   BoolParam whole_shot_;
   IntParam first_frame_, last_frame_, neutral_frame_, key_frame_, training_identity_, ease_, revision_;
   SidecarCache<mien::FaceModel> models_{[](const std::string& path) { return mien::read_face_model(path); }};
@@ -229,6 +276,23 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
                        "the map's largest forward step, in seconds (at least one frame)");
   params.define_double("max_hold_seconds", "Longest hold (s)", defaults.seconds.max_hold, 0, 1e5,
                        "the longest one source frame shows, in seconds");
+  // The method, in RetimeMethod's order, named by core's own name function.
+  params.define_choice("retime_method", "Retime",
+                       enum_options({mien::RetimeMethod::smooth, mien::RetimeMethod::paper}, mien::retime_method_name),
+                       static_cast<int>(defaults.method),
+                       "smooth: frame t is its own source wherever the expression flow reaches the target, elsewhere "
+                       "a smooth motion through the shot (interpolated between frames); paper: the paper's DTW, whole "
+                       "frames with holds and jumps (the jump and hold limits apply to it alone)");
+  params.define_double("min_speed", "Slowest speed", defaults.speed.min_speed, 0, 1,
+                       "smooth: the slowest the source plays, source frames per frame (above 0: never freezes)");
+  params.define_double("max_speed", "Fastest speed", defaults.speed.max_speed, 1, 100,
+                       "smooth: the fastest the source plays, source frames per frame");
+  params.define_double("max_acceleration", "Acceleration (/s)", defaults.speed.max_acceleration, 1e-6, 1e5,
+                       "smooth: how fast the speed may change, per second");
+  params.define_double("reach_cm", "Flow reach (cm)", defaults.reach.max_residual_cm, 0, 100,
+                       "smooth: frame t is its own source where the flow's residual stays within this on the face");
+  params.define_double("opening_tolerance_cm", "Opening tolerance (cm)", defaults.reach.opening_tolerance_cm, 0, 100,
+                       "smooth: and no mouth or eye opens wider than frame t's by more than this");
   params.define_double("bias", "Nearness bias", defaults.dtw.bias, 0, 1e6, "cost of a whole band away from t (§5.4)");
   params.define_double("component_weight", "Component weight", defaults.component_weight, 0, 1e6,
                        "with named expressions: how much more their part of the distance counts");

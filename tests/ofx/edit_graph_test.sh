@@ -3,7 +3,7 @@
 #  - the demo graph's shape (Track Landmarks, Fit Face and Retime DTW pressed, then Expression
 #    Flow and Boundary Blend rendered) gives the same edited frames as `mien edit`, value for
 #    value, at 1 thread, at 4 and in tiles of 100 x 70 (each its own output image);
-#  - Retime DTW's output at t is Source at map(t);
+#  - Retime DTW's output at t is Source at s(t), interpolated between frames;
 #  - the overlay nodes render at render scale 0.5 (frames half the size), and in tiles as whole;
 #  - Fit Face with Smoothing auto records its search in the fit file;
 #  - a stale fit (its landmarks tracked again) and a fit used with another model are clear
@@ -20,12 +20,16 @@ for f in $(seq 1 12); do cp "$cache/footage/franck/franck.$(printf %04d "$f").ex
 shot="$scratch/graph/source/franck.####.exr"
 
 # The command line: the whole edit in one command.
-step "$mien" edit "$shot" 1-12 --alpha 2.0 -o "$scratch/cli/e.####.exr" --work "$scratch/cli_work" --threads 2
+# α 3 with a short flow reach and a quick acceleration, so that in 12 frames the smooth
+# retime takes positions between frames (asserted below) and the interpolation runs in both.
+retime_flags=(--alpha 3.0 --reach-cm 0.3 --max-acceleration 25)
+step "$mien" edit "$shot" 1-12 "${retime_flags[@]}" -o "$scratch/cli/e.####.exr" --work "$scratch/cli_work" --threads 2
+[[ -f "$scratch/cli_work/fastest.png" ]] || fail "mien edit wrote no sheet of the fastest frames"
 [[ -f "$scratch/cli_work/contact_sheet.png" ]] || fail "mien edit wrote no contact sheet"
 
 # The same edit as a node graph (paths relative to the graph's working folder).
 sed -e 's/"frames": "2376-2535"/"frames": "1-12"/' -e 's/"first_frame": 2376/"first_frame": 1/' \
-  -e 's/"last_frame": 2535/"last_frame": 12/' -e 's/"alpha": 0.5/"alpha": 2.0/' \
+  -e 's/"last_frame": 2535/"last_frame": 12/' -e 's/"alpha": 0.5/"alpha": 3.0, "reach_cm": 0.3, "max_acceleration": 25/' \
   "$(dirname "$0")/../../examples/franck_smile.graph.json" >"$scratch/graph/edit.graph.json"
 grep -q '"last_frame": 12' "$scratch/graph/edit.graph.json" || fail "the demo graph's track range was not set to 1-12"
 (cd "$scratch/graph" && "$render" --plugin-path "$plugins" edit.graph.json --threads 1) >"$scratch/log" 2>&1 ||
@@ -35,8 +39,9 @@ for f in $(seq -f %04g 1 12); do
     fail "graph frame $f differs from mien edit's"
 done
 # The sidecars the nodes wrote hold what the command line's hold.
-cmp -s <(grep -o '"source_frame": *[0-9]*' "$scratch/graph/franck.retime.json") \
-  <(grep -o '"source_frame": *[0-9]*' "$scratch/cli_work/retime.json") || fail "the node's DTW map differs from mien retime's"
+cmp -s <(grep -o '"source_position": *[0-9.]*' "$scratch/graph/franck.retime.json") \
+  <(grep -o '"source_position": *[0-9.]*' "$scratch/cli_work/retime.json") || fail "the node's map differs from mien retime's"
+grep -q '"source_position"' "$scratch/graph/franck.retime.json" || fail "the retime sidecar holds no source positions"
 
 # Four threads give the frames one thread gave.
 mv "$scratch/graph/edited" "$scratch/graph/edited_1"
@@ -57,26 +62,39 @@ for f in $(seq -f %04g 1 12); do
     fail "frame $f in tiles differs from the whole frame"
 done
 
-# Retime DTW alone: frame t is Source at map(t).
+# Retime DTW alone: frame t is Source at s(t); between two frames, neither of them (both
+# interpolated, which the edit graph above compared with mien blend's pixel for pixel).
 cat >"$scratch/graph/retime.graph.json" <<JSON
 {"schema": "mien-render-graph", "version": 1, "frames": "1-12", "frame_rate": 25,
  "nodes": [
   {"name": "plate", "read": "source/franck.####.exr"},
   {"name": "retime", "plugin": "org.mien.RetimeDTW", "inputs": {"Source": "plate"},
-   "params": {"fit_file": "franck.fit.json", "retime_file": "franck.retime.json", "alpha": 2.0}},
+   "params": {"fit_file": "franck.fit.json", "retime_file": "franck.retime.json", "alpha": 3.0, "reach_cm": 0.3,
+              "max_acceleration": 25}},
   {"name": "out", "write": "retimed/r.####.exr", "input": "retime"}
  ]}
 JSON
 (cd "$scratch/graph" && "$render" --plugin-path "$plugins" retime.graph.json) >"$scratch/log" 2>&1 ||
   fail "the retime graph failed: $(cat "$scratch/log")"
-moved=0
-while read -r t j; do
-  ((t != j)) && moved=$((moved + 1))
-  same_pixels "$scratch/graph/retimed/r.$(printf %04d "$t").exr" "$scratch/graph/source/franck.$(printf %04d "$j").exr" ||
-    fail "Retime DTW frame $t is not source frame $j"
-done < <(awk '/"frame":/ { gsub(/[^0-9]/, "", $2); t = $2 } /"source_frame":/ { gsub(/[^0-9]/, "", $2); print t, $2 }' \
+moved=0 between=0
+while read -r t s; do
+  j=${s%.*}
+  [[ "$s" == "$t" ]] || moved=$((moved + 1))
+  if [[ "$s" == "$j" ]]; then
+    same_pixels "$scratch/graph/retimed/r.$(printf %04d "$t").exr" "$scratch/graph/source/franck.$(printf %04d "$j").exr" ||
+      fail "Retime DTW frame $t is not source frame $j"
+  else
+    between=$((between + 1))
+    for k in "$j" $((j + 1)); do
+      same_pixels "$scratch/graph/retimed/r.$(printf %04d "$t").exr" "$scratch/graph/source/franck.$(printf %04d "$k").exr" &&
+        fail "Retime DTW frame $t at source position $s is source frame $k as it is, not interpolated"
+    done
+  fi
+done < <(awk '/"frame":/ { gsub(/[^0-9]/, "", $2); t = $2 }
+              /"source_position":/ { gsub(/[^0-9.]/, "", $2); sub(/\.0$/, "", $2); print t, $2 }' \
   "$scratch/graph/franck.retime.json")
-((moved > 0)) || fail "the α 2.0 retime moved no frame: the check above proved nothing"
+((moved > 0)) || fail "the α 3.0 retime moved no frame: the check above proved nothing"
+((between > 0)) || fail "the α 3.0 retime has no position between frames: the interpolation went untested"
 
 # The overlay nodes at render scale 0.5: half-size frames that differ from the plate (drawn).
 cat >"$scratch/graph/overlay.graph.json" <<JSON

@@ -13,11 +13,13 @@ for f in $(seq 1 12); do cp "$cache/footage/franck/franck.$(printf %04d "$f").ex
 shot="$scratch/shot/franck.####.exr"
 step "$mien" track "$shot" 1-12 -o "$scratch/t.landmarks.json"
 step "$mien" fit --landmarks "$scratch/t.landmarks.json" --model default --out "$scratch/t.fit.json" --quiet
-step "$mien" retime --fit "$scratch/t.fit.json" --alpha 2.0 --neutral-frame 1 -o "$scratch/t.retime.json"
+# The paper's whole-frame DTW, so that a Read of copied frames can stand for Retime DTW's output
+# (edit_graph_test.sh runs the smooth retime's positions between frames through the nodes).
+step "$mien" retime --fit "$scratch/t.fit.json" --alpha 2.0 --neutral-frame 1 --retime paper -o "$scratch/t.retime.json"
 step "$mien" flow --fit "$scratch/t.fit.json" --retime "$scratch/t.retime.json" "$shot" -o "$scratch/cli_flow/f.####.exr"
 step "$mien" blend "$shot" --retime "$scratch/t.retime.json" --flow "$scratch/cli_flow/f.####.exr" -o "$scratch/cli_out/e.####.exr"
 # Retime DTW's output for the blend graph: frame t holds source frame map(t).
-awk '/"frame":/ { gsub(/[^0-9]/, "", $2); t = $2 } /"source_frame":/ { gsub(/[^0-9]/, "", $2); print t, $2 }' \
+awk '/"frame":/ { gsub(/[^0-9]/, "", $2); t = $2 } /"source_position":/ { sub(/\.0,?$/, "", $2); gsub(/[^0-9]/, "", $2); print t, $2 }' \
   "$scratch/t.retime.json" |
   while read -r t j; do
     cp "$scratch/shot/franck.$(printf %04d "$j").exr" "$scratch/retimed/franck.$(printf %04d "$t").exr"

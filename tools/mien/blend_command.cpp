@@ -1,6 +1,7 @@
 // `mien blend SOURCE.####.exr --retime R --flow flow.####.exr -o edited.####.exr`: the
-// edited frames (§4): the source frame map(t) warped through the face flow, the background
+// edited frames (§4): the source at position s(t) (a frame, or two interpolated) warped through the face flow, the background
 // flow and the MLS boundary correction, composited into frame t.
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <map>
@@ -13,6 +14,7 @@
 #include "mien/checksum.hpp"
 #include "mien/error.hpp"
 #include "mien/flow_image.hpp"
+#include "mien/frame_interpolation.hpp"
 #include "mien/frame_sequence.hpp"
 #include "mien/image_view.hpp"
 #include "mien/output_check.hpp"
@@ -47,6 +49,20 @@ int colour_channels(const ImageHeader& header, const std::string& path, int fram
   throw Error({path, frame, "channels"}, "needs R, G, B (and A) as its first channels");
 }
 
+// The source image at position s: the frame itself, or the two around it interpolated by
+// optical flow (frame_interpolation.hpp), as the Retime DTW node renders it.
+Image read_source_at(const FrameSequence& source, double s) {
+  const int before = static_cast<int>(std::floor(s));
+  Image image = read_image(source.path(before));
+  if (s == before) return image;
+  const Image after = read_image(source.path(before + 1));
+  const Image first = image;
+  const FrameInterpolationPlan plan = plan_frame_interpolation(view_of(first), view_of(after));
+  render_interpolated_frame(view_of(first), view_of(after), s - before, plan, view_of(image),
+                            window_in_image_coordinates(image));
+  return image;
+}
+
 int run_blend(const std::vector<std::string>& args) {
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
     std::cout << kUsage;
@@ -70,8 +86,13 @@ int run_blend(const std::vector<std::string>& args) {
   const RetimeSidecar retime = read_retime_sidecar(retime_path);
   require_fresh_retime(retime, retime_path);
   const uint32_t retime_checksum = crc32_of_file(retime_path);
-  std::map<int, int> source_of;  // t -> j
-  for (const RetimeFrame& frame : retime.frames) source_of[frame.frame] = frame.source_frame;
+  std::map<int, double> source_of;  // t -> s(t)
+  for (const RetimeFrame& frame : retime.frames) source_of[frame.frame] = frame.source_position;
+  // The source frames position s shows: the one at or before it, and the next when s lies between.
+  const auto source_frames = [](double s) {
+    const int before = static_cast<int>(std::floor(s));
+    return s == before ? std::vector<int>{before} : std::vector<int>{before, before + 1};
+  };
   std::vector<int> frames;
   if (a.positional().size() == 2) {
     frames = parse_frame_range(a.positional()[1]);
@@ -82,7 +103,8 @@ int run_blend(const std::vector<std::string>& args) {
   std::vector<std::string> inputs = sequence_paths(source, frames), outputs = sequence_paths(out, frames);
   for (const std::string& path : sequence_paths(flow, frames)) inputs.push_back(path);
   for (const int t : frames)
-    if (const auto found = source_of.find(t); found != source_of.end()) inputs.push_back(source.path(found->second));
+    if (const auto found = source_of.find(t); found != source_of.end())
+      for (const int j : source_frames(found->second)) inputs.push_back(source.path(j));
   inputs.push_back(retime_path);
   check_outputs(inputs, outputs);
 
@@ -93,10 +115,14 @@ int run_blend(const std::vector<std::string>& args) {
     if (found == source_of.end()) throw Error({retime_path, t, {}}, "no such output frame in the retime sidecar");
     const ImageHeader target = read_image_header(source.path(t));
     colour_channels(target, source.path(t), t);
-    const ImageHeader from = read_image_header(source.path(found->second));
-    if (!(from.display_window == target.display_window) || !(from.data_window == target.data_window))
-      throw Error({source.path(found->second), found->second, {}},
-                  "its size or windows differ from frame " + std::to_string(t) + "'s, which it is copied into");
+    for (const int j : source_frames(found->second)) {
+      const ImageHeader from = read_image_header(source.path(j));
+      if (!(from.display_window == target.display_window) || !(from.data_window == target.data_window) ||
+          from.channels != target.channels)
+        throw Error({source.path(j), j, {}},
+                    "its size, windows or channels differ from frame " + std::to_string(t) +
+                        "'s, which it is copied into");
+    }
     const ImageHeader face_flow = read_image_header(flow.path(t));
     if (!(face_flow.display_window == target.display_window))
       throw Error({flow.path(t), t, {}}, "its display window differs from the source frame's");
@@ -106,16 +132,16 @@ int run_blend(const std::vector<std::string>& args) {
       throw Error({flow.path(t), t, "mien:retime_checksum"},
                   "made from another retime sidecar (" + hex32(provenance.retime_checksum) + ") than " +
                       retime_path + " (" + hex32(retime_checksum) + "): run `mien flow` again");
-    if (provenance.frame != t || provenance.source_frame != found->second)
+    if (provenance.frame != t || provenance.source_position != found->second)
       throw Error({flow.path(t), t, "mien:frame"}, "is the flow of frame " + std::to_string(provenance.frame) +
-                                                      " (from " + std::to_string(provenance.source_frame) + ")");
+                                                      " (from " + format_source_position(provenance.source_position) + ")");
   }
 
   std::mutex mutex;
   int left_alone = 0, worst_seam_frame = -1;
   double worst_seam = 0;
   for_each_frame(frames, threads, "blend", [&](int t) {
-    const int j = source_of.at(t);
+    const double s = source_of.at(t);
     const Image target = read_image(source.path(t));
     const Image face_flow = read_image(flow.path(t));
     if (read_flow_provenance(face_flow.attributes, flow.path(t)).leaves_alone) {
@@ -124,11 +150,11 @@ int run_blend(const std::vector<std::string>& args) {
       ++left_alone;
       return;
     }
-    const Image source_frame = j == t ? Image{} : read_image(source.path(j));
+    const Image source_image = s == t ? Image{} : read_source_at(source, s);
     BlendFrame frame;
     frame.target = view_of(target);
-    frame.source = j == t ? view_of(target) : view_of(source_frame);
-    frame.same_frame = j == t;
+    frame.source = s == t ? view_of(target) : view_of(source_image);
+    frame.same_frame = s == t;
     frame.face_flow = view_of(face_flow);
     BoundaryBlendOptions frame_options = options;
     frame_options.warped_channels = target.channels.size() >= 4 && target.channels[3] == "A" ? 4 : 3;

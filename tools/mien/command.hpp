@@ -26,6 +26,7 @@ Command edit_command();
 Command farm_command();
 Command shape_command();
 Command overlay_command();
+Command preview_command();
 
 // Every subcommand, in the order `mien help` lists them.
 const std::vector<Command>& commands();

@@ -25,6 +25,7 @@ const std::vector<Command>& commands() {
       flow_command(),
       blend_command(),
       edit_command(),
+      preview_command(),
       farm_command(),
       shape_command(),
       overlay_command(),

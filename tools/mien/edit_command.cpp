@@ -14,6 +14,8 @@
 #include "mien/fit_sidecar.hpp"
 #include "mien/frame_rate.hpp"
 #include "mien/frame_sequence.hpp"
+#include "edit_review.hpp"
+#include "mien/retime_sidecar.hpp"
 #include "preview.hpp"
 
 namespace mien::cli {
@@ -25,9 +27,11 @@ const char* kUsage =
     "usage: mien edit SOURCE.####.exr [RANGE] -o EDITED.####.exr (--alpha A | --edit EDIT.json)\n"
     "                 [--components a+b] [--frames F-L] [--neutral shot|model | --neutral-frame N]\n"
     "                 [--landmarks TRACK.json] [--refine] [--model default|FILE] [--work DIR] [--threads N]\n"
-    "                 [--fps R]\n"
+    "                 [--fps R] [--retime smooth|paper] [--min-speed S] [--max-speed S]\n"
+    "                 [--max-acceleration A] [--reach-cm C] [--opening-tolerance-cm C]\n"
     "  RANGE        the shot's frames, e.g. 1001-1100 (default: every frame on disk)\n"
     "  --alpha etc. the edit, as `mien retime` takes it (A < 1 suppresses, A > 1 exaggerates)\n"
+    "  --retime etc. the retime's method and the smooth retime's limits, as `mien retime` takes them\n"
     "  --landmarks  use this track instead of tracking the shot\n"
     "  --refine     track, fit, refine the track with the fit (mien track --refine-with), fit again;\n"
     "               off by default: on franck it did not lower the held-out jaw error (docs/tracking.md)\n"
@@ -37,7 +41,10 @@ const char* kUsage =
     "  --work       where the sidecars, the flow frames and the preview go (default: the output's\n"
     "               folder, subfolder mien_edit); every stage's own checks apply to them\n"
     "Writes WORK/landmarks.json (with --refine also fit.unrefined.json, landmarks.refined.json), fit.json, retime.json (+ retime.png), flow/flow.####.exr,\n"
-    "the edited frames, WORK/contact_sheet.png and, when ffmpeg is present, WORK/before_after.mp4.\n";
+    "the edited frames, WORK/contact_sheet.png (six frames across the edited section, its peak\n"
+    "among them), WORK/fastest.png (twelve consecutive frames of the face where the source\n"
+    "position moves fastest) and, when ffmpeg is present, WORK/before_after.mp4 (the section and a\n"
+    "second either side).\n";
 
 const Command& stage(const std::string& name) {
   for (const Command& command : commands())
@@ -59,7 +66,8 @@ int run_edit(const std::vector<std::string>& args) {
     return 0;
   }
   const Arguments a(args, {"out", "alpha", "edit", "components", "frames", "neutral", "neutral-frame", "landmarks",
-                           "model", "work", "threads", "fps"},
+                           "model", "work", "threads", "fps", "retime", "min-speed", "max-speed", "max-acceleration",
+                           "reach-cm", "opening-tolerance-cm"},
                     {"refine"});
   if (a.positional().empty() || a.positional().size() > 2)
     throw Error({{}, {}, "edit"}, std::string("\n") + kUsage);
@@ -106,7 +114,8 @@ int run_edit(const std::vector<std::string>& args) {
   run_stage("fit", fit_args(landmarks, in_work("fit.json")));
   std::vector<std::string> retime = {"--fit", in_work("fit.json"), "--model", model, "-o", in_work("retime.json"),
                                      "--plot", in_work("retime.png")};
-  for (const char* option : {"alpha", "edit", "components", "frames", "neutral", "neutral-frame"})
+  for (const char* option : {"alpha", "edit", "components", "frames", "neutral", "neutral-frame", "retime", "min-speed",
+                             "max-speed", "max-acceleration", "reach-cm", "opening-tolerance-cm"})
     if (a.has(option)) retime.insert(retime.end(), {std::string("--") + option, a.get(option, "")});
   run_stage("retime", retime);
   const std::string flow = in_work("flow/flow.####.exr");
@@ -116,15 +125,10 @@ int run_edit(const std::vector<std::string>& args) {
                       out.pattern(), "--threads", threads});
 
   std::printf("== preview\n");
-  write_contact_sheet(source, out, frames, in_work("contact_sheet.png"));
-  std::printf("wrote %s (six frames: source above, edit below)\n", in_work("contact_sheet.png").c_str());
-  // The movie plays at the shot's rate: the one the fit states (given or from the frames).
-  const double movie_fps = read_fit_sidecar(in_work("fit.json")).frame_rate.value_or(kAssumedFrameRate);
-  if (write_before_after_movie(source, out, frames, in_work("before_after.mp4"), movie_fps))
-    std::printf("wrote %s (source | edit, %s fps)\n", in_work("before_after.mp4").c_str(),
-                format_frame_rate(movie_fps).c_str());
-  else
-    std::printf("no before_after.mp4: ffmpeg is not installed\n");
+  // The previews show the edit: its section and peak, and where the source position moves
+  // fastest (where a retimed edit would pop), not frames the edit leaves alone.
+  write_edit_previews(source, out, FrameSequence(flow), in_work("fit.json"), in_work("retime.json"), frames,
+                      work.string());
   std::printf("edited %s frames %s -> %s\n", source.pattern().c_str(), range.c_str(), out.pattern().c_str());
   return 0;
 }

@@ -32,7 +32,8 @@ const char* kUsage =
     "              0 for none\n"
     "  --threads   frames rendered at once (default: one per core); the output is the same\n"
     "Each output frame: R, G = backward displacement in pixels (output pixel p samples the\n"
-    "source frame map(t) at p + (R, G)), B = 0, A = face matte; float EXR (docs/formats.md).\n";
+    "source at position s(t), a frame or two interpolated, at p + (R, G)), B = 0, A = face\n"
+    "matte; float EXR (docs/formats.md).\n";
 
 int run_flow(const std::vector<std::string>& args) {
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
@@ -78,7 +79,7 @@ int run_flow(const std::vector<std::string>& args) {
     const FlowMesh mesh = build_flow_mesh(topology, edit.faces(t), options);
     render_expression_flow(topology, mesh, view_of(flow), window_in_image_coordinates(flow));
     const bool alone = edit.leaves_alone(t);
-    flow.attributes = flow_provenance(retime_checksum, t, edit.source_frame(t), alone);
+    flow.attributes = flow_provenance(retime_checksum, t, edit.source_position(t), alone);
     write_image(out.path(t), flow);
     double frame_largest = 0;
     for (size_t i = 0; i < flow.pixels.size(); i += 4)

@@ -10,6 +10,7 @@
 #include "canvas.hpp"
 #include "mien/error.hpp"
 #include "mien/image.hpp"
+#include "mien/image_view.hpp"
 #include "mien/srgb.hpp"
 
 namespace mien::cli {
@@ -49,18 +50,25 @@ std::string shell_quote(const std::string& text) {
 
 }  // namespace
 
-void write_contact_sheet(const FrameSequence& source, const FrameSequence& edited,
-                         const std::vector<int>& frames, const std::string& path) {
-  if (frames.empty()) throw Error({path, {}, {}}, "no frames for a contact sheet");
+std::vector<int> spread_frames(const std::vector<int>& frames, size_t count) {
   std::vector<int> picked;
-  const size_t count = std::min<size_t>(6, frames.size());
-  for (size_t i = 0; i < count; ++i)
-    picked.push_back(frames[count == 1 ? 0 : i * (frames.size() - 1) / (count - 1)]);
+  count = std::min(count, frames.size());
+  for (size_t i = 0; i < count; ++i) picked.push_back(frames[count == 1 ? 0 : i * (frames.size() - 1) / (count - 1)]);
+  return picked;
+}
+
+void write_contact_sheet(const FrameSequence& source, const FrameSequence& edited,
+                         const std::vector<int>& picked, const std::string& path, const Rect& crop) {
+  if (picked.empty()) throw Error({path, {}, {}}, "no frames for a contact sheet");
   std::vector<cv::Mat> rows;
   for (const FrameSequence* sequence : {&source, &edited}) {
     std::vector<cv::Mat> tiles;
     for (int frame : picked) {
       cv::Mat tile = display_frame(sequence->path(frame));
+      if (!is_empty(crop)) {
+        const cv::Rect inside = cv::Rect(crop.x, crop.y, crop.width, crop.height) & cv::Rect(0, 0, tile.cols, tile.rows);
+        if (!inside.empty()) tile = tile(inside).clone();
+      }
       label(tile, (sequence == &source ? "source " : "edit ") + std::to_string(frame));
       tiles.push_back(tile);
     }

@@ -1,6 +1,6 @@
 // Before/after previews of an edited sequence, display-referred (sRGB), for `mien edit`:
-// a contact sheet PNG (six frames over the range, source above, edit below, each labelled
-// with its frame number) and, when ffmpeg is on the PATH, an MP4 with source | edit side by
+// contact sheet PNGs (chosen frames, source above, edit below, each labelled with its frame
+// number) and, when ffmpeg is on the PATH, an MP4 with source | edit side by
 // side. Both are written to a temporary name and renamed, like every output.
 #pragma once
 
@@ -8,11 +8,17 @@
 #include <vector>
 
 #include "mien/frame_sequence.hpp"
+#include "mien/image.hpp"
 
 namespace mien::cli {
 
+// One column per frame of `frames`, source above and edit below, cropped to `crop` (display
+// window pixels; empty: the whole frame).
 void write_contact_sheet(const FrameSequence& source, const FrameSequence& edited,
-                         const std::vector<int>& frames, const std::string& path);
+                         const std::vector<int>& frames, const std::string& path, const Rect& crop = {});
+
+// Up to `count` frames evenly across `frames`, ends included.
+std::vector<int> spread_frames(const std::vector<int>& frames, size_t count);
 
 // False (and nothing written) when ffmpeg is not installed.
 bool write_before_after_movie(const FrameSequence& source, const FrameSequence& edited,

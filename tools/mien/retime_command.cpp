@@ -1,5 +1,6 @@
 // `mien retime --fit shot.fit.json --edit edit.json -o shot.retime.json`: target
-// expressions from an edit, and the DTW frame map that realises them.
+// expressions from an edit, and the source position per frame that realises them (the
+// smooth retime, or the paper's DTW).
 #include <iostream>
 #include <optional>
 
@@ -27,6 +28,8 @@ const char* kUsage =
     "                   [--max-hold-seconds 0.48] [--band N] [--max-step N] [--max-hold N] [--bias "
     "1]\n"
     "                   [--component-weight 10] [--ease 4] [--plot RETIME.png]\n"
+    "                   [--retime smooth|paper] [--min-speed 0.25] [--max-speed 3]\n"
+    "                   [--max-acceleration 6.25] [--reach-cm 1] [--opening-tolerance-cm 0.15]\n"
     "  --alpha etc.  a magnitude edit (Eq. 25) without writing an edit file: A < 1 suppresses, A > "
     "1 exaggerates\n"
     "  --components  named expressions to scale, a+b (a,b is accepted too)\n"
@@ -36,7 +39,15 @@ const char* kUsage =
     "  frame_rate, else 25 fps assumed, with a warning): a source frame shows at most 0.48 s,\n"
     "  the map jumps at most 0.24 s at once and draws from at most 2 s away. --band, --max-step,\n"
     "  --max-hold give a limit in frames instead (not with its -seconds flag). Frames whose\n"
-    "  landmarks were lost are never copied\n";
+    "  landmarks were lost are never copied\n"
+    "  --retime      smooth (default): frame t is its own source wherever the expression flow\n"
+    "                from it reaches the target (residual within --reach-cm, no mouth or eye\n"
+    "                opened wider than frame t's by more than --opening-tolerance-cm); elsewhere\n"
+    "                the source position moves smoothly (--min-speed..--max-speed source frames\n"
+    "                per output frame, speed changing at most --max-acceleration per second),\n"
+    "                between frames interpolated by optical flow. paper: the paper's DTW, whole\n"
+    "                frames with holds and jumps (the only method --max-step, --max-hold,\n"
+    "                --max-jump-seconds and --max-hold-seconds apply to)\n";
 
 // The magnitude edit the flags describe (the same fields an edit file holds).
 EditSpec edit_from_flags(const Arguments& a) {
@@ -76,7 +87,8 @@ int run_retime(const std::vector<std::string>& args) {
   const Arguments a(
       args, {"fit", "edit", "out", "model", "alpha", "frames", "components", "neutral-frame", "neutral",
              "component-weight", "fps", "band-seconds", "max-jump-seconds", "max-hold-seconds",
-             "band", "max-step", "max-hold", "bias", "ease", "plot"});
+             "band", "max-step", "max-hold", "bias", "ease", "plot", "retime", "min-speed", "max-speed",
+             "max-acceleration", "reach-cm", "opening-tolerance-cm"});
   const std::string fit_path = a.require("fit"), out = a.require("out");
   if (a.has("edit") == a.has("alpha"))
     throw Error({{}, {}, "--edit"}, "give either --edit FILE or --alpha A");
@@ -93,6 +105,19 @@ int run_retime(const std::vector<std::string>& args) {
   if (a.has("max-step") && a.has("max-jump-seconds"))
     throw Error({{}, {}, "--max-step"},
                 "give --max-step (frames) or --max-jump-seconds, not both");
+  options.method = parse_retime_method(a.get("retime", retime_method_name(options.method)));
+  if (options.method == RetimeMethod::smooth)
+    for (const char* paper_only : {"max-step", "max-hold", "max-jump-seconds", "max-hold-seconds"})
+      if (a.has(paper_only))
+        throw Error({{}, {}, std::string("--") + paper_only},
+                    "limits the paper's DTW: give --retime paper with it (the smooth retime's limits are "
+                    "--min-speed, --max-speed, --max-acceleration)");
+  options.speed.min_speed = a.get_double("min-speed", options.speed.min_speed, 0, 1);
+  options.speed.max_speed = a.get_double("max-speed", options.speed.max_speed, 1, 100);
+  options.speed.max_acceleration = a.get_double("max-acceleration", options.speed.max_acceleration, 1e-6, 1e5);
+  options.reach.max_residual_cm = a.get_double("reach-cm", options.reach.max_residual_cm, 0, 100);
+  options.reach.opening_tolerance_cm =
+      a.get_double("opening-tolerance-cm", options.reach.opening_tolerance_cm, 0, 100);
   RetimeLimitsInSeconds& seconds = options.seconds;
   seconds.band = a.get_double("band-seconds", seconds.band, 0, 1e5);
   seconds.max_jump = a.get_double("max-jump-seconds", seconds.max_jump, 1e-6, 1e5);
@@ -138,18 +163,26 @@ int run_retime(const std::vector<std::string>& args) {
   const RetimeLimits& limits = stage.limits;
   for (const std::string& warning : limits.warnings)
     std::fprintf(stderr, "mien: warning: %s\n", warning.c_str());
-  std::printf("DTW limits at %s fps (%s): band %d, max step %d, max hold %d frames\n",
-              format_frame_rate(limits.frame_rate).c_str(),
-              limits.frame_rate_source == FrameRateSource::option ? "--fps"
-              : limits.frame_rate_source == FrameRateSource::fit  ? "the fit's"
-                                                                   : "assumed",
-              limits.dtw.band, limits.dtw.max_step, limits.dtw.max_hold);
+  const char* rate_from = limits.frame_rate_source == FrameRateSource::option ? "--fps"
+                          : limits.frame_rate_source == FrameRateSource::fit  ? "the fit's"
+                                                                               : "assumed";
+  if (options.method == RetimeMethod::paper)
+    std::printf("paper's DTW at %s fps (%s): band %d, max step %d, max hold %d frames\n",
+                format_frame_rate(limits.frame_rate).c_str(), rate_from, limits.dtw.band, limits.dtw.max_step,
+                limits.dtw.max_hold);
+  else
+    std::printf("smooth retime at %s fps (%s): band %d frames, speed %g to %g source frames per frame, "
+                "changing at most %g per frame; the flow from frame t reaches its target on %d of %zu frames\n",
+                format_frame_rate(limits.frame_rate).c_str(), rate_from, limits.dtw.band, options.speed.min_speed,
+                options.speed.max_speed, limits.max_acceleration_frames, stage.summary.flow_reaches,
+                stage.sidecar.frames.size());
   write_retime_sidecar(out, stage.sidecar);
   std::printf(
-      "retimed frames %d-%d: %d of %zu take another source frame (at most %d frames away), DTW "
-      "cost %.4g\n",
-      stage.sidecar.source_first, stage.sidecar.source_last, stage.summary.moved,
-      stage.sidecar.frames.size(), stage.summary.largest_jump, stage.sidecar.cost);
+      "retimed frames %d-%d: %d of %zu show another source position (at most %s frames away, "
+      "largest step %s frames), cost %.4g\n",
+      stage.sidecar.source_first, stage.sidecar.source_last, stage.summary.moved, stage.sidecar.frames.size(),
+      format_source_position(stage.summary.largest_jump).c_str(),
+      format_source_position(stage.summary.largest_step).c_str(), stage.sidecar.cost);
   std::printf("wrote %s\n", out.c_str());
   if (a.has("plot")) {
     write_retime_plot(a.get("plot", ""), model, read_fit_sidecar(fit_path), stage.sidecar, spec);

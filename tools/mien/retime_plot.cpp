@@ -71,13 +71,19 @@ void write_retime_plot(const std::string& path, const FaceModel& model, const Fi
   const auto retimed = [&](int frame) -> const RetimeFrame& {
     return retime.frames[static_cast<size_t>(frame - fit.first_frame)];
   };
+  // The retimed face's β: between two source frames, theirs interpolated (as it is rendered).
+  const auto source_beta_at = [&](const RetimeFrame& frame) -> Eigen::VectorXd {
+    const double w = frame.source_fraction();
+    const Eigen::VectorXd& before = source_beta(frame.source_before());
+    return w == 0 ? before : Eigen::VectorXd((1 - w) * before + w * source_beta(frame.source_before() + 1));
+  };
 
   // Left: strength of the source (green), the target (blue) and the retimed faces (red).
   std::vector<double> src(n), tgt(n), used(n);
   for (int i = 0; i < n; ++i) {
     src[i] = expression_strength(model, source_beta(first + i), names);
     tgt[i] = expression_strength(model, retimed(first + i).target_beta, names);
-    used[i] = expression_strength(model, source_beta(retimed(first + i).source_frame), names);
+    used[i] = expression_strength(model, source_beta_at(retimed(first + i)), names);
   }
   double lo = std::min({*std::min_element(src.begin(), src.end()),
                         *std::min_element(tgt.begin(), tgt.end()),
@@ -118,15 +124,15 @@ void write_retime_plot(const std::string& path, const FaceModel& model, const Fi
   label(canvas, "strength: " + what, {12, 22}, 0.5, {0, 0, 0});
   label(canvas, "source beta_t", {12, 44}, 0.45, {0, 160, 0});
   label(canvas, "target beta'_t", {130, 44}, 0.45, {200, 60, 0});
-  label(canvas, "retimed beta_map(t)", {255, 44}, 0.45, {0, 0, 220});
+  label(canvas, "retimed beta_s(t)", {255, 44}, 0.45, {0, 0, 220});
   label(canvas, "output frame t", {left + (right - left) / 2 - 50, kPanel - 15}, 0.45);
 
   // Right: the distance matrix (dark = close) over the same frames, output frames down, the
   // source frames across (as far as the map reaches), and the map.
   int source_first = first, source_last = last;
   for (int f = first; f <= last; ++f) {
-    source_first = std::min(source_first, retimed(f).source_frame);
-    source_last = std::max(source_last, retimed(f).source_frame);
+    source_first = std::min(source_first, retimed(f).source_before());
+    source_last = std::max(source_last, static_cast<int>(std::ceil(retimed(f).source_position)));
   }
   const int m = source_last - source_first + 1;
   std::vector<Eigen::VectorXd> target, source;
@@ -141,12 +147,12 @@ void write_retime_plot(const std::string& path, const FaceModel& model, const Fi
       const unsigned char g = static_cast<unsigned char>(255 * std::sqrt(v));
       canvas.at<cv::Vec3b>(mtop + y, mleft + x) = cv::Vec3b(g, g, g);
     }
-  auto cell = [&](int source_frame, int frame) {
-    return cv::Point(mleft + static_cast<int>((source_frame - source_first + 0.5) * size / m),
+  auto cell = [&](double source_position, int frame) {
+    return cv::Point(mleft + static_cast<int>((source_position - source_first + 0.5) * size / m),
                      mtop + static_cast<int>((frame - first + 0.5) * size / n));
   };
   for (int f = first + 1; f <= last; ++f)
-    cv::line(canvas, cell(retimed(f - 1).source_frame, f - 1), cell(retimed(f).source_frame, f),
+    cv::line(canvas, cell(retimed(f - 1).source_position, f - 1), cell(retimed(f).source_position, f),
              {0, 0, 230}, 2, cv::LINE_AA);
   const double source_step = tick_step(m, 4);
   for (double f = std::ceil(source_first / source_step) * source_step; f <= source_last;
@@ -160,7 +166,7 @@ void write_retime_plot(const std::string& path, const FaceModel& model, const Fi
     cv::line(canvas, p, p - cv::Point(5, 0), {120, 120, 120});
     label(canvas, std::to_string(static_cast<int>(f)), p + cv::Point(-45, 4));
   }
-  label(canvas, "DTW map over ||beta'_t - beta_j||", {mleft - 40, 22}, 0.5, {0, 0, 0});
+  label(canvas, "source position s(t) over ||beta'_t - beta_j||", {mleft - 40, 22}, 0.5, {0, 0, 0});
   label(canvas, "output frame t (down), source frame j (across)", {mleft - 40, 44}, 0.42);
   label(canvas, "source frame j", {mleft + size / 2 - 50, kPanel - 15}, 0.45);
 

@@ -1,5 +1,5 @@
 // What each output frame of an edit is made of, from the fit and retime sidecars: the
-// source frame j = map(t), and the two faces the expression flow moves between — frame j's
+// source position s(t) (a frame, or a point between two), and the two faces the expression flow moves between — frame j's
 // face as fitted (β_j, γ, R_j) and the face frame t should show (β'_t, γ', R_t).
 #pragma once
 
@@ -16,7 +16,7 @@ namespace mien {
 // The retime record of output frame t, or nullptr when the sidecar has none.
 const RetimeFrame* find_retime_frame(const RetimeSidecar& retime, int t);
 
-// True when the edit leaves frame t alone: j = t, β'_t = β_t and γ' = γ exactly (false for a
+// True when the edit leaves frame t alone: s(t) = t, β'_t = β_t and γ' = γ exactly (false for a
 // frame the sidecars do not both hold). Needs no model: a Boundary Blend node answers its
 // host's identity question with it.
 bool edit_leaves_frame_alone(const FitSidecar& fit, const RetimeSidecar& retime, int t);
@@ -32,11 +32,12 @@ class EditFrames {
   // The output frames, ascending.
   const std::vector<int>& frames() const { return frames_; }
   bool has_frame(int t) const;
-  int source_frame(int t) const;
-  // True when the edit leaves frame t alone: j = t, β'_t = β_t and γ' = γ exactly. Such a
+  double source_position(int t) const;  // s(t)
+  // True when the edit leaves frame t alone: s(t) = t, β'_t = β_t and γ' = γ exactly. Such a
   // frame's output is I_t itself, without any flow being computed.
   bool leaves_alone(int t) const;
-  // The two faces of frame t (3 × N shapes, cm).
+  // The two faces of frame t (3 × N shapes, cm). Between two source frames the source face's
+  // β and pose are theirs interpolated linearly.
   FlowFaces faces(int t) const;
 
  private:

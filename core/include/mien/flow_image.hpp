@@ -7,7 +7,8 @@
 // Provenance rides in string attributes, so that the blend can refuse a flow made from
 // another retime sidecar or for another frame:
 //   mien:schema "mien.flow/1", mien:retime_checksum (CRC-32 of the retime sidecar's bytes),
-//   mien:frame t, mien:source_frame j, mien:leaves_alone "1" when the edit leaves t as it is.
+//   mien:frame t, mien:source_frame s(t) (a frame number, or a position between two such as
+//   "2390.25"), mien:leaves_alone "1" when the edit leaves t as it is.
 #pragma once
 
 #include <cstdint>
@@ -23,12 +24,12 @@ namespace mien {
 Image make_flow_image(const ImageHeader& frame);
 
 std::map<std::string, std::string> flow_provenance(uint32_t retime_checksum, int frame,
-                                                   int source_frame, bool leaves_alone);
+                                                   double source_position, bool leaves_alone);
 
 struct FlowProvenance {
   uint32_t retime_checksum = 0;
   int frame = 0;
-  int source_frame = 0;
+  double source_position = 0;
   bool leaves_alone = false;
 };
 // Throws mien::Error naming `path` when the attributes are missing or malformed (not a

@@ -25,6 +25,9 @@ struct Pose {
 };
 
 Eigen::Matrix3d rotation_matrix(const Pose& pose);
+// The pose a fraction `after_weight` of the way from `before` to `after` (angles, scale and
+// translation linearly: neighbouring frames' poses differ by a few degrees at most).
+Pose interpolate_pose(const Pose& before, const Pose& after, double after_weight);
 // The 2 × 3 matrix diag(1 / pixel_aspect, 1) · scale · F · R(0:2, :).
 Eigen::Matrix<double, 2, 3> projection_matrix(const Pose& pose);
 // The pose `square` (pixel_aspect 1, fitted to landmarks whose x was multiplied by

@@ -1,5 +1,10 @@
-// Retime DTW (§4): the edit's target expressions β'_t, then the dynamic time warping map
-// t -> j onto the shot's own expressions, as one retime sidecar.
+// Retime DTW (§4): the edit's target expressions β'_t, then the source position s(t) each
+// output frame shows, as one retime sidecar. Two methods (docs/retime.md):
+//   smooth (the default): s(t) = t wherever the expression flow from frame t reaches the
+//     target (flow_reach.hpp); elsewhere a smooth motion through the shot's own expressions,
+//     monotone with bounded speed and acceleration, at quarter-frame positions
+//     (source_path.hpp), rendered between frames by optical-flow interpolation;
+//   paper: the paper's dynamic time warping, whole source frames with holds and jumps (dtw.hpp).
 #pragma once
 
 #include <optional>
@@ -10,6 +15,7 @@
 #include "mien/expression_edit.hpp"
 #include "mien/face_model.hpp"
 #include "mien/fit_sidecar.hpp"
+#include "mien/flow_reach.hpp"
 #include "mien/frame_rate.hpp"
 #include "mien/retime_sidecar.hpp"
 
@@ -24,13 +30,30 @@ struct RetimeLimitsInSeconds {
   double max_hold = 0.48;  // longest a source frame shows: max_hold = round(0.48 s · fps) − 1
 };
 
+enum class RetimeMethod { smooth, paper };
+const char* retime_method_name(RetimeMethod method);  // "smooth", "paper"
+RetimeMethod parse_retime_method(const std::string& name);  // throws mien::Error on another name
+
+// The smooth method's motion through the source: speeds in source frames per output frame
+// (dimensionless, so the same at any rate), the acceleration per second (converted with the
+// frame rate: 6.25 /s is a speed change of 0.25 per frame at 25 fps, so from normal speed to
+// the fastest in 0.32 s). On the quarter-frame grid the acceleration is at least 0.25 per frame.
+struct RetimeSpeedLimits {
+  double min_speed = 0.25;         // a hold plays at a quarter of the shot's speed, never freezes
+  double max_speed = 3;            // a peak crossing at most three times the shot's speed
+  double max_acceleration = 6.25;  // change of speed per second
+};
+
 struct RetimeOptions {
   RetimeOptions() = default;
-  // The limits in frames, as given: `dtw`'s band, max_step and max_hold win over the
-  // durations whatever the frame rate (the tests' and the trade-off bench's settings).
+  // The paper's DTW with its limits in frames, as given: `dtw`'s band, max_step and max_hold
+  // win over the durations whatever the frame rate (the tests' and the trade-off bench's).
   RetimeOptions(const DtwOptions& dtw)  // NOLINT: a DtwOptions is enough
-      : dtw(dtw), band_frames(dtw.band), max_step_frames(dtw.max_step),
+      : method(RetimeMethod::paper), dtw(dtw), band_frames(dtw.band), max_step_frames(dtw.max_step),
         max_hold_frames(dtw.max_hold) {}
+  RetimeMethod method = RetimeMethod::smooth;
+  RetimeSpeedLimits speed;  // the smooth method's
+  FlowReachOptions reach;   // the smooth method's: where the flow from frame t suffices
   // The bias and the other settings of the DTW. Its band, max_step and max_hold are not read:
   // the limits come from `seconds` at the frame rate, or from the *_frames below when set
   // (retime_limits()); validate() refuses one changed here alone, naming the field to set.
@@ -65,6 +88,9 @@ struct RetimeLimits {
   double frame_rate = kAssumedFrameRate;
   FrameRateSource frame_rate_source = FrameRateSource::assumed;
   DtwOptions dtw;
+  // The smooth method's acceleration in speed change per output frame (at least
+  // 1 / kSubdivisions, the grid's finest).
+  double max_acceleration_frames = 0.25;
   // For the user: the assumed rate (naming --fps), and limits that the conversion put beyond
   // the DTW's range (at 240 fps 0.48 s is 114 frames; the DTW holds at most 100), clamped.
   std::vector<std::string> warnings;
@@ -76,10 +102,12 @@ RetimeLimits retime_limits(const RetimeOptions& options, const std::optional<dou
 
 // The sidecar's fit_file and fit_checksum are left for the caller, who knows the file. The
 // limits are retime_limits(options, fit.frame_rate); the sidecar's edit.dtw records them in
-// frames with the frame rate and where it came from, so that a rerun is exact.
+// frames with the frame rate and where it came from, and edit.retime the method and its
+// settings, so that a rerun is exact.
 // Frames whose landmarks were lost (pose_interpolated) are never source frames (dtw.excluded
-// is set from the fit); the map is pinned to the shot's ends, so a lost first or last frame
-// is refused with mien::Error naming it. `edited`, when given, receives the targets and the
+// is set from the fit; the smooth method shows such a frame only as itself, where the flow
+// reaches); the map is pinned to the shot's ends, so a lost first or last frame is refused
+// with mien::Error naming it. `edited`, when given, receives the targets and the
 // neutral frames the edits used.
 RetimeSidecar retime_shot(const FitSidecar& fit, const FaceModel& model, const EditSpec& spec,
                           const RetimeOptions& options = {}, EditedShot* edited = nullptr);

@@ -1,11 +1,15 @@
-// The retime sidecar (JSON, schema "mien.retime", version 1; docs/formats.md): the edit a
-// user asked for, the target expression β'_t it gives each frame, and the dynamic time
-// warping map t -> j (§4) choosing the source frame whose face is copied into frame t.
+// The retime sidecar (JSON, schema "mien.retime", version 2; docs/formats.md): the edit a
+// user asked for, the target expression β'_t it gives each frame, and the source position
+// s(t) whose face is copied into frame t (§4's map t -> j, here a real number: between two
+// source frames, the face is theirs interpolated by optical flow, frame_interpolation.hpp).
+// Version 1 (whole source frames, `source_frame`) is still read.
 #pragma once
 
 #include <Eigen/Core>
+#include <cmath>
 #include <cstdint>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -13,8 +17,16 @@ namespace mien {
 
 struct RetimeFrame {
   int frame = 0;                // t, the output frame
-  int source_frame = 0;         // j = map(t)
+  double source_position = 0;   // s(t): a source frame number, or a point between two
   Eigen::VectorXd target_beta;  // β'_t
+  // Whether the expression flow from frame t itself reaches β'_t (flow_reach.hpp); absent in
+  // version 1 sidecars and in maps the paper's DTW made.
+  std::optional<bool> flow_reaches;
+
+  // The source frame at or before s(t), and the weight of the one after it (0 for a whole frame).
+  int source_before() const { return static_cast<int>(std::floor(source_position)); }
+  double source_fraction() const { return source_position - std::floor(source_position); }
+  bool whole_source() const { return source_fraction() == 0; }
 };
 
 struct RetimeSidecar {
@@ -32,9 +44,13 @@ struct RetimeSidecar {
   std::vector<RetimeFrame> frames;  // ascending, no repeats
 };
 
+// A source position for messages: "2390", "2390.25".
+std::string format_source_position(double position);
+
 // Throws mien::Error naming the file, the frame and the field: wrong schema or version,
-// missing field, non-finite number, β' of the wrong length, source frames outside the
-// source range, repeated or unordered frames.
+// missing field, non-finite number, β' of the wrong length, source positions outside the
+// source range, repeated or unordered frames. Version 1's whole `source_frame` reads as the
+// position.
 RetimeSidecar read_retime_sidecar(const std::string& path);
 // The same from text in memory; `name` stands for the file in error messages.
 RetimeSidecar parse_retime_sidecar(const std::string& text, const std::string& name);

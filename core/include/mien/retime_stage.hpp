@@ -13,8 +13,10 @@
 namespace mien {
 
 struct RetimeSummary {
-  int moved = 0;          // frames whose source frame is another frame
-  int largest_jump = 0;   // the farthest |map(t) − t|
+  int moved = 0;             // frames whose source position is not the frame itself
+  double largest_jump = 0;   // the farthest |s(t) − t|, frames
+  double largest_step = 0;   // the largest s(t) − s(t − 1): the map's fastest motion
+  int flow_reaches = 0;      // frames whose own flow reaches the target (smooth method)
 };
 RetimeSummary summarize_retime(const RetimeSidecar& retime);
 
