@@ -10,7 +10,10 @@
 # Prints one Markdown table row per run.
 #   retime_stability.sh SOURCE.####.exr FIRST-LAST FIT.json OUT COMPONENTS NEUTRAL ALPHA...
 # COMPONENTS: a+b, or "all" (whole β, strength measured on the smile); NEUTRAL: a frame number,
-# or "shot" (the shot's rule). MIEN_METHODS (default "paper smooth") chooses the methods.
+# or "shot" (the shot's rule). MIEN_METHODS (default "paper smooth") chooses the methods;
+# the method "flow" is the expression flow alone (--band 0: s(t) = t everywhere), the baseline
+# of what the edit's own motion adds. MIEN_RETIME_FLAGS adds flags to every retime;
+# MIEN_SKIP_LOOP=1 skips the closed loop (re-track, re-fit).
 set -euo pipefail
 repo_root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=${MIEN_BUILD_DIR:-$repo_root/build}
@@ -30,7 +33,10 @@ for method in ${MIEN_METHODS:-paper smooth}; do
   for alpha in "$@"; do
     dir=$out/$method/alpha_$alpha
     rm -rf "$dir" && mkdir -p "$dir/flow" "$dir/edited" "$dir/preview"
-    "$mien" retime --fit "$fit" --retime "$method" --alpha "$alpha" "${edit_flags[@]}" -o "$dir/retime.json" \
+    method_flags=(--retime "$method")
+    [[ "$method" == flow ]] && method_flags=(--band 0)
+    "$mien" retime --fit "$fit" "${method_flags[@]}" --alpha "$alpha" "${edit_flags[@]}" ${MIEN_RETIME_FLAGS:-} \
+      -o "$dir/retime.json" \
       --plot "$dir/retime.png" >"$dir/retime.log" 2>&1
     "$mien" flow --fit "$fit" --retime "$dir/retime.json" "$source_frames" "$frames" -o "$dir/flow/flow.####.exr" \
       >"$dir/flow.log"
@@ -38,11 +44,15 @@ for method in ${MIEN_METHODS:-paper smooth}; do
       -o "$dir/edited/edited.####.exr" >"$dir/blend.log"
     "$build/bench/temporal_stability" "$source_frames" "$dir/edited/edited.####.exr" "$dir/flow/flow.####.exr" \
       "$frames" >"$dir/stability.log"
-    "$mien" track "$dir/edited/edited.####.exr" "$frames" -o "$dir/refit.landmarks.json" >"$dir/track.log" 2>&1
-    "$mien" fit --landmarks "$dir/refit.landmarks.json" --model default --out "$dir/refit.fit.json" --quiet \
-      >"$dir/fit.log" 2>&1
-    "$build/bench/closed_loop" "$cache/models/default.mienmodel" "$fit" "$dir/retime.json" "$dir/refit.fit.json" \
-      "$names" >"$dir/closed_loop.log"
+    if [[ -z "${MIEN_SKIP_LOOP:-}" ]]; then  # MIEN_SKIP_LOOP=1: the stability alone, quicker
+      "$mien" track "$dir/edited/edited.####.exr" "$frames" -o "$dir/refit.landmarks.json" >"$dir/track.log" 2>&1
+      "$mien" fit --landmarks "$dir/refit.landmarks.json" --model default --out "$dir/refit.fit.json" --quiet \
+        >"$dir/fit.log" 2>&1
+      "$build/bench/closed_loop" "$cache/models/default.mienmodel" "$fit" "$dir/retime.json" "$dir/refit.fit.json" \
+        "$names" >"$dir/closed_loop.log"
+    else
+      : >"$dir/closed_loop.log"
+    fi
     "$mien" preview "$source_frames" "$dir/edited/edited.####.exr" --fit "$fit" --retime "$dir/retime.json" \
       --flow "$dir/flow/flow.####.exr" -o "$dir/preview" >"$dir/preview.log"
     moved=$(grep -o 'retimed frames [^:]*: [0-9]* of [0-9]*' "$dir/retime.log" | awk '{print $4 "/" $6}')
@@ -51,7 +61,7 @@ for method in ${MIEN_METHODS:-paper smooth}; do
     p99=$(grep -o '99th percentile .*(ratio [0-9.]*)' "$dir/stability.log" | grep -o 'ratio [0-9.]*' | awk '{print $2}')
     rms_t=$(awk '/re-fit vs target/ {print $5}' "$dir/closed_loop.log" | tr -d ,)
     rms_s=$(awk '/re-fit vs source/ {print $5}' "$dir/closed_loop.log" | tr -d ,)
-    gains=$(awk '/gain about/ {print $6 " / " $8}' "$dir/closed_loop.log" | tr -d ,)
+    gains=$(awk '/gain about/ {print $7 " / " $9}' "$dir/closed_loop.log" | tr -d ,)
     echo "| $method | $alpha | $moved | $step | $mean | $p99 | $rms_t / $rms_s | $gains |"
   done
 done

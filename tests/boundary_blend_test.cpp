@@ -207,5 +207,39 @@ TEST_F(BoundaryBlendTest, AnEditFromAnotherModelOrOutsideTheFitIsRefused) {
   EXPECT_THROW(EditFrames(*model_, edit.fit, edit.retime, "r.json"), Error);
 }
 
+TEST_F(BoundaryBlendTest, AFaceFromAnotherFrameIsAlignedWithTheImageDespiteItsPoseError) {
+  // Frame j shows the face turned 4 degrees; its fitted pose is off by (1.5, -1) px and 1 % in
+  // scale, as a real fit's is. Copied into frame t through that pose, the face lands beside
+  // where it belongs; aligned with the image (the background flow over the face), it lands on
+  // frame t's own face, which is the truth here (the same expression, only the pose differs).
+  test::FaceScene scene;
+  const Pose target_pose = test::centred_pose(scene), source_pose = test::centred_pose(scene, 4);
+  Pose fitted = source_pose;
+  fitted.translation += Eigen::Vector2d(1.5, -1.0);
+  fitted.scale *= 1.01;
+  const Image target = test::render_textured_face(*model_, *topology_, shape(0.3), target_pose, scene);
+  const Image source = test::render_textured_face(*model_, *topology_, shape(0.3), source_pose, scene);
+  const Image flow = flow_of({shape(0.3), fitted, shape(0.3), target_pose}, scene);
+  const std::vector<bool> inside =
+      test::erode(test::face_coverage(*topology_, shape(0.3), target_pose, scene, true), scene.width, scene.height, 4);
+  double psnr[2];
+  for (const bool align : {false, true}) {
+    BoundaryBlendOptions options;
+    options.align_face_to_image = align;
+    const BlendFrame frame{view_of(target), view_of(source), false, view_of(flow)};
+    const BlendPlan plan = plan_boundary_blend(frame, options);
+    if (!align) {
+      EXPECT_TRUE(plan.face_alignment.isIdentity(0)) << "no alignment asked for";
+    }
+    Image out = target;
+    render_boundary_blend(frame, plan, options, view_of(out), out.data_window);
+    psnr[align] = test::psnr(out, target, inside);
+  }
+  std::printf("PSNR inside the face against frame t's own: through the fitted pose %.1f dB, aligned %.1f dB\n",
+              psnr[0], psnr[1]);
+  EXPECT_GT(psnr[1], psnr[0] + 5);
+  EXPECT_GT(psnr[1], 30);
+}
+
 }  // namespace
 }  // namespace mien

@@ -25,12 +25,12 @@ for f in $(seq 1 12); do cp "$cache/footage/franck/franck.$(printf %04d "$f").ex
 shot="$scratch/shot/franck.####.exr"
 run track "$shot" $frames -o "$scratch/t.landmarks.json" || { echo "FAIL: track: $(cat "$scratch/log")"; exit 1; }
 run fit --landmarks "$scratch/t.landmarks.json" --model default --out "$scratch/t.fit.json" --quiet || { echo "FAIL: fit: $(cat "$scratch/log")"; exit 1; }
-# An exaggeration, with the smooth retime's flow reach short and its acceleration quick so
+# An exaggeration, with the smooth retime's flow reach short, its acceleration quick and its pace free so
 # that in 12 frames positions between frames appear (checked), interpolated at any thread count.
-run retime --fit "$scratch/t.fit.json" --alpha 3.0 --reach-cm 0.3 --max-acceleration 25 \
+run retime --fit "$scratch/t.fit.json" --alpha 3.0 --reach-cm 0.2 --max-acceleration 25 --speed-cost 0 \
   -o "$scratch/t.retime.json" || fail "retime: $(cat "$scratch/log")"
 grep -Eq '"source_position": *[0-9]+\.[0-9]*[1-9]' "$scratch/t.retime.json" ||
-  fail "the α 2.0 retime has no position between frames: the interpolation went untested"
+  fail "the α 3.0 retime has no position between frames: the interpolation went untested"
 
 for threads in 1 2; do
   mkdir -p "$scratch/flow$threads" "$scratch/out$threads"

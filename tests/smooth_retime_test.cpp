@@ -54,16 +54,16 @@ EditSpec magnitude(double alpha, const std::string& components, const std::strin
                          "edit.json");
 }
 
-// Every limit the smooth map promises: pinned ends, positions on the quarter grid, monotone,
+// Every limit the smooth map promises: positions inside the shot on the quarter grid, monotone,
 // speed within [min, max], acceleration within the limit (the defaults at 25 fps).
 void expect_within_limits(const RetimeSidecar& retime) {
   const RetimeSpeedLimits limits;
   const double accel = limits.max_acceleration / 25.0;
   ASSERT_GE(retime.frames.size(), 3u);
-  EXPECT_EQ(retime.frames.front().source_position, retime.frames.front().frame);
-  EXPECT_EQ(retime.frames.back().source_position, retime.frames.back().frame);
   for (size_t t = 0; t < retime.frames.size(); ++t) {
     const double s = retime.frames[t].source_position;
+    EXPECT_GE(s, retime.source_first);
+    EXPECT_LE(s, retime.source_last);
     EXPECT_EQ(s * kSubdivisions, std::round(s * kSubdivisions)) << "frame " << retime.frames[t].frame;
     if (t == 0) continue;
     const double speed = s - retime.frames[t - 1].source_position;
@@ -120,7 +120,7 @@ TEST(SmoothRetimeTest, AMouthOpenedWiderThanTheFrameTakesAnotherSourceWhereAndOn
   const RetimeSidecar retime = retime_shot(fit, model(), open);
   expect_within_limits(retime);
   // The unreachable frames show a wider mouth than their own (the wide-open frames, or
-  // between them); frames the motion need not touch keep s = t. Leaving and returning to the
+  // between them; the first, eased in, a little wider); frames the motion need not touch keep s = t. Leaving and returning to the
   // diagonal by up to the band (50 frames) at speeds 0.25-3 and 0.25 per frame of
   // acceleration takes at most the band's reach either side.
   const std::vector<int>& marks = model().landmarks_ibug68();
@@ -130,7 +130,8 @@ TEST(SmoothRetimeTest, AMouthOpenedWiderThanTheFrameTakesAnotherSourceWhereAndOn
     const Eigen::VectorXd rows = mean + basis * beta;
     return face_openings(Eigen::Map<const Eigen::Matrix3Xd>(rows.data(), 3, rows.size() / 3)).mouth_cm;
   };
-  int moved = 0;
+  int moved = 0, unreachable = 0;
+  double wider_sum = 0;
   for (const RetimeFrame& frame : retime.frames) {
     const size_t t = static_cast<size_t>(frame.frame - fit.first_frame);
     const bool near = frame.frame >= first_unreachable - 50 && frame.frame <= last_unreachable + 50;
@@ -145,8 +146,11 @@ TEST(SmoothRetimeTest, AMouthOpenedWiderThanTheFrameTakesAnotherSourceWhereAndOn
     const Eigen::VectorXd shown =
         w == 0 ? fit.frames[k - fit.first_frame].beta
                : Eigen::VectorXd((1 - w) * fit.frames[k - fit.first_frame].beta + w * fit.frames[k + 1 - fit.first_frame].beta);
-    EXPECT_GT(mouth(shown), mouth(fit.frames[t].beta) + 0.1) << "frame " << frame.frame << " shows s = " << frame.source_position;
+    const double wider = mouth(shown) - mouth(fit.frames[t].beta);
+    EXPECT_GT(wider, 0) << "frame " << frame.frame << " shows s = " << frame.source_position;
+    wider_sum += wider, ++unreachable;
   }
+  EXPECT_GT(wider_sum / unreachable, 0.15) << "the shown mouths are wider by 1.5 mm on average";
   EXPECT_GT(moved, last_unreachable - first_unreachable);
   std::printf("unreachable frames %d-%d; %d frames move\n", first_unreachable, last_unreachable, moved);
 }
@@ -224,6 +228,7 @@ TEST(SmoothRetimeTest, OptionsAreRefusedNamingTheField) {
   EXPECT_EQ(field_of([](RetimeOptions& o) { o.speed.max_acceleration = 0; }), "max_acceleration");
   EXPECT_EQ(field_of([](RetimeOptions& o) { o.reach.max_residual_cm = NAN; }), "max_residual_cm");
   EXPECT_EQ(field_of([](RetimeOptions& o) { o.reach.opening_tolerance_cm = -1; }), "opening_tolerance_cm");
+  EXPECT_EQ(field_of([](RetimeOptions& o) { o.reach.eye_opening_tolerance_cm = 101; }), "eye_opening_tolerance_cm");
   EXPECT_EQ(parse_retime_method("paper"), RetimeMethod::paper);
   EXPECT_THROW(parse_retime_method("fast"), Error);
 }

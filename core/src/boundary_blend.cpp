@@ -32,6 +32,58 @@ Eigen::Vector2f face_displacement_at(const ConstImageView& flow, int x, int y) {
   return {pixel[0], pixel[1]};
 }
 
+// The affine map A (2 × 3) that best takes each face pixel's landing point in I_j by the mesh,
+// m = p + F(p), to where the image flow finds it, b = p + B(p): Tukey-weighted least squares,
+// reweighted a few times with the residuals' robust scale (at least half a pixel), over every
+// other face pixel (matte ≥ 0.5). The identity when fewer than a fifth of the samples agree
+// within the scale, or when A would move a face pixel by more than a tenth of the face's size:
+// then the image flow is not to be trusted over the mesh.
+Eigen::Matrix<double, 2, 3> align_face_to_image(const ConstImageView& flow, const FlowField& background,
+                                                const Rect& work, double face_size) {
+  const Eigen::Matrix<double, 2, 3> identity = Eigen::Matrix<double, 2, 3>::Identity();
+  std::vector<Eigen::Vector2d> mesh, image;
+  for (int y = work.y; y < work.y + work.height; y += 2)
+    for (int x = work.x; x < work.x + work.width; x += 2) {
+      const float* pixel = flow.pixel(x, y);
+      if (!(pixel[3] >= 0.5f) || !std::isfinite(pixel[0]) || !std::isfinite(pixel[1])) continue;
+      const Eigen::Vector2d p(x + 0.5, y + 0.5);
+      mesh.push_back(p + Eigen::Vector2d(pixel[0], pixel[1]));
+      image.push_back(p + background.at(x, y).cast<double>());
+    }
+  if (mesh.size() < 50) return identity;
+  Eigen::Matrix<double, 2, 3> a = identity;
+  std::vector<double> weight(mesh.size(), 1.0), residual(mesh.size());
+  double scale = 0;
+  for (int iteration = 0; iteration < 6; ++iteration) {
+    Eigen::Matrix3d normal = Eigen::Matrix3d::Zero();
+    Eigen::Matrix<double, 3, 2> right = Eigen::Matrix<double, 3, 2>::Zero();
+    for (size_t i = 0; i < mesh.size(); ++i) {
+      const Eigen::Vector3d m(mesh[i].x(), mesh[i].y(), 1);
+      normal += weight[i] * m * m.transpose();
+      right += weight[i] * m * image[i].transpose();
+    }
+    if (std::abs(normal.determinant()) < 1e-9) return identity;
+    a = normal.ldlt().solve(right).transpose();
+    for (size_t i = 0; i < mesh.size(); ++i)
+      residual[i] = (a * Eigen::Vector3d(mesh[i].x(), mesh[i].y(), 1) - image[i]).norm();
+    std::vector<double> sorted = residual;
+    std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(sorted.size() / 2), sorted.end());
+    scale = std::max(0.5, 1.4826 * sorted[sorted.size() / 2]);
+    for (size_t i = 0; i < mesh.size(); ++i) {
+      const double u = residual[i] / (4.685 * scale);
+      weight[i] = u < 1 ? (1 - u * u) * (1 - u * u) : 0;
+    }
+  }
+  size_t agreeing = 0;
+  double farthest = 0;
+  for (size_t i = 0; i < mesh.size(); ++i) {
+    agreeing += residual[i] <= 2 * scale;
+    farthest = std::max(farthest, (a * Eigen::Vector3d(mesh[i].x(), mesh[i].y(), 1) - mesh[i]).norm());
+  }
+  if (agreeing * 5 < mesh.size() || farthest > 0.1 * face_size || !a.allFinite()) return identity;
+  return a;
+}
+
 // The face matte's bounding box (matte > 0) over the whole flow image.
 Rect face_box(const ConstImageView& flow, double& area) {
   int x0 = flow.bounds.x + flow.bounds.width, y0 = flow.bounds.y + flow.bounds.height, x1 = -1, y1 = -1;
@@ -48,6 +100,13 @@ Rect face_box(const ConstImageView& flow, double& area) {
 }
 
 }  // namespace
+
+Eigen::Vector2d BlendPlan::face_source_point(const ConstImageView& face_flow, int x, int y) const {
+  Eigen::Vector2f map = face_displacement_at(face_flow, x, y);
+  if (!map.allFinite()) map.setZero();
+  const Eigen::Vector3d mesh(x + 0.5 + map.x(), y + 0.5 + map.y(), 1);
+  return face_alignment * mesh;
+}
 
 float BlendPlan::face_weight(int x, int y) const {
   if (x < work.x || y < work.y || x >= work.x + work.width || y >= work.y + work.height) return 0;
@@ -110,6 +169,8 @@ BlendPlan plan_boundary_blend(const BlendFrame& frame, const BoundaryBlendOption
     plan.background.displacement.assign(static_cast<size_t>(work.width) * work.height, Eigen::Vector2f::Zero());
   else
     plan.background = background_flow(frame.target, frame.source, work, options.dis_preset);
+  if (!frame.same_frame && options.align_face_to_image)
+    plan.face_alignment = align_face_to_image(frame.face_flow, plan.background, work, plan.face_size);
 
   // Control points: the face outline, evenly thinned.
   std::vector<std::vector<cv::Point>> contours;
@@ -124,7 +185,8 @@ BlendPlan plan_boundary_blend(const BlendFrame& frame, const BoundaryBlendOption
   plan.control_correction.resize(2, static_cast<Eigen::Index>(chosen.size()));
   for (size_t i = 0; i < chosen.size(); ++i) {
     const int x = work.x + chosen[i].x, y = work.y + chosen[i].y;
-    const Eigen::Vector2f face_flow = face_displacement_at(frame.face_flow, x, y);
+    const Eigen::Vector2f face_flow =
+        (plan.face_source_point(frame.face_flow, x, y) - Eigen::Vector2d(x + 0.5, y + 0.5)).cast<float>();
     const Eigen::Vector2f correction = face_flow - plan.background.at(x, y);
     plan.control_points.col(static_cast<Eigen::Index>(i)) = Eigen::Vector2d(x + 0.5, y + 0.5);
     plan.control_correction.col(static_cast<Eigen::Index>(i)) =
@@ -222,9 +284,8 @@ void render_boundary_blend(const BlendFrame& frame, const BlendPlan& plan,
       if (weight <= 0 && correction.isZero(0)) continue;  // I_t as it is
       float* pixel = out.pixel(x, y);
       if (weight > 0) {
-        Eigen::Vector2f map = face_displacement_at(frame.face_flow, x, y);
-        if (!map.allFinite()) map.setZero();
-        sample_bicubic(frame.source, x + 0.5 + map.x(), y + 0.5 + map.y(), channels, face);
+        const Eigen::Vector2d from = plan.face_source_point(frame.face_flow, x, y);
+        sample_bicubic(frame.source, from.x(), from.y(), channels, face);
       }
       if (weight < 1) sample_bicubic(frame.target, x + 0.5 + correction.x(), y + 0.5 + correction.y(), channels, around);
       for (int c = 0; c < channels; ++c)

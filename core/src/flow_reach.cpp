@@ -30,7 +30,8 @@ Eigen::Matrix3Xd as_points(const Eigen::VectorXd& rows) {
 
 void FlowReachOptions::validate() const {
   for (const auto& [value, field] : {std::pair{max_residual_cm, "max_residual_cm"},
-                                     std::pair{opening_tolerance_cm, "opening_tolerance_cm"}})
+                                     std::pair{opening_tolerance_cm, "opening_tolerance_cm"},
+                                     std::pair{eye_opening_tolerance_cm, "eye_opening_tolerance_cm"}})
     if (!std::isfinite(value) || value < 0 || value > 100)
       throw Error({{}, {}, field}, "must be from 0 to 100 cm");
 }
@@ -83,7 +84,7 @@ FrameReach FlowReachTable::reach(int t, int before, double after_weight) const {
   r.mouth_opening_cm = to.mouth_cm - from.mouth_cm;
   r.eye_opening_cm = to.eye_cm - from.eye_cm;
   r.reachable = r.residual_cm <= options_.max_residual_cm && r.mouth_opening_cm <= options_.opening_tolerance_cm &&
-                r.eye_opening_cm <= options_.opening_tolerance_cm;
+                r.eye_opening_cm <= options_.eye_opening_tolerance_cm;
   return r;
 }
 

@@ -40,6 +40,7 @@ void RetimeOptions::validate() const {
     SourcePathOptions path;
     path.min_speed = speed.min_speed;
     path.max_speed = speed.max_speed;
+    path.speed_cost = speed.speed_cost;
     path.validate();
     if (!std::isfinite(speed.max_acceleration) || speed.max_acceleration <= 0 || speed.max_acceleration > 1e5)
       throw Error({{}, {}, "max_acceleration"}, "must be above 0 and at most 1e5 per second");
@@ -141,8 +142,9 @@ RetimeSidecar retime_shot(const FitSidecar& fit, const FaceModel& model, const E
   // with the file's name first (retime_stage, mien retime).
   check_fit_matches_model(fit, model, "");
   if (fit.frames.empty()) throw Error({{}, {}, "frames"}, "the fit has no frames to retime");
+  // The paper's map is pinned to the shot's ends; the smooth one has free ends.
   for (const FitFrame* end : {&fit.frames.front(), &fit.frames.back()})
-    if (end->pose_interpolated)
+    if (options.method == RetimeMethod::paper && end->pose_interpolated)
       throw Error({{}, end->frame, "pose_interpolated"},
                   "frame " + std::to_string(end->frame) +
                       " has no landmarks, and the retime map starts and ends on the shot's first "
@@ -200,6 +202,7 @@ RetimeSidecar retime_shot(const FitSidecar& fit, const FaceModel& model, const E
       path_options.min_speed = options.speed.min_speed;
       path_options.max_speed = options.speed.max_speed;
       path_options.max_acceleration = limits.max_acceleration_frames;
+      path_options.speed_cost = options.speed.speed_cost;
       path_options.excluded = dtw.excluded;
       if (dtw.band == 0) {
         // The identity map: the expression flow alone, on every frame (lost ones too).
@@ -239,8 +242,10 @@ RetimeSidecar retime_shot(const FitSidecar& fit, const FaceModel& model, const E
                              {"min_speed", options.speed.min_speed},
                              {"max_speed", options.speed.max_speed},
                              {"max_acceleration_per_frame", limits.max_acceleration_frames},
+                             {"speed_cost", options.speed.speed_cost},
                              {"reach_max_residual_cm", options.reach.max_residual_cm},
-                             {"reach_opening_tolerance_cm", options.reach.opening_tolerance_cm}};
+                             {"reach_opening_tolerance_cm", options.reach.opening_tolerance_cm},
+                             {"reach_eye_opening_tolerance_cm", options.reach.eye_opening_tolerance_cm}};
   }
   retime.source_first = fit.first_frame;
   retime.source_last = fit.last_frame;

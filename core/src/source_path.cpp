@@ -26,6 +26,7 @@ void SourcePathOptions::validate() const {
   check_range(max_acceleration, 1.0 / kSubdivisions, 100, "max_acceleration",
               "from 0.25 to 100 (change of speed per output frame)");
   check_range(bias, 0, 1e6, "bias", "from 0 to 1e6");
+  check_range(speed_cost, 0, 1e6, "speed_cost", "from 0 to 1e6");
 }
 
 SourcePath smooth_source_path(const std::vector<Eigen::VectorXd>& target,
@@ -82,13 +83,19 @@ SourcePath smooth_source_path(const std::vector<Eigen::VectorXd>& target,
       c = distance + leaving;
     }
   };
-  const auto speed_cost = [&](int v) { return kSpeedCost * std::abs(v - q) / q; };
+  const auto speed_cost = [&](int v) { return options.speed_cost * std::abs(v - q) / q; };
 
   std::vector<double> previous(static_cast<size_t>(offsets) * speeds, kInfinity), current(previous.size());
   // back[t][di][vi]: the previous speed's index minus this one's, plus accel (0 .. 2·accel).
   std::vector<uint8_t> back(static_cast<size_t>(frames) * offsets * speeds, 0);
+  // An end frame the flow reaches from itself shows itself; an end it does not reach is free
+  // (within the band and the shot): pinned, the path would have to rush to it, the very pop
+  // this avoids.
+  const bool pinned_start = reaches(0, 0, 0), pinned_end = reaches(frames - 1, frames - 1, 0);
   fill_cells(0);
-  for (int vi = 0; vi < speeds; ++vi) previous[static_cast<size_t>(reach) * speeds + vi] = cell[reach];
+  for (int di = 0; di < offsets; ++di)
+    if (!pinned_start || di == reach)
+      for (int vi = 0; vi < speeds; ++vi) previous[static_cast<size_t>(di) * speeds + vi] = cell[di];
   for (int t = 1; t < frames; ++t) {
     fill_cells(t);
     std::fill(current.begin(), current.end(), kInfinity);
@@ -115,12 +122,12 @@ SourcePath smooth_source_path(const std::vector<Eigen::VectorXd>& target,
     }
     std::swap(previous, current);
   }
-  // Pinned at the last frame: offset 0, any speed.
-  int state = -1;
+  int state = -1, di = reach, vi = 0;
   double cost = kInfinity;
-  for (int vi = 0; vi < speeds; ++vi)
-    if (previous[static_cast<size_t>(reach) * speeds + vi] < cost)
-      cost = previous[static_cast<size_t>(reach) * speeds + vi], state = vi;
+  for (int d = pinned_end ? reach : 0; d < (pinned_end ? reach + 1 : offsets); ++d)
+    for (int v = 0; v < speeds; ++v)
+      if (previous[static_cast<size_t>(d) * speeds + v] < cost)
+        cost = previous[static_cast<size_t>(d) * speeds + v], state = 0, di = d, vi = v;
   if (state < 0)
     throw Error({}, "no smooth source path within the limits (band " + std::to_string(options.band) +
                         " frames, speeds " + std::to_string(options.min_speed) + " to " +
@@ -128,7 +135,6 @@ SourcePath smooth_source_path(const std::vector<Eigen::VectorXd>& target,
   SourcePath path;
   path.cost = cost;
   path.position.assign(static_cast<size_t>(frames), 0);
-  int di = reach, vi = state;
   for (int t = frames - 1; t >= 0; --t) {
     path.position[static_cast<size_t>(t)] = static_cast<double>(t * q + di - reach) / q;
     if (t == 0) break;

@@ -56,7 +56,7 @@ const char* const kRetimeParams[] = {"fit_file", "retime_file", "model_file", "e
                                      "components", "key_frame", "training_identity", "ease", "band_seconds",
                                      "max_jump_seconds", "max_hold_seconds", "bias", "component_weight",
                                      "retime_method", "min_speed", "max_speed", "max_acceleration", "reach_cm",
-                                     "opening_tolerance_cm"};
+                                     "opening_tolerance_cm", "eye_opening_tolerance_cm", "speed_cost"};
 
 class RetimeDtw : public Effect {
  public:
@@ -78,8 +78,10 @@ class RetimeDtw : public Effect {
         min_speed_(handle, "min_speed"),
         max_speed_(handle, "max_speed"),
         max_acceleration_(handle, "max_acceleration"),
+        speed_cost_(handle, "speed_cost"),
         reach_cm_(handle, "reach_cm"),
         opening_tolerance_cm_(handle, "opening_tolerance_cm"),
+        eye_opening_tolerance_cm_(handle, "eye_opening_tolerance_cm"),
         band_seconds_(handle, "band_seconds"),
         max_jump_seconds_(handle, "max_jump_seconds"),
         max_hold_seconds_(handle, "max_hold_seconds"),
@@ -219,8 +221,10 @@ class RetimeDtw : public Effect {
     options.speed.min_speed = min_speed_.value(time);
     options.speed.max_speed = max_speed_.value(time);
     options.speed.max_acceleration = max_acceleration_.value(time);
+    options.speed.speed_cost = speed_cost_.value(time);
     options.reach.max_residual_cm = reach_cm_.value(time);
     options.reach.opening_tolerance_cm = opening_tolerance_cm_.value(time);
+    options.reach.eye_opening_tolerance_cm = eye_opening_tolerance_cm_.value(time);
     return options;
   }
 
@@ -231,8 +235,8 @@ class RetimeDtw : public Effect {
   Clip source_, output_;
   StringParam fit_file_, retime_file_, model_file_, edit_file_, components_;
   ChoiceParam edit_, method_, neutral_;
-  DoubleParam alpha_, bias_, component_weight_, min_speed_, max_speed_, max_acceleration_, reach_cm_,
-      opening_tolerance_cm_, band_seconds_, max_jump_seconds_, max_hold_seconds_;
+  DoubleParam alpha_, bias_, component_weight_, min_speed_, max_speed_, max_acceleration_, speed_cost_, reach_cm_,
+      opening_tolerance_cm_, eye_opening_tolerance_cm_, band_seconds_, max_jump_seconds_, max_hold_seconds_;
   BoolParam whole_shot_;
   IntParam first_frame_, last_frame_, neutral_frame_, key_frame_, training_identity_, ease_, revision_;
   SidecarCache<mien::FaceModel> models_{[](const std::string& path) { return mien::read_face_model(path); }};
@@ -289,10 +293,14 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
                        "smooth: the fastest the source plays, source frames per frame");
   params.define_double("max_acceleration", "Acceleration (/s)", defaults.speed.max_acceleration, 1e-6, 1e5,
                        "smooth: how fast the speed may change, per second");
+  params.define_double("speed_cost", "Pace cost", defaults.speed.speed_cost, 0, 1e6,
+                       "smooth: the cost per frame of playing at speed 0 or 2, against the face's distance");
   params.define_double("reach_cm", "Flow reach (cm)", defaults.reach.max_residual_cm, 0, 100,
                        "smooth: frame t is its own source where the flow's residual stays within this on the face");
   params.define_double("opening_tolerance_cm", "Opening tolerance (cm)", defaults.reach.opening_tolerance_cm, 0, 100,
-                       "smooth: and no mouth or eye opens wider than frame t's by more than this");
+                       "smooth: and the mouth opens no wider than frame t's by more than this");
+  params.define_double("eye_opening_tolerance_cm", "Eye opening tolerance (cm)", defaults.reach.eye_opening_tolerance_cm,
+                       0, 100, "smooth: and no eye opens wider than frame t's by more than this");
   params.define_double("bias", "Nearness bias", defaults.dtw.bias, 0, 1e6, "cost of a whole band away from t (§5.4)");
   params.define_double("component_weight", "Component weight", defaults.component_weight, 0, 1e6,
                        "with named expressions: how much more their part of the distance counts");

@@ -20,16 +20,16 @@ for f in $(seq 1 12); do cp "$cache/footage/franck/franck.$(printf %04d "$f").ex
 shot="$scratch/graph/source/franck.####.exr"
 
 # The command line: the whole edit in one command.
-# α 3 with a short flow reach and a quick acceleration, so that in 12 frames the smooth
+# α 3 with a short flow reach, a quick acceleration and a free pace, so that in 12 frames the smooth
 # retime takes positions between frames (asserted below) and the interpolation runs in both.
-retime_flags=(--alpha 3.0 --reach-cm 0.3 --max-acceleration 25)
+retime_flags=(--alpha 3.0 --reach-cm 0.2 --max-acceleration 25 --speed-cost 0)
 step "$mien" edit "$shot" 1-12 "${retime_flags[@]}" -o "$scratch/cli/e.####.exr" --work "$scratch/cli_work" --threads 2
 [[ -f "$scratch/cli_work/fastest.png" ]] || fail "mien edit wrote no sheet of the fastest frames"
 [[ -f "$scratch/cli_work/contact_sheet.png" ]] || fail "mien edit wrote no contact sheet"
 
 # The same edit as a node graph (paths relative to the graph's working folder).
 sed -e 's/"frames": "2376-2535"/"frames": "1-12"/' -e 's/"first_frame": 2376/"first_frame": 1/' \
-  -e 's/"last_frame": 2535/"last_frame": 12/' -e 's/"alpha": 0.5/"alpha": 3.0, "reach_cm": 0.3, "max_acceleration": 25/' \
+  -e 's/"last_frame": 2535/"last_frame": 12/' -e 's/"alpha": 0.5/"alpha": 3.0, "reach_cm": 0.2, "max_acceleration": 25, "speed_cost": 0/' \
   "$(dirname "$0")/../../examples/franck_smile.graph.json" >"$scratch/graph/edit.graph.json"
 grep -q '"last_frame": 12' "$scratch/graph/edit.graph.json" || fail "the demo graph's track range was not set to 1-12"
 (cd "$scratch/graph" && "$render" --plugin-path "$plugins" edit.graph.json --threads 1) >"$scratch/log" 2>&1 ||
@@ -69,8 +69,8 @@ cat >"$scratch/graph/retime.graph.json" <<JSON
  "nodes": [
   {"name": "plate", "read": "source/franck.####.exr"},
   {"name": "retime", "plugin": "org.mien.RetimeDTW", "inputs": {"Source": "plate"},
-   "params": {"fit_file": "franck.fit.json", "retime_file": "franck.retime.json", "alpha": 3.0, "reach_cm": 0.3,
-              "max_acceleration": 25}},
+   "params": {"fit_file": "franck.fit.json", "retime_file": "franck.retime.json", "alpha": 3.0, "reach_cm": 0.2,
+              "max_acceleration": 25, "speed_cost": 0}},
   {"name": "out", "write": "retimed/r.####.exr", "input": "retime"}
  ]}
 JSON

@@ -29,6 +29,7 @@ const char* kUsage =
     "                 [--landmarks TRACK.json] [--refine] [--model default|FILE] [--work DIR] [--threads N]\n"
     "                 [--fps R] [--retime smooth|paper] [--min-speed S] [--max-speed S]\n"
     "                 [--max-acceleration A] [--reach-cm C] [--opening-tolerance-cm C]\n"
+    "                 [--eye-opening-tolerance-cm C] [--speed-cost C]\n"
     "  RANGE        the shot's frames, e.g. 1001-1100 (default: every frame on disk)\n"
     "  --alpha etc. the edit, as `mien retime` takes it (A < 1 suppresses, A > 1 exaggerates)\n"
     "  --retime etc. the retime's method and the smooth retime's limits, as `mien retime` takes them\n"
@@ -67,7 +68,7 @@ int run_edit(const std::vector<std::string>& args) {
   }
   const Arguments a(args, {"out", "alpha", "edit", "components", "frames", "neutral", "neutral-frame", "landmarks",
                            "model", "work", "threads", "fps", "retime", "min-speed", "max-speed", "max-acceleration",
-                           "reach-cm", "opening-tolerance-cm"},
+                           "reach-cm", "opening-tolerance-cm", "eye-opening-tolerance-cm", "speed-cost"},
                     {"refine"});
   if (a.positional().empty() || a.positional().size() > 2)
     throw Error({{}, {}, "edit"}, std::string("\n") + kUsage);
@@ -115,7 +116,8 @@ int run_edit(const std::vector<std::string>& args) {
   std::vector<std::string> retime = {"--fit", in_work("fit.json"), "--model", model, "-o", in_work("retime.json"),
                                      "--plot", in_work("retime.png")};
   for (const char* option : {"alpha", "edit", "components", "frames", "neutral", "neutral-frame", "retime", "min-speed",
-                             "max-speed", "max-acceleration", "reach-cm", "opening-tolerance-cm"})
+                             "max-speed", "max-acceleration", "reach-cm", "opening-tolerance-cm",
+                             "eye-opening-tolerance-cm", "speed-cost"})
     if (a.has(option)) retime.insert(retime.end(), {std::string("--") + option, a.get(option, "")});
   run_stage("retime", retime);
   const std::string flow = in_work("flow/flow.####.exr");

@@ -96,7 +96,7 @@ Rect face_box(const FrameSequence& flow, const std::vector<int>& frames) {
         }
   }
   if (x1 < 0) return {};
-  const int grow_x = (x1 - x0 + 1) / 4, grow_y = (y1 - y0 + 1) / 4;
+  const int grow_x = (x1 - x0 + 1) / 10, grow_y = (y1 - y0 + 1) / 10;
   return intersect({x0 - grow_x, y0 - grow_y, x1 - x0 + 1 + 2 * grow_x, y1 - y0 + 1 + 2 * grow_y}, {0, 0, width, height});
 }
 

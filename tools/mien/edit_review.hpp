@@ -34,7 +34,7 @@ void write_edit_previews(const FrameSequence& source, const FrameSequence& edite
                          const std::string& fit_path, const std::string& retime_path, const std::vector<int>& frames,
                          const std::string& folder);
 
-// The face's box over `frames` (the flow images' matte, A > 0), grown by a quarter of its size
+// The face's box over `frames` (the flow images' matte, A > 0), grown by a tenth of its size
 // on each side, in display-window pixels; empty when no frame has a face.
 Rect face_box(const FrameSequence& flow, const std::vector<int>& frames);
 

@@ -30,6 +30,7 @@ const char* kUsage =
     "                   [--component-weight 10] [--ease 4] [--plot RETIME.png]\n"
     "                   [--retime smooth|paper] [--min-speed 0.25] [--max-speed 3]\n"
     "                   [--max-acceleration 6.25] [--reach-cm 1] [--opening-tolerance-cm 0.15]\n"
+    "                   [--eye-opening-tolerance-cm 0.3] [--speed-cost 0.5]\n"
     "  --alpha etc.  a magnitude edit (Eq. 25) without writing an edit file: A < 1 suppresses, A > "
     "1 exaggerates\n"
     "  --components  named expressions to scale, a+b (a,b is accepted too)\n"
@@ -42,9 +43,11 @@ const char* kUsage =
     "  landmarks were lost are never copied\n"
     "  --retime      smooth (default): frame t is its own source wherever the expression flow\n"
     "                from it reaches the target (residual within --reach-cm, no mouth or eye\n"
-    "                opened wider than frame t's by more than --opening-tolerance-cm); elsewhere\n"
+    "                opened wider than frame t's by more than --opening-tolerance-cm, no eye by\n"
+    "                more than --eye-opening-tolerance-cm); elsewhere\n"
     "                the source position moves smoothly (--min-speed..--max-speed source frames\n"
-    "                per output frame, speed changing at most --max-acceleration per second),\n"
+    "                per output frame, speed changing at most --max-acceleration per second,\n"
+    "                a pace other than the shot's costing --speed-cost per frame and unit),\n"
     "                between frames interpolated by optical flow. paper: the paper's DTW, whole\n"
     "                frames with holds and jumps (the only method --max-step, --max-hold,\n"
     "                --max-jump-seconds and --max-hold-seconds apply to)\n";
@@ -88,7 +91,7 @@ int run_retime(const std::vector<std::string>& args) {
       args, {"fit", "edit", "out", "model", "alpha", "frames", "components", "neutral-frame", "neutral",
              "component-weight", "fps", "band-seconds", "max-jump-seconds", "max-hold-seconds",
              "band", "max-step", "max-hold", "bias", "ease", "plot", "retime", "min-speed", "max-speed",
-             "max-acceleration", "reach-cm", "opening-tolerance-cm"});
+             "max-acceleration", "reach-cm", "opening-tolerance-cm", "eye-opening-tolerance-cm", "speed-cost"});
   const std::string fit_path = a.require("fit"), out = a.require("out");
   if (a.has("edit") == a.has("alpha"))
     throw Error({{}, {}, "--edit"}, "give either --edit FILE or --alpha A");
@@ -115,9 +118,12 @@ int run_retime(const std::vector<std::string>& args) {
   options.speed.min_speed = a.get_double("min-speed", options.speed.min_speed, 0, 1);
   options.speed.max_speed = a.get_double("max-speed", options.speed.max_speed, 1, 100);
   options.speed.max_acceleration = a.get_double("max-acceleration", options.speed.max_acceleration, 1e-6, 1e5);
+  options.speed.speed_cost = a.get_double("speed-cost", options.speed.speed_cost, 0, 1e6);
   options.reach.max_residual_cm = a.get_double("reach-cm", options.reach.max_residual_cm, 0, 100);
   options.reach.opening_tolerance_cm =
       a.get_double("opening-tolerance-cm", options.reach.opening_tolerance_cm, 0, 100);
+  options.reach.eye_opening_tolerance_cm =
+      a.get_double("eye-opening-tolerance-cm", options.reach.eye_opening_tolerance_cm, 0, 100);
   RetimeLimitsInSeconds& seconds = options.seconds;
   seconds.band = a.get_double("band-seconds", seconds.band, 0, 1e5);
   seconds.max_jump = a.get_double("max-jump-seconds", seconds.max_jump, 1e-6, 1e5);

@@ -48,6 +48,17 @@ struct BoundaryBlendOptions {
   double correction_reach = 0.35;
   double feather = 0.06;
   int warped_channels = 4;  // the leading channels (R, G, B, A) are warped; the rest are I_t's
+  // From another source frame (j ≠ t), align the face flow's landing points in I_j with the
+  // image: the fitted poses of frames t and j each carry their own error of a pixel or so, and
+  // copying a face through their difference makes it jitter from frame to frame (franck, a
+  // constant 2-frame offset: 1.89 × the source's frame-to-frame difference). The plan fits, by
+  // iteratively reweighted least squares, the affine map that takes where the mesh says each
+  // face pixel lands in I_j to where the background flow (DIS, t -> j) finds it, and the face
+  // is sampled through it. Robust weights drop the mouth and eyes, where the expressions
+  // differ. Only an affine map: a finer field (tried: normalized convolution of what remains)
+  // also pulls the edited mouth back toward frame t's (franck α 0.4 through the paper's map:
+  // re-fitted gain 0.33 became 0.46), since the image flow knows nothing of the edit.
+  bool align_face_to_image = true;
 };
 
 // One output frame's images. The views must not alias the output. For the tiles of a frame
@@ -71,6 +82,11 @@ struct BlendPlan {
   Eigen::Matrix2Xd control_points;      // on the face outline, image coordinates
   Eigen::Matrix2Xd control_correction;  // F − B there
   std::vector<Eigen::Vector2f> correction;  // C per pixel of `work`, faded with distance
+  // The face's landing point in I_j is A · (p + F(p), 1) (align_face_to_image; identity when
+  // j = t or when the fit finds too little agreement).
+  Eigen::Matrix<double, 2, 3> face_alignment = Eigen::Matrix<double, 2, 3>::Identity();
+  // Where pixel (x, y) of the face samples I_j, in image coordinates.
+  Eigen::Vector2d face_source_point(const ConstImageView& face_flow, int x, int y) const;
 
   // How much of pixel (x, y) is the face warped from I_j: 0 outside the face, rising over
   // `feather_px` inside its outline to 1.

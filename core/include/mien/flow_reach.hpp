@@ -3,9 +3,11 @@
 // the flow cannot reach"). Two things the flow cannot do:
 //   - stretch the face further than its maximal warp (§5.4): the residual expression change
 //     at some landmark vertex, at frame t's pose, beyond `max_residual_cm`;
-//   - show an interior frame t lacks: the target opens the mouth (the inner lips' gap) or an
-//     eye (the lids' gap) wider than frame t by more than `opening_tolerance_cm` — teeth,
-//     tongue or eyeball the flow would have to invent from skin.
+//   - show an interior frame t lacks: the target opens the mouth (the inner lips' gap) wider
+//     than frame t by more than `opening_tolerance_cm` — teeth or tongue the flow would have
+//     to invent from lips —, or an eye (the lids' gap) by more than `eye_opening_tolerance_cm`:
+//     an open eye stretched a little still shows its own iris (a smile's squint undone), an
+//     eye opened from a blink shows an eyeball frame t does not have.
 // Closing a mouth or an eye, and moving it within the limit, the flow does from frame t.
 #pragma once
 
@@ -22,11 +24,15 @@ struct FlowReachOptions {
   // Two thirds of the flow's own roll-off length (ExpressionFlowOptions::max_residual_cm,
   // 1.5 cm): a residual of 1 cm keeps 95.6 % of its length there, so the target is reached.
   double max_residual_cm = 1.0;
-  // How much wider than frame t's the target's mouth or eye may open: 1.5 mm of lip gap
-  // shows the teeth's edge, less is stretched lip.
+  // How much wider than frame t's the target's mouth may open: 1.5 mm of lip gap shows the
+  // teeth's edge, less is stretched lip.
   double opening_tolerance_cm = 0.15;
+  // And an eye: a third of an open eye's lid gap (about 0.9 cm on the model). Undoing a
+  // smile's squint opens franck's eyes by up to 0.26 cm, which the flow does from frame t; a
+  // blink is nearly 0 cm, and opening it takes another frame.
+  double eye_opening_tolerance_cm = 0.3;
 
-  // Throws mien::Error naming the field: both finite and from 0 to 100 cm.
+  // Throws mien::Error naming the field: each finite and from 0 to 100 cm.
   void validate() const;
 };
 

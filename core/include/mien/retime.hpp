@@ -42,6 +42,9 @@ struct RetimeSpeedLimits {
   double min_speed = 0.25;         // a hold plays at a quarter of the shot's speed, never freezes
   double max_speed = 3;            // a peak crossing at most three times the shot's speed
   double max_acceleration = 6.25;  // change of speed per second
+  // Cost per frame of playing at speed 0 or 2 (|speed − 1| times this), in whole named
+  // expressions as the distance: the pace changes only where that buys a closer face.
+  double speed_cost = 0.5;
 };
 
 struct RetimeOptions {

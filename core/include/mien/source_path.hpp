@@ -8,7 +8,8 @@
 //     bias · |s − t| / band                         where the flow from s reaches β'_t,
 //     ‖β'_t − β(s)‖ + bias · |s − t| / band         where it does not,
 // β(s) interpolated linearly between the two frames around s (as the rendered face is), plus
-// kSpeedCost · |speed − 1| per frame so that among equal costs the shot plays at its own pace.
+// speed_cost · |speed − 1| per frame: the time distortion itself (a face in slow motion, or
+// hurried) is visible, so the map changes pace only for a real gain.
 // So where the flow from frame t reaches, s = t costs nothing and leaving it costs the bias
 // (the cost of leaving j = t: a whole band away costs `bias`, the distance of one whole named
 // expression); where no source reaches, the map pays the paper's DTW distance.
@@ -22,7 +23,6 @@
 namespace mien {
 
 constexpr int kSubdivisions = 4;  // positions per source frame: quarters
-constexpr double kSpeedCost = 1e-3;
 
 struct SourcePathOptions {
   int band = 50;                   // frames either side of s = t
@@ -30,6 +30,7 @@ struct SourcePathOptions {
   double max_speed = 3;            // the largest step, source frames
   double max_acceleration = 0.25;  // change of speed per output frame
   double bias = 1;                 // cost of a whole band away from s = t, in β units
+  double speed_cost = 0.5;         // cost per frame of playing at speed 0 or 2, in β units
   // Source frames the path must never show (frames whose landmarks were lost: their β is a
   // guess), except frame t itself where its own flow reaches: there the edit is the flow
   // alone, as it would be with no retime at all. Empty: none; else one per source frame.
@@ -37,7 +38,8 @@ struct SourcePathOptions {
 
   // Throws mien::Error naming the field: band 0 to 100000; speeds finite with
   // 0 <= min_speed <= 1 <= max_speed <= 100; max_acceleration from 1/kSubdivisions to 100;
-  // bias 0 to 1e6; excluded empty or one per frame (checked by smooth_source_path).
+  // bias and speed_cost 0 to 1e6; excluded empty or one per frame (checked by
+  // smooth_source_path).
   void validate() const;
 };
 
@@ -51,7 +53,8 @@ struct SourcePath {
 using FlowReaches = std::function<bool(int t, int before, double after_weight)>;
 
 // `target` and `source` have one vector per frame, as many of each (the retime maps a shot onto
-// itself). The path starts at 0 and ends at the last frame.
+// itself). Where the flow from the first (last) frame reaches its target the path starts
+// (ends) on it; elsewhere that end is free inside the band.
 // Throws mien::Error when no path satisfies the limits (excluded frames it cannot step over,
 // a band too narrow for the speeds).
 SourcePath smooth_source_path(const std::vector<Eigen::VectorXd>& target,
