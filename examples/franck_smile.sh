@@ -48,6 +48,6 @@ echo "  source:      $cache/footage/franck/franck.####.exr (360x288, linear half
 echo "  model:       $cache/models/default.mienmodel ($("$mien" model info "$cache/models/default.mienmodel" | awk '/^modes/ {$1=""; print substr($0, 2)}'))"
 echo "  landmarks:   $out/franck.landmarks.json (Track Landmarks, dlib 68 points)"
 echo "  fit:         $out/franck.fit.json (Fit Face: identity, per-frame expression and pose)"
-echo "  retime:      $out/franck.retime.json (Retime DTW: alpha 0.5, DTW map; plot $out/franck.retime.png)"
+echo "  retime:      $out/franck.retime.json (Retime DTW: alpha 0.5, the source position per frame; plot $out/franck.retime.png)"
 echo "  edited:      $out/edited/franck_edited.####.exr (Expression Flow + Boundary Blend, the smile suppressed by half)"
 echo "  preview:     $out/before_after.mp4 (source | edit, sRGB) and $out/contact_sheet.png"

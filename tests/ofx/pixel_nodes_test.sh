@@ -53,6 +53,19 @@ for f in $(seq -f %04g 1 12); do
   same_pixels "$scratch/node_out/e.$f.exr" "$scratch/cli_out/e.$f.exr" || fail "Boundary Blend node frame $f differs from mien blend"
 done
 
+# A version 1 retime sidecar (whole source_frame numbers, as the previous release wrote) reads
+# as the same map and renders the same frames through mien flow and mien blend.
+mkdir -p "$scratch/v1_flow" "$scratch/v1_out"
+sed -e 's/"version": 2/"version": 1/' -e 's/"source_position": \([0-9]*\)\.0/"source_frame": \1/' \
+  "$scratch/t.retime.json" >"$scratch/v1.retime.json"
+grep -q '"source_frame"' "$scratch/v1.retime.json" && ! grep -q source_position "$scratch/v1.retime.json" ||
+  fail "the version 1 copy of the retime sidecar was not made"
+step "$mien" flow --fit "$scratch/t.fit.json" --retime "$scratch/v1.retime.json" "$shot" -o "$scratch/v1_flow/f.####.exr"
+step "$mien" blend "$shot" --retime "$scratch/v1.retime.json" --flow "$scratch/v1_flow/f.####.exr" -o "$scratch/v1_out/e.####.exr"
+for f in $(seq -f %04g 1 12); do
+  same_pixels "$scratch/v1_out/e.$f.exr" "$scratch/cli_out/e.$f.exr" || fail "frame $f from the version 1 sidecar differs"
+done
+
 # Rendered in tiles of 100 x 70 (not dividing the 360 x 288 frame), each tile its own output
 # image as tiling hosts hand them (both nodes say they support tiles): the same frames.
 for g in flow blend; do
