@@ -23,8 +23,12 @@ shot="$scratch/graph/source/franck.####.exr"
 # α 3 with a short flow reach, a quick acceleration and a free pace, so that in 12 frames the smooth
 # retime takes positions between frames (asserted below) and the interpolation runs in both.
 retime_flags=(--alpha 3.0 --reach-cm 0.2 --max-acceleration 25 --speed-cost 0)
-step "$mien" edit "$shot" 1-12 "${retime_flags[@]}" -o "$scratch/cli/e.####.exr" --work "$scratch/cli_work" --threads 2
+step "$mien" edit "$shot" 1-12 "${retime_flags[@]}" -o "$scratch/cli/e.####.exr" --work "$scratch/cli_work" --threads 2 \
+  --check
 [[ -f "$scratch/cli_work/fastest.png" ]] || fail "mien edit wrote no sheet of the fastest frames"
+# --check: the edited frames tracked and fitted, and the closed loop's plot.
+[[ -f "$scratch/cli_work/check.png" ]] || fail "mien edit --check wrote no check.png"
+grep -q '"frame": 12' "$scratch/cli_work/check.fit.json" || fail "mien edit --check did not fit the edited frames"
 [[ -f "$scratch/cli_work/contact_sheet.png" ]] || fail "mien edit wrote no contact sheet"
 
 # The same edit as a node graph (paths relative to the graph's working folder).

@@ -15,6 +15,9 @@
 #include "mien/frame_rate.hpp"
 #include "mien/frame_sequence.hpp"
 #include "edit_review.hpp"
+#include "mien/model_file.hpp"
+#include "model_path.hpp"
+#include "retime_plot.hpp"
 #include "mien/retime_sidecar.hpp"
 #include "preview.hpp"
 
@@ -26,7 +29,7 @@ namespace fs = std::filesystem;
 const char* kUsage =
     "usage: mien edit SOURCE.####.exr [RANGE] -o EDITED.####.exr (--alpha A | --edit EDIT.json)\n"
     "                 [--components a+b] [--frames F-L] [--neutral shot|model | --neutral-frame N]\n"
-    "                 [--landmarks TRACK.json] [--refine] [--model default|FILE] [--work DIR] [--threads N]\n"
+    "                 [--landmarks TRACK.json] [--refine] [--check] [--model default|FILE] [--work DIR] [--threads N]\n"
     "                 [--fps R] [--retime smooth|paper] [--min-speed S] [--max-speed S]\n"
     "                 [--max-acceleration A] [--reach-cm C] [--opening-tolerance-cm C]\n"
     "                 [--eye-opening-tolerance-cm C] [--speed-cost C]\n"
@@ -34,6 +37,8 @@ const char* kUsage =
     "  --alpha etc. the edit, as `mien retime` takes it (A < 1 suppresses, A > 1 exaggerates)\n"
     "  --retime etc. the retime's method and the smooth retime's limits, as `mien retime` takes them\n"
     "  --landmarks  use this track instead of tracking the shot\n"
+    "  --check      track and fit the edited frames too, and plot their strength against the target\n"
+    "               (WORK/check.png, the closed loop)\n"
     "  --refine     track, fit, refine the track with the fit (mien track --refine-with), fit again;\n"
     "               off by default: on franck it did not lower the held-out jaw error (docs/tracking.md)\n"
     "  --fps        the shot's frames per second: the retime's limits in seconds and the preview\n"
@@ -46,6 +51,11 @@ const char* kUsage =
     "among them), WORK/fastest.png (twelve consecutive frames of the face where the source\n"
     "position moves fastest) and, when ffmpeg is present, WORK/before_after.mp4 (the section and a\n"
     "second either side).\n";
+
+// The edit a retime sidecar records (its `edit`, as to_json wrote it).
+EditSpec edit_spec_of(const RetimeSidecar& retime, const std::string& path) {
+  return parse_edit_spec(retime.edit.dump(), path);
+}
 
 const Command& stage(const std::string& name) {
   for (const Command& command : commands())
@@ -69,7 +79,7 @@ int run_edit(const std::vector<std::string>& args) {
   const Arguments a(args, {"out", "alpha", "edit", "components", "frames", "neutral", "neutral-frame", "landmarks",
                            "model", "work", "threads", "fps", "retime", "min-speed", "max-speed", "max-acceleration",
                            "reach-cm", "opening-tolerance-cm", "eye-opening-tolerance-cm", "speed-cost"},
-                    {"refine"});
+                    {"refine", "check"});
   if (a.positional().empty() || a.positional().size() > 2)
     throw Error({{}, {}, "edit"}, std::string("\n") + kUsage);
   if (a.has("edit") == a.has("alpha")) throw Error({{}, {}, "--edit"}, "give either --edit FILE or --alpha A");
@@ -126,6 +136,20 @@ int run_edit(const std::vector<std::string>& args) {
   run_stage("blend", {source.pattern(), range, "--retime", in_work("retime.json"), "--flow", flow, "-o",
                       out.pattern(), "--threads", threads});
 
+  if (a.has("check")) {
+    // The closed loop: the edited frames tracked and fitted like a shot of their own; their
+    // strength against the target's, drawn into check.png beside the source and the target.
+    run_stage("track", {out.pattern(), range, "-o", in_work("check.landmarks.json")});
+    run_stage("fit", fit_args(in_work("check.landmarks.json"), in_work("check.fit.json")));
+    const FaceModel face_model = read_face_model(resolve_model_path(model));
+    const FitSidecar fitted = read_fit_sidecar(in_work("fit.json")), refit = read_fit_sidecar(in_work("check.fit.json"));
+    const RetimeSidecar retimed = read_retime_sidecar(in_work("retime.json"));
+    write_retime_plot(in_work("check.png"), face_model, fitted, retimed, edit_spec_of(retimed, in_work("retime.json")),
+                      &refit);
+    std::printf("wrote %s (the edited components' strength: source, target, retimed faces and the re-fit of the "
+                "edited frames)\n",
+                in_work("check.png").c_str());
+  }
   std::printf("== preview\n");
   // The previews show the edit: its section and peak, and where the source position moves
   // fastest (where a retimed edit would pop), not frames the edit leaves alone.

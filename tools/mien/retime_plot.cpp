@@ -48,7 +48,7 @@ std::pair<int, int> edited_range(const EditSpec& spec, const FitSidecar& fit) {
 }  // namespace
 
 void write_retime_plot(const std::string& path, const FaceModel& model, const FitSidecar& fit,
-                       const RetimeSidecar& retime, const EditSpec& spec) {
+                       const RetimeSidecar& retime, const EditSpec& spec, const FitSidecar* refit) {
   cv::Mat canvas(kPanel, 2 * kPanel, CV_8UC3, cv::Scalar(255, 255, 255));
   // What to measure: the components the magnitude edits name; with none, the smile.
   std::vector<std::string> names;
@@ -79,18 +79,31 @@ void write_retime_plot(const std::string& path, const FaceModel& model, const Fi
   };
 
   // Left: strength of the source (green), the target (blue) and the retimed faces (red).
-  std::vector<double> src(n), tgt(n), used(n);
+  std::vector<double> src(n), tgt(n), used(n), check;
   for (int i = 0; i < n; ++i) {
     src[i] = expression_strength(model, source_beta(first + i), names);
     tgt[i] = expression_strength(model, retimed(first + i).target_beta, names);
     used[i] = expression_strength(model, source_beta_at(retimed(first + i)), names);
   }
+  // The re-fit of the edited frames, where it holds the frame (else the target's value, drawn
+  // over it).
+  if (refit)
+    for (int i = 0; i < n; ++i) {
+      const int frame = first + i;
+      check.push_back(frame >= refit->first_frame && frame <= refit->last_frame
+                          ? expression_strength(model, refit->frames[static_cast<size_t>(frame - refit->first_frame)].beta, names)
+                          : tgt[static_cast<size_t>(i)]);
+    }
   double lo = std::min({*std::min_element(src.begin(), src.end()),
                         *std::min_element(tgt.begin(), tgt.end()),
                         *std::min_element(used.begin(), used.end())});
   double hi = std::max({*std::max_element(src.begin(), src.end()),
                         *std::max_element(tgt.begin(), tgt.end()),
                         *std::max_element(used.begin(), used.end())});
+  if (!check.empty()) {
+    lo = std::min(lo, *std::min_element(check.begin(), check.end()));
+    hi = std::max(hi, *std::max_element(check.begin(), check.end()));
+  }
   if (hi - lo < 1e-9) hi = lo + 1;
   const int left = 60, right = kPanel - 20, top = 60, bottom = kPanel - 60;
   auto at = [&](double frame, double v) {
@@ -115,8 +128,9 @@ void write_retime_plot(const std::string& path, const FaceModel& model, const Fi
     for (const int f : {edit_first, edit_last})
       for (int y = top; y < bottom; y += 8)
         cv::line(canvas, {at(f, lo).x, y}, {at(f, lo).x, std::min(bottom, y + 4)}, {170, 170, 170});
-  const std::vector<std::pair<const std::vector<double>*, cv::Scalar>> curves = {
+  std::vector<std::pair<const std::vector<double>*, cv::Scalar>> curves = {
       {&src, {0, 160, 0}}, {&tgt, {200, 60, 0}}, {&used, {0, 0, 220}}};
+  if (!check.empty()) curves.push_back({&check, {160, 0, 160}});
   for (const auto& [curve, colour] : curves)
     for (int i = 1; i < n; ++i)
       cv::line(canvas, at(first + i - 1, (*curve)[i - 1]), at(first + i, (*curve)[i]), colour, 2,
@@ -125,6 +139,7 @@ void write_retime_plot(const std::string& path, const FaceModel& model, const Fi
   label(canvas, "source beta_t", {12, 44}, 0.45, {0, 160, 0});
   label(canvas, "target beta'_t", {130, 44}, 0.45, {200, 60, 0});
   label(canvas, "retimed beta_s(t)", {255, 44}, 0.45, {0, 0, 220});
+  if (!check.empty()) label(canvas, "re-fit", {410, 44}, 0.45, {160, 0, 160});
   label(canvas, "output frame t", {left + (right - left) / 2 - 50, kPanel - 15}, 0.45);
 
   // Right: the distance matrix (dark = close) over the same frames, output frames down, the
