@@ -229,6 +229,16 @@ TEST(SmoothRetimeTest, OptionsAreRefusedNamingTheField) {
   EXPECT_EQ(field_of([](RetimeOptions& o) { o.reach.max_residual_cm = NAN; }), "max_residual_cm");
   EXPECT_EQ(field_of([](RetimeOptions& o) { o.reach.opening_tolerance_cm = -1; }), "opening_tolerance_cm");
   EXPECT_EQ(field_of([](RetimeOptions& o) { o.reach.eye_opening_tolerance_cm = 101; }), "eye_opening_tolerance_cm");
+  // A search too large for memory is refused before anything is allocated, naming the band.
+  const std::vector<Eigen::VectorXd> long_shot(200000, Eigen::VectorXd::Zero(1));
+  SourcePathOptions wide;
+  wide.band = 100000;
+  try {
+    smooth_source_path(long_shot, long_shot, [](int, int, double) { return false; }, wide);
+    ADD_FAILURE() << "a search of terabytes was started";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.context().field, "band");
+  }
   EXPECT_EQ(parse_retime_method("paper"), RetimeMethod::paper);
   EXPECT_THROW(parse_retime_method("fast"), Error);
 }

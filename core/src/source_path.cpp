@@ -44,9 +44,18 @@ SourcePath smooth_source_path(const std::vector<Eigen::VectorXd>& target,
   const int offsets = 2 * reach + 1;
   const int slowest = static_cast<int>(std::lround(options.min_speed * q));
   const int fastest = static_cast<int>(std::lround(options.max_speed * q));
-  const int speeds = fastest - slowest + 1;
-  const int accel = static_cast<int>(std::lround(options.max_acceleration * q));
+  const int speeds = std::max(1, fastest - slowest + 1);
+  // A change of speed beyond the whole range of speeds means nothing; 127 keeps the path's
+  // steps (0 .. 2 · accel) in a byte.
+  const int accel = std::min({static_cast<int>(std::lround(options.max_acceleration * q)), speeds - 1, 127});
   const int last_position = (frames - 1) * q;
+  // One byte per (t, position, speed): refused beyond 4 GiB, naming what to shorten.
+  const double bytes = static_cast<double>(frames) * offsets * speeds;
+  if (bytes > 4.0 * (1 << 30))
+    throw Error({{}, {}, "band"}, "the smooth retime of " + std::to_string(frames) + " frames with a band of " +
+                                      std::to_string(options.band) + " frames and " + std::to_string(speeds) +
+                                      " speeds needs " + std::to_string(static_cast<long long>(bytes / (1 << 20))) +
+                                      " MiB: shorten the band or the shot");
   const auto excluded = [&](int frame) { return !options.excluded.empty() && options.excluded[frame]; };
 
   // Source vectors side by side, and the cost of showing position p at output frame t.
