@@ -36,21 +36,20 @@ const char* kUsage =
     "  --components  named expressions to scale, a+b (a,b is accepted too)\n"
     "  --neutral     shot (default): scale about a frame of the shot (printed), model: about the\n"
     "                model's neutral; --neutral-frame N: about frame N\n"
-    "  DTW limits are durations, converted with the shot's frame rate (--fps R, else the fit's\n"
-    "  frame_rate, else 25 fps assumed, with a warning): a source frame shows at most 0.48 s,\n"
-    "  the map jumps at most 0.24 s at once and draws from at most 2 s away. --band, --max-step,\n"
-    "  --max-hold give a limit in frames instead (not with its -seconds flag). Frames whose\n"
-    "  landmarks were lost are never copied\n"
     "  --retime      smooth (default): frame t is its own source wherever the expression flow\n"
-    "                from it reaches the target (residual within --reach-cm, no mouth or eye\n"
-    "                opened wider than frame t's by more than --opening-tolerance-cm, no eye by\n"
-    "                more than --eye-opening-tolerance-cm); elsewhere\n"
-    "                the source position moves smoothly (--min-speed..--max-speed source frames\n"
-    "                per output frame, speed changing at most --max-acceleration per second,\n"
-    "                a pace other than the shot's costing --speed-cost per frame and unit),\n"
-    "                between frames interpolated by optical flow. paper: the paper's DTW, whole\n"
-    "                frames with holds and jumps (the only method --max-step, --max-hold,\n"
-    "                --max-jump-seconds and --max-hold-seconds apply to)\n";
+    "                from it reaches the target (residual within --reach-cm, the mouth opened\n"
+    "                no wider than frame t's by --opening-tolerance-cm, an eye by\n"
+    "                --eye-opening-tolerance-cm); elsewhere the source position moves smoothly\n"
+    "                (--min-speed..--max-speed source frames per output frame, the speed\n"
+    "                changing at most --max-acceleration per second, a pace other than the\n"
+    "                shot's costing --speed-cost per frame), between frames interpolated by\n"
+    "                optical flow. paper: the paper's DTW, whole frames with holds and jumps\n"
+    "  Limits are durations, converted with the shot's frame rate (--fps R, else the fit's\n"
+    "  frame_rate, else 25 fps assumed, with a warning): the map draws from at most 2 s away\n"
+    "  (--band-seconds; --band N in frames); with --retime paper a source frame shows at most\n"
+    "  0.48 s and the map jumps at most 0.24 s at once (--max-hold-seconds, --max-jump-seconds;\n"
+    "  --max-hold N, --max-step N in frames, not with their -seconds flag). Frames whose\n"
+    "  landmarks were lost are never copied (the smooth retime shows one only as itself)\n";
 
 // The magnitude edit the flags describe (the same fields an edit file holds).
 EditSpec edit_from_flags(const Arguments& a) {
@@ -202,7 +201,7 @@ int run_retime(const std::vector<std::string>& args) {
 }  // namespace
 
 Command retime_command() {
-  return {"retime", "edit expressions and retime by DTW (Eq. 25, §4, §5)", run_retime};
+  return {"retime", "edit expressions and retime: source positions per frame (Eq. 25, §4, §5)", run_retime};
 }
 
 }  // namespace mien::cli
