@@ -21,6 +21,7 @@
 #include "mien/ofx/clip.hpp"
 #include "mien/ofx/core_view.hpp"
 #include "mien/ofx/effect.hpp"
+#include "mien/ofx/frame_cache.hpp"
 #include "mien/ofx/messages.hpp"
 #include "mien/ofx/params.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
@@ -144,15 +145,23 @@ class RetimeDtw : public Effect {
       if (!*image)
         throw mien::Error({{}, static_cast<int>(at), kOfxImageEffectSimpleSourceClipName},
                           "no Source image at frame " + std::to_string(static_cast<int>(at)) +
-                              ", which source position " + std::to_string(s) + " interpolates");
+                              ", which source position " + mien::format_source_position(s) + " interpolates");
     const OfxRectD rod = source_.region_of_definition(args.time);
     const int frame_height = static_cast<int>(std::lround((rod.y2 - rod.y1) * args.render_scale.y));
     const mien::ImageView out = to_core_view(output.view(), frame_height);
     const mien::ConstImageView from = to_core_view(before.view(), frame_height),
                                to = to_core_view(after.view(), frame_height);
     const mien::Rect roi = mien::intersect(to_core_rect(args.window, frame_height), out.bounds);
-    const mien::FrameInterpolationPlan plan = mien::plan_frame_interpolation(from, to);
-    mien::render_interpolated_frame(from, to, s - std::floor(s), plan, out, roi);
+    // One plan (the two DIS flows) per frame, whatever the number of tiles: the inputs' unique
+    // identifiers name their content; without them the plan is not kept.
+    const std::string ids[] = {before.unique_id(), after.unique_id()};
+    const auto plan_now = [&] { return mien::plan_frame_interpolation(from, to); };
+    const auto plan = !ids[0].empty() && !ids[1].empty()
+                          ? plans_.get(std::to_string(s) + "|" + std::to_string(args.render_scale.x) + "|" +
+                                           std::to_string(args.render_scale.y) + "|" + ids[0] + "|" + ids[1],
+                                       plan_now)
+                          : std::make_shared<const mien::FrameInterpolationPlan>(plan_now());
+    mien::render_interpolated_frame(from, to, s - std::floor(s), *plan, out, roi);
   }
 
 
@@ -242,6 +251,7 @@ class RetimeDtw : public Effect {
   SidecarCache<mien::FaceModel> models_{[](const std::string& path) { return mien::read_face_model(path); }};
   SidecarCache<mien::FitSidecar> fits_{[](const std::string& path) { return mien::read_fit_sidecar(path); }};
   SidecarCache<mien::RetimeSidecar> retimes_{[](const std::string& path) { return mien::read_retime_sidecar(path); }};
+  FrameCache<mien::FrameInterpolationPlan> plans_{4};  // a few frames: tiles of frames rendered at once
 };
 
 void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
