@@ -46,6 +46,16 @@ done
 cmp -s <(grep -o '"source_position": *[0-9.]*' "$scratch/graph/franck.retime.json") \
   <(grep -o '"source_position": *[0-9.]*' "$scratch/cli_work/retime.json") || fail "the node's map differs from mien retime's"
 grep -q '"source_position"' "$scratch/graph/franck.retime.json" || fail "the retime sidecar holds no source positions"
+# The map keeps its limits: steps of 0.25 to 3 frames, changing by at most 1 per frame (the
+# acceleration asked for, 25 /s at 25 fps), positions on quarter frames.
+limits=$(grep -o '"source_position": *[0-9.]*' "$scratch/graph/franck.retime.json" | grep -o '[0-9.]*$' | awk '
+  { s = $1 + 0; if (s * 4 != int(s * 4)) bad = bad " off-grid " s
+    if (NR > 1) { step = s - last; if (step < 0.25 || step > 3) bad = bad " step " step
+                  if (NR > 2 && (step - before > 1 || before - step > 1)) bad = bad " acceleration " step - before
+                  before = step }
+    last = s }
+  END { print bad }')
+[[ -z "$limits" ]] || fail "the map breaks its limits:$limits"
 
 # Four threads give the frames one thread gave.
 mv "$scratch/graph/edited" "$scratch/graph/edited_1"
