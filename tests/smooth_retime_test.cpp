@@ -40,18 +40,21 @@ FitSidecar talking_fit(int frames, const std::vector<int>& wide_open = {}) {
     const double smile = 0.5 * std::pow(std::sin(M_PI * t / (frames - 1.0)), 2);
     double jaw = 0.15 + 0.02 * std::sin(0.7 * t);
     if (std::find(wide_open.begin(), wide_open.end(), frame.frame) != wide_open.end()) jaw = 0.45;
-    frame.beta = model().mix_expressions({{"mouthSmile_L", smile}, {"mouthSmile_R", smile}, {"jawOpen", jaw}});
+    frame.beta = model().mix_expressions(
+        {{"mouthSmile_L", smile}, {"mouthSmile_R", smile}, {"jawOpen", jaw}});
     fit.frames.push_back(frame);
   }
   return fit;
 }
 
 EditSpec magnitude(double alpha, const std::string& components, const std::string& frames = "") {
-  std::string edit = R"({"type": "magnitude", "alpha": )" + std::to_string(alpha) + R"(, "neutral": "model")";
+  std::string edit =
+      R"({"type": "magnitude", "alpha": )" + std::to_string(alpha) + R"(, "neutral": "model")";
   if (!components.empty()) edit += R"(, "components": [")" + components + R"("])";
   if (!frames.empty()) edit += R"(, "frames": ")" + frames + R"(")";
-  return parse_edit_spec(R"({"schema": "mien.edit", "version": 1, "ease_frames": 4, "edits": [)" + edit + "}]}",
-                         "edit.json");
+  return parse_edit_spec(
+      R"({"schema": "mien.edit", "version": 1, "ease_frames": 4, "edits": [)" + edit + "}]}",
+      "edit.json");
 }
 
 // Every limit the smooth map promises: positions inside the shot on the quarter grid, monotone,
@@ -64,14 +67,16 @@ void expect_within_limits(const RetimeSidecar& retime) {
     const double s = retime.frames[t].source_position;
     EXPECT_GE(s, retime.source_first);
     EXPECT_LE(s, retime.source_last);
-    EXPECT_EQ(s * kSubdivisions, std::round(s * kSubdivisions)) << "frame " << retime.frames[t].frame;
+    EXPECT_EQ(s * kSubdivisions, std::round(s * kSubdivisions))
+        << "frame " << retime.frames[t].frame;
     if (t == 0) continue;
     const double speed = s - retime.frames[t - 1].source_position;
     EXPECT_GE(speed, limits.min_speed - 1e-12) << "frame " << retime.frames[t].frame;
     EXPECT_LE(speed, limits.max_speed + 1e-12) << "frame " << retime.frames[t].frame;
     // The speed into frame 1 is free (nothing came before the shot).
     if (t < 2) continue;
-    const double before = retime.frames[t - 1].source_position - retime.frames[t - 2].source_position;
+    const double before =
+        retime.frames[t - 1].source_position - retime.frames[t - 2].source_position;
     EXPECT_LE(std::abs(speed - before), accel + 1e-12) << "frame " << retime.frames[t].frame;
   }
 }
@@ -111,7 +116,8 @@ TEST(SmoothRetimeTest, AMouthOpenedWiderThanTheFrameTakesAnotherSourceWhereAndOn
     if (!reach[t].reachable) {
       first_unreachable = std::min(first_unreachable, fit.frames[t].frame);
       last_unreachable = std::max(last_unreachable, fit.frames[t].frame);
-      EXPECT_GT(reach[t].mouth_opening_cm, FlowReachOptions().opening_tolerance_cm) << fit.frames[t].frame;
+      EXPECT_GT(reach[t].mouth_opening_cm, FlowReachOptions().opening_tolerance_cm)
+          << fit.frames[t].frame;
     }
   ASSERT_GE(last_unreachable, first_unreachable) << "the wide jaw is beyond frame t's";
   EXPECT_GE(first_unreachable, 1057) << "only the edited section (eased in over 4 frames)";
@@ -120,15 +126,16 @@ TEST(SmoothRetimeTest, AMouthOpenedWiderThanTheFrameTakesAnotherSourceWhereAndOn
   const RetimeSidecar retime = retime_shot(fit, model(), open);
   expect_within_limits(retime);
   // The unreachable frames show a wider mouth than their own (the wide-open frames, or
-  // between them; the first, eased in, a little wider); frames the motion need not touch keep s = t. Leaving and returning to the
-  // diagonal by up to the band (50 frames) at speeds 0.25-3 and 0.25 per frame of
-  // acceleration takes at most the band's reach either side.
+  // between them; the first, eased in, a little wider); frames the motion need not touch keep s =
+  // t. Leaving and returning to the diagonal by up to the band (50 frames) at speeds 0.25-3 and
+  // 0.25 per frame of acceleration takes at most the band's reach either side.
   const std::vector<int>& marks = model().landmarks_ibug68();
   const Eigen::VectorXd mean = model().mean_rows(marks);
   const Eigen::MatrixXd basis = model().expression_basis(fit.gamma, marks);
   const auto mouth = [&](const Eigen::VectorXd& beta) {
     const Eigen::VectorXd rows = mean + basis * beta;
-    return face_openings(Eigen::Map<const Eigen::Matrix3Xd>(rows.data(), 3, rows.size() / 3)).mouth_cm;
+    return face_openings(Eigen::Map<const Eigen::Matrix3Xd>(rows.data(), 3, rows.size() / 3))
+        .mouth_cm;
   };
   int moved = 0, unreachable = 0;
   double wider_sum = 0;
@@ -145,14 +152,16 @@ TEST(SmoothRetimeTest, AMouthOpenedWiderThanTheFrameTakesAnotherSourceWhereAndOn
     const double w = frame.source_fraction();
     const Eigen::VectorXd shown =
         w == 0 ? fit.frames[k - fit.first_frame].beta
-               : Eigen::VectorXd((1 - w) * fit.frames[k - fit.first_frame].beta + w * fit.frames[k + 1 - fit.first_frame].beta);
+               : Eigen::VectorXd((1 - w) * fit.frames[k - fit.first_frame].beta +
+                                 w * fit.frames[k + 1 - fit.first_frame].beta);
     const double wider = mouth(shown) - mouth(fit.frames[t].beta);
     EXPECT_GT(wider, 0) << "frame " << frame.frame << " shows s = " << frame.source_position;
     wider_sum += wider, ++unreachable;
   }
   EXPECT_GT(wider_sum / unreachable, 0.15) << "the shown mouths are wider by 1.5 mm on average";
   EXPECT_GT(moved, last_unreachable - first_unreachable);
-  std::printf("unreachable frames %d-%d; %d frames move\n", first_unreachable, last_unreachable, moved);
+  std::printf("unreachable frames %d-%d; %d frames move\n", first_unreachable, last_unreachable,
+              moved);
 }
 
 TEST(SmoothRetimeTest, SourcePathKeepsItsLimitsAndFindsTheOptimumOnASmallProblem) {
@@ -177,7 +186,8 @@ TEST(SmoothRetimeTest, SourcePathKeepsItsLimitsAndFindsTheOptimumOnASmallProblem
     EXPECT_GE(speed, options.min_speed);
     EXPECT_LE(speed, options.max_speed);
     if (t >= 2) {
-      EXPECT_LE(std::abs(speed - (path.position[t - 1] - path.position[t - 2])), options.max_acceleration + 1e-12);
+      EXPECT_LE(std::abs(speed - (path.position[t - 1] - path.position[t - 2])),
+                options.max_acceleration + 1e-12);
     }
   }
   for (int t = 20; t <= 24; ++t) {
@@ -206,7 +216,8 @@ TEST(SmoothRetimeTest, ExcludedFramesAreSteppedOverOrRefused) {
   options.excluded[20] = true;  // one lost frame: crossed at speed 2 or more
   const SourcePath path = smooth_source_path(target, source, nowhere, options);
   for (int t = 0; t < frames; ++t) {
-    EXPECT_FALSE(path.position[t] > 19 && path.position[t] < 21) << "frame " << t << " shows lost frame 20";
+    EXPECT_FALSE(path.position[t] > 19 && path.position[t] < 21)
+        << "frame " << t << " shows lost frame 20";
   }
   for (int f = 18; f <= 24; ++f) options.excluded[f] = true;  // seven: beyond the fastest step
   EXPECT_THROW(smooth_source_path(target, source, nowhere, options), Error);
@@ -227,14 +238,17 @@ TEST(SmoothRetimeTest, OptionsAreRefusedNamingTheField) {
   EXPECT_EQ(field_of([](RetimeOptions& o) { o.speed.max_speed = 0.5; }), "max_speed");
   EXPECT_EQ(field_of([](RetimeOptions& o) { o.speed.max_acceleration = 0; }), "max_acceleration");
   EXPECT_EQ(field_of([](RetimeOptions& o) { o.reach.max_residual_cm = NAN; }), "max_residual_cm");
-  EXPECT_EQ(field_of([](RetimeOptions& o) { o.reach.opening_tolerance_cm = -1; }), "opening_tolerance_cm");
-  EXPECT_EQ(field_of([](RetimeOptions& o) { o.reach.eye_opening_tolerance_cm = 101; }), "eye_opening_tolerance_cm");
+  EXPECT_EQ(field_of([](RetimeOptions& o) { o.reach.opening_tolerance_cm = -1; }),
+            "opening_tolerance_cm");
+  EXPECT_EQ(field_of([](RetimeOptions& o) { o.reach.eye_opening_tolerance_cm = 101; }),
+            "eye_opening_tolerance_cm");
   // A search too large for memory is refused before anything is allocated, naming the band.
   const std::vector<Eigen::VectorXd> long_shot(200000, Eigen::VectorXd::Zero(1));
   SourcePathOptions wide;
   wide.band = 100000;
   try {
-    smooth_source_path(long_shot, long_shot, [](int, int, double) { return false; }, wide);
+    smooth_source_path(
+        long_shot, long_shot, [](int, int, double) { return false; }, wide);
     ADD_FAILURE() << "a search of terabytes was started";
   } catch (const Error& error) {
     EXPECT_EQ(error.context().field, "band");

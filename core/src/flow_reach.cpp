@@ -29,9 +29,10 @@ Eigen::Matrix3Xd as_points(const Eigen::VectorXd& rows) {
 }  // namespace
 
 void FlowReachOptions::validate() const {
-  for (const auto& [value, field] : {std::pair{max_residual_cm, "max_residual_cm"},
-                                     std::pair{opening_tolerance_cm, "opening_tolerance_cm"},
-                                     std::pair{eye_opening_tolerance_cm, "eye_opening_tolerance_cm"}})
+  for (const auto& [value, field] :
+       {std::pair{max_residual_cm, "max_residual_cm"},
+        std::pair{opening_tolerance_cm, "opening_tolerance_cm"},
+        std::pair{eye_opening_tolerance_cm, "eye_opening_tolerance_cm"}})
     if (!std::isfinite(value) || value < 0 || value > 100)
       throw Error({{}, {}, field}, "must be from 0 to 100 cm");
 }
@@ -40,7 +41,8 @@ FaceOpenings face_openings(const Eigen::Matrix3Xd& landmarks68) {
   if (landmarks68.cols() != 68) throw Error({}, "face_openings: needs the 68 iBUG landmark points");
   FaceOpenings openings;
   openings.mouth_cm = mean_gap(landmarks68, kInnerLipPairs);
-  openings.eye_cm = std::max(mean_gap(landmarks68, kRightEyePairs), mean_gap(landmarks68, kLeftEyePairs));
+  openings.eye_cm =
+      std::max(mean_gap(landmarks68, kRightEyePairs), mean_gap(landmarks68, kLeftEyePairs));
   return openings;
 }
 
@@ -52,8 +54,8 @@ std::string FrameReach::reason() const {
   return text;
 }
 
-FlowReachTable::FlowReachTable(const FaceModel& model, const FitSidecar& fit, const EditedShot& edited,
-                               const FlowReachOptions& options)
+FlowReachTable::FlowReachTable(const FaceModel& model, const FitSidecar& fit,
+                               const EditedShot& edited, const FlowReachOptions& options)
     : options_(options) {
   options.validate();
   if (edited.target_beta.size() != fit.frames.size())
@@ -63,8 +65,9 @@ FlowReachTable::FlowReachTable(const FaceModel& model, const FitSidecar& fit, co
   const std::vector<int>& landmarks = model.landmarks_ibug68();
   const Eigen::VectorXd mean = model.mean_rows(landmarks);
   const Eigen::MatrixXd source_basis = model.expression_basis(fit.gamma, landmarks);
-  const Eigen::MatrixXd target_basis =
-      edited.target_gamma == fit.gamma ? source_basis : model.expression_basis(edited.target_gamma, landmarks);
+  const Eigen::MatrixXd target_basis = edited.target_gamma == fit.gamma
+                                           ? source_basis
+                                           : model.expression_basis(edited.target_gamma, landmarks);
   for (size_t t = 0; t < fit.frames.size(); ++t) {
     source_.push_back(as_points(mean + source_basis * fit.frames[t].beta));
     target_.push_back(as_points(mean + target_basis * edited.target_beta[t]));
@@ -73,23 +76,29 @@ FlowReachTable::FlowReachTable(const FaceModel& model, const FitSidecar& fit, co
 }
 
 FrameReach FlowReachTable::reach(int t, int before, double after_weight) const {
-  const Eigen::Matrix3Xd source = after_weight == 0 ? source_[static_cast<size_t>(before)]
-                                                    : Eigen::Matrix3Xd((1 - after_weight) * source_[static_cast<size_t>(before)] +
-                                                                       after_weight * source_[static_cast<size_t>(before) + 1]);
+  const Eigen::Matrix3Xd source =
+      after_weight == 0
+          ? source_[static_cast<size_t>(before)]
+          : Eigen::Matrix3Xd((1 - after_weight) * source_[static_cast<size_t>(before)] +
+                             after_weight * source_[static_cast<size_t>(before) + 1]);
   const Eigen::Matrix3Xd& target = target_[static_cast<size_t>(t)];
   FrameReach r;
   // The residual as the flow limits it: in the image plane at frame t's pose, in cm.
-  r.residual_cm = (rotation_[static_cast<size_t>(t)].topRows<2>() * (target - source)).colwise().norm().maxCoeff();
+  r.residual_cm = (rotation_[static_cast<size_t>(t)].topRows<2>() * (target - source))
+                      .colwise()
+                      .norm()
+                      .maxCoeff();
   const FaceOpenings from = face_openings(source), to = face_openings(target);
   r.mouth_opening_cm = to.mouth_cm - from.mouth_cm;
   r.eye_opening_cm = to.eye_cm - from.eye_cm;
-  r.reachable = r.residual_cm <= options_.max_residual_cm && r.mouth_opening_cm <= options_.opening_tolerance_cm &&
+  r.reachable = r.residual_cm <= options_.max_residual_cm &&
+                r.mouth_opening_cm <= options_.opening_tolerance_cm &&
                 r.eye_opening_cm <= options_.eye_opening_tolerance_cm;
   return r;
 }
 
-std::vector<FrameReach> flow_reach(const FaceModel& model, const FitSidecar& fit, const EditedShot& edited,
-                                   const FlowReachOptions& options) {
+std::vector<FrameReach> flow_reach(const FaceModel& model, const FitSidecar& fit,
+                                   const EditedShot& edited, const FlowReachOptions& options) {
   const FlowReachTable table(model, fit, edited, options);
   std::vector<FrameReach> reach;
   for (int t = 0; t < table.frames(); ++t) reach.push_back(table.reach(t, t, 0));

@@ -38,15 +38,17 @@ void sample_all(const ConstImageView& view, double x, double y, float* out) {
 
 }  // namespace
 
-FrameInterpolationPlan plan_frame_interpolation(const ConstImageView& before, const ConstImageView& after,
-                                                DisPreset preset) {
+FrameInterpolationPlan plan_frame_interpolation(const ConstImageView& before,
+                                                const ConstImageView& after, DisPreset preset) {
   const Rect common = intersect(before.bounds, after.bounds);
   if (is_empty(common)) throw Error({}, "frame interpolation: the two frames share no pixels");
-  return {background_flow(before, after, common, preset), background_flow(after, before, common, preset)};
+  return {background_flow(before, after, common, preset),
+          background_flow(after, before, common, preset)};
 }
 
-void render_interpolated_frame(const ConstImageView& before, const ConstImageView& after, double after_weight,
-                               const FrameInterpolationPlan& plan, const ImageView& out, const Rect& roi) {
+void render_interpolated_frame(const ConstImageView& before, const ConstImageView& after,
+                               double after_weight, const FrameInterpolationPlan& plan,
+                               const ImageView& out, const Rect& roi) {
   if (!(after_weight >= 0 && after_weight <= 1))
     throw Error({}, "frame interpolation: the weight of the frame after must be from 0 to 1");
   if (before.channels != after.channels || out.channels != before.channels)
@@ -58,17 +60,19 @@ void render_interpolated_frame(const ConstImageView& before, const ConstImageVie
   if (f == 0 || f == 1) {
     const ConstImageView& whole = f == 0 ? before : after;
     for (int y = roi.y; y < roi.y + roi.height; ++y)
-      std::copy_n(whole.pixel(roi.x, y), static_cast<size_t>(roi.width) * channels, out.pixel(roi.x, y));
+      std::copy_n(whole.pixel(roi.x, y), static_cast<size_t>(roi.width) * channels,
+                  out.pixel(roi.x, y));
     return;
   }
-  std::vector<float> from_before(static_cast<size_t>(channels)), from_after(static_cast<size_t>(channels));
+  std::vector<float> from_before(static_cast<size_t>(channels)),
+      from_after(static_cast<size_t>(channels));
   for (int y = roi.y; y < roi.y + roi.height; ++y)
     for (int x = roi.x; x < roi.x + roi.width; ++x) {
       const Eigen::Vector2f forward = plan.forward.at(x, y), backward = plan.backward.at(x, y);
       const Eigen::Vector2f to_before =
           static_cast<float>(-(1 - f) * f) * forward + static_cast<float>(f * f) * backward;
-      const Eigen::Vector2f to_after =
-          static_cast<float>((1 - f) * (1 - f)) * forward - static_cast<float>(f * (1 - f)) * backward;
+      const Eigen::Vector2f to_after = static_cast<float>((1 - f) * (1 - f)) * forward -
+                                       static_cast<float>(f * (1 - f)) * backward;
       const double bx = x + 0.5 + to_before.x(), by = y + 0.5 + to_before.y();
       const double ax = x + 0.5 + to_after.x(), ay = y + 0.5 + to_after.y();
       sample_all(before, bx, by, from_before.data());

@@ -14,7 +14,8 @@ namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 void check_range(double value, double low, double high, const char* field, const char* range) {
-  if (!std::isfinite(value) || value < low || value > high) throw Error({{}, {}, field}, std::string("must be ") + range);
+  if (!std::isfinite(value) || value < low || value > high)
+    throw Error({{}, {}, field}, std::string("must be ") + range);
 }
 
 }  // namespace
@@ -30,8 +31,8 @@ void SourcePathOptions::validate() const {
 }
 
 SourcePath smooth_source_path(const std::vector<Eigen::VectorXd>& target,
-                              const std::vector<Eigen::VectorXd>& source, const FlowReaches& reaches,
-                              const SourcePathOptions& options) {
+                              const std::vector<Eigen::VectorXd>& source,
+                              const FlowReaches& reaches, const SourcePathOptions& options) {
   options.validate();
   const int frames = static_cast<int>(target.size());
   if (frames == 0 || source.size() != target.size())
@@ -47,16 +48,20 @@ SourcePath smooth_source_path(const std::vector<Eigen::VectorXd>& target,
   const int speeds = std::max(1, fastest - slowest + 1);
   // A change of speed beyond the whole range of speeds means nothing; 127 keeps the path's
   // steps (0 .. 2 · accel) in a byte.
-  const int accel = std::min({static_cast<int>(std::lround(options.max_acceleration * q)), speeds - 1, 127});
+  const int accel =
+      std::min({static_cast<int>(std::lround(options.max_acceleration * q)), speeds - 1, 127});
   const int last_position = (frames - 1) * q;
   // One byte per (t, position, speed): refused beyond 4 GiB, naming what to shorten.
   const double bytes = static_cast<double>(frames) * offsets * speeds;
   if (bytes > 4.0 * (1 << 30))
-    throw Error({{}, {}, "band"}, "the smooth retime of " + std::to_string(frames) + " frames with a band of " +
-                                      std::to_string(options.band) + " frames and " + std::to_string(speeds) +
-                                      " speeds needs " + std::to_string(static_cast<long long>(bytes / (1 << 20))) +
+    throw Error({{}, {}, "band"}, "the smooth retime of " + std::to_string(frames) +
+                                      " frames with a band of " + std::to_string(options.band) +
+                                      " frames and " + std::to_string(speeds) + " speeds needs " +
+                                      std::to_string(static_cast<long long>(bytes / (1 << 20))) +
                                       " MiB: shorten the band or the shot");
-  const auto excluded = [&](int frame) { return !options.excluded.empty() && options.excluded[frame]; };
+  const auto excluded = [&](int frame) {
+    return !options.excluded.empty() && options.excluded[frame];
+  };
 
   // Source vectors side by side, and the cost of showing position p at output frame t.
   const Eigen::Index dims = target.front().size();
@@ -82,19 +87,23 @@ SourcePath smooth_source_path(const std::vector<Eigen::VectorXd>& target,
         c = kInfinity;
         continue;
       }
-      const double leaving = options.band > 0 ? options.bias * std::abs(d) / (static_cast<double>(q) * options.band) : 0;
+      const double leaving =
+          options.band > 0 ? options.bias * std::abs(d) / (static_cast<double>(q) * options.band)
+                           : 0;
       if (reached) {
         c = leaving;
         continue;
       }
-      const double distance =
-          f == 0 ? (target[t] - src.col(k)).norm() : (target[t] - (1 - w) * src.col(k) - w * src.col(k + 1)).norm();
+      const double distance = f == 0
+                                  ? (target[t] - src.col(k)).norm()
+                                  : (target[t] - (1 - w) * src.col(k) - w * src.col(k + 1)).norm();
       c = distance + leaving;
     }
   };
   const auto speed_cost = [&](int v) { return options.speed_cost * std::abs(v - q) / q; };
 
-  std::vector<double> previous(static_cast<size_t>(offsets) * speeds, kInfinity), current(previous.size());
+  std::vector<double> previous(static_cast<size_t>(offsets) * speeds, kInfinity),
+      current(previous.size());
   // back[t][di][vi]: the previous speed's index minus this one's, plus accel (0 .. 2·accel).
   std::vector<uint8_t> back(static_cast<size_t>(frames) * offsets * speeds, 0);
   // An end frame the flow reaches from itself shows itself; an end it does not reach is free
@@ -104,7 +113,8 @@ SourcePath smooth_source_path(const std::vector<Eigen::VectorXd>& target,
   fill_cells(0);
   for (int di = 0; di < offsets; ++di)
     if (!pinned_start || di == reach)
-      for (int vi = 0; vi < speeds; ++vi) previous[static_cast<size_t>(di) * speeds + vi] = cell[di];
+      for (int vi = 0; vi < speeds; ++vi)
+        previous[static_cast<size_t>(di) * speeds + vi] = cell[di];
   for (int t = 1; t < frames; ++t) {
     fill_cells(t);
     std::fill(current.begin(), current.end(), kInfinity);
@@ -138,9 +148,10 @@ SourcePath smooth_source_path(const std::vector<Eigen::VectorXd>& target,
       if (previous[static_cast<size_t>(d) * speeds + v] < cost)
         cost = previous[static_cast<size_t>(d) * speeds + v], state = 0, di = d, vi = v;
   if (state < 0)
-    throw Error({}, "no smooth source path within the limits (band " + std::to_string(options.band) +
-                        " frames, speeds " + std::to_string(options.min_speed) + " to " +
-                        std::to_string(options.max_speed) + ", excluded frames it cannot step over)");
+    throw Error({},
+                "no smooth source path within the limits (band " + std::to_string(options.band) +
+                    " frames, speeds " + std::to_string(options.min_speed) + " to " +
+                    std::to_string(options.max_speed) + ", excluded frames it cannot step over)");
   SourcePath path;
   path.cost = cost;
   path.position.assign(static_cast<size_t>(frames), 0);

@@ -1,6 +1,7 @@
 // `mien blend SOURCE.####.exr --retime R --flow flow.####.exr -o edited.####.exr`: the
-// edited frames (§4): the source at position s(t) (a frame, or two interpolated) warped through the face flow, the background
-// flow and the MLS boundary correction, composited into frame t.
+// edited frames (§4): the source at position s(t) (a frame, or the two around it interpolated)
+// warped through the face flow, the background flow and the MLS boundary correction,
+// composited into frame t.
 #include <cmath>
 #include <cstdio>
 #include <iostream>

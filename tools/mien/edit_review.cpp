@@ -12,12 +12,13 @@
 
 namespace mien::cli {
 
-EditReview review_edit(const FitSidecar& fit, const RetimeSidecar& retime, const std::vector<int>& frames,
-                       double fps) {
+EditReview review_edit(const FitSidecar& fit, const RetimeSidecar& retime,
+                       const std::vector<int>& frames, double fps) {
   EditReview review;
   if (frames.empty()) return review;
   const auto change = [&](int t) -> Eigen::VectorXd {
-    return find_retime_frame(retime, t)->target_beta - fit.frames[static_cast<size_t>(t - fit.first_frame)].beta;
+    return find_retime_frame(retime, t)->target_beta -
+           fit.frames[static_cast<size_t>(t - fit.first_frame)].beta;
   };
   double largest = -1;
   for (const int t : frames) {
@@ -28,8 +29,9 @@ EditReview review_edit(const FitSidecar& fit, const RetimeSidecar& retime, const
   if (review.section.empty()) review.section = frames;
   // Six across the section; the one nearest the peak is the peak.
   review.sheet = spread_frames(review.section, 6);
-  auto nearest = std::min_element(review.sheet.begin(), review.sheet.end(),
-                                  [&](int a, int b) { return std::abs(a - review.peak) < std::abs(b - review.peak); });
+  auto nearest = std::min_element(review.sheet.begin(), review.sheet.end(), [&](int a, int b) {
+    return std::abs(a - review.peak) < std::abs(b - review.peak);
+  });
   *nearest = review.peak;
   std::sort(review.sheet.begin(), review.sheet.end());
   review.sheet.erase(std::unique(review.sheet.begin(), review.sheet.end()), review.sheet.end());
@@ -38,8 +40,8 @@ EditReview review_edit(const FitSidecar& fit, const RetimeSidecar& retime, const
   size_t at = 0;
   double fastest_step = 1;
   for (size_t i = 1; i < frames.size(); ++i) {
-    const double step =
-        find_retime_frame(retime, frames[i])->source_position - find_retime_frame(retime, frames[i - 1])->source_position;
+    const double step = find_retime_frame(retime, frames[i])->source_position -
+                        find_retime_frame(retime, frames[i - 1])->source_position;
     if (step > fastest_step) fastest_step = step, at = i;
   }
   if (at == 0) {
@@ -55,29 +57,36 @@ EditReview review_edit(const FitSidecar& fit, const RetimeSidecar& retime, const
 
   const int margin = static_cast<int>(std::lround(fps));
   for (const int t : frames)
-    if (t >= review.section.front() - margin && t <= review.section.back() + margin) review.movie.push_back(t);
+    if (t >= review.section.front() - margin && t <= review.section.back() + margin)
+      review.movie.push_back(t);
   return review;
 }
 
-void write_edit_previews(const FrameSequence& source, const FrameSequence& edited, const FrameSequence& flow,
-                         const std::string& fit_path, const std::string& retime_path, const std::vector<int>& frames,
+void write_edit_previews(const FrameSequence& source, const FrameSequence& edited,
+                         const FrameSequence& flow, const std::string& fit_path,
+                         const std::string& retime_path, const std::vector<int>& frames,
                          const std::string& folder) {
   const FitSidecar fit = read_fit_sidecar(fit_path);
   const double fps = fit.frame_rate.value_or(kAssumedFrameRate);  // the shot's rate
   const EditReview review = review_edit(fit, read_retime_sidecar(retime_path), frames, fps);
-  const auto in_folder = [&](const char* name) { return (std::filesystem::path(folder) / name).string(); };
+  const auto in_folder = [&](const char* name) {
+    return (std::filesystem::path(folder) / name).string();
+  };
   write_contact_sheet(source, edited, review.sheet, in_folder("contact_sheet.png"));
   std::string shown;
   for (const int frame : review.sheet) shown += (shown.empty() ? "" : ", ") + std::to_string(frame);
-  std::printf("wrote %s (frames %s of the edited section %d-%d, peak %d: source above, edit below)\n",
-              in_folder("contact_sheet.png").c_str(), shown.c_str(), review.section.front(), review.section.back(),
-              review.peak);
-  write_contact_sheet(source, edited, review.fastest, in_folder("fastest.png"), face_box(flow, review.fastest));
+  std::printf(
+      "wrote %s (frames %s of the edited section %d-%d, peak %d: source above, edit below)\n",
+      in_folder("contact_sheet.png").c_str(), shown.c_str(), review.section.front(),
+      review.section.back(), review.peak);
+  write_contact_sheet(source, edited, review.fastest, in_folder("fastest.png"),
+                      face_box(flow, review.fastest));
   std::printf("wrote %s (frames %d-%d, where the source position moves fastest; the face)\n",
               in_folder("fastest.png").c_str(), review.fastest.front(), review.fastest.back());
   if (write_before_after_movie(source, edited, review.movie, in_folder("before_after.mp4"), fps))
-    std::printf("wrote %s (source | edit, frames %d-%d, %s fps)\n", in_folder("before_after.mp4").c_str(),
-                review.movie.front(), review.movie.back(), format_frame_rate(fps).c_str());
+    std::printf("wrote %s (source | edit, frames %d-%d, %s fps)\n",
+                in_folder("before_after.mp4").c_str(), review.movie.front(), review.movie.back(),
+                format_frame_rate(fps).c_str());
   else
     std::printf("no before_after.mp4: ffmpeg is not installed\n");
 }
@@ -97,7 +106,8 @@ Rect face_box(const FrameSequence& flow, const std::vector<int>& frames) {
   }
   if (x1 < 0) return {};
   const int grow_x = (x1 - x0 + 1) / 10, grow_y = (y1 - y0 + 1) / 10;
-  return intersect({x0 - grow_x, y0 - grow_y, x1 - x0 + 1 + 2 * grow_x, y1 - y0 + 1 + 2 * grow_y}, {0, 0, width, height});
+  return intersect({x0 - grow_x, y0 - grow_y, x1 - x0 + 1 + 2 * grow_x, y1 - y0 + 1 + 2 * grow_y},
+                   {0, 0, width, height});
 }
 
 }  // namespace mien::cli

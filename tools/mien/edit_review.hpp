@@ -7,31 +7,32 @@
 #include <vector>
 
 #include "mien/fit_sidecar.hpp"
+#include "mien/frame_sequence.hpp"
 #include "mien/image.hpp"
 #include "mien/retime_sidecar.hpp"
-#include "mien/frame_sequence.hpp"
 
 namespace mien::cli {
 
 struct EditReview {
   std::vector<int> section;  // frames the edit changes (β' ≠ β, γ' ≠ γ or s(t) ≠ t); all when none
-  int peak = 0;              // the frame whose target differs most from its own face (‖β' − β‖)
-  std::vector<int> sheet;    // six frames across the section, the peak among them
+  int peak = 0;  // the frame whose target differs most from its own face (‖β' − β‖)
+  std::vector<int> sheet;  // six frames across the section, the peak among them
   // Twelve consecutive frames around the largest step s(t) − s(t − 1); where the map never
   // steps faster than the shot plays, around the fastest change of the edit (β' − β).
   std::vector<int> fastest;
-  std::vector<int> movie;    // the section with a second either side
+  std::vector<int> movie;  // the section with a second either side
 };
 
 // `frames`: the edited frames, ascending, all held by both sidecars.
-EditReview review_edit(const FitSidecar& fit, const RetimeSidecar& retime, const std::vector<int>& frames,
-                       double fps);
+EditReview review_edit(const FitSidecar& fit, const RetimeSidecar& retime,
+                       const std::vector<int>& frames, double fps);
 
 // `mien edit`'s previews of an edit into `folder`: contact_sheet.png (the section's sheet),
 // fastest.png (the twelve frames, the face), before_after.mp4 (the section and a second either
 // side; when ffmpeg is installed). Prints what it wrote.
-void write_edit_previews(const FrameSequence& source, const FrameSequence& edited, const FrameSequence& flow,
-                         const std::string& fit_path, const std::string& retime_path, const std::vector<int>& frames,
+void write_edit_previews(const FrameSequence& source, const FrameSequence& edited,
+                         const FrameSequence& flow, const std::string& fit_path,
+                         const std::string& retime_path, const std::vector<int>& frames,
                          const std::string& folder);
 
 // The face's box over `frames` (the flow images' matte, A > 0), grown by a tenth of its size

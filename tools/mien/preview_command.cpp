@@ -30,17 +30,21 @@ int run_preview(const std::vector<std::string>& args) {
   if (a.positional().size() != 2) throw Error({{}, {}, "preview"}, std::string("\n") + kUsage);
   const std::string retime_path = a.require("retime");
   std::vector<int> frames;
-  for (const RetimeFrame& frame : read_retime_sidecar(retime_path).frames) frames.push_back(frame.frame);
+  for (const RetimeFrame& frame : read_retime_sidecar(retime_path).frames)
+    frames.push_back(frame.frame);
   std::filesystem::create_directories(a.require("out"));
   write_edit_previews(FrameSequence(a.positional()[0]), FrameSequence(a.positional()[1]),
-                      FrameSequence(a.require("flow")), a.require("fit"), retime_path, frames, a.require("out"));
+                      FrameSequence(a.require("flow")), a.require("fit"), retime_path, frames,
+                      a.require("out"));
   return 0;
 }
 
 }  // namespace
 
 Command preview_command() {
-  return {"preview", "before/after previews of an edit: the section, where it moves fastest, a movie", run_preview};
+  return {"preview",
+          "before/after previews of an edit: the section, where it moves fastest, a movie",
+          run_preview};
 }
 
 }  // namespace mien::cli

@@ -75,7 +75,7 @@ class FlowReachTable {
 
 // One per frame of the fit, from the fit's β_t, γ, poses and the edit's targets: the flow
 // from frame t itself.
-std::vector<FrameReach> flow_reach(const FaceModel& model, const FitSidecar& fit, const EditedShot& edited,
-                                   const FlowReachOptions& options = {});
+std::vector<FrameReach> flow_reach(const FaceModel& model, const FitSidecar& fit,
+                                   const EditedShot& edited, const FlowReachOptions& options = {});
 
 }  // namespace mien

@@ -24,13 +24,15 @@ struct FrameInterpolationPlan {
   FlowField backward;  // F10
 };
 
-FrameInterpolationPlan plan_frame_interpolation(const ConstImageView& before, const ConstImageView& after,
+FrameInterpolationPlan plan_frame_interpolation(const ConstImageView& before,
+                                                const ConstImageView& after,
                                                 DisPreset preset = DisPreset::medium);
 
 // Writes the frame `after_weight` (f, in [0, 1]) of the way from `before` to `after` over
 // `roi` into `out`: every channel of the views (the same count in all three), premultiplied
 // values interpolated as they are. `roi` must lie inside the plan's bounds.
-void render_interpolated_frame(const ConstImageView& before, const ConstImageView& after, double after_weight,
-                               const FrameInterpolationPlan& plan, const ImageView& out, const Rect& roi);
+void render_interpolated_frame(const ConstImageView& before, const ConstImageView& after,
+                               double after_weight, const FrameInterpolationPlan& plan,
+                               const ImageView& out, const Rect& roi);
 
 }  // namespace mien

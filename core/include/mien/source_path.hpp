@@ -58,7 +58,7 @@ using FlowReaches = std::function<bool(int t, int before, double after_weight)>;
 // Throws mien::Error when no path satisfies the limits (excluded frames it cannot step over,
 // a band too narrow for the speeds).
 SourcePath smooth_source_path(const std::vector<Eigen::VectorXd>& target,
-                              const std::vector<Eigen::VectorXd>& source, const FlowReaches& reaches,
-                              const SourcePathOptions& options = {});
+                              const std::vector<Eigen::VectorXd>& source,
+                              const FlowReaches& reaches, const SourcePathOptions& options = {});
 
 }  // namespace mien
