@@ -22,6 +22,17 @@ const RetimeFrame* find_retime_frame(const RetimeSidecar& retime, int t) {
   return found != retime.frames.end() && found->frame == t ? &*found : nullptr;
 }
 
+SourceFace source_face(const FitSidecar& fit, const RetimeFrame& frame) {
+  const FitFrame& before = fit.frames[static_cast<size_t>(frame.source_before() - fit.first_frame)];
+  const double after_weight = frame.source_fraction();
+  if (after_weight == 0) return {before.beta, before.pose};
+  // Between two source frames the face is theirs interpolated (frame_interpolation.hpp): its
+  // expression and pose likewise, so that the flow starts from the face the image shows.
+  const FitFrame& after = fit.frames[static_cast<size_t>(frame.source_before() + 1 - fit.first_frame)];
+  return {(1 - after_weight) * before.beta + after_weight * after.beta,
+          interpolate_pose(before.pose, after.pose, after_weight)};
+}
+
 bool edit_leaves_frame_alone(const FitSidecar& fit, const RetimeSidecar& retime, int t) {
   const RetimeFrame* frame = find_retime_frame(retime, t);
   if (!frame || frame->source_position != t || t < fit.first_frame || t > fit.last_frame) return false;
@@ -82,20 +93,10 @@ bool EditFrames::leaves_alone(int t) const {
 
 FlowFaces EditFrames::faces(int t) const {
   const RetimeFrame& frame = retime_frame(t);
-  // Between two source frames the face is theirs interpolated (frame_interpolation.hpp): its
-  // expression and pose likewise, so that the flow starts from the face the image shows.
-  const FitFrame& before = fit_frame(frame.source_before());
-  const double after_weight = frame.source_fraction();
+  const SourceFace source = source_face(fit_, frame);
   FlowFaces faces;
-  if (after_weight == 0) {
-    faces.source_shape = as_shape(mean_ + source_basis_ * before.beta);
-    faces.source_pose = before.pose;
-  } else {
-    const FitFrame& after = fit_frame(frame.source_before() + 1);
-    const Eigen::VectorXd beta = (1 - after_weight) * before.beta + after_weight * after.beta;
-    faces.source_shape = as_shape(mean_ + source_basis_ * beta);
-    faces.source_pose = interpolate_pose(before.pose, after.pose, after_weight);
-  }
+  faces.source_shape = as_shape(mean_ + source_basis_ * source.beta);
+  faces.source_pose = source.pose;
   faces.target_shape = as_shape(mean_ + target_basis_ * frame.target_beta);
   faces.target_pose = fit_frame(t).pose;
   return faces;

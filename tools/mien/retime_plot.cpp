@@ -8,6 +8,7 @@
 
 #include "canvas.hpp"
 #include "mien/dtw.hpp"
+#include "mien/edit_frames.hpp"
 
 namespace mien::cli {
 namespace {
@@ -71,19 +72,13 @@ void write_retime_plot(const std::string& path, const FaceModel& model, const Fi
   const auto retimed = [&](int frame) -> const RetimeFrame& {
     return retime.frames[static_cast<size_t>(frame - fit.first_frame)];
   };
-  // The retimed face's β: between two source frames, theirs interpolated (as it is rendered).
-  const auto source_beta_at = [&](const RetimeFrame& frame) -> Eigen::VectorXd {
-    const double w = frame.source_fraction();
-    const Eigen::VectorXd& before = source_beta(frame.source_before());
-    return w == 0 ? before : Eigen::VectorXd((1 - w) * before + w * source_beta(frame.source_before() + 1));
-  };
 
   // Left: strength of the source (green), the target (blue) and the retimed faces (red).
   std::vector<double> src(n), tgt(n), used(n), check;
   for (int i = 0; i < n; ++i) {
     src[i] = expression_strength(model, source_beta(first + i), names);
     tgt[i] = expression_strength(model, retimed(first + i).target_beta, names);
-    used[i] = expression_strength(model, source_beta_at(retimed(first + i)), names);
+    used[i] = expression_strength(model, source_face(fit, retimed(first + i)).beta, names);
   }
   // The re-fit of the edited frames, where it holds the frame (else the target's value, drawn
   // over it).

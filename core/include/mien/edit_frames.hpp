@@ -16,6 +16,14 @@ namespace mien {
 // The retime record of output frame t, or nullptr when the sidecar has none.
 const RetimeFrame* find_retime_frame(const RetimeSidecar& retime, int t);
 
+// The face at source position s(t), as the fit gives it: the frame's β and pose, or between two
+// frames theirs interpolated linearly (as the interpolated image is). The fit must hold both.
+struct SourceFace {
+  Eigen::VectorXd beta;
+  Pose pose;
+};
+SourceFace source_face(const FitSidecar& fit, const RetimeFrame& frame);
+
 // True when the edit leaves frame t alone: s(t) = t, β'_t = β_t and γ' = γ exactly (false for a
 // frame the sidecars do not both hold). Needs no model: a Boundary Blend node answers its
 // host's identity question with it.
