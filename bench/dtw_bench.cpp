@@ -6,7 +6,7 @@
 
 #include <cmath>
 
-#include "mien/dtw.hpp"
+#include "mien/edit/dtw.hpp"
 
 namespace {
 

@@ -8,9 +8,9 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "mien/banded_solver.hpp"
-#include "mien/fit.hpp"
-#include "mien/model_file.hpp"
+#include "mien/fit/banded_solver.hpp"
+#include "mien/fit/fit.hpp"
+#include "mien/model/model_file.hpp"
 #include "synthetic_shot.hpp"
 
 namespace {

@@ -14,9 +14,9 @@
 #include <cstdlib>
 #include <string>
 
-#include "mien/fit.hpp"
-#include "mien/ibug68.hpp"
-#include "mien/model_file.hpp"
+#include "mien/fit/fit.hpp"
+#include "mien/model/ibug68.hpp"
+#include "mien/model/model_file.hpp"
 #include "synthetic_shot.hpp"
 #include "test_support.hpp"
 

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "mien/fit.hpp"
-#include "mien/model_file.hpp"
+#include "mien/fit/fit.hpp"
+#include "mien/model/model_file.hpp"
 #include "synthetic_shot.hpp"
 #include "test_support.hpp"
 

@@ -1,6 +1,6 @@
 // `--smoothing auto` against the defaults on a real track (figures, and the time ratio of the
 // two fits measured in the same run): the λ's chosen, the held-out mouth RMS of each fitted to
-// convergence (tests/held_out.hpp, independent of the search), β jitter, and how well the
+// convergence (tests/support/held_out.hpp, independent of the search), β jitter, and how well the
 // fitted jawOpen follows the tracked inner-lip gap (Pearson correlation over the observed
 // frames; the gap is the mean distance of the inner lips' middle points 61-63 to 67-65, over
 // the outer eye corners' distance so that a face moving nearer does not open its mouth).
@@ -11,9 +11,9 @@
 #include <ctime>
 
 #include "held_out.hpp"
-#include "mien/expression_edit.hpp"
-#include "mien/fit_stage.hpp"
-#include "mien/model_file.hpp"
+#include "mien/edit/expression_edit.hpp"
+#include "mien/model/model_file.hpp"
+#include "mien/stage/fit_stage.hpp"
 #include "synthetic_shot.hpp"
 #include "test_support.hpp"
 

@@ -8,8 +8,8 @@
 #include <iterator>
 #include <string>
 
-#include "mien/atomic_file.hpp"
-#include "mien/image.hpp"
+#include "mien/base/atomic_file.hpp"
+#include "mien/image/image.hpp"
 
 namespace {
 

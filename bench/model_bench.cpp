@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <fstream>
 
-#include "mien/face_model.hpp"
-#include "mien/model_file.hpp"
+#include "mien/model/face_model.hpp"
+#include "mien/model/model_file.hpp"
 
 namespace {
 

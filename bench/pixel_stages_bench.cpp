@@ -12,9 +12,9 @@
 #include <memory>
 
 #include "face_render.hpp"
-#include "mien/boundary_blend.hpp"
-#include "mien/expression_flow.hpp"
-#include "mien/model_file.hpp"
+#include "mien/model/model_file.hpp"
+#include "mien/pixels/boundary_blend.hpp"
+#include "mien/pixels/expression_flow.hpp"
 #include "test_support.hpp"
 
 namespace {

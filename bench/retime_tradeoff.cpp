@@ -10,11 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "mien/error.hpp"
-#include "mien/expression_edit.hpp"
-#include "mien/fit_sidecar.hpp"
-#include "mien/model_file.hpp"
-#include "mien/retime.hpp"
+#include "mien/base/error.hpp"
+#include "mien/edit/expression_edit.hpp"
+#include "mien/edit/retime.hpp"
+#include "mien/model/model_file.hpp"
+#include "mien/sidecar/fit_sidecar.hpp"
 
 int main(int argc, char** argv) {
   if (argc < 7) {

@@ -10,9 +10,9 @@
 #include <cstdio>
 #include <vector>
 
-#include "mien/error.hpp"
-#include "mien/frame_sequence.hpp"
-#include "mien/image.hpp"
+#include "mien/base/error.hpp"
+#include "mien/image/frame_sequence.hpp"
+#include "mien/image/image.hpp"
 
 namespace {
 

@@ -6,8 +6,8 @@
 #include <cstdlib>
 #include <filesystem>
 
-#include "mien/frame_sequence.hpp"
-#include "mien/landmark_tracker.hpp"
+#include "mien/image/frame_sequence.hpp"
+#include "mien/track/landmark_tracker.hpp"
 
 namespace {
 

@@ -5,7 +5,7 @@
 # later) when the building machine runs that, else x86-64. A farm with older nodes builds
 # with -DMIEN_X86_LEVEL=x86-64. The whole build must share one level: Eigen's alignment
 # and object layout follow it. Binaries check the CPU before any of their code runs
-# (core/src/cpu_level.cpp) and refuse with a message instead of dying on an illegal
+# (core/src/base/cpu_level.cpp) and refuse with a message instead of dying on an illegal
 # instruction.
 set(MIEN_X86_LEVEL "" CACHE STRING
     "x86-64 level to compile for: x86-64, x86-64-v2, x86-64-v3 or x86-64-v4 (empty: v3 if this machine runs it)")
@@ -17,13 +17,13 @@ endif()
 
 set(MIEN_X86_LEVEL_IN_USE "${MIEN_X86_LEVEL}")
 if(MIEN_X86_LEVEL_IN_USE STREQUAL "")
-  # Asked with the binaries' own check (core/src/cpu_level.cpp), so the two cannot disagree.
+  # Asked with the binaries' own check (core/src/base/cpu_level.cpp), so the two cannot disagree.
   set(probe "${CMAKE_BINARY_DIR}/cpu_level_probe.cpp")
   file(WRITE "${probe}"
-       "#include \"mien/cpu_level.hpp\"\n"
+       "#include \"mien/base/cpu_level.hpp\"\n"
        "int main() { return mien::cpu_runs_level(\"x86-64-v3\") == 1 ? 0 : 1; }\n")
   try_run(probe_exit probe_compiled "${CMAKE_BINARY_DIR}/cpu_level_probe"
-          SOURCES "${probe}" "${CMAKE_CURRENT_LIST_DIR}/../core/src/cpu_level.cpp"
+          SOURCES "${probe}" "${CMAKE_CURRENT_LIST_DIR}/../core/src/base/cpu_level.cpp"
           CMAKE_FLAGS "-DINCLUDE_DIRECTORIES=${CMAKE_CURRENT_LIST_DIR}/../core/include")
   if(probe_compiled AND probe_exit EQUAL 0)
     set(MIEN_X86_LEVEL_IN_USE "x86-64-v3")

@@ -6,13 +6,15 @@
 # the fuzzer's coverage, instead of the whole core: the rest is the fit, the tracker and the
 # model builder, three quarters of the fuzz build's time, and no parser reaches it. A parser
 # that comes to call more of core fails to link here; add the source it names.
-set(mien_parser_sources atomic_file checksum error expression_edit face_model fit_sidecar frame_rate
-    frame_sequence image landmark_pts landmark_track model_file retime_sidecar sequence_lock
-    text_file)
+set(mien_parser_sources base/atomic_file base/checksum base/error edit/expression_edit model/face_model
+    sidecar/fit_sidecar image/frame_rate image/frame_sequence image/image
+    sidecar/landmark_pts sidecar/landmark_track model/model_file sidecar/retime_sidecar
+    image/sequence_lock base/text_file)
 list(TRANSFORM mien_parser_sources PREPEND ${PROJECT_SOURCE_DIR}/core/src/)
 list(TRANSFORM mien_parser_sources APPEND .cpp)
 add_library(mien_parsers STATIC ${mien_parser_sources})
-target_include_directories(mien_parsers PUBLIC ${PROJECT_SOURCE_DIR}/core/include)
+target_include_directories(mien_parsers PUBLIC ${PROJECT_SOURCE_DIR}/core/include
+                                        PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 target_link_libraries(mien_parsers
   PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
   PRIVATE mien_warnings OpenImageIO::OpenImageIO ZLIB::ZLIB Threads::Threads)

@@ -11,9 +11,9 @@
 #include <cstring>
 #include <string>
 
-#include "mien/checksum.hpp"
-#include "mien/error.hpp"
-#include "mien/model_file.hpp"
+#include "mien/base/checksum.hpp"
+#include "mien/base/error.hpp"
+#include "mien/model/model_file.hpp"
 
 namespace {
 

@@ -12,10 +12,10 @@
 #include <stdexcept>
 #include <string>
 
-#include "mien/checksum.hpp"
-#include "mien/face_model.hpp"
-#include "mien/model_file.hpp"
-#include "mien/text_file.hpp"
+#include "mien/base/checksum.hpp"
+#include "mien/base/text_file.hpp"
+#include "mien/model/face_model.hpp"
+#include "mien/model/model_file.hpp"
 
 namespace {
 

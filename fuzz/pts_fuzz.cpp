@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <string>
 
-#include "mien/error.hpp"
-#include "mien/landmark_track.hpp"
+#include "mien/base/error.hpp"
+#include "mien/sidecar/landmark_track.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);

@@ -17,9 +17,9 @@ mkdir -p "$models"
 [[ -x "$mien" ]] || { echo "build-model: error: $mien not built (run scripts/build.sh)" >&2; exit 1; }
 [[ -f "$facekit/.verified" ]] || { echo "build-model: error: no verified ICT-FaceKit in $facekit (run scripts/fetch-data.sh)" >&2; exit 1; }
 
-builder_sources=(core/src/model_builder.cpp core/src/ict_identity_model.cpp
-  core/src/model_build_parts.hpp core/src/deformation_transfer.cpp core/src/hosvd.cpp core/src/ict_facekit.cpp core/src/obj.cpp core/src/model_file.cpp core/src/face_model.cpp
-  core/include/mien/model_builder.hpp tools/mien/model_command.cpp)
+builder_sources=(core/src/model/builder.cpp core/src/model/ict_identity_model.cpp
+  core/src/model/build_parts.hpp core/src/model/deformation_transfer.cpp core/src/model/hosvd.cpp core/src/model/ict_facekit.cpp core/src/model/obj.cpp core/src/model/model_file.cpp core/src/model/face_model.cpp
+  core/include/mien/model/builder.hpp tools/mien/model_command.cpp)
 
 build_model() { # name, then the options of `mien model build`
   local name=$1; shift

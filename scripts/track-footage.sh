@@ -21,8 +21,8 @@ done
 [[ -x "$mien" ]] || { echo "track-footage: error: $mien not built (run scripts/build.sh)" >&2; exit 1; }
 mkdir -p "$cache/tracks"
 
-sources=(core/src/landmark_tracker.cpp core/include/mien/landmark_tracker.hpp tools/mien/track_command.cpp
-  core/src/landmark_track.cpp)
+sources=(core/src/track/landmark_tracker.cpp core/include/mien/track/landmark_tracker.hpp tools/mien/track_command.cpp
+  core/src/sidecar/landmark_track.cpp)
 for clip in "${clips[@]}"; do
   pattern="$cache/footage/$clip/$clip.####.exr"
   track="$cache/tracks/$clip.landmarks.json"

@@ -4,7 +4,7 @@
 # range, each task's command with cuebot's tokens filled in as cuebot fills them
 # (DispatchSupportService.prepareRqdRunFrame), run through /bin/sh from a scratch folder
 # (RQD runs a task from its temporary folder) with the job's <env> set. Stops at the first
-# task that fails. For trying a job without a farm, and for tests/farm_test.sh.
+# task that fails. For trying a job without a farm, and for tests/cli/farm_test.sh.
 # Usage: run_locally.sh JOB.xml [--reverse]   (--reverse: each layer's tasks last first,
 #        since a farm runs them in any order)
 set -euo pipefail

@@ -9,17 +9,17 @@
 #include <cstdio>
 #include <memory>
 
-#include "mien/boundary_blend.hpp"
-#include "mien/edit_frames.hpp"
-#include "mien/error.hpp"
-#include "mien/fit_stage.hpp"
+#include "mien/base/error.hpp"
 #include "mien/ofx/clip.hpp"
 #include "mien/ofx/core_view.hpp"
 #include "mien/ofx/effect.hpp"
 #include "mien/ofx/frame_cache.hpp"
 #include "mien/ofx/params.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
-#include "mien/retime_stage.hpp"
+#include "mien/pixels/boundary_blend.hpp"
+#include "mien/pixels/edit_frames.hpp"
+#include "mien/stage/fit_stage.hpp"
+#include "mien/stage/retime_stage.hpp"
 
 namespace {
 

@@ -6,17 +6,17 @@
 #include <memory>
 #include <mutex>
 
-#include "mien/cache_paths.hpp"
-#include "mien/edit_frames.hpp"
-#include "mien/error.hpp"
-#include "mien/expression_flow.hpp"
-#include "mien/model_file.hpp"
+#include "mien/base/cache_paths.hpp"
+#include "mien/base/error.hpp"
+#include "mien/model/model_file.hpp"
 #include "mien/ofx/clip.hpp"
 #include "mien/ofx/core_view.hpp"
 #include "mien/ofx/effect.hpp"
 #include "mien/ofx/params.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
-#include "mien/retime_stage.hpp"
+#include "mien/pixels/edit_frames.hpp"
+#include "mien/pixels/expression_flow.hpp"
+#include "mien/stage/retime_stage.hpp"
 
 namespace {
 

@@ -7,10 +7,9 @@
 #include <filesystem>
 #include <memory>
 
-#include "mien/cache_paths.hpp"
-#include "mien/error.hpp"
-#include "mien/fit_stage.hpp"
-#include "mien/model_file.hpp"
+#include "mien/base/cache_paths.hpp"
+#include "mien/base/error.hpp"
+#include "mien/model/model_file.hpp"
 #include "mien/ofx/analyse.hpp"
 #include "mien/ofx/clip.hpp"
 #include "mien/ofx/core_view.hpp"
@@ -20,7 +19,8 @@
 #include "mien/ofx/progress.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
 #include "mien/ofx/source_copy.hpp"
-#include "mien/overlay.hpp"
+#include "mien/review/overlay.hpp"
+#include "mien/stage/fit_stage.hpp"
 
 namespace {
 

@@ -10,13 +10,11 @@
 #include <filesystem>
 #include <memory>
 
-#include "mien/cache_paths.hpp"
-#include "mien/edit_frames.hpp"
-#include "mien/error.hpp"
-#include "mien/expression_edit.hpp"
-#include "mien/frame_interpolation.hpp"
-#include "mien/frame_rate.hpp"
-#include "mien/model_file.hpp"
+#include "mien/base/cache_paths.hpp"
+#include "mien/base/error.hpp"
+#include "mien/edit/expression_edit.hpp"
+#include "mien/image/frame_rate.hpp"
+#include "mien/model/model_file.hpp"
 #include "mien/ofx/analyse.hpp"
 #include "mien/ofx/clip.hpp"
 #include "mien/ofx/core_view.hpp"
@@ -26,7 +24,9 @@
 #include "mien/ofx/params.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
 #include "mien/ofx/source_copy.hpp"
-#include "mien/retime_stage.hpp"
+#include "mien/pixels/edit_frames.hpp"
+#include "mien/pixels/frame_interpolation.hpp"
+#include "mien/stage/retime_stage.hpp"
 
 namespace {
 

@@ -8,10 +8,8 @@
 #include <memory>
 #include <optional>
 
-#include "mien/error.hpp"
-#include "mien/frame_rate.hpp"
-#include "mien/landmark_track.hpp"
-#include "mien/landmark_tracker.hpp"
+#include "mien/base/error.hpp"
+#include "mien/image/frame_rate.hpp"
 #include "mien/ofx/analyse.hpp"
 #include "mien/ofx/clip.hpp"
 #include "mien/ofx/core_view.hpp"
@@ -20,7 +18,9 @@
 #include "mien/ofx/params.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
 #include "mien/ofx/source_copy.hpp"
-#include "mien/overlay.hpp"
+#include "mien/review/overlay.hpp"
+#include "mien/sidecar/landmark_track.hpp"
+#include "mien/track/landmark_tracker.hpp"
 
 namespace {
 

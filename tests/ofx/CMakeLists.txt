@@ -1,6 +1,7 @@
 # Tests of the OpenFX layer: the SDK headers, the batch host and the support library.
 find_package(GTest 1.12 REQUIRED CONFIG)
 include(GoogleTest)
+include_directories(${PROJECT_SOURCE_DIR}/tests/support)  # test_support.hpp
 
 # mien_ofx_test(name sources... [LIBRARIES libs...] [CONCURRENT])
 # CONCURRENT: the suite runs code on several threads; it gets the label `concurrency`, the
@@ -30,7 +31,7 @@ set_source_files_properties(c_api_test_plugins.cpp mien_render_test.cpp PROPERTI
 # Tests that run the host as a separate process on fixture frames written in code.
 set(MIEN_RENDER_TEST_DEFINES
     MIEN_RENDER_PATH="$<TARGET_FILE:mien-render>" MIEN_OFX_PLUGIN_DIR="${MIEN_OFX_PLUGIN_DIR}")
-add_library(mien_render_fixture STATIC render_fixture.cpp ${PROJECT_SOURCE_DIR}/tests/test_support.cpp)
+add_library(mien_render_fixture STATIC render_fixture.cpp ${PROJECT_SOURCE_DIR}/tests/support/test_support.cpp)
 target_compile_definitions(mien_render_fixture PUBLIC ${MIEN_RENDER_TEST_DEFINES})
 target_link_libraries(mien_render_fixture PUBLIC mien_core GTest::gtest nlohmann_json::nlohmann_json
                       PRIVATE mien_warnings)
@@ -54,7 +55,7 @@ add_dependencies(support_gain_test mien-render MienTestEffects MienTestGain)
 
 mien_ofx_test(frame_cache_test frame_cache_test.cpp LIBRARIES mien_ofx_support)
 
-mien_ofx_test(sidecar_cache_test sidecar_cache_test.cpp ${PROJECT_SOURCE_DIR}/tests/test_support.cpp
+mien_ofx_test(sidecar_cache_test sidecar_cache_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/test_support.cpp
               LIBRARIES mien_ofx_support mien_core CONCURRENT)
 
 # The support layer in a host that offers NULL suites (its property sets are the host's).

@@ -11,7 +11,7 @@
 set -uo pipefail
 mien=$1 render=$2 plugins=$3
 cache=${MIEN_CACHE:-${MIEN_CACHE_DEFAULT:-$HOME/.cache/mien}}
-source "$(dirname "$0")/../shell_checks.sh"
+source "$(dirname "$0")/../support/shell_checks.sh"
 
 mkdir -p "$scratch/shot"
 for f in $(seq -f %04g 1 6); do

@@ -13,7 +13,7 @@
 set -uo pipefail
 mien=$1 render=$2 plugins=$3
 cache=${MIEN_CACHE:-${MIEN_CACHE_DEFAULT:-$HOME/.cache/mien}}
-source "$(dirname "$0")/../shell_checks.sh"
+source "$(dirname "$0")/../support/shell_checks.sh"
 
 mkdir -p "$scratch/graph/source"
 for f in $(seq 1 12); do cp "$cache/footage/franck/franck.$(printf %04d "$f").exr" "$scratch/graph/source/"; done

@@ -4,7 +4,7 @@
 # Usage: install_test.sh BUILD_DIR MIEN_RENDER
 set -uo pipefail
 build=$1 render=$2
-source "$(dirname "$0")/../shell_checks.sh"
+source "$(dirname "$0")/../support/shell_checks.sh"
 
 DESTDIR="$scratch/root" cmake --install "$build" --component ofx >"$scratch/log" 2>&1 ||
   { echo "FAIL: cmake --install: $(cat "$scratch/log")"; exit 1; }

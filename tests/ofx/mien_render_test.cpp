@@ -6,9 +6,9 @@
 #include <filesystem>
 #include <tuple>
 
-#include "../test_support.hpp"
-#include "mien/frame_sequence.hpp"
+#include "mien/image/frame_sequence.hpp"
 #include "render_fixture.hpp"
+#include "test_support.hpp"
 
 namespace fs = std::filesystem;
 

@@ -6,7 +6,7 @@
 #include <fstream>
 #include <sstream>
 
-#include "mien/frame_sequence.hpp"
+#include "mien/image/frame_sequence.hpp"
 
 namespace fs = std::filesystem;
 

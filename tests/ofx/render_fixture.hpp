@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "mien/image.hpp"
+#include "mien/image/image.hpp"
 
 namespace mien::test {
 

@@ -7,8 +7,8 @@
 #include <thread>
 #include <vector>
 
-#include "../test_support.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
+#include "test_support.hpp"
 
 namespace mien::test {
 namespace {

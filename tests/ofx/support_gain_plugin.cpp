@@ -7,7 +7,7 @@
 #include <new>
 #include <stdexcept>
 
-#include "mien/error.hpp"
+#include "mien/base/error.hpp"
 #include "mien/ofx/analyse.hpp"
 #include "mien/ofx/clip.hpp"
 #include "mien/ofx/effect.hpp"

@@ -8,9 +8,9 @@
 #include <cstring>
 #include <filesystem>
 
-#include "../test_support.hpp"
-#include "mien/frame_sequence.hpp"
+#include "mien/image/frame_sequence.hpp"
 #include "render_fixture.hpp"
+#include "test_support.hpp"
 
 namespace fs = std::filesystem;
 

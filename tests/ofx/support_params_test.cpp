@@ -2,7 +2,7 @@
 // functions, in the order given (the option index is the value the plug-in gets back).
 #include <gtest/gtest.h>
 
-#include "mien/image.hpp"
+#include "mien/image/image.hpp"
 #include "mien/ofx/params.hpp"
 
 namespace {

@@ -5,7 +5,7 @@
 
 #include <cstdio>
 
-#include "mien/cpu_level.hpp"
+#include "mien/base/cpu_level.hpp"
 
 namespace {
 

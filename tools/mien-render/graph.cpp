@@ -5,8 +5,8 @@
 #include <set>
 #include <sstream>
 
-#include "mien/error.hpp"
-#include "mien/frame_sequence.hpp"
+#include "mien/base/error.hpp"
+#include "mien/image/frame_sequence.hpp"
 
 namespace mien::render {
 

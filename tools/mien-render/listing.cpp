@@ -2,7 +2,7 @@
 
 #include <sstream>
 
-#include "mien/error.hpp"
+#include "mien/base/error.hpp"
 
 namespace mien::render {
 

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "action_context.hpp"
-#include "mien/error.hpp"
+#include "mien/base/error.hpp"
 #include "param_values.hpp"
 #include "render_node.hpp"
 

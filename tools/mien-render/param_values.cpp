@@ -2,7 +2,7 @@
 
 #include <vector>
 
-#include "mien/error.hpp"
+#include "mien/base/error.hpp"
 
 namespace mien::render {
 

@@ -10,7 +10,7 @@
 
 #include "action_context.hpp"
 #include "host.hpp"
-#include "mien/error.hpp"
+#include "mien/base/error.hpp"
 #include "ofxImageEffect.h"
 
 namespace fs = std::filesystem;

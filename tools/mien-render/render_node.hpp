@@ -10,8 +10,8 @@
 
 #include "graph.hpp"
 #include "host_objects.hpp"
-#include "mien/frame_sequence.hpp"
-#include "mien/image.hpp"
+#include "mien/image/frame_sequence.hpp"
+#include "mien/image/image.hpp"
 #include "plugin_cache.hpp"
 
 namespace mien::render {

@@ -9,7 +9,7 @@
 #include <tuple>
 
 #include "action_context.hpp"
-#include "mien/error.hpp"
+#include "mien/base/error.hpp"
 #include "sequence_io.hpp"
 
 namespace mien::render {

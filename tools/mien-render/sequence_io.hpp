@@ -8,7 +8,7 @@
 #include <string>
 
 #include "host_image.hpp"
-#include "mien/image.hpp"
+#include "mien/image/image.hpp"
 #include "render_node.hpp"
 
 namespace mien::render {

@@ -5,8 +5,8 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "mien/error.hpp"
-#include "mien/frame_rate.hpp"
+#include "mien/base/error.hpp"
+#include "mien/image/frame_rate.hpp"
 
 namespace mien::cli {
 namespace {

@@ -1,6 +1,6 @@
 #include "canvas.hpp"
 
-#include "mien/image.hpp"
+#include "mien/image/image.hpp"
 
 namespace mien::cli {
 

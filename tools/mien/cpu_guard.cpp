@@ -4,7 +4,7 @@
 #include <unistd.h>
 #include <cstdio>
 
-#include "mien/cpu_level.hpp"
+#include "mien/base/cpu_level.hpp"
 
 namespace {
 

@@ -10,16 +10,16 @@
 
 #include "arguments.hpp"
 #include "command.hpp"
-#include "mien/error.hpp"
-#include "mien/fit_sidecar.hpp"
-#include "mien/frame_rate.hpp"
-#include "mien/frame_sequence.hpp"
 #include "edit_review.hpp"
-#include "mien/model_file.hpp"
+#include "mien/base/error.hpp"
+#include "mien/image/frame_rate.hpp"
+#include "mien/image/frame_sequence.hpp"
+#include "mien/model/model_file.hpp"
+#include "mien/sidecar/fit_sidecar.hpp"
+#include "mien/sidecar/retime_sidecar.hpp"
 #include "model_path.hpp"
-#include "retime_plot.hpp"
-#include "mien/retime_sidecar.hpp"
 #include "preview.hpp"
+#include "retime_plot.hpp"
 
 namespace mien::cli {
 namespace {

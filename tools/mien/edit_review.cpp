@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "mien/edit_frames.hpp"
-#include "mien/frame_rate.hpp"
-#include "mien/image_view.hpp"
+#include "mien/image/frame_rate.hpp"
+#include "mien/image/image_view.hpp"
+#include "mien/pixels/edit_frames.hpp"
 #include "preview.hpp"
 
 namespace mien::cli {

@@ -6,10 +6,10 @@
 #include <string>
 #include <vector>
 
-#include "mien/fit_sidecar.hpp"
-#include "mien/frame_sequence.hpp"
-#include "mien/image.hpp"
-#include "mien/retime_sidecar.hpp"
+#include "mien/image/frame_sequence.hpp"
+#include "mien/image/image.hpp"
+#include "mien/sidecar/fit_sidecar.hpp"
+#include "mien/sidecar/retime_sidecar.hpp"
 
 namespace mien::cli {
 

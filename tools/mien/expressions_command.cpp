@@ -7,12 +7,12 @@
 
 #include "arguments.hpp"
 #include "command.hpp"
-#include "mien/atomic_file.hpp"
-#include "mien/error.hpp"
-#include "mien/expression_edit.hpp"
-#include "mien/fit_sidecar.hpp"
-#include "mien/model_file.hpp"
-#include "mien/output_check.hpp"
+#include "mien/base/atomic_file.hpp"
+#include "mien/base/error.hpp"
+#include "mien/edit/expression_edit.hpp"
+#include "mien/image/output_check.hpp"
+#include "mien/model/model_file.hpp"
+#include "mien/sidecar/fit_sidecar.hpp"
 #include "model_path.hpp"
 
 namespace mien::cli {

@@ -15,11 +15,11 @@
 
 #include "arguments.hpp"
 #include "command.hpp"
-#include "mien/atomic_file.hpp"
-#include "mien/error.hpp"
-#include "mien/frame_sequence.hpp"
-#include "mien/output_check.hpp"
-#include "mien/text_file.hpp"
+#include "mien/base/atomic_file.hpp"
+#include "mien/base/error.hpp"
+#include "mien/base/text_file.hpp"
+#include "mien/image/frame_sequence.hpp"
+#include "mien/image/output_check.hpp"
 #include "opencue_spec.hpp"
 
 namespace mien::cli {

@@ -6,11 +6,11 @@
 #include "arguments.hpp"
 #include "command.hpp"
 #include "fit_plot.hpp"
-#include "mien/error.hpp"
-#include "mien/fit_stage.hpp"
-#include "mien/frame_rate.hpp"
-#include "mien/model_file.hpp"
-#include "mien/output_check.hpp"
+#include "mien/base/error.hpp"
+#include "mien/image/frame_rate.hpp"
+#include "mien/image/output_check.hpp"
+#include "mien/model/model_file.hpp"
+#include "mien/stage/fit_stage.hpp"
 #include "model_path.hpp"
 
 namespace mien::cli {

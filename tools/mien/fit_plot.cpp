@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "mien/trajectory_pca.hpp"
+#include "mien/review/trajectory_pca.hpp"
 
 namespace mien::cli {
 namespace {

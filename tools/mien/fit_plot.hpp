@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "mien/fit.hpp"
+#include "mien/fit/fit.hpp"
 
 namespace mien::cli {
 

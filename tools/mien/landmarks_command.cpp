@@ -4,11 +4,11 @@
 
 #include "arguments.hpp"
 #include "command.hpp"
-#include "mien/error.hpp"
-#include "mien/frame_sequence.hpp"
-#include "mien/image.hpp"
-#include "mien/landmark_track.hpp"
-#include "mien/output_check.hpp"
+#include "mien/base/error.hpp"
+#include "mien/image/frame_sequence.hpp"
+#include "mien/image/image.hpp"
+#include "mien/image/output_check.hpp"
+#include "mien/sidecar/landmark_track.hpp"
 
 namespace mien::cli {
 namespace {

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "command.hpp"
-#include "mien/error.hpp"
+#include "mien/base/error.hpp"
 
 namespace {
 

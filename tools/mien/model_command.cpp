@@ -9,14 +9,14 @@
 
 #include "arguments.hpp"
 #include "command.hpp"
-#include "mien/error.hpp"
-#include "mien/ict_facekit.hpp"
-#include "mien/image.hpp"
-#include "mien/mesh_render.hpp"
-#include "mien/model_builder.hpp"
-#include "mien/model_file.hpp"
-#include "mien/obj.hpp"
-#include "mien/output_check.hpp"
+#include "mien/base/error.hpp"
+#include "mien/image/image.hpp"
+#include "mien/image/output_check.hpp"
+#include "mien/model/builder.hpp"
+#include "mien/model/ict_facekit.hpp"
+#include "mien/model/model_file.hpp"
+#include "mien/model/obj.hpp"
+#include "mien/review/mesh_render.hpp"
 
 namespace mien::cli {
 namespace {

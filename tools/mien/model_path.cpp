@@ -1,6 +1,6 @@
 #include "model_path.hpp"
 
-#include "mien/cache_paths.hpp"
+#include "mien/base/cache_paths.hpp"
 
 namespace mien::cli {
 

@@ -8,10 +8,10 @@
 #include <memory>
 
 #include "canvas.hpp"
-#include "mien/error.hpp"
-#include "mien/image.hpp"
-#include "mien/image_view.hpp"
-#include "mien/srgb.hpp"
+#include "mien/base/error.hpp"
+#include "mien/image/image.hpp"
+#include "mien/image/image_view.hpp"
+#include "mien/image/srgb.hpp"
 
 namespace mien::cli {
 namespace {

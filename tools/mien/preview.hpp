@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "mien/frame_sequence.hpp"
-#include "mien/image.hpp"
+#include "mien/image/frame_sequence.hpp"
+#include "mien/image/image.hpp"
 
 namespace mien::cli {
 

@@ -7,8 +7,8 @@
 #include "arguments.hpp"
 #include "command.hpp"
 #include "edit_review.hpp"
-#include "mien/error.hpp"
-#include "mien/retime_sidecar.hpp"
+#include "mien/base/error.hpp"
+#include "mien/sidecar/retime_sidecar.hpp"
 
 namespace mien::cli {
 namespace {

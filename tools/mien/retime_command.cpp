@@ -6,12 +6,12 @@
 
 #include "arguments.hpp"
 #include "command.hpp"
-#include "mien/error.hpp"
-#include "mien/frame_rate.hpp"
-#include "mien/model_file.hpp"
-#include "mien/output_check.hpp"
-#include "mien/frame_sequence.hpp"
-#include "mien/retime_stage.hpp"
+#include "mien/base/error.hpp"
+#include "mien/image/frame_rate.hpp"
+#include "mien/image/frame_sequence.hpp"
+#include "mien/image/output_check.hpp"
+#include "mien/model/model_file.hpp"
+#include "mien/stage/retime_stage.hpp"
 #include "model_path.hpp"
 #include "retime_plot.hpp"
 

@@ -7,8 +7,8 @@
 #include <cstdio>
 
 #include "canvas.hpp"
-#include "mien/dtw.hpp"
-#include "mien/edit_frames.hpp"
+#include "mien/edit/dtw.hpp"
+#include "mien/pixels/edit_frames.hpp"
 
 namespace mien::cli {
 namespace {

@@ -6,10 +6,10 @@
 
 #include <string>
 
-#include "mien/expression_edit.hpp"
-#include "mien/face_model.hpp"
-#include "mien/fit_sidecar.hpp"
-#include "mien/retime_sidecar.hpp"
+#include "mien/edit/expression_edit.hpp"
+#include "mien/model/face_model.hpp"
+#include "mien/sidecar/fit_sidecar.hpp"
+#include "mien/sidecar/retime_sidecar.hpp"
 
 namespace mien::cli {
 

@@ -6,12 +6,12 @@
 
 #include "arguments.hpp"
 #include "command.hpp"
-#include "mien/clip_import.hpp"
-#include "mien/error.hpp"
-#include "mien/frame_rate.hpp"
-#include "mien/frame_sequence.hpp"
-#include "mien/output_check.hpp"
-#include "mien/sequence_lock.hpp"
+#include "mien/base/error.hpp"
+#include "mien/image/clip_import.hpp"
+#include "mien/image/frame_rate.hpp"
+#include "mien/image/frame_sequence.hpp"
+#include "mien/image/output_check.hpp"
+#include "mien/image/sequence_lock.hpp"
 #include "progress.hpp"
 
 namespace mien::cli {

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "mien/error.hpp"
+#include "mien/base/error.hpp"
 
 namespace mien::ofx {
 

@@ -2,7 +2,7 @@
 
 #include <new>
 
-#include "mien/error.hpp"
+#include "mien/base/error.hpp"
 #include "mien/ofx/messages.hpp"
 #include "mien/ofx/status_error.hpp"
 

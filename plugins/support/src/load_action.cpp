@@ -2,7 +2,7 @@
 // rest of the bundle's code may not run on, so it asks the host's message suite itself.
 #include "load_action.hpp"
 
-#include "mien/cpu_level.hpp"
+#include "mien/base/cpu_level.hpp"
 #include "mien/ofx/suites.hpp"
 
 namespace mien::ofx {

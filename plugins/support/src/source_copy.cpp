@@ -2,9 +2,9 @@
 
 #include <cmath>
 
-#include "mien/boundary_blend.hpp"
-#include "mien/error.hpp"
+#include "mien/base/error.hpp"
 #include "mien/ofx/core_view.hpp"
+#include "mien/pixels/boundary_blend.hpp"
 
 namespace mien::ofx {
 

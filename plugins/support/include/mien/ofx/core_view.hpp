@@ -4,8 +4,8 @@
 // steps down with a negative stride, so no pixel is copied.
 #pragma once
 
-#include "mien/image.hpp"
-#include "mien/image_view.hpp"
+#include "mien/image/image.hpp"
+#include "mien/image/image_view.hpp"
 #include "mien/ofx/image.hpp"
 
 namespace mien::ofx {

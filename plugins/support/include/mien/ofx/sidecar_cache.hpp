@@ -12,8 +12,8 @@
 #include <mutex>
 #include <string>
 
-#include "mien/checksum.hpp"
-#include "mien/error.hpp"
+#include "mien/base/checksum.hpp"
+#include "mien/base/error.hpp"
 #include "mien/ofx/params.hpp"
 
 namespace mien::ofx {

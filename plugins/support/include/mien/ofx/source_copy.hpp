@@ -3,7 +3,7 @@
 // output, and hand back the output as core's view for drawing.
 #pragma once
 
-#include "mien/image_view.hpp"
+#include "mien/image/image_view.hpp"
 #include "mien/ofx/clip.hpp"
 #include "mien/ofx/effect.hpp"
 

@@ -1,0 +1,74 @@
+#include "mien/image/warp.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "mien/base/error.hpp"
+
+namespace mien {
+namespace {
+
+// Catmull-Rom weights for a fractional offset t in [0, 1).
+void cubic_weights(float t, float w[4]) {
+  const float t2 = t * t, t3 = t2 * t;
+  w[0] = 0.5f * (-t3 + 2 * t2 - t);
+  w[1] = 0.5f * (3 * t3 - 5 * t2 + 2);
+  w[2] = 0.5f * (-3 * t3 + 4 * t2 + t);
+  w[3] = 0.5f * (t3 - t2);
+}
+
+}  // namespace
+
+void sample_bicubic(const ConstImageView& image, double x, double y, int channels, float* out) {
+  const double fx = x - 0.5, fy = y - 0.5;
+  const double floor_x = std::floor(fx), floor_y = std::floor(fy);
+  const int ix = static_cast<int>(std::clamp(floor_x, -1e6, 1e6)), iy = static_cast<int>(std::clamp(floor_y, -1e6, 1e6));
+  float wx[4], wy[4];
+  cubic_weights(static_cast<float>(fx - floor_x), wx);
+  cubic_weights(static_cast<float>(fy - floor_y), wy);
+  const Rect& b = image.bounds;
+  float low[8], high[8], sum[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  std::fill(low, low + 8, INFINITY);
+  std::fill(high, high + 8, -INFINITY);
+  // Inside the image (nearly always) the taps need no clamping.
+  const bool inside = ix - 1 >= b.x && iy - 1 >= b.y && ix + 2 < b.x + b.width && iy + 2 < b.y + b.height;
+  for (int j = 0; j < 4; ++j) {
+    const int sy = inside ? iy - 1 + j : std::clamp(iy - 1 + j, b.y, b.y + b.height - 1);
+    const float* row = inside ? image.pixel(ix - 1, sy) : nullptr;
+    for (int i = 0; i < 4; ++i) {
+      const float* pixel =
+          inside ? row + i * image.channels : image.pixel(std::clamp(ix - 1 + i, b.x, b.x + b.width - 1), sy);
+      const float weight = wx[i] * wy[j];
+      for (int c = 0; c < channels; ++c) {
+        const float value = std::isfinite(pixel[c]) ? pixel[c] : 0.0f;
+        sum[c] += weight * value;
+        // Only the four nearest pixels bound the result: the outer ring's weights are the
+        // negative lobes that overshoot at edges.
+        if (i == 1 || i == 2) {
+          if (j == 1 || j == 2) low[c] = std::min(low[c], value), high[c] = std::max(high[c], value);
+        }
+      }
+    }
+  }
+  for (int c = 0; c < channels; ++c) out[c] = std::clamp(sum[c], low[c], high[c]);
+}
+
+void warp_through_flow(const ConstImageView& source, const ConstImageView& flow, int channels,
+                       const ImageView& out, const Rect& roi) {
+  if (channels < 1 || channels > 8 || channels > source.channels || channels > out.channels)
+    throw Error({}, "warp: 1 to 8 channels, no more than the images hold");
+  if (flow.channels < 4 || !contains(flow.bounds, roi) || !contains(out.bounds, roi))
+    throw Error({}, "warp: the flow needs 4 channels, and flow and output must cover the region");
+  for (int y = roi.y; y < roi.y + roi.height; ++y)
+    for (int x = roi.x; x < roi.x + roi.width; ++x) {
+      const float* f = flow.pixel(x, y);
+      float* pixel = out.pixel(x, y);
+      if (!(f[3] > 0)) {
+        std::fill(pixel, pixel + channels, 0.0f);
+        continue;
+      }
+      sample_bicubic(source, x + 0.5 + f[0], y + 0.5 + f[1], channels, pixel);
+    }
+}
+
+}  // namespace mien

@@ -1,0 +1,297 @@
+// The stage API shared by the command line and the nodes: fit and retime entry points with
+// their provenance, stale-sidecar refusals, option validation, the fit's termination and
+// cancel, the edit spec written back, and the overlays.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "mien/base/error.hpp"
+#include "mien/base/provenance.hpp"
+#include "mien/model/ibug68.hpp"
+#include "mien/model/model_file.hpp"
+#include "mien/review/overlay.hpp"
+#include "mien/sidecar/landmark_track.hpp"
+#include "mien/stage/fit_stage.hpp"
+#include "mien/stage/retime_stage.hpp"
+#include "synthetic_shot.hpp"
+#include "test_support.hpp"
+
+namespace mien {
+namespace {
+
+namespace fs = std::filesystem;
+
+const FaceModel& model() {
+  static const FaceModel m = read_face_model(test::model_path("default").string());
+  return m;
+}
+
+// A folder of its own per test, removed afterwards.
+struct Folder {
+  test::TempDir dir;
+  explicit Folder(const std::string&) {}
+  const fs::path& path() const { return dir.path(); }
+  std::string file(const std::string& name) const { return (dir / name).string(); }
+};
+
+// A 40-frame synthetic shot's landmarks, written as a track file.
+std::string write_track(const Folder& folder, unsigned seed = 1) {
+  test::SyntheticShotOptions options;
+  options.frames = 40;
+  options.seed = seed;
+  const test::SyntheticShot shot = test::make_synthetic_shot(model(), options);
+  const std::string path = folder.file("shot.landmarks.json");
+  write_landmark_track(path, shot.track);
+  return path;
+}
+
+TEST(StageTest, FitStageFillsProvenanceAndSummary) {
+  const Folder folder("fit");
+  const std::string track = write_track(folder);
+  const FitStageResult fit = fit_landmarks_file(model(), "the-model-path", track, default_fit_options(FitMethod::joint));
+  EXPECT_EQ(fit.sidecar.model_name, model().name().empty() ? "the-model-path" : model().name());
+  EXPECT_EQ(fit.sidecar.landmarks_file, track);
+  EXPECT_EQ(fit.sidecar.landmarks_checksum, reference_to(track).checksum);
+  EXPECT_EQ(fit.summary.observed, 40);
+  EXPECT_EQ(fit.summary.interpolated, 0);
+  EXPECT_GT(fit.summary.reprojection_rms_px, 0.3);  // the shot has 1 px noise
+  EXPECT_LT(fit.summary.reprojection_rms_px, 2.0);
+  EXPECT_FALSE(fit.sidecar.termination.empty());
+  ASSERT_EQ(fit.sidecar.frames.front().landmark_vertices.size(), 68u);
+  // The sidecar round-trips the new fields byte for byte.
+  write_fit_sidecar(folder.file("a.fit.json"), fit.sidecar);
+  const FitSidecar back = read_fit_sidecar(folder.file("a.fit.json"));
+  EXPECT_EQ(back.termination, fit.sidecar.termination);
+  EXPECT_EQ(back.frames[7].landmark_vertices, fit.sidecar.frames[7].landmark_vertices);
+  write_fit_sidecar(folder.file("b.fit.json"), back);
+  EXPECT_EQ(test::file_bytes(folder.file("a.fit.json")), test::file_bytes(folder.file("b.fit.json")));
+}
+
+TEST(StageTest, AStaleFitIsRefusedAndAMissingInputIsNotChecked) {
+  const Folder folder("stale");
+  const std::string track = write_track(folder);
+  const FitStageResult fit = fit_landmarks_file(model(), "m", track, default_fit_options(FitMethod::joint));
+  const std::string fit_path = folder.file("shot.fit.json");
+  write_fit_sidecar(fit_path, fit.sidecar);
+  EXPECT_NO_THROW(require_usable_fit(fit.sidecar, fit_path, model()));
+
+  write_track(folder, 2);  // re-tracked: other landmarks in the same file
+  const Error stale = [&] {
+    try {
+      require_usable_fit(fit.sidecar, fit_path, model());
+    } catch (const Error& error) {
+      return error;
+    }
+    ADD_FAILURE() << "a stale fit was accepted";
+    return Error({}, "accepted");
+  }();
+  EXPECT_EQ(stale.context().file, fit_path);
+  EXPECT_NE(stale.message().find("stale"), std::string::npos) << stale.message();
+  EXPECT_NE(stale.message().find(track), std::string::npos) << stale.message();
+  // The retime stage refuses the stale fit before retiming.
+  EditSpec spec;
+  spec.edits.resize(1);
+  spec.edits[0].alpha = 0.5;
+  EXPECT_THROW(retime_fit_file(model(), fit_path, spec), Error);
+
+  fs::remove(fs::path(track));  // moved away: cannot be checked, so not refused
+  EXPECT_NO_THROW(require_usable_fit(fit.sidecar, fit_path, model()));
+}
+
+TEST(StageTest, ARelativeInputIsFoundBesideTheSidecar) {
+  const Folder folder("relative");
+  write_track(folder);
+  const FileReference reference{"shot.landmarks.json", reference_to(folder.file("shot.landmarks.json")).checksum};
+  const std::optional<std::string> found = locate_reference(reference, folder.file("shot.fit.json"));
+  ASSERT_TRUE(found);
+  EXPECT_EQ(fs::path(*found), folder.path() / "shot.landmarks.json");
+  EXPECT_FALSE(locate_reference({"nowhere.json", 0}, folder.file("shot.fit.json")));
+}
+
+TEST(StageTest, RetimeStageRecordsTheFitAndRefusesAChangedFit) {
+  const Folder folder("retime");
+  const std::string track = write_track(folder);
+  const std::string fit_path = folder.file("shot.fit.json");
+  write_fit_sidecar(fit_path, fit_landmarks_file(model(), "m", track, default_fit_options(FitMethod::joint)).sidecar);
+  EditSpec spec;
+  spec.edits.resize(1);
+  spec.edits[0].alpha = 0.5;
+  const RetimeStageResult retime = retime_fit_file(model(), fit_path, spec);
+  EXPECT_EQ(retime.sidecar.fit_file, fit_path);
+  EXPECT_EQ(retime.sidecar.fit_checksum, reference_to(fit_path).checksum);
+  EXPECT_EQ(retime.sidecar.frames.size(), 40u);
+  EXPECT_EQ(retime.summary.moved, summarize_retime(retime.sidecar).moved);
+  const std::string retime_path = folder.file("shot.retime.json");
+  write_retime_sidecar(retime_path, retime.sidecar);
+  const FitSidecar fit = read_fit_sidecar(fit_path);
+  EXPECT_NO_THROW(require_usable_retime(retime.sidecar, retime_path, fit, fit_path, model()));
+  EXPECT_NO_THROW(require_fresh_retime(retime.sidecar, retime_path));
+
+  FitOptions other = default_fit_options(FitMethod::joint);
+  other.lambda_velocity = 10;
+  write_fit_sidecar(fit_path, fit_landmarks_file(model(), "m", track, other).sidecar);
+  EXPECT_THROW(require_fresh_retime(retime.sidecar, retime_path), Error);
+  EXPECT_THROW(require_usable_retime(retime.sidecar, retime_path, read_fit_sidecar(fit_path), fit_path, model()), Error);
+}
+
+TEST(StageTest, OptionsOutOfRangeAreRefusedNamingTheOption) {
+  const auto field_of = [](const auto& options) {
+    try {
+      options.validate();
+    } catch (const Error& error) {
+      return error.context().field;
+    }
+    return std::string("accepted");
+  };
+  FitOptions fit;
+  EXPECT_EQ(field_of(fit), "accepted");
+  fit.landmark_sigma_px = std::nan("");
+  EXPECT_EQ(field_of(fit), "landmark_sigma_px");
+  fit = FitOptions{};
+  fit.lambda_identity = INFINITY;
+  EXPECT_EQ(field_of(fit), "lambda_identity");
+  fit = FitOptions{};
+  fit.huber_sigmas = -1;
+  EXPECT_EQ(field_of(fit), "huber_sigmas");
+  fit = FitOptions{};
+  fit.max_iterations = 0;
+  EXPECT_EQ(field_of(fit), "max_iterations");
+  RetimeOptions retime;
+  EXPECT_EQ(field_of(retime), "accepted");
+  retime.dtw.max_step = 0;
+  EXPECT_EQ(field_of(retime), "max_step");
+  retime = RetimeOptions{};
+  retime.component_weight = std::nan("");
+  EXPECT_EQ(field_of(retime), "component_weight");
+  EXPECT_EQ(parse_contour_rule("visible", "--contours"), ContourRule::visible);
+  EXPECT_THROW(parse_contour_rule("silhouette", "--contours"), Error);
+}
+
+TEST(StageTest, TheFitSaysWhenItStoppedAtItsCapAndCanBeCancelled) {
+  test::SyntheticShotOptions shot_options;
+  shot_options.frames = 30;
+  const test::SyntheticShot shot = test::make_synthetic_shot(model(), shot_options);
+  FitOptions options = default_fit_options(FitMethod::joint);
+  options.max_iterations = 2;
+  const FitResult capped = fit_shot(model(), shot.track, options);
+  EXPECT_EQ(capped.termination, FitTermination::iteration_cap);
+  EXPECT_GT(capped.last_relative_decrease, options.relative_tolerance);
+  EXPECT_NE(capped.stop_reason.find("last relative decrease"), std::string::npos);
+
+  options.max_iterations = 20;
+  int calls = 0;
+  const FitResult cancelled = fit_shot(model(), shot.track, options, [&](int iteration, int cap, double energy) {
+    ++calls;
+    EXPECT_EQ(iteration, calls);
+    EXPECT_EQ(cap, 20);
+    EXPECT_GT(energy, 0);
+    return iteration < 2;
+  });
+  EXPECT_EQ(cancelled.termination, FitTermination::cancelled);
+  EXPECT_EQ(cancelled.iterations, 2);
+  // Energies after the cancel are those of an honest descent: never up.
+  for (size_t i = 1; i < cancelled.energies.size(); ++i)
+    EXPECT_LE(cancelled.energies[i].total, cancelled.energies[i - 1].total * (1 + 1e-12));
+
+  // The per-frame baseline sums its frames' energies instead of printing E 0 -> 0.
+  const FitResult per_frame = fit_shot(model(), shot.track, default_fit_options(FitMethod::per_frame));
+  ASSERT_EQ(per_frame.energies.size(), 2u);
+  EXPECT_GT(per_frame.energies.front().total, per_frame.energies.back().total);
+  EXPECT_GT(per_frame.energies.back().total, 0);
+  EXPECT_EQ(per_frame.termination, FitTermination::per_frame);
+}
+
+TEST(StageTest, AnEditSpecWrittenBackParsesToTheSameSpec) {
+  EditSpec spec;
+  spec.ease_frames = 7;
+  ExpressionEdit smile;
+  smile.alpha = 1.6;
+  smile.first_frame = 10;
+  smile.last_frame = 30;
+  smile.components = {"mouthSmile_L", "mouthSmile_R"};
+  ExpressionEdit neutral_model;
+  neutral_model.alpha = 0.5;
+  neutral_model.model_neutral = true;
+  ExpressionEdit from_frame;
+  from_frame.alpha = 0.25;
+  from_frame.neutral_frame = 12;
+  ExpressionEdit replace;
+  replace.kind = ExpressionEdit::Kind::replace;
+  replace.first_frame = 20;
+  replace.last_frame = 25;
+  replace.key_frame = 22;
+  ExpressionEdit identity;
+  identity.kind = ExpressionEdit::Kind::identity;
+  identity.alpha = 0.5;
+  identity.training_identity = 3;
+  spec.edits = {smile, neutral_model, from_frame, replace, identity};
+  const std::string text = to_json(spec).dump();
+  const EditSpec back = parse_edit_spec(text, "written");
+  ASSERT_EQ(back.edits.size(), spec.edits.size());
+  EXPECT_EQ(back.ease_frames, 7);
+  for (size_t i = 0; i < spec.edits.size(); ++i) {
+    const ExpressionEdit &a = spec.edits[i], &b = back.edits[i];
+    EXPECT_EQ(a.kind, b.kind) << i;
+    EXPECT_EQ(a.alpha, b.alpha) << i;
+    EXPECT_EQ(a.first_frame, b.first_frame) << i;
+    EXPECT_EQ(a.last_frame, b.last_frame) << i;
+    EXPECT_EQ(a.neutral_frame, b.neutral_frame) << i;
+    EXPECT_EQ(a.model_neutral, b.model_neutral) << i;
+    EXPECT_EQ(a.components, b.components) << i;
+    EXPECT_EQ(a.key_frame, b.key_frame) << i;
+    EXPECT_EQ(a.training_identity, b.training_identity) << i;
+  }
+  EXPECT_EQ(to_json(back).dump(), text);
+}
+
+TEST(StageTest, TheIbugLayoutMapsSixtySixAndSixtyEightPointsBothWays) {
+  for (int i = 0; i < ibug68::kPaperPointCount; ++i)
+    EXPECT_EQ(ibug68::track_index(ibug68::point_of(i, 66), 66), i);
+  EXPECT_EQ(ibug68::track_index(60, 66), -1);
+  EXPECT_EQ(ibug68::track_index(64, 66), -1);
+  for (int k = 0; k < 68; ++k) EXPECT_EQ(ibug68::point_of(ibug68::track_index(k, 68), 68), k);
+}
+
+// The fit overlay puts each landmark's fitted vertex where the pose projects it, and draws
+// nothing far from the face; values stay premultiplied (alpha ≥ colour).
+TEST(StageTest, FitOverlayMarksTheProjectedLandmarkVertices) {
+  test::SyntheticShotOptions shot_options;
+  shot_options.frames = 10;
+  const test::SyntheticShot shot = test::make_synthetic_shot(model(), shot_options);
+  const FitResult result = fit_shot(model(), shot.track, default_fit_options(FitMethod::joint));
+  const FitSidecar fit = to_sidecar(result, model(), shot.track, default_fit_options(FitMethod::joint));
+  Image canvas;
+  canvas.display_window = canvas.data_window = {0, 0, shot.track.image_width, shot.track.image_height};
+  canvas.channels = {"R", "G", "B", "A"};
+  canvas.pixels.assign(canvas.value_count(), 0.0f);
+  const ImageView view = view_of(canvas);
+  const FitFrame& frame = fit.frames[4];
+  draw_fit_overlay(view, view.bounds, model(), fit, frame, nullptr, 68);  // mesh and fitted vertices
+  const Eigen::Matrix2Xd projected = project(frame.pose, model().shape(frame.beta, fit.gamma));
+  int blue = 0, orange = 0;
+  for (int k = 0; k < 68; ++k) {
+    const Eigen::Vector2d p = projected.col(frame.landmark_vertices[static_cast<size_t>(k)]);
+    const float* pixel = view.pixel(static_cast<int>(p.x()), static_cast<int>(p.y()));
+    blue += pixel[2] > 0.5f && pixel[2] > 2 * pixel[0];
+    orange += pixel[0] > 0.5f && pixel[0] > 2 * pixel[2];
+    EXPECT_GT(pixel[3], 0.5f) << k;
+  }
+  EXPECT_GE(blue, 40);    // the 51 interior landmarks (some under a residual line)
+  EXPECT_GE(orange, 12);  // the 17 contour landmarks
+  for (size_t i = 0; i < canvas.pixels.size(); i += 4)
+    for (int c = 0; c < 3; ++c) ASSERT_LE(canvas.pixels[i + c], canvas.pixels[i + 3] + 1e-6f);
+  EXPECT_EQ(view.pixel(0, 0)[3], 0.0f);  // a corner, far from the face
+
+  // With the tracked points: each ends in a red dot over the markers.
+  draw_fit_overlay(view, view.bounds, model(), fit, frame, shot.track.find(frame.frame), 68);
+  int red = 0;
+  const Eigen::Matrix2Xd& tracked = shot.track.find(frame.frame)->points;
+  for (Eigen::Index k = 0; k < tracked.cols(); ++k) {
+    const float* pixel = view.pixel(static_cast<int>(tracked(0, k)), static_cast<int>(tracked(1, k)));
+    red += pixel[0] > 0.5f && pixel[0] > 3 * pixel[2] && pixel[1] < 0.3f;
+  }
+  EXPECT_GE(red, 60);
+}
+
+}  // namespace
+}  // namespace mien
