@@ -23,6 +23,7 @@ add_library(mien_core
   src/model/hosvd.cpp
   src/model/ict_facekit.cpp
   src/model/ict_identity_model.cpp
+  src/model/model_cache.cpp
   src/model/model_file.cpp
   src/model/obj.cpp
   src/model/pose.cpp

@@ -66,6 +66,7 @@ mien_test(edit/smooth_retime_test)
 mien_test(stage/stage_test support/synthetic_shot.cpp)
 mien_test(review/zoomed_region_test)
 mien_test(model/model_test nlohmann_json::nlohmann_json)
+mien_test(model/model_cache_test)
 mien_test(image/output_check_test)
 
 # The data script refuses corrupted inputs (runs the real script against a doctored cache).
@@ -106,3 +107,6 @@ set_tests_properties(figure_cli_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}" L
 
 # The tree keeps its layers: each area of core includes only those below it (docs/architecture.md).
 add_test(NAME layering_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tree/layering_test.sh ${PROJECT_SOURCE_DIR})
+
+# `mien <command> [<sub-command>] --help` for every command and sub-command (issue 25, item 7).
+add_test(NAME help_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/help_test.sh $<TARGET_FILE:mien>)

@@ -25,6 +25,17 @@ namespace {
 
 using namespace mien::ofx;
 
+// The parameters' names, as hosts, graphs and project files know them: each spelled once.
+namespace param {
+constexpr const char* fit_file = "fit_file";
+constexpr const char* retime_file = "retime_file";
+constexpr const char* dis_preset = "dis_preset";
+constexpr const char* mls_variant = "mls_variant";
+constexpr const char* reach = "reach";
+constexpr const char* feather = "feather";
+constexpr const char* grid = "grid";
+}  // namespace param
+
 constexpr const char* kIdentifier = "org.mien.BoundaryBlend";
 constexpr const char* kRetimed = "Retimed";
 constexpr const char* kFlow = "Flow";
@@ -44,13 +55,13 @@ class BoundaryBlend : public Effect {
         retimed_(handle, kRetimed),
         flow_(handle, kFlow),
         output_(handle, kOfxImageEffectOutputClipName),
-        fit_file_(handle, "fit_file"),
-        retime_file_(handle, "retime_file"),
-        dis_preset_(handle, "dis_preset"),
-        mls_variant_(handle, "mls_variant"),
-        reach_(handle, "reach"),
-        feather_(handle, "feather"),
-        grid_(handle, "grid") {}
+        fit_file_(handle, param::fit_file),
+        retime_file_(handle, param::retime_file),
+        dis_preset_(handle, param::dis_preset),
+        mls_variant_(handle, param::mls_variant),
+        reach_(handle, param::reach),
+        feather_(handle, param::feather),
+        grid_(handle, param::grid) {}
 
   std::optional<Identity> is_identity(const RenderArguments& args) override {
     if (!mien::edit_leaves_frame_alone(*fits_.get(fit_file_.value(args.time)),
@@ -145,47 +156,39 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
   define_clip(descriptor, kOfxImageEffectOutputClipName);
   const mien::BoundaryBlendOptions defaults;
   const ParamDefiner params(descriptor);
-  define_sidecar_param(params, "fit_file", "Fit file", "the fit sidecar of the shot (mien fit, Fit Face)");
-  define_sidecar_param(params, "retime_file", "Retime file", "the retime sidecar of the edit (mien retime, Retime DTW)");
+  define_sidecar_param(params, param::fit_file, "Fit file", "the fit sidecar of the shot (mien fit, Fit Face)");
+  define_sidecar_param(params, param::retime_file, "Retime file", "the retime sidecar of the edit (mien retime, Retime DTW)");
   // Options in the enums' order, named by core's own name functions.
-  params.define_choice("dis_preset", "Background flow",
+  params.define_choice(param::dis_preset, "Background flow",
                        enum_options({mien::DisPreset::ultrafast, mien::DisPreset::fast, mien::DisPreset::medium},
                                     mien::dis_preset_name),
                        static_cast<int>(defaults.dis_preset), "DIS optical-flow preset from frame t to the retimed frame");
-  params.define_choice("mls_variant", "Boundary correction",
+  params.define_choice(param::mls_variant, "Boundary correction",
                        enum_options({mien::MlsVariant::affine, mien::MlsVariant::similarity, mien::MlsVariant::rigid},
                                     mien::mls_variant_name),
                        static_cast<int>(defaults.mls_variant), "Moving Least Squares variant");
-  params.define_double("reach", "Correction reach", defaults.correction_reach, 0.0, 10.0,
+  params.define_double(param::reach, "Correction reach", defaults.correction_reach, 0.0, 10.0,
                        "the correction fades out this far from the face's outline, x the face's size");
-  params.define_double("feather", "Feather", defaults.feather, 0.001, 10.0,
+  params.define_double(param::feather, "Feather", defaults.feather, 0.001, 10.0,
                        "the face fades into its surroundings over this inside its outline, x the face's size");
-  params.define_int("grid", "MLS grid (px)", defaults.mls_grid_step, 1, 256,
+  params.define_int(param::grid, "MLS grid (px)", defaults.mls_grid_step, 1, 256,
                     "MLS is exact every N pixels and bilinear between");
 }
 
-const PluginDefinition& definition() {
-  static const PluginDefinition d = [] {
-    PluginDefinition p;
-    p.identifier = kIdentifier;
-    p.label = "Boundary Blend";
-    p.description = kDescription;
-    p.contexts = {kOfxImageEffectContextGeneral};
-    p.thread_safety = kOfxImageEffectRenderFullySafe;  // sidecar caches are locked
-    p.supports_tiles = true;  // inputs are asked whole, so a tile's pixels are the frame's
-    p.multi_resolution = true;
-    p.describe_in_context = describe_in_context;
-    p.create = [](OfxImageEffectHandle handle) { return std::make_unique<BoundaryBlend>(handle); };
-    return p;
-  }();
-  return d;
+PluginDefinition boundary_blend_definition() {
+  PluginDefinition p;
+  p.identifier = kIdentifier;
+  p.label = "Boundary Blend";
+  p.description = kDescription;
+  p.contexts = {kOfxImageEffectContextGeneral};
+  p.thread_safety = kOfxImageEffectRenderFullySafe;  // sidecar caches are locked
+  p.supports_tiles = true;  // inputs are asked whole, so a tile's pixels are the frame's
+  p.multi_resolution = true;
+  p.describe_in_context = describe_in_context;
+  p.create = [](OfxImageEffectHandle handle) { return std::make_unique<BoundaryBlend>(handle); };
+  return p;
 }
 
 }  // namespace
 
-namespace mien::ofx {
-const std::vector<OfxPlugin>& bundle_plugins() {
-  static const std::vector<OfxPlugin> plugins = {plugin_struct<&definition>()};
-  return plugins;
-}
-}  // namespace mien::ofx
+MIEN_OFX_BUNDLE(boundary_blend_definition)

@@ -8,7 +8,7 @@
 
 #include "mien/base/cache_paths.hpp"
 #include "mien/base/error.hpp"
-#include "mien/model/model_file.hpp"
+#include "mien/model/model_cache.hpp"
 #include "mien/ofx/clip.hpp"
 #include "mien/ofx/core_view.hpp"
 #include "mien/ofx/effect.hpp"
@@ -21,6 +21,14 @@
 namespace {
 
 using namespace mien::ofx;
+
+// The parameters' names, as hosts, graphs and project files know them: each spelled once.
+namespace param {
+constexpr const char* fit_file = "fit_file";
+constexpr const char* retime_file = "retime_file";
+constexpr const char* model_file = "model_file";
+constexpr const char* max_warp = "max_warp";
+}  // namespace param
 
 constexpr const char* kIdentifier = "org.mien.ExpressionFlow";
 constexpr const char* kDescription =
@@ -45,10 +53,10 @@ class ExpressionFlow : public Effect {
       : Effect(handle),
         source_(handle, kOfxImageEffectSimpleSourceClipName),
         output_(handle, kOfxImageEffectOutputClipName),
-        fit_file_(handle, "fit_file"),
-        retime_file_(handle, "retime_file"),
-        model_file_(handle, "model_file"),
-        max_warp_(handle, "max_warp") {}
+        fit_file_(handle, param::fit_file),
+        retime_file_(handle, param::retime_file),
+        model_file_(handle, param::model_file),
+        max_warp_(handle, param::max_warp) {}
 
   void render(const RenderArguments& args) override {
     const Image output = output_.fetch(args.time);
@@ -76,7 +84,7 @@ class ExpressionFlow : public Effect {
  private:
   std::shared_ptr<const EditContext> context(double time) {
     const std::string model_name = model_file_.value(time);
-    auto model = models_.get(mien::resolve_model_path(model_name.empty() ? "default" : model_name));
+    auto model = mien::shared_face_model(mien::resolve_model_path(model_name.empty() ? "default" : model_name));
     const std::string fit_path = fit_file_.value(time), retime_path = retime_file_.value(time);
     auto fit = fits_.get(fit_path);
     auto retime = retimes_.get(retime_path);
@@ -101,7 +109,6 @@ class ExpressionFlow : public Effect {
   StringParam retime_file_;
   StringParam model_file_;
   DoubleParam max_warp_;
-  SidecarCache<mien::FaceModel> models_{[](const std::string& path) { return mien::read_face_model(path); }};
   SidecarCache<mien::FitSidecar> fits_{[](const std::string& path) { return mien::read_fit_sidecar(path); }};
   SidecarCache<mien::RetimeSidecar> retimes_{[](const std::string& path) { return mien::read_retime_sidecar(path); }};
   std::mutex mutex_;  // guards context_
@@ -112,36 +119,28 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
   define_clip(descriptor, kOfxImageEffectSimpleSourceClipName);
   define_clip(descriptor, kOfxImageEffectOutputClipName);
   const ParamDefiner params(descriptor);
-  define_sidecar_param(params, "fit_file", "Fit file", "the fit sidecar of the shot (mien fit, Fit Face)");
-  define_sidecar_param(params, "retime_file", "Retime file", "the retime sidecar of the edit (mien retime, Retime DTW)");
-  params.define_string("model_file", "Model file", "", kOfxParamStringIsFilePath,
+  define_sidecar_param(params, param::fit_file, "Fit file", "the fit sidecar of the shot (mien fit, Fit Face)");
+  define_sidecar_param(params, param::retime_file, "Retime file", "the retime sidecar of the edit (mien retime, Retime DTW)");
+  params.define_string(param::model_file, "Model file", "", kOfxParamStringIsFilePath,
                        "the face model the fit was made with; empty: the cache's default model");
-  params.define_double("max_warp", "Maximal warp (cm)", mien::ExpressionFlowOptions{}.max_residual_cm, 0.0, 10.0,
+  params.define_double(param::max_warp, "Maximal warp (cm)", mien::ExpressionFlowOptions{}.max_residual_cm, 0.0, 10.0,
                        "soft limit of the residual expression warp per vertex, cm on the face (§5.4); 0: none");
 }
 
-const PluginDefinition& definition() {
-  static const PluginDefinition d = [] {
-    PluginDefinition p;
-    p.identifier = kIdentifier;
-    p.label = "Expression Flow";
-    p.description = kDescription;
-    p.contexts = {kOfxImageEffectContextFilter, kOfxImageEffectContextGeneral};
-    p.thread_safety = kOfxImageEffectRenderFullySafe;  // the shared edit context is locked
-    p.supports_tiles = true;
-    p.multi_resolution = true;
-    p.describe_in_context = describe_in_context;
-    p.create = [](OfxImageEffectHandle handle) { return std::make_unique<ExpressionFlow>(handle); };
-    return p;
-  }();
-  return d;
+PluginDefinition expression_flow_definition() {
+  PluginDefinition p;
+  p.identifier = kIdentifier;
+  p.label = "Expression Flow";
+  p.description = kDescription;
+  p.contexts = {kOfxImageEffectContextFilter, kOfxImageEffectContextGeneral};
+  p.thread_safety = kOfxImageEffectRenderFullySafe;  // the shared edit context is locked
+  p.supports_tiles = true;
+  p.multi_resolution = true;
+  p.describe_in_context = describe_in_context;
+  p.create = [](OfxImageEffectHandle handle) { return std::make_unique<ExpressionFlow>(handle); };
+  return p;
 }
 
 }  // namespace
 
-namespace mien::ofx {
-const std::vector<OfxPlugin>& bundle_plugins() {
-  static const std::vector<OfxPlugin> plugins = {plugin_struct<&definition>()};
-  return plugins;
-}
-}  // namespace mien::ofx
+MIEN_OFX_BUNDLE(expression_flow_definition)

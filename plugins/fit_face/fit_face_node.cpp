@@ -9,7 +9,7 @@
 
 #include "mien/base/cache_paths.hpp"
 #include "mien/base/error.hpp"
-#include "mien/model/model_file.hpp"
+#include "mien/model/model_cache.hpp"
 #include "mien/ofx/analyse.hpp"
 #include "mien/ofx/clip.hpp"
 #include "mien/ofx/core_view.hpp"
@@ -25,6 +25,26 @@
 namespace {
 
 using namespace mien::ofx;
+
+// The parameters' names, as hosts, graphs and project files know them: each spelled once.
+namespace param {
+constexpr const char* landmarks_file = "landmarks_file";
+constexpr const char* fit_file = "fit_file";
+constexpr const char* model_file = "model_file";
+constexpr const char* sigma = "sigma";
+constexpr const char* lambda_identity = "lambda_identity";
+constexpr const char* lambda_expression = "lambda_expression";
+constexpr const char* lambda_velocity = "lambda_velocity";
+constexpr const char* lambda_acceleration = "lambda_acceleration";
+constexpr const char* landmark_bias_px = "landmark_bias_px";
+constexpr const char* smoothing = "smoothing";
+constexpr const char* huber_sigmas = "huber_sigmas";
+constexpr const char* contours = "contours";
+constexpr const char* contour_settle_iterations = "contour_settle_iterations";
+constexpr const char* iterations = "iterations";
+constexpr const char* show_overlay = "show_overlay";
+constexpr const char* revision = "revision";
+}  // namespace param
 
 constexpr const char* kIdentifier = "org.mien.FitFace";
 constexpr const char* kFitButton = "fit";
@@ -59,28 +79,28 @@ class FitFace : public Effect {
       : Effect(handle),
         source_(handle, kOfxImageEffectSimpleSourceClipName),
         output_(handle, kOfxImageEffectOutputClipName),
-        landmarks_file_(handle, "landmarks_file"),
-        fit_file_(handle, "fit_file"),
-        model_file_(handle, "model_file"),
-        sigma_(handle, "sigma"),
-        lambda_identity_(handle, "lambda_identity"),
-        lambda_expression_(handle, "lambda_expression"),
-        lambda_velocity_(handle, "lambda_velocity"),
-        lambda_acceleration_(handle, "lambda_acceleration"),
-        landmark_bias_(handle, "landmark_bias_px"),
-        huber_(handle, "huber_sigmas"),
-        contours_(handle, "contours"),
-        smoothing_(handle, "smoothing"),
-        contour_settle_(handle, "contour_settle_iterations"),
-        iterations_(handle, "iterations"),
-        show_overlay_(handle, "show_overlay"),
-        revision_(handle, "revision") {}
+        landmarks_file_(handle, param::landmarks_file),
+        fit_file_(handle, param::fit_file),
+        model_file_(handle, param::model_file),
+        sigma_(handle, param::sigma),
+        lambda_identity_(handle, param::lambda_identity),
+        lambda_expression_(handle, param::lambda_expression),
+        lambda_velocity_(handle, param::lambda_velocity),
+        lambda_acceleration_(handle, param::lambda_acceleration),
+        landmark_bias_(handle, param::landmark_bias_px),
+        huber_(handle, param::huber_sigmas),
+        contours_(handle, param::contours),
+        smoothing_(handle, param::smoothing),
+        contour_settle_(handle, param::contour_settle_iterations),
+        iterations_(handle, param::iterations),
+        show_overlay_(handle, param::show_overlay),
+        revision_(handle, param::revision) {}
 
   void changed_param(const std::string& name, const std::string& reason, double time) override {
     if (!pressed(name, reason, kFitButton)) return;
     const std::string landmarks = landmarks_file_.value(time), out = fit_file_.value(time);
-    if (landmarks.empty()) throw mien::Error({{}, {}, "landmarks_file"}, "choose the landmark file (Track Landmarks writes it)");
-    if (out.empty()) throw mien::Error({{}, {}, "fit_file"}, "choose the fit file to write");
+    if (landmarks.empty()) throw mien::Error({{}, {}, param::landmarks_file}, "choose the landmark file (Track Landmarks writes it)");
+    if (out.empty()) throw mien::Error({{}, {}, param::fit_file}, "choose the fit file to write");
     mien::FitOptions options = mien::default_fit_options(mien::FitMethod::joint);
     options.landmark_sigma_px = sigma_.value(time);
     options.lambda_identity = lambda_identity_.value(time);
@@ -93,7 +113,7 @@ class FitFace : public Effect {
     options.contour_settle_iterations = contour_settle_.value(time);
     options.max_iterations = iterations_.value(time);
     const std::string model_path = model_path_at(time);
-    const auto model = models_.get(model_path);
+    const auto model = mien::shared_face_model(model_path);
     // auto ignores the λ velocity and acceleration params: it chooses them (the choice is in
     // the fit file's options, "smoothing").
     const auto smoothing = static_cast<mien::SmoothingMode>(smoothing_.value(time));
@@ -120,7 +140,7 @@ class FitFace : public Effect {
       set_persistent_message(handle(), kOfxMessageWarning, "Not fitted yet: choose a fit file and press Fit.");
       return;
     }
-    const auto model = models_.get(model_path_at(args.time));
+    const auto model = mien::shared_face_model(model_path_at(args.time));
     const auto fit = fits_.get(fit_path);
     mien::require_usable_fit(*fit, fit_path, *model);  // stale or another model's: an error
     if (fit->termination == mien::fit_termination_name(mien::FitTermination::iteration_cap))
@@ -155,7 +175,6 @@ class FitFace : public Effect {
   IntParam contour_settle_, iterations_;
   BoolParam show_overlay_;
   IntParam revision_;
-  SidecarCache<mien::FaceModel> models_{[](const std::string& path) { return mien::read_face_model(path); }};
   SidecarCache<mien::FitSidecar> fits_{[](const std::string& path) { return mien::read_fit_sidecar(path); }};
   SidecarCache<mien::LandmarkTrack> tracks_{[](const std::string& path) { return mien::read_landmark_track(path); }};
 };
@@ -165,62 +184,54 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
   define_clip(descriptor, kOfxImageEffectOutputClipName);
   const ParamDefiner params(descriptor);
   const mien::FitOptions defaults = mien::default_fit_options(mien::FitMethod::joint);
-  define_sidecar_param(params, "landmarks_file", "Landmark file", "the shot's landmarks (Track Landmarks, mien track)");
-  params.define_string("fit_file", "Fit file", "", kOfxParamStringIsFilePath, "where Fit writes the fit (JSON)")
+  define_sidecar_param(params, param::landmarks_file, "Landmark file", "the shot's landmarks (Track Landmarks, mien track)");
+  params.define_string(param::fit_file, "Fit file", "", kOfxParamStringIsFilePath, "where Fit writes the fit (JSON)")
       .set_int(kOfxParamPropStringFilePathExists, 0);  // a file to write
-  params.define_string("model_file", "Model file", "", kOfxParamStringIsFilePath,
+  params.define_string(param::model_file, "Model file", "", kOfxParamStringIsFilePath,
                        "the face model (.mienmodel); empty: the cache's default model");
-  params.define_double("sigma", "Landmark noise (px)", defaults.landmark_sigma_px, 1e-6, 1e6,
+  params.define_double(param::sigma, "Landmark noise (px)", defaults.landmark_sigma_px, 1e-6, 1e6,
                        "the landmarks' noise in pixels; the λ's scale with its square");
-  params.define_double("lambda_identity", "λ identity", defaults.lambda_identity, 0, 1e12, "prior on the identity (Eq. 7)");
-  params.define_double("lambda_expression", "λ expression", defaults.lambda_expression, 0, 1e12, "prior on each expression");
-  params.define_double("lambda_velocity", "λ velocity", defaults.lambda_velocity, 0, 1e12,
+  params.define_double(param::lambda_identity, "λ identity", defaults.lambda_identity, 0, 1e12, "prior on the identity (Eq. 7)");
+  params.define_double(param::lambda_expression, "λ expression", defaults.lambda_expression, 0, 1e12, "prior on each expression");
+  params.define_double(param::lambda_velocity, "λ velocity", defaults.lambda_velocity, 0, 1e12,
                        "smoothness of the expressions in time: first differences (λ1)");
-  params.define_double("lambda_acceleration", "λ acceleration", defaults.lambda_acceleration, 0, 1e12,
+  params.define_double(param::lambda_acceleration, "λ acceleration", defaults.lambda_acceleration, 0, 1e12,
                        "smoothness in time: second differences (λ2); lower both for fast speech");
-  params.define_double("landmark_bias_px", "Systematic error (px)", defaults.landmark_bias_px, 0, 100,
+  params.define_double(param::landmark_bias_px, "Systematic error (px)", defaults.landmark_bias_px, 0, 100,
                        "the landmarks' error that repeats in every frame: the identity prior counts it once per "
                        "frame, so a long shot's identity stays a plausible face; 0 for synthetic shots");
-  params.define_choice("smoothing", "Smoothing", smoothing_options(), static_cast<int>(mien::SmoothingMode::given),
+  params.define_choice(param::smoothing, "Smoothing", smoothing_options(), static_cast<int>(mien::SmoothingMode::given),
                        "the temporal λ's: the two above (default), or chosen for this shot by held-out mouth "
                        "landmarks (auto: a search of a few seconds before the fit; λ velocity and acceleration "
                        "are then ignored, the choice is written to the fit file)");
-  params.define_double("huber_sigmas", "Robust width (σ)", defaults.huber_sigmas, 0, 100,
+  params.define_double(param::huber_sigmas, "Robust width (σ)", defaults.huber_sigmas, 0, 100,
                        "Huber loss width in units of the noise; 0: least squares");
-  params.define_choice("contours", "Jaw-line matching", contour_options(), static_cast<int>(defaults.contour_rule),
+  params.define_choice(param::contours, "Jaw-line matching", contour_options(), static_cast<int>(defaults.contour_rule),
                        "how jaw landmarks find their vertex: among the whole jaw chain of their side (chain), only "
                        "vertices facing the camera (visible), or fixed vertices (fixed)");
-  params.define_int("contour_settle_iterations", "Settle jaw after", defaults.contour_settle_iterations, 0, 100000,
+  params.define_int(param::contour_settle_iterations, "Settle jaw after", defaults.contour_settle_iterations, 0, 100000,
                     "iterations after which the jaw landmarks keep their vertices (0: re-matched every iteration)");
-  params.define_int("iterations", "Iterations", defaults.max_iterations, 1, 100000, "the fit's iteration cap");
-  params.define_bool("show_overlay", "Show fit", true, "draw the fit over Source");
+  params.define_int(param::iterations, "Iterations", defaults.max_iterations, 1, 100000, "the fit's iteration cap");
+  params.define_bool(param::show_overlay, "Show fit", true, "draw the fit over Source");
   define_analyse_button(params, kFitButton, "Fit", "fit the landmark file and write the fit file");
-  params.define_int("revision", "Revision", 0, 0, 1 << 30, "how many times Fit has run")
+  params.define_int(param::revision, "Revision", 0, 0, 1 << 30, "how many times Fit has run")
       .set_int(kOfxParamPropEnabled, 0);
 }
 
-const PluginDefinition& definition() {
-  static const PluginDefinition d = [] {
-    PluginDefinition p;
-    p.identifier = kIdentifier;
-    p.label = "Fit Face";
-    p.description = kDescription;
-    p.contexts = {kOfxImageEffectContextFilter, kOfxImageEffectContextGeneral};
-    p.thread_safety = kOfxImageEffectRenderFullySafe;  // the model and sidecar caches are locked
-    p.supports_tiles = true;
-    p.multi_resolution = true;
-    p.describe_in_context = describe_in_context;
-    p.create = [](OfxImageEffectHandle handle) { return std::make_unique<FitFace>(handle); };
-    return p;
-  }();
-  return d;
+PluginDefinition fit_face_definition() {
+  PluginDefinition p;
+  p.identifier = kIdentifier;
+  p.label = "Fit Face";
+  p.description = kDescription;
+  p.contexts = {kOfxImageEffectContextFilter, kOfxImageEffectContextGeneral};
+  p.thread_safety = kOfxImageEffectRenderFullySafe;  // the model and sidecar caches are locked
+  p.supports_tiles = true;
+  p.multi_resolution = true;
+  p.describe_in_context = describe_in_context;
+  p.create = [](OfxImageEffectHandle handle) { return std::make_unique<FitFace>(handle); };
+  return p;
 }
 
 }  // namespace
 
-namespace mien::ofx {
-const std::vector<OfxPlugin>& bundle_plugins() {
-  static const std::vector<OfxPlugin> plugins = {plugin_struct<&definition>()};
-  return plugins;
-}
-}  // namespace mien::ofx
+MIEN_OFX_BUNDLE(fit_face_definition)

@@ -14,7 +14,7 @@
 #include "mien/base/error.hpp"
 #include "mien/edit/expression_edit.hpp"
 #include "mien/image/frame_rate.hpp"
-#include "mien/model/model_file.hpp"
+#include "mien/model/model_cache.hpp"
 #include "mien/ofx/analyse.hpp"
 #include "mien/ofx/clip.hpp"
 #include "mien/ofx/core_view.hpp"
@@ -31,6 +31,39 @@
 namespace {
 
 using namespace mien::ofx;
+
+// The parameters' names, as hosts, graphs and project files know them: each spelled once.
+namespace param {
+constexpr const char* fit_file = "fit_file";
+constexpr const char* retime_file = "retime_file";
+constexpr const char* model_file = "model_file";
+constexpr const char* edit = "edit";
+constexpr const char* edit_file = "edit_file";
+constexpr const char* alpha = "alpha";
+constexpr const char* whole_shot = "whole_shot";
+constexpr const char* first_frame = "first_frame";
+constexpr const char* last_frame = "last_frame";
+constexpr const char* neutral = "neutral";
+constexpr const char* neutral_frame = "neutral_frame";
+constexpr const char* components = "components";
+constexpr const char* key_frame = "key_frame";
+constexpr const char* training_identity = "training_identity";
+constexpr const char* ease = "ease";
+constexpr const char* band_seconds = "band_seconds";
+constexpr const char* max_jump_seconds = "max_jump_seconds";
+constexpr const char* max_hold_seconds = "max_hold_seconds";
+constexpr const char* retime_method = "retime_method";
+constexpr const char* min_speed = "min_speed";
+constexpr const char* max_speed = "max_speed";
+constexpr const char* max_acceleration = "max_acceleration";
+constexpr const char* speed_cost = "speed_cost";
+constexpr const char* reach_cm = "reach_cm";
+constexpr const char* opening_tolerance_cm = "opening_tolerance_cm";
+constexpr const char* eye_opening_tolerance_cm = "eye_opening_tolerance_cm";
+constexpr const char* bias = "bias";
+constexpr const char* component_weight = "component_weight";
+constexpr const char* revision = "revision";
+}  // namespace param
 
 constexpr const char* kIdentifier = "org.mien.RetimeDTW";
 constexpr const char* kRetimeButton = "retime";
@@ -52,12 +85,12 @@ const std::vector<std::string> kNeutralOptions = {"a frame of the shot (automati
                                                   "the neutral frame below"};
 
 // Parameters that define the retime: a change rewrites the sidecar.
-const char* const kRetimeParams[] = {"fit_file", "retime_file", "model_file", "edit", "edit_file", "alpha",
-                                     "whole_shot", "first_frame", "last_frame", "neutral", "neutral_frame",
-                                     "components", "key_frame", "training_identity", "ease", "band_seconds",
-                                     "max_jump_seconds", "max_hold_seconds", "bias", "component_weight",
-                                     "retime_method", "min_speed", "max_speed", "max_acceleration", "reach_cm",
-                                     "opening_tolerance_cm", "eye_opening_tolerance_cm", "speed_cost"};
+const char* const kRetimeParams[] = {param::fit_file, param::retime_file, param::model_file, param::edit, param::edit_file, param::alpha,
+                                     param::whole_shot, param::first_frame, param::last_frame, param::neutral, param::neutral_frame,
+                                     param::components, param::key_frame, param::training_identity, param::ease, param::band_seconds,
+                                     param::max_jump_seconds, param::max_hold_seconds, param::bias, param::component_weight,
+                                     param::retime_method, param::min_speed, param::max_speed, param::max_acceleration, param::reach_cm,
+                                     param::opening_tolerance_cm, param::eye_opening_tolerance_cm, param::speed_cost};
 
 class RetimeDtw : public Effect {
  public:
@@ -65,35 +98,35 @@ class RetimeDtw : public Effect {
       : Effect(handle),
         source_(handle, kOfxImageEffectSimpleSourceClipName),
         output_(handle, kOfxImageEffectOutputClipName),
-        fit_file_(handle, "fit_file"),
-        retime_file_(handle, "retime_file"),
-        model_file_(handle, "model_file"),
-        edit_file_(handle, "edit_file"),
-        components_(handle, "components"),
-        edit_(handle, "edit"),
-        method_(handle, "retime_method"),
-        neutral_(handle, "neutral"),
-        alpha_(handle, "alpha"),
-        bias_(handle, "bias"),
-        component_weight_(handle, "component_weight"),
-        min_speed_(handle, "min_speed"),
-        max_speed_(handle, "max_speed"),
-        max_acceleration_(handle, "max_acceleration"),
-        speed_cost_(handle, "speed_cost"),
-        reach_cm_(handle, "reach_cm"),
-        opening_tolerance_cm_(handle, "opening_tolerance_cm"),
-        eye_opening_tolerance_cm_(handle, "eye_opening_tolerance_cm"),
-        band_seconds_(handle, "band_seconds"),
-        max_jump_seconds_(handle, "max_jump_seconds"),
-        max_hold_seconds_(handle, "max_hold_seconds"),
-        whole_shot_(handle, "whole_shot"),
-        first_frame_(handle, "first_frame"),
-        last_frame_(handle, "last_frame"),
-        neutral_frame_(handle, "neutral_frame"),
-        key_frame_(handle, "key_frame"),
-        training_identity_(handle, "training_identity"),
-        ease_(handle, "ease"),
-        revision_(handle, "revision") {}
+        fit_file_(handle, param::fit_file),
+        retime_file_(handle, param::retime_file),
+        model_file_(handle, param::model_file),
+        edit_file_(handle, param::edit_file),
+        components_(handle, param::components),
+        edit_(handle, param::edit),
+        method_(handle, param::retime_method),
+        neutral_(handle, param::neutral),
+        alpha_(handle, param::alpha),
+        bias_(handle, param::bias),
+        component_weight_(handle, param::component_weight),
+        min_speed_(handle, param::min_speed),
+        max_speed_(handle, param::max_speed),
+        max_acceleration_(handle, param::max_acceleration),
+        speed_cost_(handle, param::speed_cost),
+        reach_cm_(handle, param::reach_cm),
+        opening_tolerance_cm_(handle, param::opening_tolerance_cm),
+        eye_opening_tolerance_cm_(handle, param::eye_opening_tolerance_cm),
+        band_seconds_(handle, param::band_seconds),
+        max_jump_seconds_(handle, param::max_jump_seconds),
+        max_hold_seconds_(handle, param::max_hold_seconds),
+        whole_shot_(handle, param::whole_shot),
+        first_frame_(handle, param::first_frame),
+        last_frame_(handle, param::last_frame),
+        neutral_frame_(handle, param::neutral_frame),
+        key_frame_(handle, param::key_frame),
+        training_identity_(handle, param::training_identity),
+        ease_(handle, param::ease),
+        revision_(handle, param::revision) {}
 
   void changed_param(const std::string& name, const std::string& reason, double time) override {
     const bool edited = reason == kOfxChangeUserEdited &&
@@ -101,7 +134,7 @@ class RetimeDtw : public Effect {
     if (!edited && !pressed(name, reason, kRetimeButton)) return;
     const std::string fit_path = fit_file_.value(time), out = retime_file_.value(time);
     if (fit_path.empty() || out.empty()) return;  // not set up yet: nothing to retime
-    const auto model = models_.get(model_path_at(time));
+    const auto model = mien::shared_face_model(model_path_at(time));
     const mien::RetimeStageResult retime =
         mien::retime_fit_file(*model, fit_path, edit_at(time), options_at(time, fit_path));
     mien::write_retime_sidecar(out, retime.sidecar);
@@ -170,11 +203,11 @@ class RetimeDtw : public Effect {
   double source_time(double time) {
     const std::string retime_path = retime_file_.value(time), fit_path = fit_file_.value(time);
     if (retime_path.empty() || !std::filesystem::exists(retime_path))
-      throw mien::Error({retime_path, {}, "retime_file"},
+      throw mien::Error({retime_path, {}, param::retime_file},
                         "no retime file yet: set the fit file and the retime file, then press Retime");
     const auto retime = retimes_.get(retime_path);
     const auto fit = fits_.get(fit_path);
-    mien::require_usable_retime(*retime, retime_path, *fit, fit_path, *models_.get(model_path_at(time)));
+    mien::require_usable_retime(*retime, retime_path, *fit, fit_path, *mien::shared_face_model(model_path_at(time)));
     const mien::RetimeFrame* frame = mien::find_retime_frame(*retime, static_cast<int>(std::lround(time)));
     return frame ? frame->source_position : time;
   }
@@ -193,14 +226,14 @@ class RetimeDtw : public Effect {
       edit.first_frame = first_frame_.value(time);
       edit.last_frame = last_frame_.value(time);
       if (*edit.last_frame < *edit.first_frame)
-        throw mien::Error({{}, {}, "last_frame"}, "the edit's last frame comes before its first");
+        throw mien::Error({{}, {}, param::last_frame}, "the edit's last frame comes before its first");
     }
     if (source == EditSource::magnitude) {
       const auto neutral = static_cast<NeutralChoice>(neutral_.value(time));
       edit.model_neutral = neutral == NeutralChoice::model;
       if (neutral == NeutralChoice::frame) edit.neutral_frame = neutral_frame_.value(time);
       if (const std::string names = components_.value(time); !names.empty())
-        edit.components = mien::parse_expression_names(names, "components");
+        edit.components = mien::parse_expression_names(names, param::components);
     } else if (source == EditSource::replace) {
       edit.kind = mien::ExpressionEdit::Kind::replace;
       if (const int key = key_frame_.value(time); key != kNoKeyFrame) edit.key_frame = key;
@@ -248,7 +281,6 @@ class RetimeDtw : public Effect {
       opening_tolerance_cm_, eye_opening_tolerance_cm_, band_seconds_, max_jump_seconds_, max_hold_seconds_;
   BoolParam whole_shot_;
   IntParam first_frame_, last_frame_, neutral_frame_, key_frame_, training_identity_, ease_, revision_;
-  SidecarCache<mien::FaceModel> models_{[](const std::string& path) { return mien::read_face_model(path); }};
   SidecarCache<mien::FitSidecar> fits_{[](const std::string& path) { return mien::read_fit_sidecar(path); }};
   SidecarCache<mien::RetimeSidecar> retimes_{[](const std::string& path) { return mien::read_retime_sidecar(path); }};
   FrameCache<mien::FrameInterpolationPlan> plans_{4};  // a few frames: tiles of frames rendered at once
@@ -260,89 +292,81 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
   const ParamDefiner params(descriptor);
   const mien::RetimeOptions defaults;
   constexpr int kFrameLimit = 2'000'000'000;
-  define_sidecar_param(params, "fit_file", "Fit file", "the fit of the shot (Fit Face, mien fit)");
-  params.define_string("retime_file", "Retime file", "", kOfxParamStringIsFilePath, "where the retime is written (JSON)")
+  define_sidecar_param(params, param::fit_file, "Fit file", "the fit of the shot (Fit Face, mien fit)");
+  params.define_string(param::retime_file, "Retime file", "", kOfxParamStringIsFilePath, "where the retime is written (JSON)")
       .set_int(kOfxParamPropStringFilePathExists, 0);
-  params.define_string("model_file", "Model file", "", kOfxParamStringIsFilePath,
+  params.define_string(param::model_file, "Model file", "", kOfxParamStringIsFilePath,
                        "the model the fit was made with; empty: the cache's default model");
-  params.define_choice("edit", "Edit", kEditOptions, 0, "what to change (§5), or an edit file (docs/formats.md)");
-  params.define_string("edit_file", "Edit file", "", kOfxParamStringIsFilePath, "an edit file (mien.edit JSON)");
-  params.define_double("alpha", "α", 0.5, -1000, 1000,
+  params.define_choice(param::edit, "Edit", kEditOptions, 0, "what to change (§5), or an edit file (docs/formats.md)");
+  params.define_string(param::edit_file, "Edit file", "", kOfxParamStringIsFilePath, "an edit file (mien.edit JSON)");
+  params.define_double(param::alpha, "α", 0.5, -1000, 1000,
                        "magnitude: < 1 suppresses, > 1 exaggerates; identity: how far toward the training identity");
-  params.define_bool("whole_shot", "Whole shot", true, "edit every frame (magnitude, identity); off: the range below");
-  params.define_int("first_frame", "First frame", 1, -kFrameLimit, kFrameLimit, "the edited section's first frame");
-  params.define_int("last_frame", "Last frame", 1, -kFrameLimit, kFrameLimit, "the edited section's last frame");
-  params.define_choice("neutral", "Scale about", kNeutralOptions, 0,
+  params.define_bool(param::whole_shot, "Whole shot", true, "edit every frame (magnitude, identity); off: the range below");
+  params.define_int(param::first_frame, "First frame", 1, -kFrameLimit, kFrameLimit, "the edited section's first frame");
+  params.define_int(param::last_frame, "Last frame", 1, -kFrameLimit, kFrameLimit, "the edited section's last frame");
+  params.define_choice(param::neutral, "Scale about", kNeutralOptions, 0,
                        "magnitude: the face α scales about; automatic: the tracked frame nearest the model's "
                        "neutral, or with components the frame where they are weakest");
-  params.define_int("neutral_frame", "Neutral frame", 1, -kFrameLimit, kFrameLimit, "the frame to scale about");
-  params.define_string("components", "Expressions", "", kOfxParamStringIsSingleLine,
+  params.define_int(param::neutral_frame, "Neutral frame", 1, -kFrameLimit, kFrameLimit, "the frame to scale about");
+  params.define_string(param::components, "Expressions", "", kOfxParamStringIsSingleLine,
                        "magnitude: only these named expressions, a+b (e.g. mouthSmile_L+mouthSmile_R); empty: all");
-  params.define_int("key_frame", "Key frame", RetimeDtw::kNoKeyFrame, -kFrameLimit, kFrameLimit,
+  params.define_int(param::key_frame, "Key frame", RetimeDtw::kNoKeyFrame, -kFrameLimit, kFrameLimit,
                     "replace: the frame whose expression the section passes through; the minimum: none");
-  params.define_int("training_identity", "Training identity", 0, 0, 100000, "identity: the model's training identity");
-  params.define_int("ease", "Ease (frames)", 4, 0, 100000, "frames over which a section's edit eases in and out");
+  params.define_int(param::training_identity, "Training identity", 0, 0, 100000, "identity: the model's training identity");
+  params.define_int(param::ease, "Ease (frames)", 4, 0, 100000, "frames over which a section's edit eases in and out");
   // In seconds, at the fit's frame rate or else the host's (docs/retime.md): 2 s, 0.24 s and
   // 0.48 s are 50, 6 and 12 frames (max_hold 11) at 25 fps.
-  params.define_double("band_seconds", "DTW band (s)", defaults.seconds.band, 0, 1e5,
+  params.define_double(param::band_seconds, "DTW band (s)", defaults.seconds.band, 0, 1e5,
                        "how far from t the map may draw, in seconds; 0: the identity map");
-  params.define_double("max_jump_seconds", "Largest jump (s)", defaults.seconds.max_jump, 1e-6, 1e5,
+  params.define_double(param::max_jump_seconds, "Largest jump (s)", defaults.seconds.max_jump, 1e-6, 1e5,
                        "the map's largest forward step, in seconds (at least one frame)");
-  params.define_double("max_hold_seconds", "Longest hold (s)", defaults.seconds.max_hold, 0, 1e5,
+  params.define_double(param::max_hold_seconds, "Longest hold (s)", defaults.seconds.max_hold, 0, 1e5,
                        "the longest one source frame shows, in seconds");
   // The method, in RetimeMethod's order, named by core's own name function.
-  params.define_choice("retime_method", "Retime",
+  params.define_choice(param::retime_method, "Retime",
                        enum_options({mien::RetimeMethod::smooth, mien::RetimeMethod::paper}, mien::retime_method_name),
                        static_cast<int>(defaults.method),
                        "smooth: frame t is its own source wherever the expression flow reaches the target, elsewhere "
                        "a smooth motion through the shot (interpolated between frames); paper: the paper's DTW, whole "
                        "frames with holds and jumps (the jump and hold limits apply to it alone)");
-  params.define_double("min_speed", "Slowest speed", defaults.speed.min_speed, 0, 1,
+  params.define_double(param::min_speed, "Slowest speed", defaults.speed.min_speed, 0, 1,
                        "smooth: the slowest the source plays, source frames per frame (above 0: never freezes)");
-  params.define_double("max_speed", "Fastest speed", defaults.speed.max_speed, 1, 100,
+  params.define_double(param::max_speed, "Fastest speed", defaults.speed.max_speed, 1, 100,
                        "smooth: the fastest the source plays, source frames per frame");
-  params.define_double("max_acceleration", "Acceleration (/s)", defaults.speed.max_acceleration, 1e-6, 1e5,
+  params.define_double(param::max_acceleration, "Acceleration (/s)", defaults.speed.max_acceleration, 1e-6, 1e5,
                        "smooth: how fast the speed may change, per second");
-  params.define_double("speed_cost", "Pace cost", defaults.speed.speed_cost, 0, 1e6,
+  params.define_double(param::speed_cost, "Pace cost", defaults.speed.speed_cost, 0, 1e6,
                        "smooth: the cost per frame of playing at speed 0 or 2, against the face's distance");
-  params.define_double("reach_cm", "Flow reach (cm)", defaults.reach.max_residual_cm, 0, 100,
+  params.define_double(param::reach_cm, "Flow reach (cm)", defaults.reach.max_residual_cm, 0, 100,
                        "smooth: frame t is its own source where the flow's residual stays within this on the face");
-  params.define_double("opening_tolerance_cm", "Opening tolerance (cm)", defaults.reach.opening_tolerance_cm, 0, 100,
+  params.define_double(param::opening_tolerance_cm, "Opening tolerance (cm)", defaults.reach.opening_tolerance_cm, 0, 100,
                        "smooth: and the mouth opens no wider than frame t's by more than this");
-  params.define_double("eye_opening_tolerance_cm", "Eye opening tolerance (cm)", defaults.reach.eye_opening_tolerance_cm,
+  params.define_double(param::eye_opening_tolerance_cm, "Eye opening tolerance (cm)", defaults.reach.eye_opening_tolerance_cm,
                        0, 100, "smooth: and no eye opens wider than frame t's by more than this");
-  params.define_double("bias", "Nearness bias", defaults.dtw.bias, 0, 1e6, "cost of a whole band away from t (§5.4)");
-  params.define_double("component_weight", "Component weight", defaults.component_weight, 0, 1e6,
+  params.define_double(param::bias, "Nearness bias", defaults.dtw.bias, 0, 1e6, "cost of a whole band away from t (§5.4)");
+  params.define_double(param::component_weight, "Component weight", defaults.component_weight, 0, 1e6,
                        "with named expressions: how much more their part of the distance counts");
   define_analyse_button(params, kRetimeButton, "Retime", "write the retime file now");
-  params.define_int("revision", "Revision", 0, 0, 1 << 30, "how many times the retime was written")
+  params.define_int(param::revision, "Revision", 0, 0, 1 << 30, "how many times the retime was written")
       .set_int(kOfxParamPropEnabled, 0);
 }
 
-const PluginDefinition& definition() {
-  static const PluginDefinition d = [] {
-    PluginDefinition p;
-    p.identifier = kIdentifier;
-    p.label = "Retime DTW";
-    p.description = kDescription;
-    p.contexts = {kOfxImageEffectContextFilter, kOfxImageEffectContextGeneral};
-    p.thread_safety = kOfxImageEffectRenderFullySafe;  // the sidecar caches are locked
-    p.supports_tiles = true;
-    p.multi_resolution = true;
-    p.temporal_access = true;  // frame t reads Source at map(t)
-    p.frame_varying = true;
-    p.describe_in_context = describe_in_context;
-    p.create = [](OfxImageEffectHandle handle) { return std::make_unique<RetimeDtw>(handle); };
-    return p;
-  }();
-  return d;
+PluginDefinition retime_dtw_definition() {
+  PluginDefinition p;
+  p.identifier = kIdentifier;
+  p.label = "Retime DTW";
+  p.description = kDescription;
+  p.contexts = {kOfxImageEffectContextFilter, kOfxImageEffectContextGeneral};
+  p.thread_safety = kOfxImageEffectRenderFullySafe;  // the sidecar caches are locked
+  p.supports_tiles = true;
+  p.multi_resolution = true;
+  p.temporal_access = true;  // frame t reads Source at map(t)
+  p.frame_varying = true;
+  p.describe_in_context = describe_in_context;
+  p.create = [](OfxImageEffectHandle handle) { return std::make_unique<RetimeDtw>(handle); };
+  return p;
 }
 
 }  // namespace
 
-namespace mien::ofx {
-const std::vector<OfxPlugin>& bundle_plugins() {
-  static const std::vector<OfxPlugin> plugins = {plugin_struct<&definition>()};
-  return plugins;
-}
-}  // namespace mien::ofx
+MIEN_OFX_BUNDLE(retime_dtw_definition)

@@ -26,6 +26,18 @@ namespace {
 
 using namespace mien::ofx;
 
+// The parameters' names, as hosts, graphs and project files know them: each spelled once.
+namespace param {
+constexpr const char* landmarks_file = "landmarks_file";
+constexpr const char* predictor_file = "predictor_file";
+constexpr const char* source_encoding = "source_encoding";
+constexpr const char* show_overlay = "show_overlay";
+constexpr const char* whole_clip = "whole_clip";
+constexpr const char* first_frame = "first_frame";
+constexpr const char* last_frame = "last_frame";
+constexpr const char* revision = "revision";
+}  // namespace param
+
 constexpr const char* kIdentifier = "org.mien.TrackLandmarks";
 constexpr const char* kTrackButton = "track";
 constexpr const char* kDescription =
@@ -43,19 +55,19 @@ class TrackLandmarks : public Effect {
       : Effect(handle),
         source_(handle, kOfxImageEffectSimpleSourceClipName),
         output_(handle, kOfxImageEffectOutputClipName),
-        landmarks_file_(handle, "landmarks_file"),
-        predictor_file_(handle, "predictor_file"),
-        source_encoding_(handle, "source_encoding"),
-        show_overlay_(handle, "show_overlay"),
-        whole_clip_(handle, "whole_clip"),
-        first_frame_(handle, "first_frame"),
-        last_frame_(handle, "last_frame"),
-        revision_(handle, "revision") {}
+        landmarks_file_(handle, param::landmarks_file),
+        predictor_file_(handle, param::predictor_file),
+        source_encoding_(handle, param::source_encoding),
+        show_overlay_(handle, param::show_overlay),
+        whole_clip_(handle, param::whole_clip),
+        first_frame_(handle, param::first_frame),
+        last_frame_(handle, param::last_frame),
+        revision_(handle, param::revision) {}
 
   void changed_param(const std::string& name, const std::string& reason, double time) override {
     if (!pressed(name, reason, kTrackButton)) return;
     const std::string path = landmarks_file_.value(time);
-    if (path.empty()) throw mien::Error({{}, {}, "landmarks_file"}, "choose the landmark file to write first");
+    if (path.empty()) throw mien::Error({{}, {}, param::landmarks_file}, "choose the landmark file to write first");
     mien::TrackerOptions options;
     if (const std::string predictor = predictor_file_.value(time); !predictor.empty())
       options.predictor_path = predictor;
@@ -130,7 +142,7 @@ class TrackLandmarks : public Effect {
   std::optional<OfxRangeD> range_at(double time) const {
     if (whole_clip_.value(time)) return std::nullopt;
     const int first = first_frame_.value(time), last = last_frame_.value(time);
-    if (last < first) throw mien::Error({{}, {}, "last_frame"}, "the last frame to track comes before the first");
+    if (last < first) throw mien::Error({{}, {}, param::last_frame}, "the last frame to track comes before the first");
     return OfxRangeD{static_cast<double>(first), static_cast<double>(last)};
   }
 
@@ -146,46 +158,38 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
   define_clip(descriptor, kOfxImageEffectSimpleSourceClipName);
   define_clip(descriptor, kOfxImageEffectOutputClipName);
   const ParamDefiner params(descriptor);
-  params.define_string("landmarks_file", "Landmark file", "", kOfxParamStringIsFilePath,
+  params.define_string(param::landmarks_file, "Landmark file", "", kOfxParamStringIsFilePath,
                        "where Track writes the landmarks (JSON, docs/formats.md); Fit Face reads it")
       .set_int(kOfxParamPropStringFilePathExists, 0);  // a file to write
-  params.define_string("predictor_file", "Predictor", mien::TrackerOptions{}.predictor_path, kOfxParamStringIsFilePath,
+  params.define_string(param::predictor_file, "Predictor", mien::TrackerOptions{}.predictor_path, kOfxParamStringIsFilePath,
                        "a dlib 68-point shape predictor (default: Debian's libdlib-data)");
-  params.define_choice("source_encoding", "Source values", {"linear", "display-encoded"}, 0,
+  params.define_choice(param::source_encoding, "Source values", {"linear", "display-encoded"}, 0,
                        "how the host's float values encode light: linear (OFX's convention) or sRGB-like");
-  params.define_bool("show_overlay", "Show landmarks", true, "draw the landmarks over Source");
-  params.define_bool("whole_clip", "Whole clip", true, "track every frame of the clip; off: the frames below");
+  params.define_bool(param::show_overlay, "Show landmarks", true, "draw the landmarks over Source");
+  params.define_bool(param::whole_clip, "Whole clip", true, "track every frame of the clip; off: the frames below");
   constexpr int kFrameLimit = 2'000'000'000;
-  params.define_int("first_frame", "First frame", 1, -kFrameLimit, kFrameLimit, "the first frame to track");
-  params.define_int("last_frame", "Last frame", 1, -kFrameLimit, kFrameLimit, "the last frame to track");
+  params.define_int(param::first_frame, "First frame", 1, -kFrameLimit, kFrameLimit, "the first frame to track");
+  params.define_int(param::last_frame, "Last frame", 1, -kFrameLimit, kFrameLimit, "the last frame to track");
   define_analyse_button(params, kTrackButton, "Track", "track the clip (or the frames set) and write the landmark file");
   // Bumped by every Track: the output depends on the landmark file, which hosts do not see.
-  params.define_int("revision", "Revision", 0, 0, 1 << 30, "how many times Track has run")
+  params.define_int(param::revision, "Revision", 0, 0, 1 << 30, "how many times Track has run")
       .set_int(kOfxParamPropEnabled, 0);
 }
 
-const PluginDefinition& definition() {
-  static const PluginDefinition d = [] {
-    PluginDefinition p;
-    p.identifier = kIdentifier;
-    p.label = "Track Landmarks";
-    p.description = kDescription;
-    p.contexts = {kOfxImageEffectContextFilter, kOfxImageEffectContextGeneral};
-    p.thread_safety = kOfxImageEffectRenderFullySafe;  // renders read the locked sidecar cache
-    p.supports_tiles = true;
-    p.multi_resolution = true;
-    p.describe_in_context = describe_in_context;
-    p.create = [](OfxImageEffectHandle handle) { return std::make_unique<TrackLandmarks>(handle); };
-    return p;
-  }();
-  return d;
+PluginDefinition track_landmarks_definition() {
+  PluginDefinition p;
+  p.identifier = kIdentifier;
+  p.label = "Track Landmarks";
+  p.description = kDescription;
+  p.contexts = {kOfxImageEffectContextFilter, kOfxImageEffectContextGeneral};
+  p.thread_safety = kOfxImageEffectRenderFullySafe;  // renders read the locked sidecar cache
+  p.supports_tiles = true;
+  p.multi_resolution = true;
+  p.describe_in_context = describe_in_context;
+  p.create = [](OfxImageEffectHandle handle) { return std::make_unique<TrackLandmarks>(handle); };
+  return p;
 }
 
 }  // namespace
 
-namespace mien::ofx {
-const std::vector<OfxPlugin>& bundle_plugins() {
-  static const std::vector<OfxPlugin> plugins = {plugin_struct<&definition>()};
-  return plugins;
-}
-}  // namespace mien::ofx
+MIEN_OFX_BUNDLE(track_landmarks_definition)

@@ -107,25 +107,17 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
   params.define_double("peak", "Peak", 1.0, 1e-6, 1e6, "set by Analyse");
 }
 
-const PluginDefinition& gain_definition() {
-  static const PluginDefinition definition = [] {
-    PluginDefinition d;
-    d.identifier = "org.mien.test.Gain";
-    d.label = "Gain (support layer test)";
-    d.grouping = "Mien/Test";
-    d.contexts = {kOfxImageEffectContextFilter, kOfxImageEffectContextGeneral};
-    d.describe_in_context = describe_in_context;
-    d.create = [](OfxImageEffectHandle handle) { return std::make_unique<Gain>(handle); };
-    return d;
-  }();
-  return definition;
+PluginDefinition gain_definition() {
+  PluginDefinition d;
+  d.identifier = "org.mien.test.Gain";
+  d.label = "Gain (support layer test)";
+  d.grouping = "Mien/Test";
+  d.contexts = {kOfxImageEffectContextFilter, kOfxImageEffectContextGeneral};
+  d.describe_in_context = describe_in_context;
+  d.create = [](OfxImageEffectHandle handle) { return std::make_unique<Gain>(handle); };
+  return d;
 }
 
 }  // namespace
 
-namespace mien::ofx {
-const std::vector<OfxPlugin>& bundle_plugins() {
-  static const std::vector<OfxPlugin> plugins = {plugin_struct<&gain_definition>()};
-  return plugins;
-}
-}  // namespace mien::ofx
+MIEN_OFX_BUNDLE(gain_definition)

@@ -29,6 +29,7 @@ Arguments::Arguments(const std::vector<std::string>& args, const std::set<std::s
   };
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& arg = args[i];
+    if (arg == "--help" || arg == "-h") throw HelpRequested{};
     if (arg.size() > 2 && arg.compare(0, 2, "--") == 0) {
       const std::string name = arg.substr(2);
       if (flags.count(name)) {

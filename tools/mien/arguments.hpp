@@ -15,9 +15,14 @@
 
 namespace mien::cli {
 
+// Thrown by Arguments for `--help` or `-h` where an option could stand, in any command or
+// sub-command (`mien seq convert --help`): main prints that command's usage and exits 0.
+struct HelpRequested {};
+
 class Arguments {
  public:
-  // `options` take a value, `flags` do not; anything else starting with "--" is an error.
+  // `options` take a value, `flags` do not; anything else starting with "--" is an error, but
+  // `--help` and `-h` throw HelpRequested.
   // Options of `repeatable` may be given several times (read them with all()).
   Arguments(const std::vector<std::string>& args, const std::set<std::string>& options,
             const std::set<std::string>& flags = {}, const std::set<std::string>& repeatable = {});

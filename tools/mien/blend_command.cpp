@@ -178,7 +178,7 @@ int run_blend(const std::vector<std::string>& args) {
 }  // namespace
 
 Command blend_command() {
-  return {"blend", "edited frames: face flow, background flow, MLS blend (§4)", run_blend};
+  return {"blend", "edited frames: face flow, background flow, MLS blend (§4)", run_blend, kUsage};
 }
 
 }  // namespace mien::cli

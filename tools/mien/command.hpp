@@ -11,6 +11,7 @@ struct Command {
   const char* name;                                  // what the user types: `mien <name> ...`
   const char* summary;                               // one line for `mien help`
   int (*run)(const std::vector<std::string>& args);  // args after the name; returns exit code
+  const char* usage;  // what `mien <name> --help` prints (every sub-command's options included)
 };
 
 Command model_command();

@@ -1,11 +1,15 @@
 #include <iostream>
 
+#include "arguments.hpp"
 #include "command.hpp"
+#include "mien/base/error.hpp"
 
 namespace mien::cli {
 namespace {
 
-int run_version(const std::vector<std::string>&) {
+int run_version(const std::vector<std::string>& args) {
+  const Arguments a(args, {});  // takes nothing but --help
+  if (!a.positional().empty()) throw Error({{}, {}, "version"}, "takes no arguments");
   std::cout << "mien " << MIEN_VERSION << "\n";
   return 0;
 }
@@ -14,7 +18,7 @@ int run_version(const std::vector<std::string>&) {
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
-      {"version", "print the version", run_version},
+      {"version", "print the version", run_version, "usage: mien version\n"},
       seq_command(),
       landmarks_command(),
       model_command(),

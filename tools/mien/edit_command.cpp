@@ -14,7 +14,7 @@
 #include "mien/base/error.hpp"
 #include "mien/image/frame_rate.hpp"
 #include "mien/image/frame_sequence.hpp"
-#include "mien/model/model_file.hpp"
+#include "mien/model/model_cache.hpp"
 #include "mien/sidecar/fit_sidecar.hpp"
 #include "mien/sidecar/retime_sidecar.hpp"
 #include "model_path.hpp"
@@ -141,7 +141,8 @@ int run_edit(const std::vector<std::string>& args) {
     // strength against the target's, drawn into check.png beside the source and the target.
     run_stage("track", {out.pattern(), range, "-o", in_work("check.landmarks.json")});
     run_stage("fit", fit_args(in_work("check.landmarks.json"), in_work("check.fit.json")));
-    const FaceModel face_model = read_face_model(resolve_model_path(model));
+    const auto shared_model = shared_face_model(resolve_model_path(model));  // read once per process
+    const FaceModel& face_model = *shared_model;
     const FitSidecar fitted = read_fit_sidecar(in_work("fit.json")), refit = read_fit_sidecar(in_work("check.fit.json"));
     const RetimeSidecar retimed = read_retime_sidecar(in_work("retime.json"));
     write_retime_plot(in_work("check.png"), face_model, fitted, retimed, edit_spec_of(retimed, in_work("retime.json")),
@@ -162,7 +163,7 @@ int run_edit(const std::vector<std::string>& args) {
 }  // namespace
 
 Command edit_command() {
-  return {"edit", "the whole edit in one command: track, fit, retime, flow, blend, preview", run_edit};
+  return {"edit", "the whole edit in one command: track, fit, retime, flow, blend, preview", run_edit, kUsage};
 }
 
 }  // namespace mien::cli

@@ -94,7 +94,7 @@ int run_expressions(const std::vector<std::string>& args) {
 
 Command expressions_command() {
   return {"expressions", "per-frame strength of named expressions in a fit, and their peaks",
-          run_expressions};
+          run_expressions, kUsage};
 }
 
 }  // namespace mien::cli

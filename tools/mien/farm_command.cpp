@@ -222,7 +222,7 @@ int run_farm(const std::vector<std::string>& args) {
 }  // namespace
 
 Command farm_command() {
-  return {"farm", "an OpenCue job that renders a mien-render graph in chunks", run_farm};
+  return {"farm", "an OpenCue job that renders a mien-render graph in chunks", run_farm, kUsage};
 }
 
 }  // namespace mien::cli

@@ -9,7 +9,7 @@
 #include "mien/base/error.hpp"
 #include "mien/image/frame_rate.hpp"
 #include "mien/image/output_check.hpp"
-#include "mien/model/model_file.hpp"
+#include "mien/model/model_cache.hpp"
 #include "mien/stage/fit_stage.hpp"
 #include "model_path.hpp"
 
@@ -90,7 +90,8 @@ int run_fit(const std::vector<std::string>& args) {
   std::vector<std::string> outputs = {out};
   if (a.has("plot")) outputs.push_back(a.get("plot", ""));
   check_outputs({landmarks_path, model_file}, outputs);
-  const FaceModel model = read_face_model(model_file);
+  const auto shared_model = shared_face_model(model_file);  // read once per process
+  const FaceModel& model = *shared_model;
   FitStageResult fit = fit_landmarks_file(model, model_file, landmarks_path, options, {}, smoothing);
   if (fit.smoothing) std::fputs(smoothing_report(*fit.smoothing).c_str(), stderr);
   if (fps) fit.sidecar.frame_rate = fps;  // overrides or supplies the track's
@@ -126,7 +127,7 @@ int run_fit(const std::vector<std::string>& args) {
 }  // namespace
 
 Command fit_command() {
-  return {"fit", "joint fit of identity, expressions and poses (Algorithm 1)", run_fit};
+  return {"fit", "joint fit of identity, expressions and poses (Algorithm 1)", run_fit, kUsage};
 }
 
 }  // namespace mien::cli

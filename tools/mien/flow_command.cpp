@@ -13,7 +13,7 @@
 #include "mien/image/frame_sequence.hpp"
 #include "mien/image/image_view.hpp"
 #include "mien/image/output_check.hpp"
-#include "mien/model/model_file.hpp"
+#include "mien/model/model_cache.hpp"
 #include "mien/pixels/edit_frames.hpp"
 #include "mien/pixels/expression_flow.hpp"
 #include "mien/pixels/flow_image.hpp"
@@ -51,7 +51,8 @@ int run_flow(const std::vector<std::string>& args) {
   const int threads = thread_count(a.get_int("threads", 0, 0, 1024));
 
   const std::string model_path = resolve_model_path(a.get("model", "default"));
-  const FaceModel model = read_face_model(model_path);
+  const auto shared_model = shared_face_model(model_path);  // read once per process
+  const FaceModel& model = *shared_model;
   const FitSidecar fit = read_fit_sidecar(fit_path);
   const RetimeSidecar retime = read_retime_sidecar(retime_path);
   require_usable_retime(retime, retime_path, fit, fit_path, model);
@@ -97,7 +98,7 @@ int run_flow(const std::vector<std::string>& args) {
 }  // namespace
 
 Command flow_command() {
-  return {"flow", "expression flow images of a retimed edit (Eq. 24)", run_flow};
+  return {"flow", "expression flow images of a retimed edit (Eq. 24)", run_flow, kUsage};
 }
 
 }  // namespace mien::cli

@@ -91,7 +91,7 @@ int run_landmarks(const std::vector<std::string>& args) {
 }  // namespace
 
 Command landmarks_command() {
-  return {"landmarks", "convert landmark tracks (.pts <-> JSON)", run_landmarks};
+  return {"landmarks", "convert landmark tracks (.pts <-> JSON)", run_landmarks, kUsage};
 }
 
 }  // namespace mien::cli

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "arguments.hpp"
 #include "command.hpp"
 #include "mien/base/error.hpp"
 
@@ -32,6 +33,9 @@ int main(int argc, char** argv) {
     if (args[0] != command.name) continue;
     try {
       return command.run({args.begin() + 1, args.end()});
+    } catch (const mien::cli::HelpRequested&) {
+      std::cout << command.usage;
+      return 0;
     } catch (const mien::Error& error) {
       std::cerr << "mien: error: " << error.what() << "\n";
       return 1;

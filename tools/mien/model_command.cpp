@@ -250,7 +250,7 @@ int run_model(const std::vector<std::string>& args) {
 }  // namespace
 
 Command model_command() {
-  return {"model", "build, describe and export the face model", run_model};
+  return {"model", "build, describe and export the face model", run_model, kUsage};
 }
 
 }  // namespace mien::cli

@@ -102,7 +102,7 @@ int run_overlay(const std::vector<std::string>& args) {
 
 Command overlay_command() {
   return {"overlay", "the fit of each frame drawn over the footage (mesh, landmarks, contours)",
-          run_overlay};
+          run_overlay, kUsage};
 }
 
 }  // namespace mien::cli

@@ -44,7 +44,7 @@ int run_preview(const std::vector<std::string>& args) {
 Command preview_command() {
   return {"preview",
           "before/after previews of an edit: the section, where it moves fastest, a movie",
-          run_preview};
+          run_preview, kUsage};
 }
 
 }  // namespace mien::cli

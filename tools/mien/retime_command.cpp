@@ -10,7 +10,7 @@
 #include "mien/image/frame_rate.hpp"
 #include "mien/image/frame_sequence.hpp"
 #include "mien/image/output_check.hpp"
-#include "mien/model/model_file.hpp"
+#include "mien/model/model_cache.hpp"
 #include "mien/stage/retime_stage.hpp"
 #include "model_path.hpp"
 #include "retime_plot.hpp"
@@ -137,7 +137,8 @@ int run_retime(const std::vector<std::string>& args) {
   std::vector<std::string> outputs = {out};
   if (a.has("plot")) outputs.push_back(a.get("plot", ""));
   check_outputs({fit_path, model_file, a.get("edit", "")}, outputs);
-  const FaceModel model = read_face_model(model_file);
+  const auto shared_model = shared_face_model(model_file);  // read once per process
+  const FaceModel& model = *shared_model;
   const EditSpec spec = flags_edit ? *flags_edit : read_edit_spec(a.get("edit", ""));
   const RetimeStageResult stage = [&] {
     try {
@@ -201,7 +202,7 @@ int run_retime(const std::vector<std::string>& args) {
 }  // namespace
 
 Command retime_command() {
-  return {"retime", "edit expressions and retime: source positions per frame (Eq. 25, §4, §5)", run_retime};
+  return {"retime", "edit expressions and retime: source positions per frame (Eq. 25, §4, §5)", run_retime, kUsage};
 }
 
 }  // namespace mien::cli

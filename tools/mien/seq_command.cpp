@@ -147,7 +147,7 @@ int run_seq(const std::vector<std::string>& args) {
 }  // namespace
 
 Command seq_command() {
-  return {"seq", "describe a frame sequence on disk, or convert a video clip to one", run_seq};
+  return {"seq", "describe a frame sequence on disk, or convert a video clip to one", run_seq, kUsage};
 }
 
 }  // namespace mien::cli

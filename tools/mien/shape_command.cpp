@@ -99,7 +99,7 @@ int run_shape(const std::vector<std::string>& args) {
 }  // namespace
 
 Command shape_command() {
-  return {"shape", "pictures and measures of a fit's or an edit's 3D faces (figures)", run_shape};
+  return {"shape", "pictures and measures of a fit's or an edit's 3D faces (figures)", run_shape, kUsage};
 }
 
 }  // namespace mien::cli

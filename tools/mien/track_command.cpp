@@ -12,7 +12,7 @@
 #include "mien/image/frame_sequence.hpp"
 #include "mien/image/output_check.hpp"
 #include "mien/image/sequence_lock.hpp"
-#include "mien/model/model_file.hpp"
+#include "mien/model/model_cache.hpp"
 #include "mien/review/overlay.hpp"
 #include "mien/sidecar/fit_sidecar.hpp"
 #include "mien/stage/track_refinement.hpp"
@@ -82,7 +82,8 @@ void refine(const Arguments& a, const FrameSequence& sequence, const TrackerOpti
   }
   const std::string model_file = resolve_model_path(a.get("model", "default"));
   check_outputs({fit_path, track_path, model_file, options.predictor_path}, {out});
-  const FaceModel model = read_face_model(model_file);
+  const auto shared_model = shared_face_model(model_file);  // read once per process
+  const FaceModel& model = *shared_model;
   RefineReport report;
   const LandmarkTrack refined =
       refine_track_with_fit(sequence, track_path, fit, fit_path, model, options, &report);
@@ -203,7 +204,7 @@ int run_track(const std::vector<std::string>& args) {
 }  // namespace
 
 Command track_command() {
-  return {"track", "68-point landmark track of a frame sequence (dlib)", run_track};
+  return {"track", "68-point landmark track of a frame sequence (dlib)", run_track, kUsage};
 }
 
 }  // namespace mien::cli

@@ -124,7 +124,35 @@ OfxPlugin plugin_struct() {
                    d.major_version, d.minor_version, set_host, &main_entry<Definition>};
 }
 
-// Every bundle defines this: the plug-ins it holds (src/entry_points.cpp exports them).
+// Every bundle defines this, through MIEN_OFX_BUNDLE: the plug-ins it holds
+// (src/entry_points.cpp exports them).
 const std::vector<OfxPlugin>& bundle_plugins();
+
+// The definition `Make()` returns, built once, on first use.
+template <PluginDefinition (*Make)()>
+const PluginDefinition& definition_of() {
+  static const PluginDefinition definition = Make();
+  return definition;
+}
+
+// The OfxPlugin of each definition, in order.
+template <PluginDefinition (*... Make)()>
+const std::vector<OfxPlugin>& plugins_of() {
+  static const std::vector<OfxPlugin> plugins = {plugin_struct<&definition_of<Make>>()...};
+  return plugins;
+}
+
+}  // namespace mien::ofx
+
+// A bundle's registration, one line at the end of the node's file (outside any namespace):
+//   MIEN_OFX_BUNDLE(fit_face_definition)
+// where `mien::ofx::PluginDefinition fit_face_definition()` describes the node. Several
+// definitions make a bundle of several plug-ins, listed in that order.
+#define MIEN_OFX_BUNDLE(...)                                      \
+  const std::vector<OfxPlugin>& mien::ofx::bundle_plugins() {    \
+    return mien::ofx::plugins_of<__VA_ARGS__>();                  \
+  }
+
+namespace mien::ofx {
 
 }  // namespace mien::ofx
