@@ -8,6 +8,7 @@ add_library(mien_core
   src/base/checksum.cpp
   src/base/cpu_level.cpp
   src/base/error.cpp
+  src/base/option_table.cpp
   src/base/provenance.cpp
   src/base/text_file.cpp
   src/image/clip_import.cpp

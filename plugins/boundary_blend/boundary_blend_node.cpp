@@ -14,6 +14,7 @@
 #include "mien/ofx/core_view.hpp"
 #include "mien/ofx/effect.hpp"
 #include "mien/ofx/frame_cache.hpp"
+#include "mien/ofx/option_params.hpp"
 #include "mien/ofx/params.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
 #include "mien/pixels/boundary_blend.hpp"
@@ -29,11 +30,6 @@ using namespace mien::ofx;
 namespace param {
 constexpr const char* fit_file = "fit_file";
 constexpr const char* retime_file = "retime_file";
-constexpr const char* dis_preset = "dis_preset";
-constexpr const char* mls_variant = "mls_variant";
-constexpr const char* reach = "reach";
-constexpr const char* feather = "feather";
-constexpr const char* grid = "grid";
 }  // namespace param
 
 constexpr const char* kIdentifier = "org.mien.BoundaryBlend";
@@ -57,11 +53,7 @@ class BoundaryBlend : public Effect {
         output_(handle, kOfxImageEffectOutputClipName),
         fit_file_(handle, param::fit_file),
         retime_file_(handle, param::retime_file),
-        dis_preset_(handle, param::dis_preset),
-        mls_variant_(handle, param::mls_variant),
-        reach_(handle, param::reach),
-        feather_(handle, param::feather),
-        grid_(handle, param::grid) {}
+        options_(handle, mien::boundary_blend_option_table()) {}
 
   std::optional<Identity> is_identity(const RenderArguments& args) override {
     if (!mien::edit_leaves_frame_alone(*fits_.get(fit_file_.value(args.time)),
@@ -103,12 +95,7 @@ class BoundaryBlend : public Effect {
     blend.same_frame = retimed_frame->source_position == frame;
     blend.face_flow = to_core_view(flow.view(), frame_height);
     if (blend.same_frame) blend.source = blend.target;  // exactly frame t: no flow to compute
-    mien::BoundaryBlendOptions options;
-    options.dis_preset = static_cast<mien::DisPreset>(dis_preset_.value(args.time));
-    options.mls_variant = static_cast<mien::MlsVariant>(mls_variant_.value(args.time));
-    options.correction_reach = reach_.value(args.time);
-    options.feather = feather_.value(args.time);
-    options.mls_grid_step = grid_.value(args.time);
+    mien::BoundaryBlendOptions options = options_.value(args.time);
     options.warped_channels = std::min(4, blend.target.channels);
     // One plan (background flow, MLS correction) per frame, whatever the number of tiles. The
     // inputs' unique identifiers name their content; without them the plan is not kept.
@@ -124,19 +111,16 @@ class BoundaryBlend : public Effect {
   // Everything a frame's plan depends on.
   static std::string plan_key(const RenderArguments& args, const mien::BoundaryBlendOptions& options,
                               const std::string (&ids)[3], const void* fit, const void* retime) {
-    char text[256];
-    std::snprintf(text, sizeof text, "%.17g|%.17g|%.17g|%d|%d|%.17g|%.17g|%d|%d|%p|%p|", args.time,
-                  args.render_scale.x, args.render_scale.y, static_cast<int>(options.dis_preset),
-                  static_cast<int>(options.mls_variant), options.correction_reach, options.feather,
-                  options.mls_grid_step, options.warped_channels, fit, retime);
-    return text + ids[0] + "|" + ids[1] + "|" + ids[2];
+    char text[160];
+    std::snprintf(text, sizeof text, "%.17g|%.17g|%.17g|%d|%p|%p|", args.time, args.render_scale.x,
+                  args.render_scale.y, options.warped_channels, fit, retime);
+    return text + mien::options_key(mien::boundary_blend_option_table(), options) + ids[0] + "|" +
+           ids[1] + "|" + ids[2];
   }
 
   Clip source_, retimed_, flow_, output_;
   StringParam fit_file_, retime_file_;
-  ChoiceParam dis_preset_, mls_variant_;
-  DoubleParam reach_, feather_;
-  IntParam grid_;
+  OptionParams<mien::BoundaryBlendOptions> options_;  // boundary_blend_option_table()
   SidecarCache<mien::FitSidecar> fits_{[](const std::string& path) { return mien::read_fit_sidecar(path); }};
   SidecarCache<mien::RetimeSidecar> retimes_{[](const std::string& path) { return mien::read_retime_sidecar(path); }};
   // The plan keeps the sidecars it was made from alive, so that their addresses in the key
@@ -154,25 +138,10 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
   define_clip(descriptor, kRetimed);
   define_clip(descriptor, kFlow);
   define_clip(descriptor, kOfxImageEffectOutputClipName);
-  const mien::BoundaryBlendOptions defaults;
   const ParamDefiner params(descriptor);
   define_sidecar_param(params, param::fit_file, "Fit file", "the fit sidecar of the shot (mien fit, Fit Face)");
   define_sidecar_param(params, param::retime_file, "Retime file", "the retime sidecar of the edit (mien retime, Retime DTW)");
-  // Options in the enums' order, named by core's own name functions.
-  params.define_choice(param::dis_preset, "Background flow",
-                       enum_options({mien::DisPreset::ultrafast, mien::DisPreset::fast, mien::DisPreset::medium},
-                                    mien::dis_preset_name),
-                       static_cast<int>(defaults.dis_preset), "DIS optical-flow preset from frame t to the retimed frame");
-  params.define_choice(param::mls_variant, "Boundary correction",
-                       enum_options({mien::MlsVariant::affine, mien::MlsVariant::similarity, mien::MlsVariant::rigid},
-                                    mien::mls_variant_name),
-                       static_cast<int>(defaults.mls_variant), "Moving Least Squares variant");
-  params.define_double(param::reach, "Correction reach", defaults.correction_reach, 0.0, 10.0,
-                       "the correction fades out this far from the face's outline, x the face's size");
-  params.define_double(param::feather, "Feather", defaults.feather, 0.001, 10.0,
-                       "the face fades into its surroundings over this inside its outline, x the face's size");
-  params.define_int(param::grid, "MLS grid (px)", defaults.mls_grid_step, 1, 256,
-                    "MLS is exact every N pixels and bilinear between");
+  define_option_params(params, mien::boundary_blend_option_table());
 }
 
 PluginDefinition boundary_blend_definition() {

@@ -12,6 +12,7 @@
 #include "mien/ofx/clip.hpp"
 #include "mien/ofx/core_view.hpp"
 #include "mien/ofx/effect.hpp"
+#include "mien/ofx/option_params.hpp"
 #include "mien/ofx/params.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
 #include "mien/pixels/edit_frames.hpp"
@@ -27,7 +28,6 @@ namespace param {
 constexpr const char* fit_file = "fit_file";
 constexpr const char* retime_file = "retime_file";
 constexpr const char* model_file = "model_file";
-constexpr const char* max_warp = "max_warp";
 }  // namespace param
 
 constexpr const char* kIdentifier = "org.mien.ExpressionFlow";
@@ -56,7 +56,7 @@ class ExpressionFlow : public Effect {
         fit_file_(handle, param::fit_file),
         retime_file_(handle, param::retime_file),
         model_file_(handle, param::model_file),
-        max_warp_(handle, param::max_warp) {}
+        options_(handle, mien::expression_flow_option_table()) {}
 
   void render(const RenderArguments& args) override {
     const Image output = output_.fetch(args.time);
@@ -73,8 +73,7 @@ class ExpressionFlow : public Effect {
         std::fill(view.pixel(roi.x, y), view.pixel(roi.x, y) + 4 * roi.width, 0.0f);
       return;
     }
-    mien::ExpressionFlowOptions options;
-    options.max_residual_cm = max_warp_.value(args.time);
+    const mien::ExpressionFlowOptions options = options_.value(args.time);
     const mien::FlowMesh mesh = mien::scaled_flow_mesh(
         mien::build_flow_mesh(*edit->topology, edit->frames->faces(frame), options), args.render_scale.x,
         args.render_scale.y);
@@ -108,7 +107,7 @@ class ExpressionFlow : public Effect {
   StringParam fit_file_;
   StringParam retime_file_;
   StringParam model_file_;
-  DoubleParam max_warp_;
+  OptionParams<mien::ExpressionFlowOptions> options_;  // expression_flow_option_table()
   SidecarCache<mien::FitSidecar> fits_{[](const std::string& path) { return mien::read_fit_sidecar(path); }};
   SidecarCache<mien::RetimeSidecar> retimes_{[](const std::string& path) { return mien::read_retime_sidecar(path); }};
   std::mutex mutex_;  // guards context_
@@ -123,8 +122,7 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
   define_sidecar_param(params, param::retime_file, "Retime file", "the retime sidecar of the edit (mien retime, Retime DTW)");
   params.define_string(param::model_file, "Model file", "", kOfxParamStringIsFilePath,
                        "the face model the fit was made with; empty: the cache's default model");
-  params.define_double(param::max_warp, "Maximal warp (cm)", mien::ExpressionFlowOptions{}.max_residual_cm, 0.0, 10.0,
-                       "soft limit of the residual expression warp per vertex, cm on the face (§5.4); 0: none");
+  define_option_params(params, mien::expression_flow_option_table());
 }
 
 PluginDefinition expression_flow_definition() {

@@ -102,3 +102,11 @@ set_tests_properties(edit_graph_test PROPERTIES ENVIRONMENT "MIEN_CACHE_DEFAULT=
 # cmake --install (into a scratch DESTDIR) and the host finding the installed bundles.
 add_test(NAME install_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
                                    $<TARGET_FILE:mien-render>)
+
+# One description per option: the command line, the nodes and validate() agree on every option
+# the stages describe (issue 25, item 3).
+mien_ofx_test(option_agreement_test option_agreement_test.cpp ${PROJECT_SOURCE_DIR}/tools/mien/arguments.cpp
+              LIBRARIES mien_render_fixture)
+target_include_directories(option_agreement_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/mien)
+target_compile_definitions(option_agreement_test PRIVATE MIEN_PATH="$<TARGET_FILE:mien>")
+add_dependencies(option_agreement_test mien mien-render MienExpressionFlow MienBoundaryBlend)

@@ -62,6 +62,18 @@ bool list_plugins(PluginCache& plugins, std::ostream& out) {
       for (const auto& param : context->params().params()) {
         out << "    param " << param->name() << ": " << param->type();
         if (param->dimension() > 0 || param->is_text()) out << " = " << param_default(*param);
+        const PropertySet& p = param->props();
+        if ((param->type() == kOfxParamTypeDouble || param->type() == kOfxParamTypeInteger) &&
+            p.has(kOfxParamPropMin)) {
+          out << " in [" << p.get_double(kOfxParamPropMin, 0, 0.0) << ", "
+              << p.get_double(kOfxParamPropMax, 0, 0.0) << "]";
+          if (p.has(kOfxParamPropDisplayMin) && (p.get_double(kOfxParamPropDisplayMin, 0, 0.0) !=
+                                                     p.get_double(kOfxParamPropMin, 0, 0.0) ||
+                                                 p.get_double(kOfxParamPropDisplayMax, 0, 0.0) !=
+                                                     p.get_double(kOfxParamPropMax, 0, 0.0)))
+            out << " (slider " << p.get_double(kOfxParamPropDisplayMin, 0, 0.0) << " to "
+                << p.get_double(kOfxParamPropDisplayMax, 0, 0.0) << ")";
+        }
         if (param->type() == kOfxParamTypeChoice) {
           out << " {";
           const auto options = param->props().get_strings(kOfxParamPropChoiceOption);

@@ -21,26 +21,29 @@
 #include "mien/pixels/frame_interpolation.hpp"
 #include "mien/sidecar/retime_sidecar.hpp"
 #include "mien/stage/retime_stage.hpp"
+#include "option_flags.hpp"
 
 namespace mien::cli {
 namespace {
 
-const char* kUsage =
-    "usage: mien blend SOURCE.####.exr --retime RETIME.json --flow FLOW.####.exr [RANGE]\n"
-    "                  -o EDITED.####.exr [--dis medium] [--mls rigid] [--reach 0.35]\n"
-    "                  [--feather 0.06] [--grid 8] [--threads N]\n"
-    "  SOURCE     the shot's frames; RANGE the output frames (default: every frame of the retime)\n"
-    "  --flow     `mien flow`'s images for the same retime sidecar\n"
-    "  --dis      DIS optical-flow preset for the background: ultrafast, fast, medium\n"
-    "  --mls      Moving Least Squares variant of the boundary correction: rigid, similarity, affine\n"
-    "  --reach    frame t around the face is warped to meet it, fading out this far from the\n"
-    "             face's outline (x the face's size)\n"
-    "  --feather  the face fades into its surroundings over this inside its outline (x its size)\n"
-    "  --grid     MLS is exact every N pixels and bilinear between\n"
-    "  --threads  frames rendered at once (default: one per core); the output is the same\n"
-    "Beyond the correction's reach the output is the source frame bit for bit; channels,\n"
-    "windows, pixel type and premultiplication are kept; extra channels (e.g. Z) are frame t's.\n"
-    "Prints the seam measure (docs/blend.md): the worst frame's gradient energy along the seam.\n";
+// The usage, its option lines from the blend's option table.
+const std::string& usage() {
+  static const std::string text =
+      "usage: mien blend SOURCE.####.exr --retime RETIME.json --flow FLOW.####.exr [RANGE]\n"
+      "                  -o EDITED.####.exr " +
+      option_flag_synopsis(boundary_blend_option_table()) +
+      " [--threads N]\n"
+      "  SOURCE     the shot's frames; RANGE the output frames (default: every frame of the "
+      "retime)\n"
+      "  --flow     `mien flow`'s images for the same retime sidecar\n" +
+      option_flag_help(boundary_blend_option_table()) +
+      "  --threads  frames rendered at once (default: one per core); the output is the same\n"
+      "Beyond the correction's reach the output is the source frame bit for bit; channels,\n"
+      "windows, pixel type and premultiplication are kept; extra channels (e.g. Z) are frame t's.\n"
+      "Prints the seam measure (docs/blend.md): the worst frame's gradient energy along the "
+      "seam.\n";
+  return text;
+}
 
 // R, G, B and A lead the channels (OpenImageIO orders EXR channels so): how many to warp.
 int colour_channels(const ImageHeader& header, const std::string& path, int frame) {
@@ -66,22 +69,19 @@ Image read_source_at(const FrameSequence& source, double s) {
 
 int run_blend(const std::vector<std::string>& args) {
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
-    std::cout << kUsage;
+    std::cout << usage();
     return 0;
   }
-  const Arguments a(args, {"retime", "flow", "out", "dis", "mls", "reach", "feather", "grid", "threads"});
+  const Arguments a(
+      args, with_option_flags({"retime", "flow", "out", "threads"}, boundary_blend_option_table()));
   if (a.positional().empty() || a.positional().size() > 2)
-    throw Error({{}, {}, "blend"}, std::string("\n") + kUsage);
+    throw Error({{}, {}, "blend"}, "\n" + usage());
   const std::string retime_path = a.require("retime");
   const FrameSequence source(a.positional()[0]);
   const FrameSequence flow(a.require("flow"));
   const FrameSequence out(a.require("out"));
   BoundaryBlendOptions options;
-  options.dis_preset = parse_dis_preset(a.get("dis", dis_preset_name(options.dis_preset)));
-  options.mls_variant = parse_mls_variant(a.get("mls", mls_variant_name(options.mls_variant)));
-  options.correction_reach = a.get_double("reach", options.correction_reach, 0, 10);
-  options.feather = a.get_double("feather", options.feather, 0.001, 10);
-  options.mls_grid_step = a.get_int("grid", options.mls_grid_step, 1, 256);
+  read_option_flags(a, boundary_blend_option_table(), options);
   const int threads = thread_count(a.get_int("threads", 0, 0, 1024));
 
   const RetimeSidecar retime = read_retime_sidecar(retime_path);
@@ -178,7 +178,8 @@ int run_blend(const std::vector<std::string>& args) {
 }  // namespace
 
 Command blend_command() {
-  return {"blend", "edited frames: face flow, background flow, MLS blend (§4)", run_blend, kUsage};
+  return {"blend", "edited frames: face flow, background flow, MLS blend (§4)", run_blend,
+          usage().c_str()};
 }
 
 }  // namespace mien::cli

@@ -15,9 +15,12 @@
 #include "mien/image/frame_rate.hpp"
 #include "mien/image/frame_sequence.hpp"
 #include "mien/model/model_cache.hpp"
+#include "mien/pixels/boundary_blend.hpp"
+#include "mien/pixels/expression_flow.hpp"
 #include "mien/sidecar/fit_sidecar.hpp"
 #include "mien/sidecar/retime_sidecar.hpp"
 #include "model_path.hpp"
+#include "option_flags.hpp"
 #include "preview.hpp"
 #include "retime_plot.hpp"
 
@@ -26,31 +29,53 @@ namespace {
 
 namespace fs = std::filesystem;
 
-const char* kUsage =
-    "usage: mien edit SOURCE.####.exr [RANGE] -o EDITED.####.exr (--alpha A | --edit EDIT.json)\n"
-    "                 [--components a+b] [--frames F-L] [--neutral shot|model | --neutral-frame N]\n"
-    "                 [--landmarks TRACK.json] [--refine] [--check] [--model default|FILE] [--work DIR] [--threads N]\n"
-    "                 [--fps R] [--retime smooth|paper] [--min-speed S] [--max-speed S]\n"
-    "                 [--max-acceleration A] [--reach-cm C] [--opening-tolerance-cm C]\n"
-    "                 [--eye-opening-tolerance-cm C] [--speed-cost C]\n"
-    "  RANGE        the shot's frames, e.g. 1001-1100 (default: every frame on disk)\n"
-    "  --alpha etc. the edit, as `mien retime` takes it (A < 1 suppresses, A > 1 exaggerates)\n"
-    "  --retime etc. the retime's method and the smooth retime's limits, as `mien retime` takes them\n"
-    "  --landmarks  use this track instead of tracking the shot\n"
-    "  --check      track and fit the edited frames too, and plot their strength against the target\n"
-    "               (WORK/check.png, the closed loop)\n"
-    "  --refine     track, fit, refine the track with the fit (mien track --refine-with), fit again;\n"
-    "               off by default: on franck it did not lower the held-out jaw error (docs/tracking.md)\n"
-    "  --fps        the shot's frames per second: the retime's limits in seconds and the preview\n"
-    "               movie's rate (default: the frames' framesPerSecond through the track and fit;\n"
-    "               none: 25, which the retime says it assumed)\n"
-    "  --work       where the sidecars, the flow frames and the preview go (default: the output's\n"
-    "               folder, subfolder mien_edit); every stage's own checks apply to them\n"
-    "Writes WORK/landmarks.json (with --refine also fit.unrefined.json, landmarks.refined.json), fit.json, retime.json (+ retime.png), flow/flow.####.exr,\n"
-    "the edited frames, WORK/contact_sheet.png (six frames across the edited section, its peak\n"
-    "among them), WORK/fastest.png (twelve consecutive frames of the face where the source\n"
-    "position moves fastest) and, when ffmpeg is present, WORK/before_after.mp4 (the section and a\n"
-    "second either side).\n";
+// The usage; the flow's and the blend's flags from their option tables.
+const std::string& usage() {
+  static const std::string text =
+      "usage: mien edit SOURCE.####.exr [RANGE] -o EDITED.####.exr (--alpha A | --edit EDIT.json)\n"
+      "                 [--components a+b] [--frames F-L] [--neutral shot|model | --neutral-frame "
+      "N]\n"
+      "                 [--landmarks TRACK.json] [--refine] [--check] [--model default|FILE] "
+      "[--work DIR] [--threads N]\n"
+      "                 [--fps R] [--retime smooth|paper] [--min-speed S] [--max-speed S]\n"
+      "                 [--max-acceleration A] [--reach-cm C] [--opening-tolerance-cm C]\n"
+      "                 [--eye-opening-tolerance-cm C] [--speed-cost C]\n"
+      "                 " +
+      option_flag_synopsis(expression_flow_option_table()) + " " +
+      option_flag_synopsis(boundary_blend_option_table()) +
+      "\n"
+      "  RANGE        the shot's frames, e.g. 1001-1100 (default: every frame on disk)\n"
+      "  --alpha etc. the edit, as `mien retime` takes it (A < 1 suppresses, A > 1 exaggerates)\n"
+      "  --retime etc. the retime's method and the smooth retime's limits, as `mien retime` takes "
+      "them\n"
+      "  --max-warp, --dis etc. the flow's and the blend's options, as `mien flow` and `mien "
+      "blend`\n"
+      "               take them\n"
+      "  --landmarks  use this track instead of tracking the shot\n"
+      "  --check      track and fit the edited frames too, and plot their strength against the "
+      "target\n"
+      "               (WORK/check.png, the closed loop)\n"
+      "  --refine     track, fit, refine the track with the fit (mien track --refine-with), fit "
+      "again;\n"
+      "               off by default: on franck it did not lower the held-out jaw error "
+      "(docs/tracking.md)\n"
+      "  --fps        the shot's frames per second: the retime's limits in seconds and the "
+      "preview\n"
+      "               movie's rate (default: the frames' framesPerSecond through the track and "
+      "fit;\n"
+      "               none: 25, which the retime says it assumed)\n"
+      "  --work       where the sidecars, the flow frames and the preview go (default: the "
+      "output's\n"
+      "               folder, subfolder mien_edit); every stage's own checks apply to them\n"
+      "Writes WORK/landmarks.json (with --refine also fit.unrefined.json, landmarks.refined.json), "
+      "fit.json, retime.json (+ retime.png), flow/flow.####.exr,\n"
+      "the edited frames, WORK/contact_sheet.png (six frames across the edited section, its peak\n"
+      "among them), WORK/fastest.png (twelve consecutive frames of the face where the source\n"
+      "position moves fastest) and, when ffmpeg is present, WORK/before_after.mp4 (the section and "
+      "a\n"
+      "second either side).\n";
+  return text;
+}
 
 // The edit a retime sidecar records (its `edit`, as to_json wrote it).
 EditSpec edit_spec_of(const RetimeSidecar& retime, const std::string& path) {
@@ -73,15 +98,35 @@ void run_stage(const std::string& name, const std::vector<std::string>& args) {
 
 int run_edit(const std::vector<std::string>& args) {
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
-    std::cout << kUsage;
+    std::cout << usage();
     return 0;
   }
-  const Arguments a(args, {"out", "alpha", "edit", "components", "frames", "neutral", "neutral-frame", "landmarks",
-                           "model", "work", "threads", "fps", "retime", "min-speed", "max-speed", "max-acceleration",
-                           "reach-cm", "opening-tolerance-cm", "eye-opening-tolerance-cm", "speed-cost"},
+  const Arguments a(args,
+                    with_option_flags(with_option_flags({"out",
+                                                         "alpha",
+                                                         "edit",
+                                                         "components",
+                                                         "frames",
+                                                         "neutral",
+                                                         "neutral-frame",
+                                                         "landmarks",
+                                                         "model",
+                                                         "work",
+                                                         "threads",
+                                                         "fps",
+                                                         "retime",
+                                                         "min-speed",
+                                                         "max-speed",
+                                                         "max-acceleration",
+                                                         "reach-cm",
+                                                         "opening-tolerance-cm",
+                                                         "eye-opening-tolerance-cm",
+                                                         "speed-cost"},
+                                                        expression_flow_option_table()),
+                                      boundary_blend_option_table()),
                     {"refine", "check"});
   if (a.positional().empty() || a.positional().size() > 2)
-    throw Error({{}, {}, "edit"}, std::string("\n") + kUsage);
+    throw Error({{}, {}, "edit"}, "\n" + usage());
   if (a.has("edit") == a.has("alpha")) throw Error({{}, {}, "--edit"}, "give either --edit FILE or --alpha A");
   const FrameSequence source(a.positional()[0]);
   const FrameSequence out(a.require("out"));
@@ -131,10 +176,27 @@ int run_edit(const std::vector<std::string>& args) {
     if (a.has(option)) retime.insert(retime.end(), {std::string("--") + option, a.get(option, "")});
   run_stage("retime", retime);
   const std::string flow = in_work("flow/flow.####.exr");
-  run_stage("flow", {"--fit", in_work("fit.json"), "--retime", in_work("retime.json"), "--model", model,
-                     source.pattern(), range, "-o", flow, "--threads", threads});
-  run_stage("blend", {source.pattern(), range, "--retime", in_work("retime.json"), "--flow", flow, "-o",
-                      out.pattern(), "--threads", threads});
+  std::vector<std::string> flow_args = {"--fit",
+                                        in_work("fit.json"),
+                                        "--retime",
+                                        in_work("retime.json"),
+                                        "--model",
+                                        model,
+                                        source.pattern(),
+                                        range,
+                                        "-o",
+                                        flow,
+                                        "--threads",
+                                        threads};
+  for (const std::string& arg : passed_option_flags(a, expression_flow_option_table()))
+    flow_args.push_back(arg);
+  run_stage("flow", flow_args);
+  std::vector<std::string> blend_args = {
+      source.pattern(), range,       "--retime", in_work("retime.json"), "--flow", flow, "-o",
+      out.pattern(),    "--threads", threads};
+  for (const std::string& arg : passed_option_flags(a, boundary_blend_option_table()))
+    blend_args.push_back(arg);
+  run_stage("blend", blend_args);
 
   if (a.has("check")) {
     // The closed loop: the edited frames tracked and fitted like a shot of their own; their
@@ -163,7 +225,8 @@ int run_edit(const std::vector<std::string>& args) {
 }  // namespace
 
 Command edit_command() {
-  return {"edit", "the whole edit in one command: track, fit, retime, flow, blend, preview", run_edit, kUsage};
+  return {"edit", "the whole edit in one command: track, fit, retime, flow, blend, preview",
+          run_edit, usage().c_str()};
 }
 
 }  // namespace mien::cli

@@ -19,35 +19,44 @@
 #include "mien/pixels/flow_image.hpp"
 #include "mien/stage/retime_stage.hpp"
 #include "model_path.hpp"
+#include "option_flags.hpp"
 
 namespace mien::cli {
 namespace {
 
-const char* kUsage =
-    "usage: mien flow --fit FIT.json --retime RETIME.json SOURCE.####.exr [RANGE] -o FLOW.####.exr\n"
-    "                 [--model default|FILE] [--max-warp 1.5] [--threads N]\n"
-    "  SOURCE      the shot's frames (their size and windows are the flow's)\n"
-    "  RANGE       output frames to write, e.g. 1001-1100 (default: every frame of the retime)\n"
-    "  --max-warp  limit of the residual expression warp per vertex, cm on the face (§5.4);\n"
-    "              0 for none\n"
-    "  --threads   frames rendered at once (default: one per core); the output is the same\n"
-    "Each output frame: R, G = backward displacement in pixels (output pixel p samples the\n"
-    "source at position s(t), a frame or two interpolated, at p + (R, G)), B = 0, A = face\n"
-    "matte; float EXR (docs/formats.md).\n";
+// The usage, its option lines from the flow's option table.
+const std::string& usage() {
+  static const std::string text =
+      "usage: mien flow --fit FIT.json --retime RETIME.json SOURCE.####.exr [RANGE] -o "
+      "FLOW.####.exr\n"
+      "                 [--model default|FILE] " +
+      option_flag_synopsis(expression_flow_option_table()) +
+      " [--threads N]\n"
+      "  SOURCE      the shot's frames (their size and windows are the flow's)\n"
+      "  RANGE       output frames to write, e.g. 1001-1100 (default: every frame of the "
+      "retime)\n" +
+      option_flag_help(expression_flow_option_table()) +
+      "  --threads   frames rendered at once (default: one per core); the output is the same\n"
+      "Each output frame: R, G = backward displacement in pixels (output pixel p samples the\n"
+      "source at position s(t), a frame or two interpolated, at p + (R, G)), B = 0, A = face\n"
+      "matte; float EXR (docs/formats.md).\n";
+  return text;
+}
 
 int run_flow(const std::vector<std::string>& args) {
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
-    std::cout << kUsage;
+    std::cout << usage();
     return 0;
   }
-  const Arguments a(args, {"fit", "retime", "out", "model", "max-warp", "threads"});
+  const Arguments a(args, with_option_flags({"fit", "retime", "out", "model", "threads"},
+                                            expression_flow_option_table()));
   if (a.positional().empty() || a.positional().size() > 2)
-    throw Error({{}, {}, "flow"}, std::string("\n") + kUsage);
+    throw Error({{}, {}, "flow"}, "\n" + usage());
   const std::string fit_path = a.require("fit"), retime_path = a.require("retime");
   const FrameSequence source(a.positional()[0]);
   const FrameSequence out(a.require("out"));
   ExpressionFlowOptions options;
-  options.max_residual_cm = a.get_double("max-warp", options.max_residual_cm, 0, 100);
+  read_option_flags(a, expression_flow_option_table(), options);
   const int threads = thread_count(a.get_int("threads", 0, 0, 1024));
 
   const std::string model_path = resolve_model_path(a.get("model", "default"));
@@ -98,7 +107,7 @@ int run_flow(const std::vector<std::string>& args) {
 }  // namespace
 
 Command flow_command() {
-  return {"flow", "expression flow images of a retimed edit (Eq. 24)", run_flow, kUsage};
+  return {"flow", "expression flow images of a retimed edit (Eq. 24)", run_flow, usage().c_str()};
 }
 
 }  // namespace mien::cli

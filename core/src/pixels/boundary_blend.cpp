@@ -120,14 +120,46 @@ bool BlendPlan::leaves_alone(int x, int y) const {
   return inside_distance[index] <= 0 && correction[index].isZero(0);
 }
 
+const OptionTable<BoundaryBlendOptions>& boundary_blend_option_table() {
+  using O = BoundaryBlendOptions;
+  static const OptionTable<O> table = {
+      choice_option<O>(
+          "dis_preset", "dis", "Background flow",
+          "DIS optical-flow preset of the background, from frame t to the retimed frame",
+          &O::dis_preset, {DisPreset::ultrafast, DisPreset::fast, DisPreset::medium},
+          dis_preset_name),
+      choice_option<O>("mls_variant", "mls", "Boundary correction",
+                       "Moving Least Squares variant of the boundary correction", &O::mls_variant,
+                       {MlsVariant::affine, MlsVariant::similarity, MlsVariant::rigid},
+                       mls_variant_name),
+      real_option<O>("reach", "reach", "Correction reach", "x face size",
+                     "frame t around the face is warped to meet it, fading out this far from the "
+                     "face's outline",
+                     &O::correction_reach, 0, 10, 0, 10),
+      real_option<O>("feather", "feather", "Feather", "x face size",
+                     "the face fades into its surroundings over this inside its outline",
+                     &O::feather, 0.001, 10, 0.001, 10),
+      integer_option<O>("grid", "grid", "MLS grid (px)", "px",
+                        "MLS is exact every N pixels and bilinear between", &O::mls_grid_step, 1,
+                        256),
+  };
+  return table;
+}
+
+void BoundaryBlendOptions::validate() const {
+  validate_options(boundary_blend_option_table(), *this, "blend");
+  if (max_control_points < 1)
+    throw Error({{}, std::nullopt, "max_control_points"}, "blend: needs at least 1");
+  if (warped_channels < 1 || warped_channels > 8)
+    throw Error({{}, std::nullopt, "warped_channels"}, "blend: must be 1 to 8");
+}
+
 BlendPlan plan_boundary_blend(const BlendFrame& frame, const BoundaryBlendOptions& options) {
   if (frame.face_flow.channels < 4) throw Error({}, "blend: the face flow needs 4 channels (R, G, B, A)");
-  if (options.warped_channels < 1 || options.warped_channels > 8 ||
-      options.warped_channels > frame.target.channels || options.warped_channels > frame.source.channels)
+  options.validate();
+  if (options.warped_channels > frame.target.channels ||
+      options.warped_channels > frame.source.channels)
     throw Error({}, "blend: warped_channels must be 1 to 8 and no more than the frames hold");
-  if (!(options.correction_reach >= 0) || !(options.feather > 0) || options.mls_grid_step < 1 ||
-      options.max_control_points < 1)
-    throw Error({}, "blend: reach must be >= 0, feather > 0, grid step and control points >= 1");
 
   BlendPlan plan;
   double area = 0;

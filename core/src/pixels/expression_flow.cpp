@@ -137,8 +137,24 @@ Eigen::Matrix3Xd FlowTopology::with_caps(const Eigen::Matrix3Xd& shape) const {
   return out;
 }
 
+const OptionTable<ExpressionFlowOptions>& expression_flow_option_table() {
+  using O = ExpressionFlowOptions;
+  static const OptionTable<O> table = {
+      real_option<O>(
+          "max_warp", "max-warp", "Maximal warp (cm)", "cm",
+          "limit of the residual expression warp per vertex, on the face (§5.4); 0 for none",
+          &O::max_residual_cm, 0, 100, 0, 10),
+  };
+  return table;
+}
+
+void ExpressionFlowOptions::validate() const {
+  validate_options(expression_flow_option_table(), *this, "expression flow");
+}
+
 FlowMesh build_flow_mesh(const FlowTopology& topology, const FlowFaces& faces,
                          const ExpressionFlowOptions& options) {
+  options.validate();
   const Eigen::Matrix3Xd source = topology.with_caps(faces.source_shape);
   const Eigen::Matrix3Xd target = topology.with_caps(faces.target_shape);
   const Eigen::Matrix2Xd source_in_source = project(faces.source_pose, source);

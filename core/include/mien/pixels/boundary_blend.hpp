@@ -29,6 +29,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "mien/base/option_table.hpp"
 #include "mien/image/image_view.hpp"
 #include "mien/pixels/background_flow.hpp"
 #include "mien/pixels/mls.hpp"
@@ -59,7 +60,15 @@ struct BoundaryBlendOptions {
   // also pulls the edited mouth back toward frame t's (franck α 0.4 through the paper's map:
   // re-fitted gain 0.33 became 0.46), since the image flow knows nothing of the edit.
   bool align_face_to_image = true;
+
+  // Throws mien::Error naming the option outside its range (boundary_blend_option_table(), and
+  // at least one control point and one warped channel).
+  void validate() const;
 };
+
+// The options a user sets, each described once: `mien blend`'s flags and the Boundary Blend
+// node's parameters come from it.
+const OptionTable<BoundaryBlendOptions>& boundary_blend_option_table();
 
 // One output frame's images. The views must not alias the output. For the tiles of a frame
 // to give the pixels of the whole, every call must see the same input pixels: the whole

@@ -25,6 +25,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "mien/base/option_table.hpp"
 #include "mien/image/image_view.hpp"
 #include "mien/model/face_model.hpp"
 #include "mien/model/pose.hpp"
@@ -36,7 +37,14 @@ struct ExpressionFlowOptions {
   // travel of a mouth corner in ICT's widest smile. A residual of 0.5 cm loses 0.3 %, 1 cm
   // 4.4 %, 1.5 cm 16 %; none ever exceeds L. 0 or infinity: no limit.
   double max_residual_cm = 1.5;
+
+  // Throws mien::Error naming the option outside its range (expression_flow_option_table()).
+  void validate() const;
 };
+
+// The options a user sets, each described once: `mien flow`'s flags and the Expression Flow
+// node's parameters come from it.
+const OptionTable<ExpressionFlowOptions>& expression_flow_option_table();
 
 // The mesh the flow is drawn from: the model's triangles plus the caps over its holes, whose
 // extra vertices (one per hole) follow the model's vertices.

@@ -1,0 +1,91 @@
+// A stage's options on the command line, made from the stage's description table
+// (mien/base/option_table.hpp): the flags Arguments accepts, reading them into the options
+// with the table's ranges, and the help lines. No command states an option's range itself.
+#pragma once
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include "arguments.hpp"
+#include "mien/base/error.hpp"
+#include "mien/base/option_table.hpp"
+
+namespace mien::cli {
+
+// The flags (without "--") of `table`, added to `into`.
+template <typename Options>
+std::set<std::string> with_option_flags(std::set<std::string> into,
+                                        const OptionTable<Options>& table) {
+  for (const auto& d : table) into.insert(d.flag);
+  return into;
+}
+
+// The value of `--flag` as `d` reads it: a number in its range, or one of its choices.
+template <typename Options>
+double parse_option_flag(const OptionDescription<Options>& d, const std::string& text) {
+  const std::string flag = std::string("--") + d.flag;
+  switch (d.kind) {
+    case OptionKind::real:
+      return parse_double(text, flag, d.low, d.high);
+    case OptionKind::integer:
+      return parse_int(text, flag, static_cast<int>(d.low), static_cast<int>(d.high));
+    case OptionKind::choice:
+      break;
+  }
+  std::string names;
+  for (size_t i = 0; i < d.choices.size(); ++i) {
+    if (text == d.choices[i]) return static_cast<double>(i);
+    names += (i ? ", " : "") + d.choices[i];
+  }
+  throw Error({{}, {}, flag}, "'" + text + "' is not one of " + names);
+}
+
+// The flags of `table` that `a` holds, read into `options`.
+template <typename Options>
+void read_option_flags(const Arguments& a, const OptionTable<Options>& table, Options& options) {
+  for (const auto& d : table)
+    if (a.has(d.flag)) d.set(options, parse_option_flag(d, a.get(d.flag, "")));
+}
+
+// The flags of `table` that `a` holds, as arguments to pass on to another command.
+template <typename Options>
+std::vector<std::string> passed_option_flags(const Arguments& a,
+                                             const OptionTable<Options>& table) {
+  std::vector<std::string> args;
+  for (const auto& d : table)
+    if (a.has(d.flag)) args.insert(args.end(), {std::string("--") + d.flag, a.get(d.flag, "")});
+  return args;
+}
+
+// "[--dis medium] [--mls rigid] ...": the flags with their defaults, for a usage synopsis.
+template <typename Options>
+std::string option_flag_synopsis(const OptionTable<Options>& table) {
+  std::string text;
+  for (const auto& d : table)
+    text += std::string(text.empty() ? "" : " ") + "[--" + d.flag + " " +
+            option_value_text(d, d.default_value()) + "]";
+  return text;
+}
+
+// One help line per flag: "  --reach      <help> (x face size, 0-10; default 0.35)".
+template <typename Options>
+std::string option_flag_help(const OptionTable<Options>& table) {
+  std::string text;
+  for (const auto& d : table) {
+    std::string flag = std::string("  --") + d.flag;
+    flag.resize(std::max<size_t>(flag.size() + 2, 13), ' ');
+    std::string values;
+    if (d.kind == OptionKind::choice) {
+      for (size_t i = 0; i < d.choices.size(); ++i) values += (i ? ", " : "") + d.choices[i];
+    } else {
+      values = std::string(*d.unit ? d.unit : "") + (*d.unit ? ", " : "") +
+               format_option_number(d.low) + "-" + format_option_number(d.high);
+    }
+    text += flag + d.help + " (" + values + "; default " + option_value_text(d, d.default_value()) +
+            ")\n";
+  }
+  return text;
+}
+
+}  // namespace mien::cli
