@@ -11,7 +11,6 @@ add_library(mien_core
   src/base/option_table.cpp
   src/base/provenance.cpp
   src/base/text_file.cpp
-  src/image/clip_import.cpp
   src/image/frame_rate.cpp
   src/image/frame_sequence.cpp
   src/image/image.cpp

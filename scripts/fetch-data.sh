@@ -25,7 +25,7 @@
 #   equals straight), stored as half float with ZIP compression.
 # `mien seq convert CLIP -o clip.####.exr` is the same conversion for any clip (it reads the
 # matrix and range from the stream's tags and the pixel aspect from it); on these two clips
-# its frames are bit-identical to this script's (tests/image/clip_import_test.cpp). The script
+# its frames are bit-identical to this script's (tests/cli/clip_import_test.cpp). The script
 # keeps ffmpeg + oiiotool because it runs before Mien is built.
 set -euo pipefail
 

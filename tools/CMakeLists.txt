@@ -2,6 +2,7 @@ add_executable(mien
   mien/arguments.cpp
   mien/blend_command.cpp
   mien/canvas.cpp
+  mien/clip_import.cpp
   mien/commands.cpp
   mien/cpu_guard.cpp
   mien/edit_command.cpp
@@ -28,7 +29,8 @@ add_executable(mien
   mien/track_command.cpp
 )
 target_compile_definitions(mien PRIVATE MIEN_VERSION="${PROJECT_VERSION}")
-target_link_libraries(mien PRIVATE mien_core mien_warnings nlohmann_json::nlohmann_json opencv_core opencv_imgproc)
+target_link_libraries(mien PRIVATE mien_core mien_warnings nlohmann_json::nlohmann_json opencv_core opencv_imgproc
+                                   OpenImageIO::OpenImageIO)
 mien_precompile_common_headers(mien)
 set_source_files_properties(mien/cpu_guard.cpp PROPERTIES SKIP_PRECOMPILE_HEADERS ON
   COMPILE_OPTIONS "$<$<BOOL:${MIEN_X86_LEVEL_IN_USE}>:-march=x86-64>")

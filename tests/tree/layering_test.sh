@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # The tree keeps its layers (docs/architecture.md): each area of core includes only the areas
-# below it, core includes no OFX header and nothing of tools/ or plugins/, every public header
-# sits in an area, and plugins/ never includes tools/. A failure names the file, the line and
+# below it, core includes no OFX header and nothing of tools/ or plugins/ and starts no
+# process, every public header sits in an area, and plugins/ never includes tools/. A failure names the file, the line and
 # the rule it breaks.
 #
 #   layering_test.sh REPO
@@ -50,6 +50,9 @@ done < <(grep -rnE '^#include "[a-z_]+/' core/include core/src)
 
 while IFS= read -r hit; do fail "$hit: core includes an OFX header"; done \
   < <(grep -rnE '^#include ["<](ofx|mien/ofx/)' core)
+# Core starts no process (converting a clip with ffmpeg is the command line's: tools/mien).
+while IFS= read -r hit; do fail "$hit: core starts a process"; done \
+  < <(grep -rnE '\b(posix_spawnp?|popen|fork|execv?p?e?|system)\s*\(' core)
 # Core never reaches into the front ends, and the plug-ins never into the command line.
 while IFS= read -r hit; do fail "$hit: core includes a front end's header"; done \
   < <(grep -rnE '^#include "(arguments|command|progress|frame_pool|model_path|node_setup)\.hpp"' core)

@@ -7,7 +7,7 @@
 #include "arguments.hpp"
 #include "command.hpp"
 #include "mien/base/error.hpp"
-#include "mien/image/clip_import.hpp"
+#include "clip_import.hpp"
 #include "mien/image/frame_rate.hpp"
 #include "mien/image/frame_sequence.hpp"
 #include "mien/image/output_check.hpp"

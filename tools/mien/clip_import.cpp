@@ -1,4 +1,4 @@
-#include "mien/image/clip_import.hpp"
+#include "clip_import.hpp"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>

@@ -1,7 +1,7 @@
 // mien seq convert's core: a video clip as EXR frames with the data script's colour handling.
 // franck's frames must come out bit-identical to scripts/fetch-data.sh's; a clip made here
 // with ffmpeg (BT.709 tags, a non-square sample aspect) checks the matrix and the aspect.
-#include "mien/image/clip_import.hpp"
+#include "clip_import.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
