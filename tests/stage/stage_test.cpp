@@ -98,6 +98,49 @@ TEST(StageTest, AStaleFitIsRefusedAndAMissingInputIsNotChecked) {
   EXPECT_NO_THROW(require_usable_fit(fit.sidecar, fit_path, model()));
 }
 
+// An identity edit toward another shot's fit: the retime stage reads that fit (the edit's
+// mathematics reads no file) and moves γ halfway to its γ; apply_edits alone refuses the
+// edit until load_identity_fits has read it, and a missing fit is named.
+TEST(StageTest, AnIdentityEditReadsTheOtherFitInTheStageNotInTheMathematics) {
+  const Folder folder("identity");
+  const std::string fit_path = folder.file("shot.fit.json"),
+                    other_path = folder.file("other.fit.json");
+  const FitOptions options = default_fit_options(FitMethod::joint);
+  write_fit_sidecar(fit_path,
+                    fit_landmarks_file(model(), "m", write_track(folder, 1), options).sidecar);
+  const std::string other_track = folder.file("other.landmarks.json");
+  fs::rename(write_track(folder, 2), other_track);
+  write_fit_sidecar(other_path, fit_landmarks_file(model(), "m", other_track, options).sidecar);
+  const FitSidecar fit = read_fit_sidecar(fit_path), other = read_fit_sidecar(other_path);
+  ASSERT_GT((fit.gamma - other.gamma).norm(), 1e-3) << "the two shots need different identities";
+
+  EditSpec spec;
+  spec.edits.resize(1);
+  spec.edits[0].kind = ExpressionEdit::Kind::identity;
+  spec.edits[0].alpha = 0.5;
+  spec.edits[0].identity_fit = other_path;
+  try {
+    apply_edits(spec, fit, model());
+    ADD_FAILURE() << "an identity fit that was not read was used";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.context().file, other_path);
+  }
+  const RetimeStageResult retime = retime_fit_file(model(), fit_path, spec);
+  const Eigen::VectorXd expected = fit.gamma + 0.5 * (other.gamma - fit.gamma);
+  EXPECT_LT((retime.edited.target_gamma - expected).norm(), 1e-12 * (1 + expected.norm()));
+  EXPECT_EQ(retime.sidecar.edit["edits"], to_json(spec)["edits"])
+      << "the sidecar records the edit as given";
+
+  spec.edits[0].identity_fit = folder.file("missing.fit.json");
+  try {
+    retime_fit_file(model(), fit_path, spec);
+    ADD_FAILURE() << "a missing identity fit was accepted";
+  } catch (const Error& error) {
+    EXPECT_NE(std::string(error.what()).find("missing.fit.json"), std::string::npos)
+        << error.what();
+  }
+}
+
 TEST(StageTest, ARelativeInputIsFoundBesideTheSidecar) {
   const Folder folder("relative");
   write_track(folder);

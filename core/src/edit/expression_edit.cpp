@@ -203,6 +203,15 @@ EditSpec read_edit_spec(const std::string& path) {
   return parse_edit_spec(read_text_file(path), path);
 }
 
+void load_identity_fits(EditSpec& spec, const FaceModel& model) {
+  for (ExpressionEdit& edit : spec.edits) {
+    if (edit.kind != ExpressionEdit::Kind::identity || edit.identity_fit.empty()) continue;
+    const FitSidecar other = read_fit_sidecar(edit.identity_fit);
+    check_fit_matches_model(other, model, edit.identity_fit);
+    edit.identity_fit_gamma = other.gamma;
+  }
+}
+
 EditedShot apply_edits(const EditSpec& spec, const FitSidecar& fit, const FaceModel& model) {
   EditedShot out;
   for (const FitFrame& frame : fit.frames) out.target_beta.push_back(frame.beta);
@@ -282,9 +291,10 @@ EditedShot apply_edits(const EditSpec& spec, const FitSidecar& fit, const FaceMo
       if (edit.training_identity) {
         goal = model.training_identity(*edit.training_identity);
       } else {
-        const FitSidecar other = read_fit_sidecar(edit.identity_fit);
-        check_fit_matches_model(other, model, edit.identity_fit);
-        goal = other.gamma;
+        if (edit.identity_fit_gamma.size() != model.identity_modes())
+          throw Error({edit.identity_fit, std::nullopt, "fit"},
+                      "the identity edit's fit was not read (load_identity_fits reads it)");
+        goal = edit.identity_fit_gamma;
       }
       out.target_gamma = out.target_gamma + edit.alpha * (goal - out.target_gamma);
     }

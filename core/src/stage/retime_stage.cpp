@@ -31,7 +31,9 @@ RetimeStageResult retime_fit_file(const FaceModel& model, const std::string& fit
   RetimeStageResult out;
   // Errors about the edit (its frames, names, neutral) name its fields; the caller knows
   // whether the edit came from a file, flags or parameters.
-  out.sidecar = retime_shot(fit, model, spec, options, &out.edited);
+  EditSpec loaded = spec;
+  load_identity_fits(loaded, model);  // the other fit an identity edit names, read here
+  out.sidecar = retime_shot(fit, model, loaded, options, &out.edited);
   out.sidecar.fit_file = fit_reference.path;
   out.sidecar.fit_checksum = fit_reference.checksum;
   out.summary = summarize_retime(out.sidecar);

@@ -31,7 +31,8 @@ struct ExpressionEdit {
   std::vector<std::string> components;   // magnitude: scale only these named expressions
   std::optional<int> key_frame;          // replace: the expression to pass through
   std::optional<int> training_identity;  // identity: γg = this training identity
-  std::string identity_fit;              // identity: or γg from this fit sidecar
+  std::string identity_fit;              // identity: or γg from this fit sidecar,
+  Eigen::VectorXd identity_fit_gamma;    // whose γ load_identity_fits reads (empty until then)
 };
 
 struct EditSpec {
@@ -75,6 +76,13 @@ int shot_neutral_frame(const FitSidecar& fit, const FaceModel& model,
 // fit's range, a neutral or key frame whose landmarks were lost (pose interpolated: its β is a
 // guess), unknown expression names, or an identity fit made with another model.
 EditedShot apply_edits(const EditSpec& spec, const FitSidecar& fit, const FaceModel& model);
+
+// Reads the fit sidecar of every identity edit that names one (`identity_fit`), checks it was
+// made with `model`, and keeps its γ in the edit (`identity_fit_gamma`): the file I/O that
+// apply_edits, which is only the mathematics, does not do. retime_fit_file calls it; code that
+// builds a spec with an identity fit and calls retime_shot itself calls it first (apply_edits
+// refuses an identity fit not loaded). Errors name the fit file.
+void load_identity_fits(EditSpec& spec, const FaceModel& model);
 
 // β written as the neutral plus a mix of the model's named expressions: the weights
 // (minimum-norm least squares; exact on the additive model, where the names are the modes).
