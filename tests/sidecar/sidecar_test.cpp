@@ -38,8 +38,8 @@ FitSidecar example_fit() {
   fit.model_checksum = 0x727e5071;
   fit.expression_modes = 40;
   fit.identity_modes = 14;
-  fit.landmarks_file = "shot.landmarks.json";
-  fit.landmarks_checksum = 0x0badf00d;
+  fit.landmarks.path = "shot.landmarks.json";
+  fit.landmarks.checksum = 0x0badf00d;
   fit.first_frame = 1001;
   fit.last_frame = 1005;
   fit.image_width = 1920;
@@ -73,8 +73,8 @@ RetimeSidecar example_retime() {
   retime.expression_modes = 40;
   retime.identity_modes = 14;
   retime.target_gamma = random_vector(random, 14);
-  retime.fit_file = "shot.fit.json";
-  retime.fit_checksum = 0x12345678;
+  retime.fit.path = "shot.fit.json";
+  retime.fit.checksum = 0x12345678;
   retime.edit = {{"magnitude", {{"alpha", 0.5}, {"frames", "1001-1005"}}}};
   retime.source_first = 1001;
   retime.source_last = 1005;
@@ -115,7 +115,7 @@ TEST(SidecarTest, FitRoundTripIsBitForBit) {
   EXPECT_EQ(back.energies[5].identity_prior, 1.0 / 3);
   EXPECT_EQ(back.options, fit.options);
   EXPECT_EQ(back.model_checksum, 0x727e5071u);
-  EXPECT_EQ(back.landmarks_checksum, 0x0badf00du);
+  EXPECT_EQ(back.landmarks.checksum, 0x0badf00du);
   // And the bytes: writing what was read gives the same file.
   write_fit_sidecar((dir / "b.json").string(), back);
   EXPECT_EQ(file_bytes(dir / "a.json"), file_bytes(dir / "b.json"));

@@ -50,8 +50,8 @@ TEST(StageTest, FitStageFillsProvenanceAndSummary) {
   const std::string track = write_track(folder);
   const FitStageResult fit = fit_landmarks_file(model(), "the-model-path", track, default_fit_options(FitMethod::joint));
   EXPECT_EQ(fit.sidecar.model_name, model().name().empty() ? "the-model-path" : model().name());
-  EXPECT_EQ(fit.sidecar.landmarks_file, track);
-  EXPECT_EQ(fit.sidecar.landmarks_checksum, reference_to(track).checksum);
+  EXPECT_EQ(fit.sidecar.landmarks.path, track);
+  EXPECT_EQ(fit.sidecar.landmarks.checksum, reference_to(track).checksum);
   EXPECT_EQ(fit.summary.observed, 40);
   EXPECT_EQ(fit.summary.interpolated, 0);
   EXPECT_GT(fit.summary.reprojection_rms_px, 0.3);  // the shot has 1 px noise
@@ -160,8 +160,8 @@ TEST(StageTest, RetimeStageRecordsTheFitAndRefusesAChangedFit) {
   spec.edits.resize(1);
   spec.edits[0].alpha = 0.5;
   const RetimeStageResult retime = retime_fit_file(model(), fit_path, spec);
-  EXPECT_EQ(retime.sidecar.fit_file, fit_path);
-  EXPECT_EQ(retime.sidecar.fit_checksum, reference_to(fit_path).checksum);
+  EXPECT_EQ(retime.sidecar.fit.path, fit_path);
+  EXPECT_EQ(retime.sidecar.fit.checksum, reference_to(fit_path).checksum);
   EXPECT_EQ(retime.sidecar.frames.size(), 40u);
   EXPECT_EQ(retime.summary.moved, summarize_retime(retime.sidecar).moved);
   const std::string retime_path = folder.file("shot.retime.json");

@@ -269,7 +269,7 @@ FitSidecar small_fit(double aspect) {
   fit.model_name = "test";
   fit.expression_modes = 2;
   fit.identity_modes = 2;
-  fit.landmarks_file = "a.landmarks.json";
+  fit.landmarks.path = "a.landmarks.json";
   fit.first_frame = fit.last_frame = 7;
   fit.image_width = 270;
   fit.image_height = 288;

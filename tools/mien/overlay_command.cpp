@@ -63,7 +63,7 @@ int run_overlay(const std::vector<std::string>& args) {
   const std::string model_path = resolve_model_path(a.get("model", "default"));
 
   const FitSidecar fit = read_fit_sidecar(fit_path);
-  const std::string track_path = a.get("landmarks", fit.landmarks_file);
+  const std::string track_path = a.get("landmarks", fit.landmarks.path);
   std::vector<std::string> inputs = sequence_paths(source, frames);
   for (const std::string& path : {fit_path, model_path, track_path}) inputs.push_back(path);
   check_outputs(inputs, sequence_paths(out, frames));

@@ -72,12 +72,11 @@ void refine(const Arguments& a, const FrameSequence& sequence, const TrackerOpti
   const FitSidecar fit = read_fit_sidecar(fit_path);
   std::string track_path = a.get("landmarks", "");
   if (track_path.empty()) {
-    const std::optional<std::string> found =
-        locate_reference({fit.landmarks_file, fit.landmarks_checksum}, fit_path);
+    const std::optional<std::string> found = locate_reference(fit.landmarks, fit_path);
     if (!found)
-      throw Error({fit_path, {}, "landmarks.file"},
-                  "the track it was fitted to (" + fit.landmarks_file +
-                      ") is not found; give it with --landmarks");
+      throw Error({fit_path, {}, "landmarks.file"}, "the track it was fitted to (" +
+                                                        fit.landmarks.path +
+                                                        ") is not found; give it with --landmarks");
     track_path = *found;
   }
   const std::string model_file = resolve_model_path(a.get("model", "default"));

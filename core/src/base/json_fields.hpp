@@ -21,6 +21,7 @@ class Fields {
  public:
   Fields(std::string file, std::optional<int> frame = {}) : file_(std::move(file)), frame_(frame) {}
   Fields at_frame(int frame) const { return Fields(file_, frame); }
+  const std::string& file() const { return file_; }
 
   [[noreturn]] void fail(const std::string& field, const std::string& message) const {
     throw Error({file_, frame_, field}, message);

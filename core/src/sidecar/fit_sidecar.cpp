@@ -9,6 +9,7 @@
 #include "mien/base/text_file.hpp"
 #include "mien/image/frame_rate.hpp"
 #include "mien/sidecar/landmark_track.hpp"
+#include "sidecar/file_reference_json.hpp"
 
 namespace mien {
 namespace {
@@ -68,10 +69,7 @@ FitSidecar parse_fit_sidecar(const std::string& text, const std::string& path) {
   fit.identity_modes = fields.integer(model, "identity_modes", "model");
   if (fit.expression_modes < 1 || fit.identity_modes < 1)
     fields.fail("model", "mode counts must be positive");
-  const Json& landmarks = fields.member(root, "landmarks", "");
-  fit.landmarks_file = fields.text(landmarks, "file", "landmarks");
-  fit.landmarks_checksum =
-      parse_hex32(fields.text(landmarks, "checksum", "landmarks"), path, "landmarks.checksum");
+  fit.landmarks = read_file_reference(fields, root, "landmarks");
   const std::vector<int> range = fields.integers(root, "frame_range", "", 2);
   const std::vector<int> size = fields.integers(root, "image_size", "", 2);
   if (size[0] < 1 || size[1] < 1 || size[0] > 1'000'000 || size[1] > 1'000'000)
@@ -220,22 +218,21 @@ void write_fit_sidecar(const std::string& path, const FitSidecar& fit) {
                         {"expression_prior", e.expression_prior},
                         {"temporal", e.temporal}});
   }
-  Json root = {
-      {"schema", kSchema},
-      {"version", kVersion},
-      {"model",
-       {{"name", fit.model_name},
-        {"checksum", hex32(fit.model_checksum)},
-        {"expression_modes", fit.expression_modes},
-        {"identity_modes", fit.identity_modes}}},
-      {"landmarks", {{"file", fit.landmarks_file}, {"checksum", hex32(fit.landmarks_checksum)}}},
-      {"frame_range", {fit.first_frame, fit.last_frame}},
-      {"image_size", {fit.image_width, fit.image_height}},
-      {"options", fit.options},
-      {"gamma", vector_json(fit.gamma)},
-      {"stop_reason", fit.stop_reason},
-      {"frames", frames},
-      {"energies", energies}};
+  Json root = {{"schema", kSchema},
+               {"version", kVersion},
+               {"model",
+                {{"name", fit.model_name},
+                 {"checksum", hex32(fit.model_checksum)},
+                 {"expression_modes", fit.expression_modes},
+                 {"identity_modes", fit.identity_modes}}},
+               {"landmarks", file_reference_json(fit.landmarks)},
+               {"frame_range", {fit.first_frame, fit.last_frame}},
+               {"image_size", {fit.image_width, fit.image_height}},
+               {"options", fit.options},
+               {"gamma", vector_json(fit.gamma)},
+               {"stop_reason", fit.stop_reason},
+               {"frames", frames},
+               {"energies", energies}};
   if (!fit.termination.empty()) root["termination"] = fit.termination;
   if (fit.pixel_aspect != 1) root["pixel_aspect"] = fit.pixel_aspect;  // square: as before
   if (fit.frame_rate) root["frame_rate"] = *fit.frame_rate;            // unknown: as before

@@ -7,6 +7,7 @@
 #include "mien/base/checksum.hpp"
 #include "mien/base/error.hpp"
 #include "mien/base/text_file.hpp"
+#include "sidecar/file_reference_json.hpp"
 
 namespace mien {
 namespace {
@@ -43,9 +44,7 @@ RetimeSidecar parse_retime_sidecar(const std::string& text, const std::string& p
   if (retime.expression_modes < 1) fields.fail("model.expression_modes", "must be positive");
   retime.identity_modes = fields.integer(model, "identity_modes", "model");
   if (retime.identity_modes < 1) fields.fail("model.identity_modes", "must be positive");
-  const Json& fit = fields.member(root, "fit", "");
-  retime.fit_file = fields.text(fit, "file", "fit");
-  retime.fit_checksum = parse_hex32(fields.text(fit, "checksum", "fit"), path, "fit.checksum");
+  retime.fit = read_file_reference(fields, root, "fit");
   retime.edit = fields.member(root, "edit", "");
   if (!retime.edit.is_object()) fields.fail("edit", "expected an object");
   const std::vector<int> range = fields.integers(root, "source_range", "", 2);
@@ -103,7 +102,7 @@ void write_retime_sidecar(const std::string& path, const RetimeSidecar& retime) 
                        {"checksum", hex32(retime.model_checksum)},
                        {"expression_modes", retime.expression_modes},
                        {"identity_modes", retime.identity_modes}}},
-                     {"fit", {{"file", retime.fit_file}, {"checksum", hex32(retime.fit_checksum)}}},
+                     {"fit", file_reference_json(retime.fit)},
                      {"edit", retime.edit},
                      {"source_range", {retime.source_first, retime.source_last}},
                      {"cost", retime.cost},
@@ -115,10 +114,11 @@ void write_retime_sidecar(const std::string& path, const RetimeSidecar& retime) 
 void check_retime_made_from(const RetimeSidecar& retime, const std::string& retime_path,
                             const std::string& fit_path) {
   const uint32_t actual = crc32_of_file(fit_path);
-  if (actual != retime.fit_checksum)
+  if (actual != retime.fit.checksum)
     throw Error({retime_path, {}, "fit.checksum"},
-                "made from a fit with checksum " + hex32(retime.fit_checksum) + ", but " + fit_path +
-                    " has " + hex32(actual) + " (another fit, or the fit changed since: run `mien retime` again)");
+                "made from a fit with checksum " + hex32(retime.fit.checksum) + ", but " +
+                    fit_path + " has " + hex32(actual) +
+                    " (another fit, or the fit changed since: run `mien retime` again)");
 }
 
 }  // namespace mien

@@ -58,8 +58,7 @@ FitStageResult fit_landmarks_file(const FaceModel& model, const std::string& mod
   if (out.smoothing) out.sidecar.options["smoothing"] = smoothing_record(*out.smoothing, search);
   const std::string name = model.name();
   out.sidecar.model_name = name.empty() ? model_label : name;
-  out.sidecar.landmarks_file = landmarks.path;
-  out.sidecar.landmarks_checksum = landmarks.checksum;
+  out.sidecar.landmarks = landmarks;
   out.summary = summarize_fit(out.result.frames);
   return out;
 }
@@ -70,7 +69,7 @@ void require_usable_fit(const FitSidecar& fit, const std::string& fit_path, cons
 }
 
 void require_fresh_fit(const FitSidecar& fit, const std::string& fit_path) {
-  require_fresh({fit.landmarks_file, fit.landmarks_checksum}, fit_path, "landmarks.checksum",
+  require_fresh(fit.landmarks, fit_path, "landmarks.checksum",
                 "the landmarks were tracked again since the fit; fit again (mien fit, Fit Face)");
 }
 

@@ -34,16 +34,16 @@ RetimeStageResult retime_fit_file(const FaceModel& model, const std::string& fit
   EditSpec loaded = spec;
   load_identity_fits(loaded, model);  // the other fit an identity edit names, read here
   out.sidecar = retime_shot(fit, model, loaded, options, &out.edited);
-  out.sidecar.fit_file = fit_reference.path;
-  out.sidecar.fit_checksum = fit_reference.checksum;
+  out.sidecar.fit = fit_reference;
   out.summary = summarize_retime(out.sidecar);
   out.limits = retime_limits(options, fit.frame_rate);  // as retime_shot ran: same inputs
   return out;
 }
 
 void require_fresh_retime(const RetimeSidecar& retime, const std::string& retime_path) {
-  require_fresh({retime.fit_file, retime.fit_checksum}, retime_path, "fit.checksum",
-                "the shot was fitted again since the retime; retime again (mien retime, Retime DTW)");
+  require_fresh(
+      retime.fit, retime_path, "fit.checksum",
+      "the shot was fitted again since the retime; retime again (mien retime, Retime DTW)");
 }
 
 void require_usable_retime(const RetimeSidecar& retime, const std::string& retime_path,

@@ -133,13 +133,12 @@ bool needs_reprediction(const FrameResiduals& frame, int point_count) {
 
 void require_fit_of_track(const FitSidecar& fit, const std::string& fit_path,
                           const FileReference& track) {
-  if (fit.landmarks_checksum != track.checksum)
-    throw Error({fit_path, {}, "landmarks.checksum"},
-                "the fit was made from " + fit.landmarks_file + " (crc32 " +
-                    hex32(fit.landmarks_checksum) + "), not from " + track.path + " (crc32 " +
-                    hex32(track.checksum) +
-                    "): refine a track only with its own fit (mien fit --landmarks " + track.path +
-                    ")");
+  if (fit.landmarks.checksum != track.checksum)
+    throw Error(
+        {fit_path, {}, "landmarks.checksum"},
+        "the fit was made from " + fit.landmarks.path + " (crc32 " + hex32(fit.landmarks.checksum) +
+            "), not from " + track.path + " (crc32 " + hex32(track.checksum) +
+            "): refine a track only with its own fit (mien fit --landmarks " + track.path + ")");
 }
 
 }  // namespace mien

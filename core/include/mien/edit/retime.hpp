@@ -103,7 +103,7 @@ struct RetimeLimits {
 // least 1 frame), clamped to DtwOptions' ranges. Throws as options.validate().
 RetimeLimits retime_limits(const RetimeOptions& options, const std::optional<double>& fit_frame_rate);
 
-// The sidecar's fit_file and fit_checksum are left for the caller, who knows the file. The
+// The sidecar's fit reference is left for the caller, who knows the file. The
 // limits are retime_limits(options, fit.frame_rate); the sidecar's edit.dtw records them in
 // frames with the frame rate and where it came from, and edit.retime the method and its
 // settings, so that a rerun is exact.

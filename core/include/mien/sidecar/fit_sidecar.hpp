@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "mien/base/provenance.hpp"
 #include "mien/model/face_model.hpp"
 #include "mien/model/pose.hpp"
 
@@ -46,8 +47,7 @@ struct FitSidecar {
   uint32_t model_checksum = 0;
   int expression_modes = 0;
   int identity_modes = 0;
-  std::string landmarks_file;       // as given to the fitter
-  uint32_t landmarks_checksum = 0;  // CRC-32 of that file's bytes
+  FileReference landmarks;  // the track fitted: its path as given, the CRC-32 of its bytes
   int first_frame = 0;
   int last_frame = 0;
   int image_width = 0;

@@ -5,6 +5,8 @@
 // Version 1 (whole source frames, `source_frame`) is still read.
 #pragma once
 
+#include "mien/base/provenance.hpp"
+
 #include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
@@ -34,8 +36,7 @@ struct RetimeSidecar {
   uint32_t model_checksum = 0;
   int expression_modes = 0;
   int identity_modes = 0;
-  std::string fit_file;
-  uint32_t fit_checksum = 0;                       // CRC-32 of the fit sidecar's bytes
+  FileReference fit;  // the fit sidecar retimed: its path as given, the CRC-32 of its bytes
   nlohmann::json edit = nlohmann::json::object();  // the edit spec, as the user gave it
   int source_first = 0;                            // frames the map may draw from
   int source_last = 0;
