@@ -134,6 +134,12 @@ int run_edit(const std::vector<std::string>& args) {
       a.positional().size() == 2 ? parse_frame_range(a.positional()[1]) : source.discover();
   if (frames.empty()) throw Error({source.pattern(), {}, {}}, "no frames on disk match this pattern");
   const std::string range = format_frame_range(frames);
+  {  // The flow's and the blend's flags are read here too, so a bad one stops the edit before it starts.
+    ExpressionFlowOptions flow_options;
+    read_option_flags(a, expression_flow_option_table(), flow_options);
+    BoundaryBlendOptions blend_options;
+    read_option_flags(a, boundary_blend_option_table(), blend_options);
+  }
   const std::optional<double> fps = frame_rate_option(a);
   // Every stage that states or uses the rate gets the one given (the track and the fit state
   // it, the retime converts its limits with the fit's).
