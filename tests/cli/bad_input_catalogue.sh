@@ -346,7 +346,7 @@ if command -v ffprobe >/dev/null; then
 fi
 
 # mien edit reads the flow's and the blend's flags before it starts: nothing is tracked,
-# nothing written (the blend stage used to refuse it after track, fit, retime and flow ran).
+# nothing written (left to the blend stage, the refusal came after track, fit, retime, flow).
 expect "edit with a blend flag out of range" 1 "--grid: '0' is out of range" \
   "$mien" edit 'plates/plate.####.exr' 1-3 -o 'edited/e.####.exr' --alpha 0.5 --grid 0
 expect "edit with an unknown DIS preset" 1 "--dis: 'slow' is not one of ultrafast, fast, medium" \

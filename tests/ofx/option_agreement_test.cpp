@@ -158,7 +158,7 @@ TEST(OptionAgreementTest, TheBlendsOptionsAgreeInTheCommandLineTheNodeAndValidat
   expect_range_enforced(boundary_blend_option_table());
 }
 
-TEST(OptionAgreementTest, MienEditPassesTheFlowAndBlendOptionsOn) {
+TEST(OptionAgreementTest, MienEditsUsageListsTheFlowAndBlendOptions) {
   const std::string help = run_output(std::string(MIEN_PATH) + " edit --help");
   for (const auto& d : expression_flow_option_table())
     EXPECT_NE(help.find(std::string("[--") + d.flag + " "), std::string::npos) << d.flag;

@@ -40,19 +40,20 @@ while IFS=: read -r file line text; do
   area=${file#core/include/mien/}
   area=${area#core/src/}
   area=${area%%/*}
-  included=$(sed -E 's/^#include "(mien\/)?([a-z_]+)\/.*/\2/' <<<"$text")
+  included=$(sed -E 's/^[[:space:]]*#[[:space:]]*include[[:space:]]*["<](mien\/)?([a-z_0-9]+)\/.*/\2/' <<<"$text")
   [[ $included == "$area" ]] && continue
   case " ${allowed[$area]:-} " in
     *" $included "*) ;;
     *) fail "$file:$line: area '$area' may not include '$included' ($text)" ;;
   esac
-done < <(grep -rnE '^#include "[a-z_]+/' core/include core/src)
+done < <(grep -rnE '^[[:space:]]*#[[:space:]]*include[[:space:]]*["<](mien/)?[a-z_0-9]+/' core/include core/src |
+  grep -vE '["<](mien/)?(Eigen|opencv2|OpenImageIO|nlohmann|ceres|dlib|gtest|gmock|sys|glog|unsupported)/')
 
 while IFS= read -r hit; do fail "$hit: core includes an OFX header"; done \
   < <(grep -rnE '^#include ["<](ofx|mien/ofx/)' core)
 # Core starts no process (converting a clip with ffmpeg is the command line's: tools/mien).
 while IFS= read -r hit; do fail "$hit: core starts a process"; done \
-  < <(grep -rnE '\b(posix_spawnp?|popen|fork|execv?p?e?|system)\s*\(' core)
+  < <(grep -rnE '\b(posix_spawnp?|popen|v?fork|exec(l|lp|le|v|vp|vpe|ve)|system)\s*\(' core)
 # Core never reaches into the front ends, and the plug-ins never into the command line.
 while IFS= read -r hit; do fail "$hit: core includes a front end's header"; done \
   < <(grep -rnE '^#include "(arguments|command|progress|frame_pool|model_path|node_setup)\.hpp"' core)

@@ -8,6 +8,7 @@
 namespace mien {
 
 std::string format_option_number(double value) {
+  if (!std::isfinite(value)) return std::isnan(value) ? "nan" : value > 0 ? "inf" : "-inf";
   // The shortest %g form that reads back as the same double (0.35, not 0.34999999999999998).
   // Never fewer digits than the integer part has, so that 10 reads "10", not "1e+01".
   const double magnitude = std::fabs(value);

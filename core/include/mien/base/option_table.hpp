@@ -70,7 +70,11 @@ OptionDescription<Options> integer_option(const char* name, const char* flag, co
   d.kind = OptionKind::integer;
   d.low = d.display_low = low, d.high = d.display_high = high;
   d.get = [field](const Options& o) { return static_cast<double>(o.*field); };
-  d.set = [field](Options& o, double v) { o.*field = static_cast<int>(v); };
+  d.set = [field, name](Options& o, double v) {
+    if (!(v >= -2147483648.0 && v <= 2147483647.0))  // NaN included: no int holds it
+      throw Error({{}, std::nullopt, name}, "is not a whole number an int holds");
+    o.*field = static_cast<int>(v);
+  };
   return d;
 }
 
@@ -88,8 +92,10 @@ OptionDescription<Options> choice_option(const char* name, const char* flag, con
       if (values[i] == o.*field) return static_cast<double>(i);
     return -1.0;  // a value outside the table: validate() refuses it
   };
-  d.set = [field, values](Options& o, double index) {
-    o.*field = values.at(static_cast<size_t>(index));
+  d.set = [field, values, name](Options& o, double index) {
+    if (!(index >= 0 && index < static_cast<double>(values.size())))
+      throw Error({{}, std::nullopt, name}, "is not one of the choices");
+    o.*field = values[static_cast<size_t>(index)];
   };
   return d;
 }

@@ -74,7 +74,8 @@ int shot_neutral_frame(const FitSidecar& fit, const FaceModel& model,
 
 // Applies the edits to a fit made with `model`. Throws mien::Error for frames outside the
 // fit's range, a neutral or key frame whose landmarks were lost (pose interpolated: its β is a
-// guess), unknown expression names, or an identity fit made with another model.
+// guess), unknown expression names, or an identity edit whose fit load_identity_fits has not
+// read (it checks that fit's model).
 EditedShot apply_edits(const EditSpec& spec, const FitSidecar& fit, const FaceModel& model);
 
 // Reads the fit sidecar of every identity edit that names one (`identity_fit`), checks it was

@@ -62,7 +62,7 @@ struct BoundaryBlendOptions {
   bool align_face_to_image = true;
 
   // Throws mien::Error naming the option outside its range (boundary_blend_option_table(), and
-  // at least one control point and one warped channel).
+  // at least one control point, 1 to 8 warped channels).
   void validate() const;
 };
 

@@ -35,7 +35,7 @@ namespace mien {
 struct ExpressionFlowOptions {
   // L of the roll-off, in cm on the face (so the same at any resolution): about the full
   // travel of a mouth corner in ICT's widest smile. A residual of 0.5 cm loses 0.3 %, 1 cm
-  // 4.4 %, 1.5 cm 16 %; none ever exceeds L. 0 or infinity: no limit.
+  // 4.4 %, 1.5 cm 16 %; none ever exceeds L. 0: no limit. 0 to 100 (the option table).
   double max_residual_cm = 1.5;
 
   // Throws mien::Error naming the option outside its range (expression_flow_option_table()).
