@@ -39,6 +39,7 @@ add_library(mien_core
   src/fit/candidate_rows.cpp
   src/fit/energy.cpp
   src/fit/fit.cpp
+  src/fit/fit_option_table.cpp
   src/fit/joint.cpp
   src/fit/smoothing.cpp
   src/fit/steps.cpp

@@ -9,12 +9,14 @@
 
 #include "mien/base/cache_paths.hpp"
 #include "mien/base/error.hpp"
+#include "mien/fit/fit_option_table.hpp"
 #include "mien/model/model_cache.hpp"
 #include "mien/ofx/analyse.hpp"
 #include "mien/ofx/clip.hpp"
 #include "mien/ofx/core_view.hpp"
 #include "mien/ofx/effect.hpp"
 #include "mien/ofx/messages.hpp"
+#include "mien/ofx/option_params.hpp"
 #include "mien/ofx/params.hpp"
 #include "mien/ofx/progress.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
@@ -31,17 +33,8 @@ namespace param {
 constexpr const char* landmarks_file = "landmarks_file";
 constexpr const char* fit_file = "fit_file";
 constexpr const char* model_file = "model_file";
-constexpr const char* sigma = "sigma";
-constexpr const char* lambda_identity = "lambda_identity";
-constexpr const char* lambda_expression = "lambda_expression";
-constexpr const char* lambda_velocity = "lambda_velocity";
-constexpr const char* lambda_acceleration = "lambda_acceleration";
-constexpr const char* landmark_bias_px = "landmark_bias_px";
+// The fit's own options are parameters by fit_option_table()'s names.
 constexpr const char* smoothing = "smoothing";
-constexpr const char* huber_sigmas = "huber_sigmas";
-constexpr const char* contours = "contours";
-constexpr const char* contour_settle_iterations = "contour_settle_iterations";
-constexpr const char* iterations = "iterations";
 constexpr const char* show_overlay = "show_overlay";
 constexpr const char* revision = "revision";
 }  // namespace param
@@ -65,12 +58,12 @@ const std::vector<std::string>& smoothing_options() {
   return options;
 }
 
-// The choices of the contour parameter, in core's enum order.
-const std::vector<std::string>& contour_options() {
-  static const std::vector<std::string> options =
-      enum_options({mien::ContourRule::chain, mien::ContourRule::visible, mien::ContourRule::fixed},
-                   mien::contour_rule_name);
-  return options;
+// The parameters that smoothing auto chooses: disabled while it is auto.
+const std::vector<const char*>& chosen_by_auto_smoothing() {
+  static const std::vector<const char*> names = {
+      mien::find_option(mien::fit_option_table(), "lambda_velocity")->param_name(),
+      mien::find_option(mien::fit_option_table(), "lambda_acceleration")->param_name()};
+  return names;
 }
 
 class FitFace : public Effect {
@@ -82,41 +75,30 @@ class FitFace : public Effect {
         landmarks_file_(handle, param::landmarks_file),
         fit_file_(handle, param::fit_file),
         model_file_(handle, param::model_file),
-        sigma_(handle, param::sigma),
-        lambda_identity_(handle, param::lambda_identity),
-        lambda_expression_(handle, param::lambda_expression),
-        lambda_velocity_(handle, param::lambda_velocity),
-        lambda_acceleration_(handle, param::lambda_acceleration),
-        landmark_bias_(handle, param::landmark_bias_px),
-        huber_(handle, param::huber_sigmas),
-        contours_(handle, param::contours),
+        fit_options_(handle, mien::fit_option_table()),
         smoothing_(handle, param::smoothing),
-        contour_settle_(handle, param::contour_settle_iterations),
-        iterations_(handle, param::iterations),
         show_overlay_(handle, param::show_overlay),
-        revision_(handle, param::revision) {}
+        revision_(handle, param::revision) {
+    enable_chosen_params(0);  // as the project left the smoothing
+  }
 
   void changed_param(const std::string& name, const std::string& reason, double time) override {
+    if (name == param::smoothing) enable_chosen_params(time);
     if (!pressed(name, reason, kFitButton)) return;
     const std::string landmarks = landmarks_file_.value(time), out = fit_file_.value(time);
     if (landmarks.empty()) throw mien::Error({{}, {}, param::landmarks_file}, "choose the landmark file (Track Landmarks writes it)");
     if (out.empty()) throw mien::Error({{}, {}, param::fit_file}, "choose the fit file to write");
-    mien::FitOptions options = mien::default_fit_options(mien::FitMethod::joint);
-    options.landmark_sigma_px = sigma_.value(time);
-    options.lambda_identity = lambda_identity_.value(time);
-    options.lambda_expression = lambda_expression_.value(time);
-    options.lambda_velocity = lambda_velocity_.value(time);
-    options.lambda_acceleration = lambda_acceleration_.value(time);
-    options.landmark_bias_px = landmark_bias_.value(time);
-    options.huber_sigmas = huber_.value(time);
-    options.contour_rule = static_cast<mien::ContourRule>(contours_.value(time));
-    options.contour_settle_iterations = contour_settle_.value(time);
-    options.max_iterations = iterations_.value(time);
+    const mien::FitOptions defaults = mien::default_fit_options(mien::FitMethod::joint);
+    mien::FitOptions options = fit_options_.value(time, defaults);
+    const auto smoothing = static_cast<mien::SmoothingMode>(smoothing_.value(time));
+    // As `mien fit`: auto chooses λ1, λ2 around the defaults (the two parameters are disabled
+    // then; the choice is in the fit file's options, "smoothing").
+    if (smoothing == mien::SmoothingMode::automatic) {
+      options.lambda_velocity = defaults.lambda_velocity;
+      options.lambda_acceleration = defaults.lambda_acceleration;
+    }
     const std::string model_path = model_path_at(time);
     const auto model = mien::shared_face_model(model_path);
-    // auto ignores the λ velocity and acceleration params: it chooses them (the choice is in
-    // the fit file's options, "smoothing").
-    const auto smoothing = static_cast<mien::SmoothingMode>(smoothing_.value(time));
     Progress progress(handle(), smoothing == mien::SmoothingMode::automatic ? "Choosing the smoothing, then fitting"
                                                                              : "Fitting the face");
     const mien::FitStageResult fit = mien::fit_landmarks_file(
@@ -143,25 +125,33 @@ class FitFace : public Effect {
     const auto model = mien::shared_face_model(model_path_at(args.time));
     const auto fit = fits_.get(fit_path);
     mien::require_usable_fit(*fit, fit_path, *model);  // stale or another model's: an error
-    if (fit->termination == mien::fit_termination_name(mien::FitTermination::iteration_cap))
+    if (mien::stopped_at_iteration_cap(*fit))
       set_persistent_message(handle(), kOfxMessageWarning,
                              "The fit stopped at its iteration cap before converging (" + fit->stop_reason +
                                  "): raise Iterations and fit again if the overlay looks off.");
     if (!show_overlay_.value(args.time)) return;
     const int t = static_cast<int>(args.time);
-    if (t < fit->first_frame || t > fit->last_frame) return;
-    const mien::FitFrame& frame = fit->frames[static_cast<size_t>(t - fit->first_frame)];
+    const mien::FitFrame* frame = fit->find(t);
+    if (!frame) return;
     std::shared_ptr<const mien::LandmarkTrack> track;
     if (const std::string landmarks = landmarks_file_.value(args.time); !landmarks.empty() && std::filesystem::exists(landmarks))
       track = tracks_.get(landmarks);
     mien::OverlayTransform transform;
     transform.scale_x = args.render_scale.x;
     transform.scale_y = args.render_scale.y;
-    mien::draw_fit_overlay(out, roi, *model, *fit, frame, track ? track->find(t) : nullptr,
+    mien::draw_fit_overlay(out, roi, *model, *fit, *frame, track ? track->find(t) : nullptr,
                            track ? track->point_count : 68, transform);
   }
 
  private:
+  // The λ's smoothing auto chooses can be set only while it is off.
+  void enable_chosen_params(double time) const {
+    const bool given =
+        static_cast<mien::SmoothingMode>(smoothing_.value(time)) == mien::SmoothingMode::given;
+    for (const char* name : chosen_by_auto_smoothing())
+      DoubleParam(handle(), name).set_enabled(given);
+  }
+
   std::string model_path_at(double time) const {
     const std::string name = model_file_.value(time);
     return mien::resolve_model_path(name.empty() ? "default" : name);
@@ -169,10 +159,8 @@ class FitFace : public Effect {
 
   Clip source_, output_;
   StringParam landmarks_file_, fit_file_, model_file_;
-  DoubleParam sigma_, lambda_identity_, lambda_expression_, lambda_velocity_, lambda_acceleration_, landmark_bias_,
-      huber_;
-  ChoiceParam contours_, smoothing_;
-  IntParam contour_settle_, iterations_;
+  OptionParams<mien::FitOptions> fit_options_;
+  ChoiceParam smoothing_;
   BoolParam show_overlay_;
   IntParam revision_;
   SidecarCache<mien::FitSidecar> fits_{[](const std::string& path) { return mien::read_fit_sidecar(path); }};
@@ -183,35 +171,18 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
   define_clip(descriptor, kOfxImageEffectSimpleSourceClipName);
   define_clip(descriptor, kOfxImageEffectOutputClipName);
   const ParamDefiner params(descriptor);
-  const mien::FitOptions defaults = mien::default_fit_options(mien::FitMethod::joint);
   define_sidecar_param(params, param::landmarks_file, "Landmark file", "the shot's landmarks (Track Landmarks, mien track)");
   params.define_string(param::fit_file, "Fit file", "", kOfxParamStringIsFilePath, "where Fit writes the fit (JSON)")
       .set_int(kOfxParamPropStringFilePathExists, 0);  // a file to write
   params.define_string(param::model_file, "Model file", "", kOfxParamStringIsFilePath,
                        "the face model (.mienmodel); empty: the cache's default model");
-  params.define_double(param::sigma, "Landmark noise (px)", defaults.landmark_sigma_px, 1e-6, 1e6,
-                       "the landmarks' noise in pixels; the λ's scale with its square");
-  params.define_double(param::lambda_identity, "λ identity", defaults.lambda_identity, 0, 1e12, "prior on the identity (Eq. 7)");
-  params.define_double(param::lambda_expression, "λ expression", defaults.lambda_expression, 0, 1e12, "prior on each expression");
-  params.define_double(param::lambda_velocity, "λ velocity", defaults.lambda_velocity, 0, 1e12,
-                       "smoothness of the expressions in time: first differences (λ1)");
-  params.define_double(param::lambda_acceleration, "λ acceleration", defaults.lambda_acceleration, 0, 1e12,
-                       "smoothness in time: second differences (λ2); lower both for fast speech");
-  params.define_double(param::landmark_bias_px, "Systematic error (px)", defaults.landmark_bias_px, 0, 100,
-                       "the landmarks' error that repeats in every frame: the identity prior counts it once per "
-                       "frame, so a long shot's identity stays a plausible face; 0 for synthetic shots");
-  params.define_choice(param::smoothing, "Smoothing", smoothing_options(), static_cast<int>(mien::SmoothingMode::given),
-                       "the temporal λ's: the two above (default), or chosen for this shot by held-out mouth "
-                       "landmarks (auto: a search of a few seconds before the fit; λ velocity and acceleration "
-                       "are then ignored, the choice is written to the fit file)");
-  params.define_double(param::huber_sigmas, "Robust width (σ)", defaults.huber_sigmas, 0, 100,
-                       "Huber loss width in units of the noise; 0: least squares");
-  params.define_choice(param::contours, "Jaw-line matching", contour_options(), static_cast<int>(defaults.contour_rule),
-                       "how jaw landmarks find their vertex: among the whole jaw chain of their side (chain), only "
-                       "vertices facing the camera (visible), or fixed vertices (fixed)");
-  params.define_int(param::contour_settle_iterations, "Settle jaw after", defaults.contour_settle_iterations, 0, 100000,
-                    "iterations after which the jaw landmarks keep their vertices (0: re-matched every iteration)");
-  params.define_int(param::iterations, "Iterations", defaults.max_iterations, 1, 100000, "the fit's iteration cap");
+  define_option_params(params, mien::fit_option_table());
+  params.define_choice(
+      param::smoothing, "Smoothing", smoothing_options(),
+      static_cast<int>(mien::SmoothingMode::given),
+      "the temporal λ's: λ velocity and acceleration as set (default), or chosen for this shot by "
+      "held-out mouth landmarks (auto: a search of a few seconds before the fit, the two λ's "
+      "disabled; the choice is written to the fit file)");
   params.define_bool(param::show_overlay, "Show fit", true, "draw the fit over Source");
   define_analyse_button(params, kFitButton, "Fit", "fit the landmark file and write the fit file");
   params.define_int(param::revision, "Revision", 0, 0, 1 << 30, "how many times Fit has run")

@@ -296,6 +296,12 @@ expect "--sigma nan" 1 "--sigma: 'nan' is not a finite number" "${fit[@]}" --sig
 expect "--lambda-identity inf" 1 "--lambda-identity: 'inf' is not a finite number" "${fit[@]}" --lambda-identity inf
 expect "--huber-sigmas nan" 1 "--huber-sigmas: 'nan' is not a finite number" "${fit[@]}" --huber-sigmas nan
 expect "repeated --sigma" 1 "--sigma: is given more than once" "${fit[@]}" --sigma 1 --sigma 2
+expect "--smoothing auto with --lambda-velocity" 1 "--lambda-velocity: cannot be given with --smoothing auto" \
+  "${fit[@]}" --smoothing auto --lambda-velocity 10
+expect "--lambda-acceleration with --smoothing auto" 1 "--lambda-acceleration: cannot be given with --smoothing auto" \
+  "${fit[@]}" --lambda-acceleration 10 --smoothing auto
+expect "--method silhouette" 1 "--method: 'silhouette' is not one of joint, per_frame, first_frame_identity" \
+  "${fit[@]}" --method silhouette
 expect "--smoothing fast" 1 "--smoothing: 'fast' is not one of default, auto" "${fit[@]}" --smoothing fast
 expect "--smoothing auto with --method per_frame" 1 "--smoothing: auto chooses the joint fit's temporal" \
   "${fit[@]}" --smoothing auto --method per_frame

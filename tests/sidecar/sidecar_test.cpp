@@ -123,6 +123,18 @@ TEST(SidecarTest, FitRoundTripIsBitForBit) {
 
 // The per-frame baseline gives each observed frame its own identity (issue 16): a frame's
 // optional "gamma" round-trips exactly, and frames without one stay without one.
+TEST(SidecarTest, AFitFindsEachOfItsFramesAndNoOther) {
+  const FitSidecar fit = example_fit();
+  for (int t = 1001; t <= 1005; ++t) {
+    ASSERT_NE(fit.find(t), nullptr) << t;
+    EXPECT_EQ(fit.find(t)->frame, t);
+  }
+  for (const int outside : {1000, 1006, -2'000'000'000, 2'000'000'000})
+    EXPECT_EQ(fit.find(outside), nullptr);
+  const FitSidecar empty;  // no frames at all
+  EXPECT_EQ(empty.find(0), nullptr);
+}
+
 TEST(SidecarTest, PerFrameIdentitiesRoundTripAndStayOptional) {
   test::TempDir dir;
   std::mt19937 random(11);

@@ -17,8 +17,7 @@ EditReview review_edit(const FitSidecar& fit, const RetimeSidecar& retime,
   EditReview review;
   if (frames.empty()) return review;
   const auto change = [&](int t) -> Eigen::VectorXd {
-    return find_retime_frame(retime, t)->target_beta -
-           fit.frames[static_cast<size_t>(t - fit.first_frame)].beta;
+    return find_retime_frame(retime, t)->target_beta - fit.find(t)->beta;  // the edit's frames
   };
   double largest = -1;
   for (const int t : frames) {

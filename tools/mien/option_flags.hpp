@@ -1,6 +1,7 @@
 // A stage's options on the command line, made from the stage's description table
 // (mien/base/option_table.hpp): the flags Arguments accepts, reading them into the options
 // with the table's ranges, and the help lines. No command states an option's range itself.
+// Options the table does not offer on the command line are left out of all of them.
 #pragma once
 
 #include <set>
@@ -17,7 +18,8 @@ namespace mien::cli {
 template <typename Options>
 std::set<std::string> with_option_flags(std::set<std::string> into,
                                         const OptionTable<Options>& table) {
-  for (const auto& d : table) into.insert(d.flag);
+  for (const auto& d : table)
+    if (d.on_command_line()) into.insert(d.flag);
   return into;
 }
 
@@ -45,7 +47,8 @@ double parse_option_flag(const OptionDescription<Options>& d, const std::string&
 template <typename Options>
 void read_option_flags(const Arguments& a, const OptionTable<Options>& table, Options& options) {
   for (const auto& d : table)
-    if (a.has(d.flag)) d.set(options, parse_option_flag(d, a.get(d.flag, "")));
+    if (d.on_command_line() && a.has(d.flag))
+      d.set(options, parse_option_flag(d, a.get(d.flag, "")));
 }
 
 // The flags of `table` that `a` holds, as arguments to pass on to another command.
@@ -54,8 +57,35 @@ std::vector<std::string> passed_option_flags(const Arguments& a,
                                              const OptionTable<Options>& table) {
   std::vector<std::string> args;
   for (const auto& d : table)
-    if (a.has(d.flag)) args.insert(args.end(), {std::string("--") + d.flag, a.get(d.flag, "")});
+    if (d.on_command_line() && a.has(d.flag))
+      args.insert(args.end(), {std::string("--") + d.flag, a.get(d.flag, "")});
   return args;
+}
+
+// `words` broken into lines of at most `width` columns (a longer word stays whole), the first
+// starting at column `column`, the others indented by `indent`. No trailing newline.
+inline std::string wrap_words(const std::string& words, size_t column, size_t indent,
+                              size_t width = 100) {
+  std::string text;
+  size_t at = column, start = 0;
+  while (start < words.size()) {
+    size_t end = words.find(' ', start);
+    if (end == std::string::npos) end = words.size();
+    const std::string word = words.substr(start, end - start);
+    start = end + 1;
+    if (word.empty()) continue;
+    const bool first_on_line = at == column && text.empty();
+    if (!first_on_line && at + 1 + word.size() > width) {
+      text += "\n" + std::string(indent, ' ');
+      at = indent;
+    } else if (!first_on_line) {
+      text += ' ';
+      ++at;
+    }
+    text += word;
+    at += word.size();
+  }
+  return text;
 }
 
 // "[--dis medium] [--mls rigid] ...": the flags with their defaults, for a usage synopsis.
@@ -63,18 +93,22 @@ template <typename Options>
 std::string option_flag_synopsis(const OptionTable<Options>& table) {
   std::string text;
   for (const auto& d : table)
-    text += std::string(text.empty() ? "" : " ") + "[--" + d.flag + " " +
-            option_value_text(d, d.default_value()) + "]";
+    if (d.on_command_line())
+      text += std::string(text.empty() ? "" : " ") + "[--" + d.flag + " " +
+              option_value_text(d, d.default_value()) + "]";
   return text;
 }
 
-// One help line per flag: "  --reach      <help> (x face size, 0-10; default 0.35)".
+// The help of each flag: "  --reach      <help> (x face size, 0-10; default 0.35)", wrapped
+// at 100 columns under the help's first column.
 template <typename Options>
 std::string option_flag_help(const OptionTable<Options>& table) {
+  constexpr size_t kHelpColumn = 15;
   std::string text;
   for (const auto& d : table) {
+    if (!d.on_command_line()) continue;
     std::string flag = std::string("  --") + d.flag;
-    flag.resize(std::max<size_t>(flag.size() + 2, 13), ' ');
+    flag.resize(std::max<size_t>(flag.size() + 2, kHelpColumn), ' ');
     std::string values;
     if (d.kind == OptionKind::choice) {
       for (size_t i = 0; i < d.choices.size(); ++i) values += (i ? ", " : "") + d.choices[i];
@@ -82,8 +116,11 @@ std::string option_flag_help(const OptionTable<Options>& table) {
       values = std::string(*d.unit ? d.unit : "") + (*d.unit ? ", " : "") +
                format_option_number(d.low) + "-" + format_option_number(d.high);
     }
-    text += flag + d.help + " (" + values + "; default " + option_value_text(d, d.default_value()) +
-            ")\n";
+    text += flag +
+            wrap_words(std::string(d.help) + " (" + values + "; default " +
+                           option_value_text(d, d.default_value()) + ")",
+                       flag.size(), kHelpColumn) +
+            "\n";
   }
   return text;
 }

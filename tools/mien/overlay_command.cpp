@@ -71,7 +71,7 @@ int run_overlay(const std::vector<std::string>& args) {
   check_fit_matches_model(fit, model, fit_path);
   const LandmarkTrack track = read_landmark_track(track_path);
   for (const int t : frames)
-    if (t < fit.first_frame || t > fit.last_frame)
+    if (!fit.find(t))
       throw Error({fit_path, t, {}}, "no such frame in the fit (frames " +
                                          std::to_string(fit.first_frame) + "-" +
                                          std::to_string(fit.last_frame) + ")");
@@ -88,9 +88,7 @@ int run_overlay(const std::vector<std::string>& args) {
     }();
     // Drawn over the linear pixels (colours are linear, as in the Fit Face node), then encoded.
     const ImageView view = zoomed.view();
-    draw_fit_overlay(view, view.bounds, model, fit,
-                     fit.frames[static_cast<size_t>(t - fit.first_frame)], track.find(t),
-                     track.point_count,
+    draw_fit_overlay(view, view.bounds, model, fit, *fit.find(t), track.find(t), track.point_count,
                      OverlayTransform{static_cast<double>(zoom), static_cast<double>(zoom)});
     write_image(out.path(t), display_encoded(zoomed.image));
   }

@@ -85,9 +85,9 @@ void write_retime_plot(const std::string& path, const FaceModel& model, const Fi
   if (refit)
     for (int i = 0; i < n; ++i) {
       const int frame = first + i;
-      check.push_back(frame >= refit->first_frame && frame <= refit->last_frame
-                          ? expression_strength(model, refit->frames[static_cast<size_t>(frame - refit->first_frame)].beta, names)
-                          : tgt[static_cast<size_t>(i)]);
+      const FitFrame* refitted = refit->find(frame);
+      check.push_back(refitted ? expression_strength(model, refitted->beta, names)
+                               : tgt[static_cast<size_t>(i)]);
     }
   double lo = std::min({*std::min_element(src.begin(), src.end()),
                         *std::min_element(tgt.begin(), tgt.end()),

@@ -10,6 +10,7 @@
 
 #include "fit/problem.hpp"
 #include "mien/base/error.hpp"
+#include "mien/fit/fit_option_table.hpp"
 #include "mien/model/ibug68.hpp"
 
 namespace mien {
@@ -312,6 +313,10 @@ const char* contour_rule_name(ContourRule rule) {
   return "fixed";
 }
 
+bool stopped_at_iteration_cap(const FitSidecar& fit) {
+  return fit.termination == fit_termination_name(FitTermination::iteration_cap);
+}
+
 ContourRule parse_contour_rule(const std::string& text, const std::string& option) {
   for (ContourRule rule : {ContourRule::chain, ContourRule::visible, ContourRule::fixed})
     if (text == contour_rule_name(rule)) return rule;
@@ -335,29 +340,11 @@ const char* fit_termination_name(FitTermination termination) {
 }
 
 void FitOptions::validate() const {
-  const auto check = [](double value, double low, double high, const char* name) {
-    if (!std::isfinite(value) || value < low || value > high)
-      throw Error({{}, {}, name}, "is " + std::to_string(value) + ": must be a number from " +
-                                      std::to_string(low) + " to " + std::to_string(high));
-  };
-  check(landmark_sigma_px, 1e-6, 1e6, "landmark_sigma_px");
-  // 1e12: beyond any λ that keeps the data term meaningful.
-  check(lambda_identity, 0, 1e12, "lambda_identity");
-  check(lambda_expression, 0, 1e12, "lambda_expression");
-  check(lambda_velocity, 0, 1e12, "lambda_velocity");
-  check(lambda_acceleration, 0, 1e12, "lambda_acceleration");
-  check(weights.brows, 0, 1e6, "weights.brows");
-  check(weights.contour, 0, 1e6, "weights.contour");
-  check(weights.other, 0, 1e6, "weights.other");
-  check(huber_sigmas, 0, 100, "huber_sigmas");
-  check(landmark_bias_px, 0, 100, "landmark_bias_px");
-  check(relative_tolerance, 0, 1, "relative_tolerance");
-  if (max_iterations < 1 || max_iterations > 100000)
-    throw Error({{}, {}, "max_iterations"}, "must be 1 to 100000");
-  if (contour_settle_iterations < 0 || contour_settle_iterations > 100000)
-    throw Error({{}, {}, "contour_settle_iterations"}, "must be 0 to 100000");
-  if (coordinate_iterations < 0 || coordinate_iterations > max_iterations)
-    throw Error({{}, {}, "coordinate_iterations"}, "must be 0 to max_iterations");
+  validate_options(fit_option_table(), *this, "fit");
+  if (coordinate_iterations > max_iterations)
+    throw Error({{}, {}, "coordinate_iterations"}, "fit: " + std::to_string(coordinate_iterations) +
+                                                       " is more than max_iterations (" +
+                                                       std::to_string(max_iterations) + ")");
 }
 
 FitOptions default_fit_options(FitMethod method) {
@@ -548,22 +535,7 @@ FitSidecar to_sidecar(const FitResult& result, const FaceModel& model, const Lan
   fit.image_height = track.image_height;
   fit.pixel_aspect = track.pixel_aspect;
   fit.frame_rate = track.frame_rate;  // for the retime's limits in seconds
-  fit.options = {{"method", fit_method_name(options.method)},
-                 {"lambda_identity", options.lambda_identity},
-                 {"lambda_expression", options.lambda_expression},
-                 {"lambda_velocity", options.lambda_velocity},
-                 {"lambda_acceleration", options.lambda_acceleration},
-                 {"landmark_sigma_px", options.landmark_sigma_px},
-                 {"landmark_bias_px", options.landmark_bias_px},
-                 {"weights",
-                  {{"brows", options.weights.brows},
-                   {"contour", options.weights.contour},
-                   {"other", options.weights.other}}},
-                 {"huber_sigmas", options.huber_sigmas},
-                 {"contours", contour_rule_name(options.contour_rule)},
-                 {"contour_settle_iterations", options.contour_settle_iterations},
-                 {"max_iterations", options.max_iterations},
-                 {"relative_tolerance", options.relative_tolerance}};
+  fit.options = fit_options_record(options);
   fit.gamma = result.gamma;
   fit.frames = result.frames;
   // The per-frame baseline: each observed frame keeps its own γ (frame_gammas, in frame order).

@@ -35,9 +35,9 @@ SourceFace source_face(const FitSidecar& fit, const RetimeFrame& frame) {
 
 bool edit_leaves_frame_alone(const FitSidecar& fit, const RetimeSidecar& retime, int t) {
   const RetimeFrame* frame = find_retime_frame(retime, t);
-  if (!frame || frame->source_position != t || t < fit.first_frame || t > fit.last_frame) return false;
-  return retime.target_gamma == fit.gamma &&
-         frame->target_beta == fit.frames[static_cast<size_t>(t - fit.first_frame)].beta;
+  const FitFrame* fitted = fit.find(t);
+  if (!frame || !fitted || frame->source_position != t) return false;
+  return retime.target_gamma == fit.gamma && frame->target_beta == fitted->beta;
 }
 
 EditFrames::EditFrames(const FaceModel& model, const FitSidecar& fit, const RetimeSidecar& retime,

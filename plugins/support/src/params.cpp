@@ -77,6 +77,17 @@ Param::Param(OfxImageEffectHandle instance, const char* name) : name_(name) {
         ("paramGetHandle(" + name_ + ")").c_str());
 }
 
+bool Param::set_enabled(bool enabled) const noexcept {
+  try {
+    OfxPropertySetHandle props = nullptr;
+    return parameter_suite().paramGetPropertySet(handle_, &props) == kOfxStatOK &&
+           property_suite().propSetInt(props, kOfxParamPropEnabled, 0, enabled ? 1 : 0) ==
+               kOfxStatOK;
+  } catch (...) {  // a missing suite: StatusError
+    return false;
+  }
+}
+
 double DoubleParam::value(double time) const {
   double v = 0;
   check(parameter_suite().paramGetValueAtTime(handle_, time, &v), "paramGetValueAtTime");

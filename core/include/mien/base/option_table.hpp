@@ -17,6 +17,16 @@ namespace mien {
 
 enum class OptionKind { real, integer, choice };
 
+// Where an option is offered besides validate() and the sidecar, which see every option.
+// Options no user needs to set (a stopping tolerance, the landmark groups' weights) are
+// recorded only, so that a sidecar still says everything its result was made with.
+enum OptionFronts : unsigned {
+  kRecordedOnly = 0,
+  kOnCommandLine = 1u << 0,
+  kInNode = 1u << 1,
+  kEveryFront = kOnCommandLine | kInNode,
+};
+
 template <typename Options>
 struct OptionDescription {
   const char* name =
@@ -32,8 +42,27 @@ struct OptionDescription {
   std::vector<std::string> choices;           // choice: the names, in the order of their index
   std::function<double(const Options&)> get;  // choice: the index
   std::function<void(Options&, double)> set;
+  unsigned fronts = kEveryFront;
+  // The node's parameter's name where it is not `name`: kept from before the table, so that
+  // saved projects and graphs still load. "" for `name`.
+  const char* param = "";
 
   double default_value() const { return get(Options{}); }
+  const char* param_name() const { return *param ? param : name; }
+  bool on_command_line() const { return (fronts & kOnCommandLine) != 0; }
+  bool in_node() const { return (fronts & kInNode) != 0; }
+
+  // Modifiers for the table's entries: `real_option(...).offered(kOnCommandLine)`.
+  OptionDescription offered(unsigned where) const {
+    OptionDescription d = *this;
+    d.fronts = where;
+    return d;
+  }
+  OptionDescription known_in_node_as(const char* param_name) const {
+    OptionDescription d = *this;
+    d.param = param_name;
+    return d;
+  }
 };
 
 template <typename Options>

@@ -114,6 +114,9 @@ enum class FitTermination {
   per_frame,      // the per-frame baseline: each frame stopped on its own
 };
 const char* fit_termination_name(FitTermination termination);
+// Whether the fit a sidecar holds stopped at its iteration cap (its `termination` names
+// FitTermination::iteration_cap); false for sidecars older than the record.
+bool stopped_at_iteration_cap(const FitSidecar& fit);
 
 // Progress of the descent: iterations done of the cap, and the energy now. Return false to
 // cancel: the fit stops after the current iteration, with the state reached so far.

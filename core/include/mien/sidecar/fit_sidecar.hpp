@@ -68,6 +68,14 @@ struct FitSidecar {
   // Why the fit stopped, as fit_termination_name() writes it ("iteration_cap": the Fit Face
   // node warns); empty in sidecars written before the field existed.
   std::string termination;
+
+  // The fitted frame `t`; nullptr outside [first_frame, last_frame]. Callers ask this instead
+  // of indexing `frames` with t − first_frame themselves.
+  const FitFrame* find(int t) const {
+    if (t < first_frame || t > last_frame || frames.empty()) return nullptr;
+    const size_t index = static_cast<size_t>(t - first_frame);
+    return index < frames.size() ? &frames[index] : nullptr;
+  }
 };
 
 // Throw mien::Error naming the file, the frame and the field: wrong schema or version,

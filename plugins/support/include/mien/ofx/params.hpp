@@ -62,6 +62,9 @@ class Param {
  public:
   Param(OfxImageEffectHandle instance, const char* name);
   const std::string& name() const { return name_; }
+  // Greys the parameter out in the host's panel or lets it be set again. Cosmetic, so it
+  // never throws: a host that refuses leaves the parameter as it was (false).
+  bool set_enabled(bool enabled) const noexcept;
 
  protected:
   OfxParamHandle handle_ = nullptr;
