@@ -48,6 +48,7 @@ add_library(mien_core
   src/edit/expression_edit.cpp
   src/edit/flow_reach.cpp
   src/edit/retime.cpp
+  src/edit/retime_option_table.cpp
   src/edit/source_path.cpp
   src/pixels/background_flow.cpp
   src/pixels/boundary_blend.cpp

@@ -23,6 +23,7 @@ add_executable(mien
   mien/overlay_command.cpp
   mien/progress.cpp
   mien/retime_command.cpp
+  mien/retime_flags.cpp
   mien/retime_plot.cpp
   mien/seq_command.cpp
   mien/shape_command.cpp

@@ -13,6 +13,7 @@
 #include "mien/base/cache_paths.hpp"
 #include "mien/base/error.hpp"
 #include "mien/edit/expression_edit.hpp"
+#include "mien/edit/retime_option_table.hpp"
 #include "mien/image/frame_rate.hpp"
 #include "mien/model/model_cache.hpp"
 #include "mien/ofx/analyse.hpp"
@@ -21,6 +22,7 @@
 #include "mien/ofx/effect.hpp"
 #include "mien/ofx/frame_cache.hpp"
 #include "mien/ofx/messages.hpp"
+#include "mien/ofx/option_params.hpp"
 #include "mien/ofx/params.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
 #include "mien/ofx/source_copy.hpp"
@@ -49,19 +51,7 @@ constexpr const char* components = "components";
 constexpr const char* key_frame = "key_frame";
 constexpr const char* training_identity = "training_identity";
 constexpr const char* ease = "ease";
-constexpr const char* band_seconds = "band_seconds";
-constexpr const char* max_jump_seconds = "max_jump_seconds";
-constexpr const char* max_hold_seconds = "max_hold_seconds";
-constexpr const char* retime_method = "retime_method";
-constexpr const char* min_speed = "min_speed";
-constexpr const char* max_speed = "max_speed";
-constexpr const char* max_acceleration = "max_acceleration";
-constexpr const char* speed_cost = "speed_cost";
-constexpr const char* reach_cm = "reach_cm";
-constexpr const char* opening_tolerance_cm = "opening_tolerance_cm";
-constexpr const char* eye_opening_tolerance_cm = "eye_opening_tolerance_cm";
-constexpr const char* bias = "bias";
-constexpr const char* component_weight = "component_weight";
+// The retime's own options are parameters by retime_option_table()'s names.
 constexpr const char* revision = "revision";
 }  // namespace param
 
@@ -84,13 +74,25 @@ enum class NeutralChoice { shot, model, frame };
 const std::vector<std::string> kNeutralOptions = {"a frame of the shot (automatic)", "the model's neutral",
                                                   "the neutral frame below"};
 
-// Parameters that define the retime: a change rewrites the sidecar.
-const char* const kRetimeParams[] = {param::fit_file, param::retime_file, param::model_file, param::edit, param::edit_file, param::alpha,
-                                     param::whole_shot, param::first_frame, param::last_frame, param::neutral, param::neutral_frame,
-                                     param::components, param::key_frame, param::training_identity, param::ease, param::band_seconds,
-                                     param::max_jump_seconds, param::max_hold_seconds, param::bias, param::component_weight,
-                                     param::retime_method, param::min_speed, param::max_speed, param::max_acceleration, param::reach_cm,
-                                     param::opening_tolerance_cm, param::eye_opening_tolerance_cm, param::speed_cost};
+// Parameters that define the retime: a change rewrites the sidecar. The retime's options do
+// too (defines_retime).
+const char* const kEditParams[] = {param::fit_file,   param::retime_file,       param::model_file,
+                                   param::edit,       param::edit_file,         param::alpha,
+                                   param::whole_shot, param::first_frame,       param::last_frame,
+                                   param::neutral,    param::neutral_frame,     param::components,
+                                   param::key_frame,  param::training_identity, param::ease};
+
+bool defines_retime(const std::string& name) {
+  if (std::find(std::begin(kEditParams), std::end(kEditParams), name) != std::end(kEditParams))
+    return true;
+  for (const auto& d : mien::retime_option_table())
+    if (name == d.param_name()) return true;
+  return false;
+}
+
+const char* method_param() {
+  return mien::find_option(mien::retime_option_table(), "retime_method")->param_name();
+}
 
 class RetimeDtw : public Effect {
  public:
@@ -104,21 +106,10 @@ class RetimeDtw : public Effect {
         edit_file_(handle, param::edit_file),
         components_(handle, param::components),
         edit_(handle, param::edit),
-        method_(handle, param::retime_method),
+        method_(handle, method_param()),
         neutral_(handle, param::neutral),
         alpha_(handle, param::alpha),
-        bias_(handle, param::bias),
-        component_weight_(handle, param::component_weight),
-        min_speed_(handle, param::min_speed),
-        max_speed_(handle, param::max_speed),
-        max_acceleration_(handle, param::max_acceleration),
-        speed_cost_(handle, param::speed_cost),
-        reach_cm_(handle, param::reach_cm),
-        opening_tolerance_cm_(handle, param::opening_tolerance_cm),
-        eye_opening_tolerance_cm_(handle, param::eye_opening_tolerance_cm),
-        band_seconds_(handle, param::band_seconds),
-        max_jump_seconds_(handle, param::max_jump_seconds),
-        max_hold_seconds_(handle, param::max_hold_seconds),
+        retime_options_(handle, mien::retime_option_table()),
         whole_shot_(handle, param::whole_shot),
         first_frame_(handle, param::first_frame),
         last_frame_(handle, param::last_frame),
@@ -126,11 +117,13 @@ class RetimeDtw : public Effect {
         key_frame_(handle, param::key_frame),
         training_identity_(handle, param::training_identity),
         ease_(handle, param::ease),
-        revision_(handle, param::revision) {}
+        revision_(handle, param::revision) {
+    enable_method_params(0);  // as the project left the method
+  }
 
   void changed_param(const std::string& name, const std::string& reason, double time) override {
-    const bool edited = reason == kOfxChangeUserEdited &&
-                        std::find(std::begin(kRetimeParams), std::end(kRetimeParams), name) != std::end(kRetimeParams);
+    if (name == method_param()) enable_method_params(time);
+    const bool edited = reason == kOfxChangeUserEdited && defines_retime(name);
     if (!edited && !pressed(name, reason, kRetimeButton)) return;
     const std::string fit_path = fit_file_.value(time), out = retime_file_.value(time);
     if (fit_path.empty() || out.empty()) return;  // not set up yet: nothing to retime
@@ -217,6 +210,18 @@ class RetimeDtw : public Effect {
     return mien::resolve_model_path(name.empty() ? "default" : name);
   }
 
+  // Only the chosen method's options can be set; the other's are disabled.
+  void enable_method_params(double time) const {
+    const bool smooth =
+        static_cast<mien::RetimeMethod>(method_.value(time)) == mien::RetimeMethod::smooth;
+    for (const auto& d : mien::retime_option_table()) {
+      if (mien::read_by_smooth_retime_only(d))
+        DoubleParam(handle(), d.param_name()).set_enabled(smooth);
+      if (mien::read_by_paper_retime_only(d))
+        DoubleParam(handle(), d.param_name()).set_enabled(!smooth);
+    }
+  }
+
   mien::EditSpec edit_at(double time) const {
     const auto source = static_cast<EditSource>(edit_.value(time));
     if (source == EditSource::file) return mien::read_edit_spec(edit_file_.value(time));
@@ -250,23 +255,10 @@ class RetimeDtw : public Effect {
   // The limits in seconds, converted with the fit's frame rate or, when the fit states none,
   // the Source clip's as the host gives it (mien retime assumes 25 fps there instead).
   mien::RetimeOptions options_at(double time, const std::string& fit_path) {
-    mien::RetimeOptions options;
-    options.seconds.band = band_seconds_.value(time);
-    options.seconds.max_jump = max_jump_seconds_.value(time);
-    options.seconds.max_hold = max_hold_seconds_.value(time);
+    mien::RetimeOptions options = retime_options_.value(time);
     if (!fits_.get(fit_path)->frame_rate)
       if (const double host = source_.frame_rate(); mien::is_valid_frame_rate(host))
         options.frame_rate = host;
-    options.dtw.bias = bias_.value(time);
-    options.component_weight = component_weight_.value(time);
-    options.method = static_cast<mien::RetimeMethod>(method_.value(time));
-    options.speed.min_speed = min_speed_.value(time);
-    options.speed.max_speed = max_speed_.value(time);
-    options.speed.max_acceleration = max_acceleration_.value(time);
-    options.speed.speed_cost = speed_cost_.value(time);
-    options.reach.max_residual_cm = reach_cm_.value(time);
-    options.reach.opening_tolerance_cm = opening_tolerance_cm_.value(time);
-    options.reach.eye_opening_tolerance_cm = eye_opening_tolerance_cm_.value(time);
     return options;
   }
 
@@ -277,8 +269,8 @@ class RetimeDtw : public Effect {
   Clip source_, output_;
   StringParam fit_file_, retime_file_, model_file_, edit_file_, components_;
   ChoiceParam edit_, method_, neutral_;
-  DoubleParam alpha_, bias_, component_weight_, min_speed_, max_speed_, max_acceleration_, speed_cost_, reach_cm_,
-      opening_tolerance_cm_, eye_opening_tolerance_cm_, band_seconds_, max_jump_seconds_, max_hold_seconds_;
+  DoubleParam alpha_;
+  OptionParams<mien::RetimeOptions> retime_options_;
   BoolParam whole_shot_;
   IntParam first_frame_, last_frame_, neutral_frame_, key_frame_, training_identity_, ease_, revision_;
   SidecarCache<mien::FitSidecar> fits_{[](const std::string& path) { return mien::read_fit_sidecar(path); }};
@@ -290,7 +282,6 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
   define_clip(descriptor, kOfxImageEffectSimpleSourceClipName).set_int(kOfxImageEffectPropTemporalClipAccess, 1);
   define_clip(descriptor, kOfxImageEffectOutputClipName);
   const ParamDefiner params(descriptor);
-  const mien::RetimeOptions defaults;
   constexpr int kFrameLimit = 2'000'000'000;
   define_sidecar_param(params, param::fit_file, "Fit file", "the fit of the shot (Fit Face, mien fit)");
   params.define_string(param::retime_file, "Retime file", "", kOfxParamStringIsFilePath, "where the retime is written (JSON)")
@@ -314,38 +305,7 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
                     "replace: the frame whose expression the section passes through; the minimum: none");
   params.define_int(param::training_identity, "Training identity", 0, 0, 100000, "identity: the model's training identity");
   params.define_int(param::ease, "Ease (frames)", 4, 0, 100000, "frames over which a section's edit eases in and out");
-  // In seconds, at the fit's frame rate or else the host's (docs/retime.md): 2 s, 0.24 s and
-  // 0.48 s are 50, 6 and 12 frames (max_hold 11) at 25 fps.
-  params.define_double(param::band_seconds, "DTW band (s)", defaults.seconds.band, 0, 1e5,
-                       "how far from t the map may draw, in seconds; 0: the identity map");
-  params.define_double(param::max_jump_seconds, "Largest jump (s)", defaults.seconds.max_jump, 1e-6, 1e5,
-                       "the map's largest forward step, in seconds (at least one frame)");
-  params.define_double(param::max_hold_seconds, "Longest hold (s)", defaults.seconds.max_hold, 0, 1e5,
-                       "the longest one source frame shows, in seconds");
-  // The method, in RetimeMethod's order, named by core's own name function.
-  params.define_choice(param::retime_method, "Retime",
-                       enum_options({mien::RetimeMethod::smooth, mien::RetimeMethod::paper}, mien::retime_method_name),
-                       static_cast<int>(defaults.method),
-                       "smooth: frame t is its own source wherever the expression flow reaches the target, elsewhere "
-                       "a smooth motion through the shot (interpolated between frames); paper: the paper's DTW, whole "
-                       "frames with holds and jumps (the jump and hold limits apply to it alone)");
-  params.define_double(param::min_speed, "Slowest speed", defaults.speed.min_speed, 0, 1,
-                       "smooth: the slowest the source plays, source frames per frame (above 0: never freezes)");
-  params.define_double(param::max_speed, "Fastest speed", defaults.speed.max_speed, 1, 100,
-                       "smooth: the fastest the source plays, source frames per frame");
-  params.define_double(param::max_acceleration, "Acceleration (/s)", defaults.speed.max_acceleration, 1e-6, 1e5,
-                       "smooth: how fast the speed may change, per second");
-  params.define_double(param::speed_cost, "Pace cost", defaults.speed.speed_cost, 0, 1e6,
-                       "smooth: the cost per frame of playing at speed 0 or 2, against the face's distance");
-  params.define_double(param::reach_cm, "Flow reach (cm)", defaults.reach.max_residual_cm, 0, 100,
-                       "smooth: frame t is its own source where the flow's residual stays within this on the face");
-  params.define_double(param::opening_tolerance_cm, "Opening tolerance (cm)", defaults.reach.opening_tolerance_cm, 0, 100,
-                       "smooth: and the mouth opens no wider than frame t's by more than this");
-  params.define_double(param::eye_opening_tolerance_cm, "Eye opening tolerance (cm)", defaults.reach.eye_opening_tolerance_cm,
-                       0, 100, "smooth: and no eye opens wider than frame t's by more than this");
-  params.define_double(param::bias, "Nearness bias", defaults.dtw.bias, 0, 1e6, "cost of a whole band away from t (§5.4)");
-  params.define_double(param::component_weight, "Component weight", defaults.component_weight, 0, 1e6,
-                       "with named expressions: how much more their part of the distance counts");
+  define_option_params(params, mien::retime_option_table());
   define_analyse_button(params, kRetimeButton, "Retime", "write the retime file now");
   params.define_int(param::revision, "Revision", 0, 0, 1 << 30, "how many times the retime was written")
       .set_int(kOfxParamPropEnabled, 0);

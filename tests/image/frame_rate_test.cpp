@@ -216,22 +216,20 @@ TEST(FrameRateTest, LimitsInSecondsBecomeFramesAtTheShotsRate) {
   } catch (const Error& error) {
     EXPECT_EQ(error.context().field, "max_hold_seconds");
   }
-  // A limit set in `dtw` alone is not read: refused, naming the field, not silently replaced
-  // by the durations' limit.
+  // A limit in frames wins over its duration; outside the DTW's range it is refused, naming
+  // the DTW's field. (RetimeOptions once also held a DtwOptions whose band, max_step and
+  // max_hold were not read, a third way to state a limit, refused by validate(); the field is
+  // gone and each limit is stated as a duration or in frames.)
   bad = RetimeOptions{};
-  bad.dtw.band = 20;
+  bad.band_frames = 20;
+  EXPECT_EQ(retime_limits(bad, 25.0).dtw.band, 20);
+  bad.max_hold_frames = 101;
   try {
     retime_limits(bad, 25.0);
-    ADD_FAILURE() << "an unread dtw.band was accepted";
+    ADD_FAILURE() << "a hold of 101 frames was accepted";
   } catch (const Error& error) {
-    EXPECT_EQ(error.context().field, "dtw.band");
-    EXPECT_THAT(error.what(), HasSubstr("band_frames"));
+    EXPECT_EQ(error.context().field, "max_hold");
   }
-  bad.band_frames = 20;  // the same limit in frames: read, so accepted
-  EXPECT_EQ(retime_limits(bad, 25.0).dtw.band, 20);
-  bad = RetimeOptions{};
-  bad.dtw.max_hold = 3;
-  EXPECT_THROW(retime_limits(bad, 25.0), Error);
 }
 
 // The longest run of one source frame in a retime's map (output frames).

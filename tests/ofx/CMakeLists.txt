@@ -109,4 +109,5 @@ mien_ofx_test(option_agreement_test option_agreement_test.cpp ${PROJECT_SOURCE_D
               LIBRARIES mien_render_fixture)
 target_include_directories(option_agreement_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/mien)
 target_compile_definitions(option_agreement_test PRIVATE MIEN_PATH="$<TARGET_FILE:mien>")
-add_dependencies(option_agreement_test mien mien-render MienFitFace MienExpressionFlow MienBoundaryBlend)
+add_dependencies(option_agreement_test mien mien-render MienFitFace MienRetimeDTW MienExpressionFlow
+                 MienBoundaryBlend)

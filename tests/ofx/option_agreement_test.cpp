@@ -1,6 +1,6 @@
 // One description per option (mien/base/option_table.hpp): for every option of the stages
-// described so far (the fit, the expression flow and the boundary blend), the command line's
-// help, the command line's parsing, the node's parameter as a host sees it (`mien-render
+// described so far (the fit, the retime, the expression flow and the boundary blend), the command
+// line's help, the command line's parsing, the node's parameter as a host sees it (`mien-render
 // --list`), the stage's validate() and the sidecar's record state the same name, default and
 // range. Each expectation is built here from the table's fields, not by the functions under
 // test (numbers in the help as format_option_number writes them, tested below).
@@ -14,6 +14,7 @@
 
 #include "arguments.hpp"
 #include "mien/base/error.hpp"
+#include "mien/edit/retime_option_table.hpp"
 #include "mien/fit/fit_option_table.hpp"
 #include "mien/pixels/boundary_blend.hpp"
 #include "mien/pixels/expression_flow.hpp"
@@ -214,6 +215,16 @@ TEST(OptionAgreementTest, TheFitsOptionsAgreeInTheCommandLineTheNodeValidateAndT
   EXPECT_EQ(listing.find("param method:"), std::string::npos);
 }
 
+TEST(OptionAgreementTest, TheRetimesOptionsAgreeInTheCommandLineTheNodeAndValidate) {
+  const std::string help = run_output(std::string(MIEN_PATH) + " retime --help");
+  const std::string listing = test::run_render({"--list"}).output;
+  for (const auto& d : retime_option_table()) {
+    expect_help_states(help, d);
+    expect_param_states(listing, d);
+  }
+  expect_range_enforced(retime_option_table());
+}
+
 // The sidecar records every option, each read back exactly: set each option to a value other
 // than its default (the end of its range farthest from it; another choice), record, read.
 TEST(OptionAgreementTest, AFitSidecarRecordsEveryOptionAndReadsItBack) {
@@ -268,8 +279,10 @@ TEST(OptionAgreementTest, OptionNumbersReadBackExactlyInTheirShortestForm) {
   EXPECT_EQ(format_option_number(std::nan("")), "nan");
 }
 
-TEST(OptionAgreementTest, MienEditsUsageListsTheFlowAndBlendOptions) {
+TEST(OptionAgreementTest, MienEditsUsageListsTheRetimeFlowAndBlendOptions) {
   const std::string help = run_output(std::string(MIEN_PATH) + " edit --help");
+  for (const auto& d : retime_option_table())
+    EXPECT_NE(help.find(std::string("[--") + d.flag + " "), std::string::npos) << d.flag;
   for (const auto& d : expression_flow_option_table())
     EXPECT_NE(help.find(std::string("[--") + d.flag + " "), std::string::npos) << d.flag;
   for (const auto& d : boundary_blend_option_table())

@@ -201,7 +201,7 @@ TEST(StageTest, OptionsOutOfRangeAreRefusedNamingTheOption) {
   EXPECT_EQ(field_of(fit), "max_iterations");
   RetimeOptions retime;
   EXPECT_EQ(field_of(retime), "accepted");
-  retime.dtw.max_step = 0;
+  retime.max_step_frames = 0;
   EXPECT_EQ(field_of(retime), "max_step");
   retime = RetimeOptions{};
   retime.component_weight = std::nan("");

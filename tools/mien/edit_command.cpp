@@ -12,6 +12,7 @@
 #include "command.hpp"
 #include "edit_review.hpp"
 #include "mien/base/error.hpp"
+#include "mien/edit/retime_option_table.hpp"
 #include "mien/image/frame_rate.hpp"
 #include "mien/image/frame_sequence.hpp"
 #include "mien/model/model_cache.hpp"
@@ -22,6 +23,7 @@
 #include "model_path.hpp"
 #include "option_flags.hpp"
 #include "preview.hpp"
+#include "retime_flags.hpp"
 #include "retime_plot.hpp"
 
 namespace mien::cli {
@@ -37,17 +39,16 @@ const std::string& usage() {
       "N]\n"
       "                 [--landmarks TRACK.json] [--refine] [--check] [--model default|FILE] "
       "[--work DIR] [--threads N]\n"
-      "                 [--fps R] [--retime smooth|paper] [--min-speed S] [--max-speed S]\n"
-      "                 [--max-acceleration A] [--reach-cm C] [--opening-tolerance-cm C]\n"
-      "                 [--eye-opening-tolerance-cm C] [--speed-cost C]\n"
+      "                 [--fps R]\n"
       "                 " +
-      option_flag_synopsis(expression_flow_option_table()) + " " +
-      option_flag_synopsis(boundary_blend_option_table()) +
+      wrap_words(option_flag_synopsis(retime_option_table()) + " " +
+                     option_flag_synopsis(expression_flow_option_table()) + " " +
+                     option_flag_synopsis(boundary_blend_option_table()),
+                 17, 17) +
       "\n"
       "  RANGE        the shot's frames, e.g. 1001-1100 (default: every frame on disk)\n"
       "  --alpha etc. the edit, as `mien retime` takes it (A < 1 suppresses, A > 1 exaggerates)\n"
-      "  --retime etc. the retime's method and the smooth retime's limits, as `mien retime` takes "
-      "them\n"
+      "  --retime etc. the retime's options, as `mien retime` takes them\n"
       "  --max-warp, --dis etc. the flow's and the blend's options, as `mien flow` and `mien "
       "blend`\n"
       "               take them\n"
@@ -101,30 +102,16 @@ int run_edit(const std::vector<std::string>& args) {
     std::cout << usage();
     return 0;
   }
-  const Arguments a(args,
-                    with_option_flags(with_option_flags({"out",
-                                                         "alpha",
-                                                         "edit",
-                                                         "components",
-                                                         "frames",
-                                                         "neutral",
-                                                         "neutral-frame",
-                                                         "landmarks",
-                                                         "model",
-                                                         "work",
-                                                         "threads",
-                                                         "fps",
-                                                         "retime",
-                                                         "min-speed",
-                                                         "max-speed",
-                                                         "max-acceleration",
-                                                         "reach-cm",
-                                                         "opening-tolerance-cm",
-                                                         "eye-opening-tolerance-cm",
-                                                         "speed-cost"},
-                                                        expression_flow_option_table()),
-                                      boundary_blend_option_table()),
-                    {"refine", "check"});
+  const Arguments a(
+      args,
+      with_option_flags(
+          with_option_flags(
+              with_option_flags({"out", "alpha", "edit", "components", "frames", "neutral",
+                                 "neutral-frame", "landmarks", "model", "work", "threads", "fps"},
+                                retime_option_table()),
+              expression_flow_option_table()),
+          boundary_blend_option_table()),
+      {"refine", "check"});
   if (a.positional().empty() || a.positional().size() > 2)
     throw Error({{}, {}, "edit"}, "\n" + usage());
   if (a.has("edit") == a.has("alpha")) throw Error({{}, {}, "--edit"}, "give either --edit FILE or --alpha A");
@@ -134,7 +121,9 @@ int run_edit(const std::vector<std::string>& args) {
       a.positional().size() == 2 ? parse_frame_range(a.positional()[1]) : source.discover();
   if (frames.empty()) throw Error({source.pattern(), {}, {}}, "no frames on disk match this pattern");
   const std::string range = format_frame_range(frames);
-  {  // The flow's and the blend's flags are read here too, so a bad one stops the edit before it starts.
+  {  // The retime's, the flow's and the blend's flags are read here too, so a bad one stops the
+     // edit before it starts.
+    read_retime_flags(a);
     ExpressionFlowOptions flow_options;
     read_option_flags(a, expression_flow_option_table(), flow_options);
     BoundaryBlendOptions blend_options;
@@ -176,10 +165,10 @@ int run_edit(const std::vector<std::string>& args) {
   run_stage("fit", fit_args(landmarks, in_work("fit.json")));
   std::vector<std::string> retime = {"--fit", in_work("fit.json"), "--model", model, "-o", in_work("retime.json"),
                                      "--plot", in_work("retime.png")};
-  for (const char* option : {"alpha", "edit", "components", "frames", "neutral", "neutral-frame", "retime", "min-speed",
-                             "max-speed", "max-acceleration", "reach-cm", "opening-tolerance-cm",
-                             "eye-opening-tolerance-cm", "speed-cost"})
+  for (const char* option : {"alpha", "edit", "components", "frames", "neutral", "neutral-frame"})
     if (a.has(option)) retime.insert(retime.end(), {std::string("--") + option, a.get(option, "")});
+  for (const std::string& arg : passed_option_flags(a, retime_option_table()))
+    retime.push_back(arg);
   run_stage("retime", retime);
   const std::string flow = in_work("flow/flow.####.exr");
   std::vector<std::string> flow_args = {"--fit",

@@ -63,22 +63,28 @@ std::vector<std::string> passed_option_flags(const Arguments& a,
 }
 
 // `words` broken into lines of at most `width` columns (a longer word stays whole), the first
-// starting at column `column`, the others indented by `indent`. No trailing newline.
+// starting at column `column`, the others indented by `indent`. A bracketed group of a usage
+// synopsis ("[--dis medium]") is one word. No trailing newline.
 inline std::string wrap_words(const std::string& words, size_t column, size_t indent,
                               size_t width = 100) {
+  std::vector<std::string> pieces(1);
+  int depth = 0;
+  for (const char c : words) {
+    if (c == ' ' && depth == 0) {
+      pieces.emplace_back();
+      continue;
+    }
+    depth += c == '[' ? 1 : c == ']' && depth > 0 ? -1 : 0;
+    pieces.back() += c;
+  }
   std::string text;
-  size_t at = column, start = 0;
-  while (start < words.size()) {
-    size_t end = words.find(' ', start);
-    if (end == std::string::npos) end = words.size();
-    const std::string word = words.substr(start, end - start);
-    start = end + 1;
+  size_t at = column;
+  for (const std::string& word : pieces) {
     if (word.empty()) continue;
-    const bool first_on_line = at == column && text.empty();
-    if (!first_on_line && at + 1 + word.size() > width) {
+    if (!text.empty() && at + 1 + word.size() > width) {
       text += "\n" + std::string(indent, ' ');
       at = indent;
-    } else if (!first_on_line) {
+    } else if (!text.empty()) {
       text += ' ';
       ++at;
     }

@@ -7,49 +7,49 @@
 #include "arguments.hpp"
 #include "command.hpp"
 #include "mien/base/error.hpp"
+#include "mien/edit/retime_option_table.hpp"
 #include "mien/image/frame_rate.hpp"
 #include "mien/image/frame_sequence.hpp"
 #include "mien/image/output_check.hpp"
 #include "mien/model/model_cache.hpp"
 #include "mien/stage/retime_stage.hpp"
 #include "model_path.hpp"
+#include "option_flags.hpp"
+#include "retime_flags.hpp"
 #include "retime_plot.hpp"
 
 namespace mien::cli {
 
 namespace {
 
-const char* kUsage =
-    "usage: mien retime --fit FIT.json (--edit EDIT.json | --alpha A [--frames F-L] [--components "
-    "a+b]\n"
-    "                   [--neutral-frame N | --neutral shot|model]) -o RETIME.json\n"
-    "                   [--model default|FILE] [--fps R] [--band-seconds 2] [--max-jump-seconds "
-    "0.24]\n"
-    "                   [--max-hold-seconds 0.48] [--band N] [--max-step N] [--max-hold N] [--bias "
-    "1]\n"
-    "                   [--component-weight 10] [--ease 4] [--plot RETIME.png]\n"
-    "                   [--retime smooth|paper] [--min-speed 0.25] [--max-speed 3]\n"
-    "                   [--max-acceleration 6.25] [--reach-cm 1] [--opening-tolerance-cm 0.15]\n"
-    "                   [--eye-opening-tolerance-cm 0.3] [--speed-cost 0.5]\n"
-    "  --alpha etc.  a magnitude edit (Eq. 25) without writing an edit file: A < 1 suppresses, A > "
-    "1 exaggerates\n"
-    "  --components  named expressions to scale, a+b (a,b is accepted too)\n"
-    "  --neutral     shot (default): scale about a frame of the shot (printed), model: about the\n"
-    "                model's neutral; --neutral-frame N: about frame N\n"
-    "  --retime      smooth (default): frame t is its own source wherever the expression flow\n"
-    "                from it reaches the target (residual within --reach-cm, the mouth opened\n"
-    "                no wider than frame t's by --opening-tolerance-cm, an eye by\n"
-    "                --eye-opening-tolerance-cm); elsewhere the source position moves smoothly\n"
-    "                (--min-speed..--max-speed source frames per output frame, the speed\n"
-    "                changing at most --max-acceleration per second, a pace other than the\n"
-    "                shot's costing --speed-cost per frame), between frames interpolated by\n"
-    "                optical flow. paper: the paper's DTW, whole frames with holds and jumps\n"
-    "  Limits are durations, converted with the shot's frame rate (--fps R, else the fit's\n"
-    "  frame_rate, else 25 fps assumed, with a warning): the map draws from at most 2 s away\n"
-    "  (--band-seconds; --band N in frames); with --retime paper a source frame shows at most\n"
-    "  0.48 s and the map jumps at most 0.24 s at once (--max-hold-seconds, --max-jump-seconds;\n"
-    "  --max-hold N, --max-step N in frames, not with their -seconds flag). Frames whose\n"
-    "  landmarks were lost are never copied (the smooth retime shows one only as itself)\n";
+// The options' flags and help lines come from retime_option_table().
+const std::string& usage() {
+  static const std::string text =
+      "usage: mien retime --fit FIT.json (--edit EDIT.json | --alpha A [--frames F-L] "
+      "[--components "
+      "a+b]\n"
+      "                   [--neutral-frame N | --neutral shot|model]) -o RETIME.json\n"
+      "                   [--model default|FILE] [--fps R] [--band N] [--max-step N] [--max-hold "
+      "N]\n"
+      "                   [--ease 4] [--plot RETIME.png]\n"
+      "                   " +
+      wrap_words(option_flag_synopsis(retime_option_table()), 19, 19) +
+      "\n"
+      "  --alpha etc.   a magnitude edit (Eq. 25) without writing an edit file: A < 1 suppresses,\n"
+      "                 A > 1 exaggerates\n"
+      "  --components   named expressions to scale, a+b (a,b is accepted too)\n"
+      "  --neutral      shot (default): scale about a frame of the shot (printed), model: about "
+      "the\n"
+      "                 model's neutral; --neutral-frame N: about frame N\n" +
+      option_flag_help(retime_option_table()) +
+      "  Limits are durations, converted with the shot's frame rate (--fps R, else the fit's\n"
+      "  frame_rate, else 25 fps assumed, with a warning); --band N, --max-step N and --max-hold "
+      "N\n"
+      "  give one in frames instead (not with its -seconds flag). Options marked paper: are the\n"
+      "  paper's DTW's (--retime paper), smooth: the smooth retime's. Frames whose landmarks were\n"
+      "  lost are never copied (the smooth retime shows one only as itself).\n";
+  return text;
+}
 
 // The magnitude edit the flags describe (the same fields an edit file holds).
 EditSpec edit_from_flags(const Arguments& a) {
@@ -82,55 +82,16 @@ EditSpec edit_from_flags(const Arguments& a) {
 }
 
 int run_retime(const std::vector<std::string>& args) {
-  if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
-    std::cout << kUsage;
-    return 0;
-  }
-  const Arguments a(
-      args, {"fit", "edit", "out", "model", "alpha", "frames", "components", "neutral-frame", "neutral",
-             "component-weight", "fps", "band-seconds", "max-jump-seconds", "max-hold-seconds",
-             "band", "max-step", "max-hold", "bias", "ease", "plot", "retime", "min-speed", "max-speed",
-             "max-acceleration", "reach-cm", "opening-tolerance-cm", "eye-opening-tolerance-cm", "speed-cost"});
+  const OptionTable<RetimeOptions>& table = retime_option_table();
+  const Arguments a(args, with_option_flags({"fit", "edit", "out", "model", "alpha", "frames",
+                                             "components", "neutral-frame", "neutral", "fps",
+                                             "band", "max-step", "max-hold", "ease", "plot"},
+                                            table));
   const std::string fit_path = a.require("fit"), out = a.require("out");
   if (a.has("edit") == a.has("alpha"))
     throw Error({{}, {}, "--edit"}, "give either --edit FILE or --alpha A");
   // Every flag is checked before the model and the fit are read.
-  RetimeOptions options;
-  options.component_weight = a.get_double("component-weight", options.component_weight, 0, 1e6);
-  options.frame_rate = frame_rate_option(a);
-  // Each limit in seconds or in frames, not both: which one wins would be a guess.
-  for (const char* limit : {"band", "max-hold"})
-    if (a.has(limit) && a.has(std::string(limit) + "-seconds"))
-      throw Error({{}, {}, std::string("--") + limit},
-                  std::string("give --") + limit + " (frames) or --" + limit +
-                      "-seconds, not both");
-  if (a.has("max-step") && a.has("max-jump-seconds"))
-    throw Error({{}, {}, "--max-step"},
-                "give --max-step (frames) or --max-jump-seconds, not both");
-  options.method = parse_retime_method(a.get("retime", retime_method_name(options.method)));
-  if (options.method == RetimeMethod::smooth)
-    for (const char* paper_only : {"max-step", "max-hold", "max-jump-seconds", "max-hold-seconds"})
-      if (a.has(paper_only))
-        throw Error({{}, {}, std::string("--") + paper_only},
-                    "limits the paper's DTW: give --retime paper with it (the smooth retime's limits are "
-                    "--min-speed, --max-speed, --max-acceleration)");
-  options.speed.min_speed = a.get_double("min-speed", options.speed.min_speed, 0, 1);
-  options.speed.max_speed = a.get_double("max-speed", options.speed.max_speed, 1, 100);
-  options.speed.max_acceleration = a.get_double("max-acceleration", options.speed.max_acceleration, 1e-6, 1e5);
-  options.speed.speed_cost = a.get_double("speed-cost", options.speed.speed_cost, 0, 1e6);
-  options.reach.max_residual_cm = a.get_double("reach-cm", options.reach.max_residual_cm, 0, 100);
-  options.reach.opening_tolerance_cm =
-      a.get_double("opening-tolerance-cm", options.reach.opening_tolerance_cm, 0, 100);
-  options.reach.eye_opening_tolerance_cm =
-      a.get_double("eye-opening-tolerance-cm", options.reach.eye_opening_tolerance_cm, 0, 100);
-  RetimeLimitsInSeconds& seconds = options.seconds;
-  seconds.band = a.get_double("band-seconds", seconds.band, 0, 1e5);
-  seconds.max_jump = a.get_double("max-jump-seconds", seconds.max_jump, 1e-6, 1e5);
-  seconds.max_hold = a.get_double("max-hold-seconds", seconds.max_hold, 0, 1e5);
-  if (a.has("band")) options.band_frames = a.get_int("band", 0, 0, 100000);  // 0: the identity map
-  if (a.has("max-step")) options.max_step_frames = a.get_int("max-step", 0, 1, 100);
-  if (a.has("max-hold")) options.max_hold_frames = a.get_int("max-hold", 0, 0, 100);
-  options.dtw.bias = a.get_double("bias", options.dtw.bias, 0, 1e6);
+  const RetimeOptions options = read_retime_flags(a);
   const std::optional<EditSpec> flags_edit =
       a.has("alpha") ? std::optional<EditSpec>(edit_from_flags(a)) : std::nullopt;
   const std::string model_file = resolve_model_path(a.get("model", "default"));
@@ -202,7 +163,8 @@ int run_retime(const std::vector<std::string>& args) {
 }  // namespace
 
 Command retime_command() {
-  return {"retime", "edit expressions and retime: source positions per frame (Eq. 25, §4, §5)", run_retime, kUsage};
+  return {"retime", "edit expressions and retime: source positions per frame (Eq. 25, §4, §5)",
+          run_retime, usage().c_str()};
 }
 
 }  // namespace mien::cli

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "mien/base/error.hpp"
+#include "mien/edit/retime_option_table.hpp"
 #include "mien/edit/source_path.hpp"
 
 namespace mien {
@@ -14,12 +15,6 @@ namespace {
 
 // DtwOptions::validate()'s ranges: a converted limit beyond them is clamped (and said).
 constexpr int kMaxBand = 100000, kMaxStep = 100, kMaxHold = 100;
-
-void check_seconds(double value, const char* field, bool positive) {
-  if (!std::isfinite(value) || value < 0 || value > 1e5 || (positive && value == 0))
-    throw Error({{}, {}, field}, std::string("must be ") + (positive ? "above 0" : "from 0") +
-                                     " to 1e5 seconds");
-}
 
 }  // namespace
 
@@ -34,6 +29,7 @@ RetimeMethod parse_retime_method(const std::string& name) {
 }
 
 void RetimeOptions::validate() const {
+  // The parts' own checks first (their messages name their fields), then the table's ranges.
   reach.validate();
   {
     // The speeds as the source path takes them; the acceleration is per second here.
@@ -41,35 +37,18 @@ void RetimeOptions::validate() const {
     path.min_speed = speed.min_speed;
     path.max_speed = speed.max_speed;
     path.speed_cost = speed.speed_cost;
+    path.bias = bias;
     path.validate();
-    if (!std::isfinite(speed.max_acceleration) || speed.max_acceleration <= 0 || speed.max_acceleration > 1e5)
-      throw Error({{}, {}, "max_acceleration"}, "must be above 0 and at most 1e5 per second");
   }
-  if (!std::isfinite(component_weight) || component_weight < 0 || component_weight > 1e6)
-    throw Error({{}, {}, "component_weight"}, "must be from 0 to 1e6");
-  check_seconds(seconds.band, "band_seconds", false);
-  check_seconds(seconds.max_jump, "max_jump_seconds", true);
-  check_seconds(seconds.max_hold, "max_hold_seconds", false);
+  validate_options(retime_option_table(), *this, "retime");
   if (frame_rate) require_valid_frame_rate(*frame_rate, {{}, {}, "frame_rate"});
-  // The frames as given, in the DTW's own ranges (its messages name the option).
-  DtwOptions given = dtw;
+  // The limits in frames as given, in the DTW's own ranges (its messages name the option).
+  DtwOptions given;
+  given.bias = bias;
   if (band_frames) given.band = *band_frames;
   if (max_step_frames) given.max_step = *max_step_frames;
   if (max_hold_frames) given.max_hold = *max_hold_frames;
-  dtw.validate();
   given.validate();
-  // dtw's own limits are not read (the durations or the *_frames are): a caller who set one
-  // there would get the durations' map without a word. Refused, naming the field to set.
-  const DtwOptions defaults;
-  const auto check_unread = [](int value, int default_value, const std::optional<int>& frames,
-                               const char* field, const char* instead) {
-    if (value != default_value && (!frames || *frames != value))
-      throw Error({{}, {}, field}, std::string("is not read: set ") + instead +
-                                       " (a limit in frames) or the limit in seconds");
-  };
-  check_unread(dtw.band, defaults.band, band_frames, "dtw.band", "band_frames");
-  check_unread(dtw.max_step, defaults.max_step, max_step_frames, "dtw.max_step", "max_step_frames");
-  check_unread(dtw.max_hold, defaults.max_hold, max_hold_frames, "dtw.max_hold", "max_hold_frames");
 }
 
 const char* frame_rate_source_name(FrameRateSource source) {
@@ -113,7 +92,7 @@ RetimeLimits retime_limits(const RetimeOptions& options,
     }
     return static_cast<int>(frames);
   };
-  limits.dtw = options.dtw;
+  limits.dtw.bias = options.bias;
   const RetimeLimitsInSeconds& s = options.seconds;
   // A band of some seconds is at least one frame: 0 would mean the identity map.
   limits.dtw.band = options.band_frames

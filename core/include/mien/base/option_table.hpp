@@ -91,6 +91,20 @@ OptionDescription<Options> real_option(const char* name, const char* flag, const
   return d;
 }
 
+// The same for a field of a part of the options (`&RetimeOptions::speed, &Speed::max_speed`).
+template <typename Options, typename Part>
+OptionDescription<Options> real_option(const char* name, const char* flag, const char* label,
+                                       const char* unit, const char* help, Part Options::*part,
+                                       double Part::*field, double low, double high,
+                                       double display_low, double display_high) {
+  OptionDescription<Options> d = described<Options>(name, flag, label, unit, help);
+  d.kind = OptionKind::real;
+  d.low = low, d.high = high, d.display_low = display_low, d.display_high = display_high;
+  d.get = [part, field](const Options& o) { return o.*part.*field; };
+  d.set = [part, field](Options& o, double v) { o.*part.*field = v; };
+  return d;
+}
+
 template <typename Options>
 OptionDescription<Options> integer_option(const char* name, const char* flag, const char* label,
                                           const char* unit, const char* help, int Options::*field,

@@ -50,17 +50,22 @@ struct RetimeSpeedLimits {
 struct RetimeOptions {
   RetimeOptions() = default;
   // The paper's DTW with its limits in frames, as given: `dtw`'s band, max_step and max_hold
-  // win over the durations whatever the frame rate (the tests' and the trade-off bench's).
+  // become the *_frames below, which win over the durations whatever the frame rate (the
+  // tests' and the trade-off bench's), and its bias the bias.
   RetimeOptions(const DtwOptions& dtw)  // NOLINT: a DtwOptions is enough
-      : method(RetimeMethod::paper), dtw(dtw), band_frames(dtw.band), max_step_frames(dtw.max_step),
+      : method(RetimeMethod::paper),
+        bias(dtw.bias),
+        band_frames(dtw.band),
+        max_step_frames(dtw.max_step),
         max_hold_frames(dtw.max_hold) {}
   RetimeMethod method = RetimeMethod::smooth;
   RetimeSpeedLimits speed;  // the smooth method's
   FlowReachOptions reach;   // the smooth method's: where the flow from frame t suffices
-  // The bias and the other settings of the DTW. Its band, max_step and max_hold are not read:
-  // the limits come from `seconds` at the frame rate, or from the *_frames below when set
-  // (retime_limits()); validate() refuses one changed here alone, naming the field to set.
-  DtwOptions dtw;
+  // Cost of being a whole band away from t, in β units (DtwOptions::bias; the smooth method's
+  // too): the map prefers source frames near t (§5.4).
+  double bias = 1;
+  // Each limit is stated once: its duration here, converted at the frame rate, unless the
+  // same limit is set in frames below (retime_limits()).
   RetimeLimitsInSeconds seconds;
   // A limit in frames: when set, it wins over its duration (`mien retime --max-hold N`).
   std::optional<int> band_frames, max_step_frames, max_hold_frames;
@@ -75,10 +80,10 @@ struct RetimeOptions {
   // target strength to about 40 % of the plain distance's).
   double component_weight = 10;
 
-  // Throws mien::Error naming the option: component_weight 0 to 1e6, the durations finite and
-  // 0 to 1e5 s (max_jump above 0), a frame_rate positive and finite, the *_frames in
-  // DtwOptions' ranges, dtw.validate(), and a dtw.band/max_step/max_hold changed from its
-  // default without the same *_frames (it would not be read).
+  // Throws mien::Error naming the option: every described option in its range
+  // (retime_option_table(), mien/edit/retime_option_table.hpp), the speeds and reach as the
+  // source path and the flow's reach take them, a frame_rate positive and finite, and the
+  // *_frames in DtwOptions' ranges.
   void validate() const;
 };
 

@@ -1,0 +1,43 @@
+#include "retime_flags.hpp"
+
+#include <string>
+#include <vector>
+
+#include "mien/base/error.hpp"
+#include "mien/edit/retime_option_table.hpp"
+#include "mien/image/frame_rate.hpp"
+#include "option_flags.hpp"
+
+namespace mien::cli {
+
+RetimeOptions read_retime_flags(const Arguments& a) {
+  const OptionTable<RetimeOptions>& table = retime_option_table();
+  RetimeOptions options;
+  read_option_flags(a, table, options);
+  options.frame_rate = frame_rate_option(a);
+  // Each limit in seconds or in frames, not both: which one wins would be a guess.
+  for (const char* limit : {"band", "max-hold"})
+    if (a.has(limit) && a.has(std::string(limit) + "-seconds"))
+      throw Error(
+          {{}, {}, std::string("--") + limit},
+          std::string("give --") + limit + " (frames) or --" + limit + "-seconds, not both");
+  if (a.has("max-step") && a.has("max-jump-seconds"))
+    throw Error({{}, {}, "--max-step"}, "give --max-step (frames) or --max-jump-seconds, not both");
+  if (options.method == RetimeMethod::smooth) {
+    std::vector<std::string> paper_only = {"max-step", "max-hold"};
+    for (const auto& d : table)
+      if (read_by_paper_retime_only(d)) paper_only.push_back(d.flag);
+    for (const std::string& flag : paper_only)
+      if (a.has(flag))
+        throw Error({{}, {}, "--" + flag},
+                    "limits the paper's DTW: give --retime paper with it (the smooth retime's "
+                    "limits are --min-speed, --max-speed, --max-acceleration)");
+  }
+  if (a.has("band")) options.band_frames = a.get_int("band", 0, 0, 100000);  // 0: the identity map
+  if (a.has("max-step")) options.max_step_frames = a.get_int("max-step", 0, 1, 100);
+  if (a.has("max-hold")) options.max_hold_frames = a.get_int("max-hold", 0, 0, 100);
+  options.validate();
+  return options;
+}
+
+}  // namespace mien::cli
