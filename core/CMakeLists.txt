@@ -30,6 +30,7 @@ add_library(mien_core
   src/sidecar/fit_sidecar.cpp
   src/sidecar/landmark_pts.cpp
   src/sidecar/landmark_track.cpp
+  src/sidecar/model_reference.cpp
   src/sidecar/retime_sidecar.cpp
   src/track/fit_guided_track.cpp
   src/track/landmark_tracker.cpp

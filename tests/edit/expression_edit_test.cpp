@@ -23,9 +23,9 @@ const FaceModel& model() {
 // A fit of 60 frames: a smile rising and falling, made from the model's named expressions.
 FitSidecar smile_fit() {
   FitSidecar fit;
-  fit.model_checksum = model().checksum();
-  fit.expression_modes = model().expression_modes();
-  fit.identity_modes = model().identity_modes();
+  fit.model.checksum = model().checksum();
+  fit.model.expression_modes = model().expression_modes();
+  fit.model.identity_modes = model().identity_modes();
   fit.first_frame = 1001;
   fit.last_frame = 1060;
   fit.gamma = model().training_identity(2);
@@ -75,9 +75,9 @@ TEST(ExpressionEditTest, NamedComponentsScaleOnlyThemselves) {
   // split is the minimum-norm one: approximate.)
   const FaceModel additive = read_face_model(test::model_path("additive50").string());
   FitSidecar fit;
-  fit.model_checksum = additive.checksum();
-  fit.expression_modes = additive.expression_modes();
-  fit.identity_modes = additive.identity_modes();
+  fit.model.checksum = additive.checksum();
+  fit.model.expression_modes = additive.expression_modes();
+  fit.model.identity_modes = additive.identity_modes();
   fit.first_frame = fit.last_frame = 1;
   fit.gamma = additive.mean_identity();
   FitFrame frame;

@@ -26,9 +26,9 @@ const FaceModel& model() {
 // rising and falling; `wide_open` frames open the jaw three times wider.
 FitSidecar talking_fit(int frames, const std::vector<int>& wide_open = {}) {
   FitSidecar fit;
-  fit.model_checksum = model().checksum();
-  fit.expression_modes = model().expression_modes();
-  fit.identity_modes = model().identity_modes();
+  fit.model.checksum = model().checksum();
+  fit.model.expression_modes = model().expression_modes();
+  fit.model.identity_modes = model().identity_modes();
   fit.first_frame = 1001;
   fit.last_frame = 1000 + frames;
   fit.frame_rate = 25.0;

@@ -153,9 +153,9 @@ struct TwoFrameEdit {
 };
 TwoFrameEdit two_frame_edit(const FaceModel& model) {
   TwoFrameEdit edit;
-  edit.fit.model_checksum = model.checksum();
-  edit.fit.expression_modes = model.expression_modes();
-  edit.fit.identity_modes = model.identity_modes();
+  edit.fit.model.checksum = model.checksum();
+  edit.fit.model.expression_modes = model.expression_modes();
+  edit.fit.model.identity_modes = model.identity_modes();
   edit.fit.first_frame = 10;
   edit.fit.last_frame = 11;
   edit.fit.image_width = edit.fit.image_height = 384;
@@ -167,9 +167,9 @@ TwoFrameEdit two_frame_edit(const FaceModel& model) {
     frame.pose.scale = 13;
     edit.fit.frames.push_back(frame);
   }
-  edit.retime.model_checksum = model.checksum();
-  edit.retime.expression_modes = model.expression_modes();
-  edit.retime.identity_modes = model.identity_modes();
+  edit.retime.model.checksum = model.checksum();
+  edit.retime.model.expression_modes = model.expression_modes();
+  edit.retime.model.identity_modes = model.identity_modes();
   edit.retime.target_gamma = edit.fit.gamma;
   edit.retime.source_first = 10;
   edit.retime.source_last = 11;
@@ -203,7 +203,7 @@ TEST_F(BoundaryBlendTest, AnEditFromAnotherModelOrOutsideTheFitIsRefused) {
     EXPECT_EQ(error.context().frame, 11);
   }
   edit = two_frame_edit(*model_);
-  edit.retime.model_checksum ^= 1;
+  edit.retime.model.checksum ^= 1;
   EXPECT_THROW(EditFrames(*model_, edit.fit, edit.retime, "r.json"), Error);
 }
 

@@ -24,9 +24,9 @@ const FaceModel& model() {
 // 20 frames of a jaw opening from shut to fully open, on training identity 2.
 FitSidecar jaw_fit() {
   FitSidecar fit;
-  fit.model_checksum = model().checksum();
-  fit.expression_modes = model().expression_modes();
-  fit.identity_modes = model().identity_modes();
+  fit.model.checksum = model().checksum();
+  fit.model.expression_modes = model().expression_modes();
+  fit.model.identity_modes = model().identity_modes();
   fit.first_frame = 1001;
   fit.last_frame = 1020;
   fit.gamma = model().training_identity(2);
@@ -96,8 +96,8 @@ TEST(ShotShapesTest, FramesOutsideTheSidecarsAndOtherModelsAreRefused) {
     EXPECT_EQ(error.context().file, "shot.retime.json");
     EXPECT_EQ(error.context().frame, 999);
   }
-  fit.model_checksum ^= 1;
-  retime.model_checksum ^= 1;
+  fit.model.checksum ^= 1;
+  retime.model.checksum ^= 1;
   try {
     fitted_face(model(), fit, 1001, "shot.fit.json");
     ADD_FAILURE() << "another model's fit accepted";

@@ -34,10 +34,10 @@ Eigen::VectorXd random_vector(std::mt19937& random, int size) {
 FitSidecar example_fit() {
   std::mt19937 random(5);
   FitSidecar fit;
-  fit.model_name = "mien-bilinear";
-  fit.model_checksum = 0x727e5071;
-  fit.expression_modes = 40;
-  fit.identity_modes = 14;
+  fit.model.name = "mien-bilinear";
+  fit.model.checksum = 0x727e5071;
+  fit.model.expression_modes = 40;
+  fit.model.identity_modes = 14;
   fit.landmarks.path = "shot.landmarks.json";
   fit.landmarks.checksum = 0x0badf00d;
   fit.first_frame = 1001;
@@ -68,10 +68,10 @@ FitSidecar example_fit() {
 RetimeSidecar example_retime() {
   std::mt19937 random(6);
   RetimeSidecar retime;
-  retime.model_name = "mien-bilinear";
-  retime.model_checksum = 0x727e5071;
-  retime.expression_modes = 40;
-  retime.identity_modes = 14;
+  retime.model.name = "mien-bilinear";
+  retime.model.checksum = 0x727e5071;
+  retime.model.expression_modes = 40;
+  retime.model.identity_modes = 14;
   retime.target_gamma = random_vector(random, 14);
   retime.fit.path = "shot.fit.json";
   retime.fit.checksum = 0x12345678;
@@ -114,7 +114,7 @@ TEST(SidecarTest, FitRoundTripIsBitForBit) {
   EXPECT_EQ(back.energies[5].step, "contour");
   EXPECT_EQ(back.energies[5].identity_prior, 1.0 / 3);
   EXPECT_EQ(back.options, fit.options);
-  EXPECT_EQ(back.model_checksum, 0x727e5071u);
+  EXPECT_EQ(back.model.checksum, 0x727e5071u);
   EXPECT_EQ(back.landmarks.checksum, 0x0badf00du);
   // And the bytes: writing what was read gives the same file.
   write_fit_sidecar((dir / "b.json").string(), back);
@@ -156,6 +156,26 @@ TEST(SidecarTest, PerFrameIdentitiesRoundTripAndStayOptional) {
   EXPECT_FALSE(as_json(example_fit(), write_fit_sidecar)["frames"][0].contains("gamma"));
 }
 
+TEST(SidecarTest, AModelReferenceIsTheModelByChecksumAndSizesNotByName) {
+  ModelReference a{"mien-bilinear", 0x727e5071, 40, 14};
+  ModelReference b = a;
+  b.name = "/cache/models/default.mienmodel";
+  EXPECT_TRUE(a.same_as(b));  // the name is a label
+  for (const auto change : {+[](ModelReference& m) { m.checksum ^= 1; },
+                            +[](ModelReference& m) { m.expression_modes = 39; },
+                            +[](ModelReference& m) { m.identity_modes = 15; }}) {
+    ModelReference other = a;
+    change(other);
+    EXPECT_FALSE(a.same_as(other)) << other.describe();
+  }
+  EXPECT_EQ(a.describe(), "'mien-bilinear' (crc32 727e5071, E=40, I=14)");
+  a.name.clear();
+  EXPECT_EQ(a.describe(), "(crc32 727e5071, E=40, I=14)");
+  // The fit and the retime sidecars write the same record and read it back.
+  EXPECT_EQ(as_json(example_fit(), write_fit_sidecar)["model"],
+            as_json(example_retime(), write_retime_sidecar)["model"]);
+}
+
 TEST(SidecarTest, EveryMalformedFitClassGetsItsOwnMessage) {
   const std::vector<Case> cases = {
       {"wrong version",
@@ -169,6 +189,16 @@ TEST(SidecarTest, EveryMalformedFitClassGetsItsOwnMessage) {
        "schema",
        "expected 'mien.fit'"},
       {"missing gamma", [](Json& j) { j.erase("gamma"); }, {}, "gamma", "missing"},
+      {"no identity modes",
+       [](Json& j) { j["model"]["identity_modes"] = 0; },
+       {},
+       "model.identity_modes",
+       "must be positive"},
+      {"model checksum not hex",
+       [](Json& j) { j["model"]["checksum"] = "xyz"; },
+       {},
+       "model.checksum",
+       ""},
       {"beta of 1e308 (finite, but no fit's)", [](Json& j) { j["frames"][2]["beta"][5] = 1e308; },
        1003, "frames[2].beta[5]", "beyond the ±1e6"},
       {"gamma of -2e6", [](Json& j) { j["gamma"][3] = -2e6; }, {}, "gamma[3]", "beyond the ±1e6"},
@@ -252,11 +282,11 @@ TEST(SidecarTest, EveryMalformedFitClassGetsItsOwnMessage) {
 TEST(SidecarTest, FitFromAnotherModelIsRefused) {
   const FaceModel model = read_face_model(test::model_path("default").string());
   FitSidecar fit = example_fit();
-  fit.model_checksum = model.checksum();
-  fit.expression_modes = model.expression_modes();
-  fit.identity_modes = model.identity_modes();
+  fit.model.checksum = model.checksum();
+  fit.model.expression_modes = model.expression_modes();
+  fit.model.identity_modes = model.identity_modes();
   EXPECT_NO_THROW(check_fit_matches_model(fit, model, "shot.fit.json"));
-  fit.model_checksum ^= 1;
+  fit.model.checksum ^= 1;
   try {
     check_fit_matches_model(fit, model, "shot.fit.json");
     FAIL();

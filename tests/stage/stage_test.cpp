@@ -49,7 +49,7 @@ TEST(StageTest, FitStageFillsProvenanceAndSummary) {
   const Folder folder("fit");
   const std::string track = write_track(folder);
   const FitStageResult fit = fit_landmarks_file(model(), "the-model-path", track, default_fit_options(FitMethod::joint));
-  EXPECT_EQ(fit.sidecar.model_name, model().name().empty() ? "the-model-path" : model().name());
+  EXPECT_EQ(fit.sidecar.model.name, model().name().empty() ? "the-model-path" : model().name());
   EXPECT_EQ(fit.sidecar.landmarks.path, track);
   EXPECT_EQ(fit.sidecar.landmarks.checksum, reference_to(track).checksum);
   EXPECT_EQ(fit.summary.observed, 40);

@@ -266,9 +266,9 @@ TEST(PixelAspectTest, TrackAspectsOutsideAQuarterToFourAreRefused) {
 
 FitSidecar small_fit(double aspect) {
   FitSidecar fit;
-  fit.model_name = "test";
-  fit.expression_modes = 2;
-  fit.identity_modes = 2;
+  fit.model.name = "test";
+  fit.model.expression_modes = 2;
+  fit.model.identity_modes = 2;
   fit.landmarks.path = "a.landmarks.json";
   fit.first_frame = fit.last_frame = 7;
   fit.image_width = 270;

@@ -202,10 +202,7 @@ RetimeSidecar retime_shot(const FitSidecar& fit, const FaceModel& model, const E
   }
 
   RetimeSidecar retime;
-  retime.model_name = fit.model_name;
-  retime.model_checksum = model.checksum();
-  retime.expression_modes = model.expression_modes();
-  retime.identity_modes = model.identity_modes();
+  retime.model = ModelReference::of(model, fit.model.name);
   retime.edit = to_json(spec);
   retime.edit["dtw"] = {{"band", dtw.band},
                         {"bias", dtw.bias},

@@ -526,9 +526,7 @@ std::string FitResult::full_report() const {
 FitSidecar to_sidecar(const FitResult& result, const FaceModel& model, const LandmarkTrack& track,
                       const FitOptions& options) {
   FitSidecar fit;
-  fit.model_checksum = model.checksum();
-  fit.expression_modes = model.expression_modes();
-  fit.identity_modes = model.identity_modes();
+  fit.model = ModelReference::of(model, "");  // the stage names it (fit_landmarks_file)
   fit.first_frame = result.frames.front().frame;
   fit.last_frame = result.frames.back().frame;
   fit.image_width = track.image_width;

@@ -46,11 +46,10 @@ EditFrames::EditFrames(const FaceModel& model, const FitSidecar& fit, const Reti
   // The fit came in by value: callers that read it from a file check it with that file's
   // name first (require_usable_retime).
   check_fit_matches_model(fit, model, "");
-  if (retime.model_checksum != fit.model_checksum || retime.expression_modes != fit.expression_modes ||
-      retime.identity_modes != fit.identity_modes)
-    throw Error({retime_path, {}, "model"},
-                "made with another model than the fit (" + hex32(retime.model_checksum) + " vs " +
-                    hex32(fit.model_checksum) + ")");
+  if (!retime.model.same_as(fit.model))
+    throw Error({retime_path, {}, "model"}, "made with another model than the fit (" +
+                                                retime.model.describe() + " vs " +
+                                                fit.model.describe() + ")");
   for (const RetimeFrame& frame : retime.frames) {
     // A position between two source frames needs both.
     for (const int needed : {frame.frame, frame.source_before(),

@@ -20,13 +20,10 @@ void check_retime_matches_model(const RetimeSidecar& retime, const FaceModel& mo
                                 const std::string& retime_path) {
   // The sidecar reader checks β' against the declared modes; those and the checksum must be
   // this model's, or the coefficients mean nothing here.
-  if (retime.model_checksum != model.checksum() ||
-      retime.expression_modes != model.expression_modes() ||
-      retime.identity_modes != model.identity_modes() ||
-      retime.target_gamma.size() != model.identity_modes())
-    throw Error({retime_path, {}, "model_checksum"},
-                "the retime was made with model crc32 " + hex32(retime.model_checksum) +
-                    ", not with the model given (crc32 " + hex32(model.checksum()) + ")");
+  if (!retime.model.is(model) || retime.target_gamma.size() != model.identity_modes())
+    throw Error({retime_path, {}, "model.checksum"},
+                "the retime was made with model " + retime.model.describe() +
+                    ", not with the model given " + ModelReference::of(model, "").describe());
 }
 
 Eigen::Matrix3Xd edited_face(const FaceModel& model, const RetimeSidecar& retime, int frame,

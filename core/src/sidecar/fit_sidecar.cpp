@@ -10,6 +10,7 @@
 #include "mien/image/frame_rate.hpp"
 #include "mien/sidecar/landmark_track.hpp"
 #include "sidecar/file_reference_json.hpp"
+#include "sidecar/model_reference_json.hpp"
 
 namespace mien {
 namespace {
@@ -62,13 +63,7 @@ FitSidecar parse_fit_sidecar(const std::string& text, const std::string& path) {
   const Fields fields(path);
   fields.expect_schema(root, kSchema, kVersion);
   FitSidecar fit;
-  const Json& model = fields.member(root, "model", "");
-  fit.model_name = fields.text(model, "name", "model");
-  fit.model_checksum = parse_hex32(fields.text(model, "checksum", "model"), path, "model.checksum");
-  fit.expression_modes = fields.integer(model, "expression_modes", "model");
-  fit.identity_modes = fields.integer(model, "identity_modes", "model");
-  if (fit.expression_modes < 1 || fit.identity_modes < 1)
-    fields.fail("model", "mode counts must be positive");
+  fit.model = read_model_reference(fields, root);
   fit.landmarks = read_file_reference(fields, root, "landmarks");
   const std::vector<int> range = fields.integers(root, "frame_range", "", 2);
   const std::vector<int> size = fields.integers(root, "image_size", "", 2);
@@ -90,7 +85,7 @@ FitSidecar parse_fit_sidecar(const std::string& text, const std::string& path) {
   fit.options = fields.member(root, "options", "");
   if (!fit.options.is_object()) fields.fail("options", "expected an object");
   check_options(fit.options, fields, "options");
-  fit.gamma = fields.vector(root, "gamma", "", fit.identity_modes);
+  fit.gamma = fields.vector(root, "gamma", "", fit.model.identity_modes);
   check_coefficients(fit.gamma, fields, "gamma");
   fit.stop_reason = fields.text(root, "stop_reason", "");
   // Optional (sidecars before it have none): fit_termination_name()'s words.
@@ -119,7 +114,7 @@ FitSidecar parse_fit_sidecar(const std::string& text, const std::string& path) {
                                        ? "appears twice or out of order"
                                        : "follows frame " + std::to_string(wanted - 1) +
                                              ": frame " + std::to_string(wanted) + " is missing");
-    frame.beta = in_frame.vector(frames[i], "beta", at, fit.expression_modes);
+    frame.beta = in_frame.vector(frames[i], "beta", at, fit.model.expression_modes);
     check_coefficients(frame.beta, in_frame, at + ".beta");
     const Json& pose = in_frame.member(frames[i], "pose", at);
     const std::string pose_at = at + ".pose";
@@ -144,7 +139,7 @@ FitSidecar parse_fit_sidecar(const std::string& text, const std::string& path) {
           in_frame.fail(Fields::index(at + ".landmark_vertices", k), "is negative: not a vertex id");
     }
     if (frames[i].contains("gamma")) {
-      frame.gamma = in_frame.vector(frames[i], "gamma", at, fit.identity_modes);
+      frame.gamma = in_frame.vector(frames[i], "gamma", at, fit.model.identity_modes);
       check_coefficients(frame.gamma, in_frame, at + ".gamma");
     }
     fit.frames.push_back(std::move(frame));
@@ -220,11 +215,7 @@ void write_fit_sidecar(const std::string& path, const FitSidecar& fit) {
   }
   Json root = {{"schema", kSchema},
                {"version", kVersion},
-               {"model",
-                {{"name", fit.model_name},
-                 {"checksum", hex32(fit.model_checksum)},
-                 {"expression_modes", fit.expression_modes},
-                 {"identity_modes", fit.identity_modes}}},
+               {"model", model_reference_json(fit.model)},
                {"landmarks", file_reference_json(fit.landmarks)},
                {"frame_range", {fit.first_frame, fit.last_frame}},
                {"image_size", {fit.image_width, fit.image_height}},
@@ -241,15 +232,11 @@ void write_fit_sidecar(const std::string& path, const FitSidecar& fit) {
 
 void check_fit_matches_model(const FitSidecar& fit, const FaceModel& model,
                              const std::string& path) {
-  if (fit.model_checksum != model.checksum() || fit.expression_modes != model.expression_modes() ||
-      fit.identity_modes != model.identity_modes())
-    throw Error(
-        {path, {}, "model.checksum"},
-        "the fit was made with model '" + fit.model_name + "' (crc32 " + hex32(fit.model_checksum) +
-            ", E=" + std::to_string(fit.expression_modes) +
-            ", I=" + std::to_string(fit.identity_modes) + "), not with the model given (crc32 " +
-            hex32(model.checksum()) + ", E=" + std::to_string(model.expression_modes()) + ", I=" +
-            std::to_string(model.identity_modes()) + "); fit the shot again with this model");
+  if (!fit.model.is(model))
+    throw Error({path, {}, "model.checksum"},
+                "the fit was made with model " + fit.model.describe() +
+                    ", not with the model given " + ModelReference::of(model, "").describe() +
+                    "; fit the shot again with this model");
 }
 
 }  // namespace mien

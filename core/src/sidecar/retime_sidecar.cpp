@@ -8,6 +8,7 @@
 #include "mien/base/error.hpp"
 #include "mien/base/text_file.hpp"
 #include "sidecar/file_reference_json.hpp"
+#include "sidecar/model_reference_json.hpp"
 
 namespace mien {
 namespace {
@@ -36,14 +37,7 @@ RetimeSidecar parse_retime_sidecar(const std::string& text, const std::string& p
   const Fields fields(path);
   const int version = fields.expect_schema_versions(root, kSchema, kOldestVersion, kVersion);
   RetimeSidecar retime;
-  const Json& model = fields.member(root, "model", "");
-  retime.model_name = fields.text(model, "name", "model");
-  retime.model_checksum =
-      parse_hex32(fields.text(model, "checksum", "model"), path, "model.checksum");
-  retime.expression_modes = fields.integer(model, "expression_modes", "model");
-  if (retime.expression_modes < 1) fields.fail("model.expression_modes", "must be positive");
-  retime.identity_modes = fields.integer(model, "identity_modes", "model");
-  if (retime.identity_modes < 1) fields.fail("model.identity_modes", "must be positive");
+  retime.model = read_model_reference(fields, root);
   retime.fit = read_file_reference(fields, root, "fit");
   retime.edit = fields.member(root, "edit", "");
   if (!retime.edit.is_object()) fields.fail("edit", "expected an object");
@@ -53,7 +47,7 @@ RetimeSidecar parse_retime_sidecar(const std::string& text, const std::string& p
   retime.source_first = range[0];
   retime.source_last = range[1];
   retime.cost = fields.number(root, "cost", "");
-  retime.target_gamma = fields.vector(root, "target_gamma", "", retime.identity_modes);
+  retime.target_gamma = fields.vector(root, "target_gamma", "", retime.model.identity_modes);
 
   const Json& frames = fields.array(root, "frames", "");
   for (size_t i = 0; i < frames.size(); ++i) {
@@ -74,7 +68,8 @@ RetimeSidecar parse_retime_sidecar(const std::string& text, const std::string& p
                                                    std::to_string(retime.source_last));
     if (version >= 2 && fields.has(frames[i], "flow_reaches"))
       frame.flow_reaches = in_frame.boolean(frames[i], "flow_reaches", at);
-    frame.target_beta = in_frame.vector(frames[i], "target_beta", at, retime.expression_modes);
+    frame.target_beta =
+        in_frame.vector(frames[i], "target_beta", at, retime.model.expression_modes);
     retime.frames.push_back(std::move(frame));
   }
   return retime;
@@ -97,11 +92,7 @@ void write_retime_sidecar(const std::string& path, const RetimeSidecar& retime) 
   }
   const Json root = {{"schema", kSchema},
                      {"version", kVersion},
-                     {"model",
-                      {{"name", retime.model_name},
-                       {"checksum", hex32(retime.model_checksum)},
-                       {"expression_modes", retime.expression_modes},
-                       {"identity_modes", retime.identity_modes}}},
+                     {"model", model_reference_json(retime.model)},
                      {"fit", file_reference_json(retime.fit)},
                      {"edit", retime.edit},
                      {"source_range", {retime.source_first, retime.source_last}},

@@ -57,7 +57,7 @@ FitStageResult fit_landmarks_file(const FaceModel& model, const std::string& mod
   out.sidecar = to_sidecar(out.result, model, track, fitted);
   if (out.smoothing) out.sidecar.options["smoothing"] = smoothing_record(*out.smoothing, search);
   const std::string name = model.name();
-  out.sidecar.model_name = name.empty() ? model_label : name;
+  out.sidecar.model.name = name.empty() ? model_label : name;
   out.sidecar.landmarks = landmarks;
   out.summary = summarize_fit(out.result.frames);
   return out;

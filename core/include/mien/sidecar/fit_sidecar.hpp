@@ -13,6 +13,7 @@
 #include "mien/base/provenance.hpp"
 #include "mien/model/face_model.hpp"
 #include "mien/model/pose.hpp"
+#include "mien/sidecar/model_reference.hpp"
 
 namespace mien {
 
@@ -43,10 +44,7 @@ struct EnergyRecord {
 };
 
 struct FitSidecar {
-  std::string model_name;
-  uint32_t model_checksum = 0;
-  int expression_modes = 0;
-  int identity_modes = 0;
+  ModelReference model;     // the model fitted: its name, checksum and sizes
   FileReference landmarks;  // the track fitted: its path as given, the CRC-32 of its bytes
   int first_frame = 0;
   int last_frame = 0;

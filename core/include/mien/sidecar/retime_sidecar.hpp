@@ -6,6 +6,7 @@
 #pragma once
 
 #include "mien/base/provenance.hpp"
+#include "mien/sidecar/model_reference.hpp"
 
 #include <Eigen/Core>
 #include <cmath>
@@ -32,10 +33,7 @@ struct RetimeFrame {
 };
 
 struct RetimeSidecar {
-  std::string model_name;
-  uint32_t model_checksum = 0;
-  int expression_modes = 0;
-  int identity_modes = 0;
+  ModelReference model;  // the model the targets are in: the fit's
   FileReference fit;  // the fit sidecar retimed: its path as given, the CRC-32 of its bytes
   nlohmann::json edit = nlohmann::json::object();  // the edit spec, as the user gave it
   int source_first = 0;                            // frames the map may draw from
