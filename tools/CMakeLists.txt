@@ -20,6 +20,7 @@ add_executable(mien
   mien/preview.cpp
   mien/edit_review.cpp
   mien/preview_command.cpp
+  mien/options_command.cpp
   mien/overlay_command.cpp
   mien/progress.cpp
   mien/retime_command.cpp

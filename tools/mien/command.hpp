@@ -28,6 +28,7 @@ Command farm_command();
 Command shape_command();
 Command overlay_command();
 Command preview_command();
+Command options_command();
 
 // Every subcommand, in the order `mien help` lists them.
 const std::vector<Command>& commands();

@@ -33,6 +33,7 @@ const std::vector<Command>& commands() {
       farm_command(),
       shape_command(),
       overlay_command(),
+      options_command(),
   };
   return table;
 }
