@@ -60,6 +60,7 @@ add_library(mien_core
   src/pixels/mls.cpp
   src/pixels/rasterizer.cpp
   src/stage/fit_stage.cpp
+  src/stage/flow_stage.cpp
   src/stage/retime_stage.cpp
   src/stage/track_refinement.cpp
   src/review/jaw_width.cpp

@@ -15,8 +15,8 @@
 #include "mien/ofx/option_params.hpp"
 #include "mien/ofx/params.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
-#include "mien/pixels/edit_frames.hpp"
 #include "mien/pixels/expression_flow.hpp"
+#include "mien/stage/flow_stage.hpp"
 #include "mien/stage/retime_stage.hpp"
 
 namespace {
@@ -38,15 +38,6 @@ constexpr const char* kDescription =
     "sidecar (Fit Face) and the retime sidecar (Retime DTW) of the same shot; frames the retime "
     "does not cover have no flow.";
 
-// What a render needs from the three files, built once per content of the files.
-struct EditContext {
-  std::shared_ptr<const mien::FaceModel> model;
-  std::shared_ptr<const mien::FitSidecar> fit;
-  std::shared_ptr<const mien::RetimeSidecar> retime;
-  std::unique_ptr<mien::EditFrames> frames;
-  std::unique_ptr<mien::FlowTopology> topology;
-};
-
 class ExpressionFlow : public Effect {
  public:
   explicit ExpressionFlow(OfxImageEffectHandle handle)
@@ -63,25 +54,18 @@ class ExpressionFlow : public Effect {
     if (!output) throw mien::Error({}, "the host gave no output image");
     const PixelView& out = output.view();
     if (out.components != 4) throw mien::Error({}, "the flow is an RGBA image");
-    const std::shared_ptr<const EditContext> edit = context(args.time);
-    const int frame = static_cast<int>(args.time);
-    const int frame_height = static_cast<int>(std::lround(edit->fit->image_height * args.render_scale.y));
+    const std::shared_ptr<const mien::ExpressionFlowStage> stage = stage_at(args.time);
+    const int frame_height =
+        static_cast<int>(std::lround(stage->fit().image_height * args.render_scale.y));
     const mien::ImageView view = to_core_view(out, frame_height);
     const mien::Rect roi = mien::intersect(to_core_rect(args.window, frame_height), view.bounds);
-    if (!edit->frames->has_frame(frame)) {  // outside the edit: no face moves
-      for (int y = roi.y; y < roi.y + roi.height; ++y)
-        std::fill(view.pixel(roi.x, y), view.pixel(roi.x, y) + 4 * roi.width, 0.0f);
-      return;
-    }
-    const mien::ExpressionFlowOptions options = options_.value(args.time);
-    const mien::FlowMesh mesh = mien::scaled_flow_mesh(
-        mien::build_flow_mesh(*edit->topology, edit->frames->faces(frame), options), args.render_scale.x,
-        args.render_scale.y);
-    mien::render_expression_flow(*edit->topology, mesh, view, roi);
+    stage->render(static_cast<int>(args.time), options_.value(args.time), view, roi,
+                  args.render_scale.x, args.render_scale.y);
   }
 
  private:
-  std::shared_ptr<const EditContext> context(double time) {
+  // The stage for the files as they are now, built once per content of the three files.
+  std::shared_ptr<const mien::ExpressionFlowStage> stage_at(double time) {
     const std::string model_name = model_file_.value(time);
     auto model = mien::shared_face_model(mien::resolve_model_path(model_name.empty() ? "default" : model_name));
     const std::string fit_path = fit_file_.value(time), retime_path = retime_file_.value(time);
@@ -90,16 +74,10 @@ class ExpressionFlow : public Effect {
     // Every render: a sidecar goes stale when its input changes, which its own cache cannot see.
     mien::require_usable_retime(*retime, retime_path, *fit, fit_path, *model);
     const std::lock_guard<std::mutex> lock(mutex_);
-    if (!context_ || context_->model != model || context_->fit != fit || context_->retime != retime) {
-      auto fresh = std::make_shared<EditContext>();
-      fresh->model = model;
-      fresh->fit = fit;
-      fresh->retime = retime;
-      fresh->frames = std::make_unique<mien::EditFrames>(*model, *fit, *retime, retime_file_.value(time));
-      fresh->topology = std::make_unique<mien::FlowTopology>(*model);
-      context_ = fresh;
-    }
-    return context_;
+    if (stage_ && stage_->made_from(model, fit, retime)) return stage_;
+    stage_ = std::make_shared<const mien::ExpressionFlowStage>(model, fit, fit_path, retime,
+                                                               retime_path);
+    return stage_;
   }
 
   Clip source_;
@@ -110,8 +88,8 @@ class ExpressionFlow : public Effect {
   OptionParams<mien::ExpressionFlowOptions> options_;  // expression_flow_option_table()
   SidecarCache<mien::FitSidecar> fits_{[](const std::string& path) { return mien::read_fit_sidecar(path); }};
   SidecarCache<mien::RetimeSidecar> retimes_{[](const std::string& path) { return mien::read_retime_sidecar(path); }};
-  std::mutex mutex_;  // guards context_
-  std::shared_ptr<const EditContext> context_;
+  std::mutex mutex_;  // guards stage_
+  std::shared_ptr<const mien::ExpressionFlowStage> stage_;
 };
 
 void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {

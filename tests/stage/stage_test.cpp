@@ -3,15 +3,20 @@
 // cancel, the edit spec written back, and the overlays.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <memory>
 
 #include "mien/base/error.hpp"
 #include "mien/base/provenance.hpp"
+#include "mien/image/image.hpp"
+#include "mien/image/image_view.hpp"
 #include "mien/model/ibug68.hpp"
 #include "mien/model/model_file.hpp"
 #include "mien/review/overlay.hpp"
 #include "mien/sidecar/landmark_track.hpp"
 #include "mien/stage/fit_stage.hpp"
+#include "mien/stage/flow_stage.hpp"
 #include "mien/stage/retime_stage.hpp"
 #include "synthetic_shot.hpp"
 #include "test_support.hpp"
@@ -175,6 +180,65 @@ TEST(StageTest, RetimeStageRecordsTheFitAndRefusesAChangedFit) {
   write_fit_sidecar(fit_path, fit_landmarks_file(model(), "m", track, other).sidecar);
   EXPECT_THROW(require_fresh_retime(retime.sidecar, retime_path), Error);
   EXPECT_THROW(require_usable_retime(retime.sidecar, retime_path, read_fit_sidecar(fit_path), fit_path, model()), Error);
+}
+
+// The flow stage draws what the pieces it stands for draw (the edit's frames, the topology, the
+// mesh, the rasteriser), bit for bit, at the frame's size and at a render scale; a frame the
+// retime does not hold is all zeros; a changed fit is refused when the stage is built.
+TEST(StageTest, TheFlowStageDrawsTheEditsFlowAndRefusesAChangedFit) {
+  const Folder folder("flow");
+  const std::string track = write_track(folder);
+  const std::string fit_path = folder.file("shot.fit.json"),
+                    retime_path = folder.file("shot.retime.json");
+  write_fit_sidecar(
+      fit_path,
+      fit_landmarks_file(model(), "m", track, default_fit_options(FitMethod::joint)).sidecar);
+  EditSpec spec;
+  spec.edits.resize(1);
+  spec.edits[0].alpha = 1.8;
+  write_retime_sidecar(retime_path, retime_fit_file(model(), fit_path, spec).sidecar);
+  const auto shared = std::make_shared<const FaceModel>(model());
+  const auto fit = std::make_shared<const FitSidecar>(read_fit_sidecar(fit_path));
+  const auto retime = std::make_shared<const RetimeSidecar>(read_retime_sidecar(retime_path));
+  const ExpressionFlowStage stage(shared, fit, fit_path, retime, retime_path);
+  EXPECT_TRUE(stage.made_from(shared, fit, retime));
+  const int t = fit->first_frame + 20;
+  const ExpressionFlowOptions options;
+  const auto rgba = [](int width, int height, float fill) {
+    Image image;
+    image.data_window = image.display_window = {0, 0, width, height};
+    image.channels = {"R", "G", "B", "A"};
+    image.pixels.assign(image.value_count(), fill);  // anything the renderer must overwrite
+    return image;
+  };
+  const FlowTopology topology(model());
+  const EditFrames frames(model(), *fit, *retime, retime_path);
+  for (const double scale : {1.0, 0.5}) {
+    const int width = static_cast<int>(fit->image_width * scale),
+              height = static_cast<int>(fit->image_height * scale);
+    Image drawn = rgba(width, height, -7), expected = rgba(width, height, -7);
+    stage.render(t, options, view_of(drawn), drawn.data_window, scale, scale);
+    render_expression_flow(
+        topology,
+        scaled_flow_mesh(build_flow_mesh(topology, frames.faces(t), options), scale, scale),
+        view_of(expected), expected.data_window);
+    EXPECT_EQ(drawn.pixels, expected.pixels) << "scale " << scale;
+    double matte = 0;
+    for (size_t i = 3; i < drawn.pixels.size(); i += 4) matte += drawn.pixels[i];
+    EXPECT_GT(matte, 100 * scale * scale) << "the face covers the frame's middle";
+  }
+  Image outside = rgba(8, 8, 7);
+  stage.render(fit->last_frame + 5, options, view_of(outside), outside.data_window);
+  EXPECT_TRUE(
+      std::all_of(outside.pixels.begin(), outside.pixels.end(), [](float v) { return v == 0; }));
+
+  FitOptions other = default_fit_options(FitMethod::joint);
+  other.lambda_velocity = 10;
+  write_fit_sidecar(fit_path, fit_landmarks_file(model(), "m", track, other).sidecar);
+  EXPECT_THROW(
+      ExpressionFlowStage(shared, std::make_shared<const FitSidecar>(read_fit_sidecar(fit_path)),
+                          fit_path, retime, retime_path),
+      Error);
 }
 
 TEST(StageTest, OptionsOutOfRangeAreRefusedNamingTheOption) {

@@ -17,7 +17,7 @@
 #include "mien/pixels/edit_frames.hpp"
 #include "mien/pixels/expression_flow.hpp"
 #include "mien/pixels/flow_image.hpp"
-#include "mien/stage/retime_stage.hpp"
+#include "mien/stage/flow_stage.hpp"
 #include "model_path.hpp"
 #include "option_flags.hpp"
 
@@ -61,11 +61,10 @@ int run_flow(const std::vector<std::string>& args) {
 
   const std::string model_path = resolve_model_path(a.get("model", "default"));
   const auto shared_model = shared_face_model(model_path);  // read once per process
-  const FaceModel& model = *shared_model;
-  const FitSidecar fit = read_fit_sidecar(fit_path);
-  const RetimeSidecar retime = read_retime_sidecar(retime_path);
-  require_usable_retime(retime, retime_path, fit, fit_path, model);
-  const EditFrames edit(model, fit, retime, retime_path);
+  const auto fit = std::make_shared<const FitSidecar>(read_fit_sidecar(fit_path));
+  const auto retime = std::make_shared<const RetimeSidecar>(read_retime_sidecar(retime_path));
+  const ExpressionFlowStage stage(shared_model, fit, fit_path, retime, retime_path);
+  const EditFrames& edit = stage.frames();
   const std::vector<int> frames =
       a.positional().size() == 2 ? parse_frame_range(a.positional()[1]) : edit.frames();
 
@@ -75,9 +74,8 @@ int run_flow(const std::vector<std::string>& args) {
   check_outputs(inputs, sequence_paths(out, frames));
   for (const int t : frames) {
     if (!edit.has_frame(t)) throw Error({retime_path, t, {}}, "no such output frame in the retime sidecar");
-    check_frame_matches_fit(read_image_header(source.path(t)), fit, source.path(t), t);
+    check_frame_matches_fit(read_image_header(source.path(t)), *fit, source.path(t), t);
   }
-  const FlowTopology topology(model);
   const uint32_t retime_checksum = crc32_of_file(retime_path);
 
   std::mutex mutex;
@@ -86,8 +84,7 @@ int run_flow(const std::vector<std::string>& args) {
   for_each_frame(frames, threads, "flow", [&](int t) {
     const ImageHeader header = read_image_header(source.path(t));
     Image flow = make_flow_image(header);
-    const FlowMesh mesh = build_flow_mesh(topology, edit.faces(t), options);
-    render_expression_flow(topology, mesh, view_of(flow), window_in_image_coordinates(flow));
+    stage.render(t, options, view_of(flow), window_in_image_coordinates(flow));
     const bool alone = edit.leaves_alone(t);
     flow.attributes = flow_provenance(retime_checksum, t, edit.source_position(t), alone);
     write_image(out.path(t), flow);

@@ -1,0 +1,36 @@
+#include "mien/stage/flow_stage.hpp"
+
+#include <algorithm>
+
+#include "mien/base/error.hpp"
+#include "mien/stage/retime_stage.hpp"
+
+namespace mien {
+
+ExpressionFlowStage::ExpressionFlowStage(std::shared_ptr<const FaceModel> model,
+                                         std::shared_ptr<const FitSidecar> fit,
+                                         const std::string& fit_path,
+                                         std::shared_ptr<const RetimeSidecar> retime,
+                                         const std::string& retime_path)
+    : model_(std::move(model)), fit_(std::move(fit)), retime_(std::move(retime)) {
+  if (!model_ || !fit_ || !retime_) throw Error({}, "ExpressionFlowStage: a null input");
+  require_usable_retime(*retime_, retime_path, *fit_, fit_path, *model_);
+  frames_ = std::make_unique<EditFrames>(*model_, *fit_, *retime_, retime_path);
+  topology_ = std::make_unique<FlowTopology>(*model_);
+}
+
+void ExpressionFlowStage::render(int t, const ExpressionFlowOptions& options, const ImageView& out,
+                                 const Rect& roi, double scale_x, double scale_y) const {
+  if (out.channels != 4) throw Error({}, "the flow is an RGBA image");
+  if (!frames_->has_frame(t)) {  // outside the edit: no face moves
+    for (int y = roi.y; y < roi.y + roi.height; ++y)
+      std::fill(out.pixel(roi.x, y), out.pixel(roi.x, y) + 4 * roi.width, 0.0f);
+    return;
+  }
+  // Scaling by 1 leaves every coordinate as it is: the frame itself is drawn bit for bit.
+  const FlowMesh mesh =
+      scaled_flow_mesh(build_flow_mesh(*topology_, frames_->faces(t), options), scale_x, scale_y);
+  render_expression_flow(*topology_, mesh, out, roi);
+}
+
+}  // namespace mien
