@@ -8,7 +8,8 @@
 # that comes to call more of core fails to link here; add the source it names.
 set(mien_parser_sources base/atomic_file base/checksum base/error edit/expression_edit model/face_model
     sidecar/fit_sidecar image/frame_rate image/frame_sequence image/image
-    sidecar/landmark_pts sidecar/landmark_track model/model_file sidecar/retime_sidecar
+    sidecar/landmark_pts sidecar/landmark_track model/model_file sidecar/model_reference
+    sidecar/retime_sidecar
     image/sequence_lock base/text_file)
 list(TRANSFORM mien_parser_sources PREPEND ${PROJECT_SOURCE_DIR}/core/src/)
 list(TRANSFORM mien_parser_sources APPEND .cpp)

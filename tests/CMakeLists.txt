@@ -110,7 +110,8 @@ set_tests_properties(figure_cli_test PROPERTIES ENVIRONMENT "${MIEN_TEST_ENV}" L
 # The tree keeps its layers: each area of core includes only those below it (docs/architecture.md).
 add_test(NAME layering_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tree/layering_test.sh ${PROJECT_SOURCE_DIR})
 
-# `mien <command> [<sub-command>] --help` for every command and sub-command (issue 25, item 7).
+# docs/options.md is `mien options`: the user's reference cannot drift from the option tables.
 add_test(NAME options_doc_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tree/options_doc_test.sh
          $<TARGET_FILE:mien> ${PROJECT_SOURCE_DIR})
+# `mien <command> [<sub-command>] --help` for every command and sub-command (issue 25, item 7).
 add_test(NAME help_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/help_test.sh $<TARGET_FILE:mien>)

@@ -302,6 +302,9 @@ expect "--lambda-acceleration with --smoothing auto" 1 "--lambda-acceleration: c
   "${fit[@]}" --lambda-acceleration 10 --smoothing auto
 expect "--method silhouette" 1 "--method: 'silhouette' is not one of joint, per_frame, first_frame_identity" \
   "${fit[@]}" --method silhouette
+expect "retime: a paper-only limit with the smooth retime, its value bad too" 1 \
+  "--max-jump-seconds: limits the paper's DTW" \
+  "$mien" retime --fit good.fit.json --alpha 0.5 --max-jump-seconds abc --model tiny.mienmodel -o r.json
 expect "--smoothing fast" 1 "--smoothing: 'fast' is not one of default, auto" "${fit[@]}" --smoothing fast
 expect "--smoothing auto with --method per_frame" 1 "--smoothing: auto chooses the joint fit's temporal" \
   "${fit[@]}" --smoothing auto --method per_frame

@@ -256,7 +256,9 @@ TEST(OptionAgreementTest, AFitSidecarRecordsEveryOptionAndReadsItBack) {
   // A recorded value of the wrong kind or outside its range names the file and the option.
   for (const nlohmann::json& bad :
        {nlohmann::json{{"contours", "silhouette"}}, nlohmann::json{{"max_iterations", 2.5}},
-        nlohmann::json{{"weights", {{"other", -1.0}}}}}) {
+        nlohmann::json{{"weights", {{"other", -1.0}}}},
+        nlohmann::json{{"weights", 3}},  // not an object
+        nlohmann::json{{"max_iterations", 20}, {"coordinate_iterations", 30}}}) {
     FitSidecar broken;
     broken.options = bad;
     try {

@@ -106,7 +106,7 @@ std::string option_flag_synopsis(const OptionTable<Options>& table) {
 }
 
 // The help of each flag: "  --reach      <help> (x face size, 0-10; default 0.35)", wrapped
-// at 100 columns under the help's first column.
+// at 100 columns, its continuation lines at column 15 (a long flag's first line starts later).
 template <typename Options>
 std::string option_flag_help(const OptionTable<Options>& table) {
   constexpr size_t kHelpColumn = 15;

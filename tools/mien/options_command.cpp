@@ -54,12 +54,14 @@ int run_options(const std::vector<std::string>& args) {
                "fails when this file\n"
                "and the tables disagree. After changing a table: `build/tools/mien options > "
                "docs/options.md`.\n\n"
-               "Each option has one name: the sidecar's key and the field an error names. A "
-               "dash: not offered\n"
-               "there (the option is still checked and recorded). Ranges are inclusive; a "
-               "node's slider may\n"
-               "span less. The fit's defaults are the joint fit's (each baseline, `--method`, "
-               "has its own λ's).\n";
+               "The option's name is the field an error names and the fit sidecar's key (the "
+               "retime sidecar\n"
+               "records the limits it ran with, in frames: docs/formats.md). A dash: not offered "
+               "there (the\n"
+               "option is still checked, and the fit's recorded). Ranges are inclusive; a node's "
+               "slider may span\n"
+               "less. The fit's defaults are the joint fit's (each baseline, `--method`, has its "
+               "own λ's).\n";
   print_table(std::cout, "Fit (`mien fit`, Fit Face)", fit_option_table());
   print_table(std::cout, "Retime (`mien retime`, `mien edit`, Retime DTW)", retime_option_table());
   print_table(std::cout, "Expression flow (`mien flow`, `mien edit`, Expression Flow)",

@@ -13,8 +13,9 @@ namespace mien::cli {
 RetimeOptions read_retime_flags(const Arguments& a) {
   const OptionTable<RetimeOptions>& table = retime_option_table();
   RetimeOptions options;
-  read_option_flags(a, table, options);
-  options.frame_rate = frame_rate_option(a);
+  // The method first: which limits may be given depends on it, and a limit the method does
+  // not take is refused as such, whatever its value.
+  read_option_flags(a, {*find_option(table, "retime_method")}, options);
   // Each limit in seconds or in frames, not both: which one wins would be a guess.
   for (const char* limit : {"band", "max-hold"})
     if (a.has(limit) && a.has(std::string(limit) + "-seconds"))
@@ -33,6 +34,8 @@ RetimeOptions read_retime_flags(const Arguments& a) {
                     "limits the paper's DTW: give --retime paper with it (the smooth retime's "
                     "limits are --min-speed, --max-speed, --max-acceleration)");
   }
+  read_option_flags(a, table, options);
+  options.frame_rate = frame_rate_option(a);
   if (a.has("band")) options.band_frames = a.get_int("band", 0, 0, 100000);  // 0: the identity map
   if (a.has("max-step")) options.max_step_frames = a.get_int("max-step", 0, 1, 100);
   if (a.has("max-hold")) options.max_hold_frames = a.get_int("max-hold", 0, 0, 100);

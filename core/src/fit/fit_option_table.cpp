@@ -104,7 +104,11 @@ FitOptions recorded_fit_options(const FitSidecar& fit, const std::string& fit_pa
   // The method first: the other options' defaults are the method's.
   const OptionTable<FitOptions> method_only = {*find_option(table, "method")};
   const FitOptions method = options_from_record(method_only, fit.options, fields, FitOptions{});
-  return options_from_record(table, fit.options, fields, default_fit_options(method.method));
+  const FitOptions options =
+      options_from_record(table, fit.options, fields, default_fit_options(method.method));
+  if (options.coordinate_iterations > options.max_iterations)  // as validate() asks
+    fields.fail("options.coordinate_iterations", "is more than options.max_iterations");
+  return options;
 }
 
 }  // namespace mien

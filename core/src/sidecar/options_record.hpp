@@ -25,13 +25,17 @@ inline nlohmann::json& option_record_slot(nlohmann::json& record, const std::str
   }
 }
 
-// nullptr when `record` does not hold `name`.
+// nullptr when `record` does not hold `name`; an enclosing member that is not an object
+// ("weights": 3) is mien::Error naming it.
 inline const nlohmann::json* find_option_record(const nlohmann::json& record,
-                                                const std::string& name) {
+                                                const std::string& name,
+                                                const json_fields::Fields& fields) {
   const nlohmann::json* at = &record;
   for (size_t start = 0;;) {
     const size_t dot = name.find('.', start);
-    if (!at->is_object()) return nullptr;
+    if (!at->is_object())
+      fields.fail(start == 0 ? std::string("options") : "options." + name.substr(0, start - 1),
+                  "expected an object");
     const auto found = at->find(name.substr(start, dot - start));
     if (found == at->end()) return nullptr;
     at = &*found;
@@ -69,7 +73,7 @@ template <typename Options>
 Options options_from_record(const OptionTable<Options>& table, const nlohmann::json& record,
                             const json_fields::Fields& fields, Options defaults) {
   for (const OptionDescription<Options>& d : table) {
-    const nlohmann::json* value = find_option_record(record, d.name);
+    const nlohmann::json* value = find_option_record(record, d.name, fields);
     if (!value) continue;
     const std::string path = std::string("options.") + d.name;
     double number = 0;

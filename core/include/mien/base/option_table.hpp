@@ -29,8 +29,9 @@ enum OptionFronts : unsigned {
 
 template <typename Options>
 struct OptionDescription {
-  const char* name =
-      "";  // snake_case: the OFX parameter's name, the sidecar's key, the error's field
+  // snake_case: the sidecar's key, the field validate() names and, unless `param` says
+  // otherwise, the OFX parameter's name.
+  const char* name = "";
   const char* flag = "";   // the command line's flag without its "--"
   const char* label = "";  // the node's label
   const char* unit = "";   // "cm", "px", "x face size"; "" when it has none
