@@ -361,5 +361,12 @@ expect "edit with a blend flag out of range" 1 "--grid: '0' is out of range" \
 expect "edit with an unknown DIS preset" 1 "--dis: 'slow' is not one of ultrafast, fast, medium" \
   "$mien" edit 'plates/plate.####.exr' 1-3 -o 'edited/e.####.exr' --alpha 0.5 --dis slow
 
+# mien edit checks its output against its source before it starts (#27, item 14): no stage
+# runs, no work folder is made.
+expect "edit -o = the source pattern" 1 "plates/plate.0001.exr: is also an input" \
+  "$mien" edit 'plates/plate.####.exr' 1-3 -o 'plates/plate.####.exr' --alpha 0.5
+expect "edit -o = the source, spelt another way" 1 "is the same file as the input 'plates/plate.0001.exr'" \
+  "$mien" edit 'plates/plate.####.exr' 1-3 -o './plates/../plates/plate.%04d.exr' --alpha 0.5
+
 echo "# $passed passed, $failures failed"
 ((failures == 0))

@@ -15,6 +15,7 @@
 #include "mien/edit/retime_option_table.hpp"
 #include "mien/image/frame_rate.hpp"
 #include "mien/image/frame_sequence.hpp"
+#include "mien/image/output_check.hpp"
 #include "mien/model/model_cache.hpp"
 #include "mien/pixels/boundary_blend.hpp"
 #include "mien/pixels/expression_flow.hpp"
@@ -137,6 +138,15 @@ int run_edit(const std::vector<std::string>& args) {
   const std::string threads = std::to_string(a.get_int("threads", 0, 0, 1024));
   const std::string model = a.get("model", "default");
   const fs::path work = a.has("work") ? fs::path(a.get("work", "")) : fs::path(out.pattern()).parent_path() / "mien_edit";
+  // The edited frames against the source and a given track, before any stage runs or folder
+  // is made: an edit written over its own source is refused now, not by the blend after the
+  // track, fit, retime and flow. A folder that does not exist yet holds no input.
+  if (const fs::path folder = fs::path(out.pattern()).parent_path();
+      folder.empty() || fs::is_directory(folder)) {
+    std::vector<std::string> inputs = sequence_paths(source, frames);
+    if (a.has("landmarks")) inputs.push_back(a.get("landmarks", ""));
+    check_outputs(inputs, sequence_paths(out, frames));
+  }
   fs::create_directories(work / "flow");
   if (const fs::path folder = fs::path(out.pattern()).parent_path(); !folder.empty()) fs::create_directories(folder);
   const auto in_work = [&](const std::string& name) { return (work / name).string(); };
