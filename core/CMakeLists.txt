@@ -59,6 +59,7 @@ add_library(mien_core
   src/pixels/frame_interpolation.cpp
   src/pixels/mls.cpp
   src/pixels/rasterizer.cpp
+  src/stage/blend_stage.cpp
   src/stage/fit_stage.cpp
   src/stage/flow_stage.cpp
   src/stage/retime_stage.cpp

@@ -7,18 +7,21 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <deque>
 #include <memory>
+#include <mutex>
+#include <utility>
 
 #include "mien/base/error.hpp"
 #include "mien/ofx/clip.hpp"
 #include "mien/ofx/core_view.hpp"
 #include "mien/ofx/effect.hpp"
-#include "mien/ofx/frame_cache.hpp"
 #include "mien/ofx/option_params.hpp"
 #include "mien/ofx/params.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
 #include "mien/pixels/boundary_blend.hpp"
 #include "mien/pixels/edit_frames.hpp"
+#include "mien/stage/blend_stage.hpp"
 #include "mien/stage/fit_stage.hpp"
 #include "mien/stage/retime_stage.hpp"
 
@@ -89,33 +92,48 @@ class BoundaryBlend : public Effect {
     const Image retimed = retimed_.fetch(args.time), flow = flow_.fetch(args.time);
     if (!retimed) throw mien::Error({{}, frame, kRetimed}, "no Retimed image (connect Retime DTW's output)");
     if (!flow) throw mien::Error({{}, frame, kFlow}, "no Flow image (connect Expression Flow's output)");
-    mien::BlendFrame blend;
+    mien::BlendStageFrame blend;
     blend.target = to_core_view(source.view(), frame_height);
     blend.source = to_core_view(retimed.view(), frame_height);
     blend.same_frame = retimed_frame->source_position == frame;
     blend.face_flow = to_core_view(flow.view(), frame_height);
-    if (blend.same_frame) blend.source = blend.target;  // exactly frame t: no flow to compute
-    mien::BoundaryBlendOptions options = options_.value(args.time);
-    options.warped_channels = std::min(4, blend.target.channels);
+    blend.warped_channels =
+        std::min(4, blend.target.channels);  // RGBA, or RGB: the host's components
     // One plan (background flow, MLS correction) per frame, whatever the number of tiles. The
-    // inputs' unique identifiers name their content; without them the plan is not kept.
+    // inputs' unique identifiers name their pixels, the sidecars' addresses what they were
+    // made from (kept alive with the plan); without identifiers the plan is not kept.
     const std::string ids[] = {source.unique_id(), retimed.unique_id(), flow.unique_id()};
-    const bool identified = !ids[0].empty() && !ids[1].empty() && !ids[2].empty();
-    const std::string key = identified ? plan_key(args, options, ids, fit.get(), retime.get()) : "";
-    const auto plan = identified ? plans_.get(key, [&] { return CachedPlan{fit, retime, mien::plan_boundary_blend(blend, options)}; })
-                                 : std::make_shared<const CachedPlan>(CachedPlan{fit, retime, mien::plan_boundary_blend(blend, options)});
-    mien::render_boundary_blend(blend, plan->plan, options, out, roi);
+    mien::BlendPlanKey key;
+    if (!ids[0].empty() && !ids[1].empty() && !ids[2].empty()) {
+      char text[120];
+      std::snprintf(text, sizeof text, "%.17g|%.17g|%.17g|%p|%p|", args.time, args.render_scale.x,
+                    args.render_scale.y, static_cast<const void*>(fit.get()),
+                    static_cast<const void*>(retime.get()));
+      key.inputs = text + ids[0] + "|" + ids[1] + "|" + ids[2];
+      key.owner = std::make_shared<const Sidecars>(Sidecars{fit, retime});
+    }
+    stage_for(options_.value(args.time))->render(blend, out, roi, key);
   }
 
  private:
-  // Everything a frame's plan depends on.
-  static std::string plan_key(const RenderArguments& args, const mien::BoundaryBlendOptions& options,
-                              const std::string (&ids)[3], const void* fit, const void* retime) {
-    char text[160];
-    std::snprintf(text, sizeof text, "%.17g|%.17g|%.17g|%d|%p|%p|", args.time, args.render_scale.x,
-                  args.render_scale.y, options.warped_channels, fit, retime);
-    return text + mien::options_key(mien::boundary_blend_option_table(), options) + ids[0] + "|" +
-           ids[1] + "|" + ids[2];
+  // The sidecars a kept plan was made from.
+  struct Sidecars {
+    std::shared_ptr<const mien::FitSidecar> fit;
+    std::shared_ptr<const mien::RetimeSidecar> retime;
+  };
+
+  // The stage for these options: its kept plans are for the options they were made with, and
+  // a host may render frames with different (animated) options at once.
+  // Shared: a render that is using a stage keeps it when another drops it from the list.
+  std::shared_ptr<mien::BoundaryBlendStage> stage_for(const mien::BoundaryBlendOptions& options) {
+    const std::lock_guard<std::mutex> lock(stages_mutex_);
+    const std::string key = mien::options_key(mien::boundary_blend_option_table(), options);
+    for (const auto& [k, stage] : stages_)
+      if (k == key) return stage;
+    stages_.emplace_back(
+        key, std::make_shared<mien::BoundaryBlendStage>(options, 4));  // a few frames' tiles
+    if (stages_.size() > 2) stages_.pop_front();
+    return stages_.back().second;
   }
 
   Clip source_, retimed_, flow_, output_;
@@ -123,14 +141,8 @@ class BoundaryBlend : public Effect {
   OptionParams<mien::BoundaryBlendOptions> options_;  // boundary_blend_option_table()
   SidecarCache<mien::FitSidecar> fits_{[](const std::string& path) { return mien::read_fit_sidecar(path); }};
   SidecarCache<mien::RetimeSidecar> retimes_{[](const std::string& path) { return mien::read_retime_sidecar(path); }};
-  // The plan keeps the sidecars it was made from alive, so that their addresses in the key
-  // cannot be reused by other sidecars while it is cached.
-  struct CachedPlan {
-    std::shared_ptr<const mien::FitSidecar> fit;
-    std::shared_ptr<const mien::RetimeSidecar> retime;
-    mien::BlendPlan plan;
-  };
-  FrameCache<CachedPlan> plans_{4};  // a few frames: tiles of frames rendered at once
+  std::mutex stages_mutex_;
+  std::deque<std::pair<std::string, std::shared_ptr<mien::BoundaryBlendStage>>> stages_;
 };
 
 void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {

@@ -12,6 +12,7 @@
 
 #include "mien/base/cache_paths.hpp"
 #include "mien/base/error.hpp"
+#include "mien/base/frame_cache.hpp"
 #include "mien/edit/expression_edit.hpp"
 #include "mien/edit/retime_option_table.hpp"
 #include "mien/image/frame_rate.hpp"
@@ -20,7 +21,6 @@
 #include "mien/ofx/clip.hpp"
 #include "mien/ofx/core_view.hpp"
 #include "mien/ofx/effect.hpp"
-#include "mien/ofx/frame_cache.hpp"
 #include "mien/ofx/messages.hpp"
 #include "mien/ofx/option_params.hpp"
 #include "mien/ofx/params.hpp"
@@ -275,7 +275,8 @@ class RetimeDtw : public Effect {
   IntParam first_frame_, last_frame_, neutral_frame_, key_frame_, training_identity_, ease_, revision_;
   SidecarCache<mien::FitSidecar> fits_{[](const std::string& path) { return mien::read_fit_sidecar(path); }};
   SidecarCache<mien::RetimeSidecar> retimes_{[](const std::string& path) { return mien::read_retime_sidecar(path); }};
-  FrameCache<mien::FrameInterpolationPlan> plans_{4};  // a few frames: tiles of frames rendered at once
+  mien::FrameCache<mien::FrameInterpolationPlan> plans_{
+      4};  // a few frames: tiles of frames rendered at once
 };
 
 void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {

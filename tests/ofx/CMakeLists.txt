@@ -53,8 +53,6 @@ add_test(NAME ofx_bundle_exports_test
 mien_ofx_test(support_gain_test support_gain_test.cpp LIBRARIES mien_render_fixture CONCURRENT)
 add_dependencies(support_gain_test mien-render MienTestEffects MienTestGain)
 
-mien_ofx_test(frame_cache_test frame_cache_test.cpp LIBRARIES mien_ofx_support)
-
 mien_ofx_test(sidecar_cache_test sidecar_cache_test.cpp ${PROJECT_SOURCE_DIR}/tests/support/test_support.cpp
               LIBRARIES mien_ofx_support mien_core CONCURRENT)
 

@@ -1,5 +1,6 @@
 // Boundary Blend: what it must leave alone (beyond the correction's reach, extra channels, the
-// premultiplication), tiling, the seam it leaves, and the edit plan's short circuit.
+// premultiplication), tiling, the seam it leaves, the edit plan's short circuit, and the
+// blend stage the command line and the node run (its kept plans and its channel rule).
 #include "mien/pixels/boundary_blend.hpp"
 
 #include <gtest/gtest.h>
@@ -11,6 +12,7 @@
 #include "mien/model/model_file.hpp"
 #include "mien/pixels/edit_frames.hpp"
 #include "mien/pixels/expression_flow.hpp"
+#include "mien/stage/blend_stage.hpp"
 #include "test_support.hpp"
 
 namespace mien {
@@ -105,6 +107,52 @@ TEST_F(BoundaryBlendTest, TilesGiveThePixelsOfTheWholeFrame) {
     for (int tx = 0; tx < scene.width; tx += 70)
       boundary_blend(frame, {}, view_of(tiled), intersect({tx, ty, 70, 100}, tiled.data_window));
   EXPECT_EQ(std::memcmp(whole.pixels.data(), tiled.pixels.data(), whole.pixels.size() * sizeof(float)), 0);
+}
+
+TEST_F(BoundaryBlendTest, TheStagePlansAFrameOnceForItsTilesAndGivesTheFunctionsPixels) {
+  const test::FaceScene scene;
+  const FlowFaces faces{shape(0.2), test::centred_pose(scene, 6), shape(0.8, 0.2),
+                        test::centred_pose(scene)};
+  test::FaceScene shifted = scene;
+  shifted.background_shift = 3;
+  const Image target =
+      test::render_textured_face(*model_, *topology_, shape(0.2), test::centred_pose(scene), scene);
+  const Image source = test::render_textured_face(*model_, *topology_, faces.source_shape,
+                                                  faces.source_pose, shifted);
+  const Image flow = flow_of(faces, scene);
+  Image expected = target;
+  boundary_blend({view_of(target), view_of(source), false, view_of(flow)}, {}, view_of(expected),
+                 expected.data_window);
+
+  BoundaryBlendStage stage({}, 2);
+  BlendStageFrame frame;
+  frame.target = view_of(target);
+  frame.source = view_of(source);
+  frame.face_flow = view_of(flow);
+  Image tiled = target;
+  for (int ty = 0; ty < scene.height; ty += 100)
+    for (int tx = 0; tx < scene.width; tx += 70)
+      stage.render(frame, view_of(tiled), intersect({tx, ty, 70, 100}, tiled.data_window),
+                   {"frame 7", nullptr});
+  EXPECT_EQ(std::memcmp(expected.pixels.data(), tiled.pixels.data(),
+                        expected.pixels.size() * sizeof(float)),
+            0);
+  EXPECT_EQ(stage.plans_computed(), 1);  // one plan for every tile of the frame
+  stage.plan(frame, {"frame 8", nullptr});
+  frame.same_frame = true;  // the same key, but s(t) = t: another plan (no background flow)
+  stage.plan(frame, {"frame 7", nullptr});
+  EXPECT_EQ(stage.plans_computed(), 3);
+  stage.plan(frame, {});  // inputs that cannot be named: planned, never kept
+  stage.plan(frame, {});
+  EXPECT_EQ(stage.plans_computed(), 3);
+
+  // The channels warped: R, G, B and A when A follows, else R, G, B; anything else is refused.
+  EXPECT_EQ(blend_warped_channels({"R", "G", "B", "A", "Z"}, "f.exr", 3), 4);
+  EXPECT_EQ(blend_warped_channels({"R", "G", "B", "Z"}, "f.exr", 3), 3);
+  EXPECT_THROW(blend_warped_channels({"Y", "A"}, "f.exr", 3), Error);
+  BoundaryBlendOptions bad;
+  bad.feather = -1;
+  EXPECT_THROW(BoundaryBlendStage{bad}, Error);
 }
 
 TEST_F(BoundaryBlendTest, TheSeamIsNoStrongerThanTheOriginalFramesEdges) {

@@ -20,6 +20,7 @@
 #include "mien/pixels/flow_image.hpp"
 #include "mien/pixels/frame_interpolation.hpp"
 #include "mien/sidecar/retime_sidecar.hpp"
+#include "mien/stage/blend_stage.hpp"
 #include "mien/stage/retime_stage.hpp"
 #include "option_flags.hpp"
 
@@ -43,14 +44,6 @@ const std::string& usage() {
       "Prints the seam measure (docs/blend.md): the worst frame's gradient energy along the "
       "seam.\n";
   return text;
-}
-
-// R, G, B and A lead the channels (OpenImageIO orders EXR channels so): how many to warp.
-int colour_channels(const ImageHeader& header, const std::string& path, int frame) {
-  const std::vector<std::string>& c = header.channels;
-  if (c.size() >= 4 && c[0] == "R" && c[1] == "G" && c[2] == "B" && c[3] == "A") return 4;
-  if (c.size() >= 3 && c[0] == "R" && c[1] == "G" && c[2] == "B") return 3;
-  throw Error({path, frame, "channels"}, "needs R, G, B (and A) as its first channels");
 }
 
 // The source image at position s: the frame itself, or the two around it interpolated by
@@ -82,6 +75,7 @@ int run_blend(const std::vector<std::string>& args) {
   const FrameSequence out(a.require("out"));
   BoundaryBlendOptions options;
   read_option_flags(a, boundary_blend_option_table(), options);
+  BoundaryBlendStage stage(options);  // plans are not kept: each frame is rendered once, whole
   const int threads = thread_count(a.get_int("threads", 0, 0, 1024));
 
   const RetimeSidecar retime = read_retime_sidecar(retime_path);
@@ -115,7 +109,7 @@ int run_blend(const std::vector<std::string>& args) {
     const auto found = source_of.find(t);
     if (found == source_of.end()) throw Error({retime_path, t, {}}, "no such output frame in the retime sidecar");
     const ImageHeader target = read_image_header(source.path(t));
-    colour_channels(target, source.path(t), t);
+    blend_warped_channels(target.channels, source.path(t), t);
     for (const int j : source_frames(found->second)) {
       const ImageHeader from = read_image_header(source.path(j));
       if (!(from.display_window == target.display_window) || !(from.data_window == target.data_window) ||
@@ -152,18 +146,16 @@ int run_blend(const std::vector<std::string>& args) {
       return;
     }
     const Image source_image = s == t ? Image{} : read_source_at(source, s);
-    BlendFrame frame;
+    BlendStageFrame frame;
     frame.target = view_of(target);
-    frame.source = s == t ? view_of(target) : view_of(source_image);
+    frame.source = view_of(source_image);
     frame.same_frame = s == t;
     frame.face_flow = view_of(face_flow);
-    BoundaryBlendOptions frame_options = options;
-    frame_options.warped_channels = target.channels.size() >= 4 && target.channels[3] == "A" ? 4 : 3;
+    frame.warped_channels = blend_warped_channels(target.channels, source.path(t), t);
     Image edited = target;
-    const BlendPlan plan = plan_boundary_blend(frame, frame_options);
-    render_boundary_blend(frame, plan, frame_options, view_of(edited), window_in_image_coordinates(edited));
+    const auto plan = stage.render(frame, view_of(edited), window_in_image_coordinates(edited));
     write_image(out.path(t), edited);
-    const double seam = seam_gradient_ratio(frame, plan, view_of(edited));
+    const double seam = BoundaryBlendStage::seam_ratio(frame, *plan, view_of(edited));
     const std::lock_guard<std::mutex> lock(mutex);
     if (seam > worst_seam) worst_seam = seam, worst_seam_frame = t;
   });

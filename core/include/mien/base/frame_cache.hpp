@@ -13,7 +13,7 @@
 #include <string>
 #include <utility>
 
-namespace mien::ofx {
+namespace mien {
 
 template <typename T>
 class FrameCache {
@@ -36,6 +36,8 @@ class FrameCache {
     return value;
   }
 
+  size_t capacity() const { return capacity_; }
+
   // How many times `compute` ran (for tests and diagnostics).
   int computed() const {
     const std::lock_guard<std::mutex> lock(mutex_);
@@ -49,4 +51,4 @@ class FrameCache {
   int computed_ = 0;
 };
 
-}  // namespace mien::ofx
+}  // namespace mien

@@ -1,19 +1,24 @@
-// The per-frame result cache of the support layer (what Boundary Blend's tiles share).
+// The per-frame result cache (what the blend's and the interpolation's tiles share).
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <thread>
 #include <vector>
 
-#include "mien/ofx/frame_cache.hpp"
+#include "mien/base/frame_cache.hpp"
 
-namespace mien::ofx {
+namespace mien {
 namespace {
 
 TEST(FrameCache, EachKeyIsComputedOnceWhileItIsKept) {
   FrameCache<int> cache(2);
   int runs = 0;
-  const auto compute = [&](int value) { return [&runs, value] { ++runs; return value; }; };
+  const auto compute = [&](int value) {
+    return [&runs, value] {
+      ++runs;
+      return value;
+    };
+  };
   EXPECT_EQ(*cache.get("frame 1", compute(1)), 1);
   EXPECT_EQ(*cache.get("frame 1", compute(99)), 1);  // kept: not computed again
   EXPECT_EQ(runs, 1);
@@ -31,7 +36,10 @@ TEST(FrameCache, ConcurrentTilesOfOneFrameGetOneResult) {
   std::vector<std::thread> tiles;
   for (int i = 0; i < 8; ++i)
     tiles.emplace_back([&, i] {
-      const auto plan = cache.get("frame 7", [&] { ++runs; return std::vector<int>(1000, 7); });
+      const auto plan = cache.get("frame 7", [&] {
+        ++runs;
+        return std::vector<int>(1000, 7);
+      });
       seen[static_cast<size_t>(i)] = plan.get();
       EXPECT_EQ((*plan)[999], 7);
     });
@@ -45,4 +53,4 @@ TEST(FrameCache, ConcurrentTilesOfOneFrameGetOneResult) {
 }
 
 }  // namespace
-}  // namespace mien::ofx
+}  // namespace mien
