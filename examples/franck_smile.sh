@@ -16,7 +16,7 @@ start=$SECONDS
 
 bash "$repo_root/scripts/setup-deps.sh"
 bash "$repo_root/scripts/fetch-data.sh" --frames "$frames" --clip franck  # this job's clip alone
-# Only what this job runs (target main_job: mien, mien-render, the five bundles); the tests and
+# Only what this job runs (target main_job: mien, mien-render, the bundle of the five nodes); the tests and
 # benchmarks are configured, and built by the test command or by the scripts that run them.
 MIEN_BUILD_TARGET=main_job bash "$repo_root/scripts/build.sh" -DMIEN_BUILD_BENCH=ON
 bash "$repo_root/scripts/build-model.sh"

@@ -4,6 +4,8 @@
 // Source's own surroundings warped to meet it by an MLS correction; beyond the correction's
 // reach the output is Source unchanged. Frames the edit leaves alone are identities, so
 // hosts skip them.
+#include "nodes.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -156,7 +158,9 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
   define_option_params(params, mien::boundary_blend_option_table());
 }
 
-PluginDefinition boundary_blend_definition() {
+}  // namespace
+
+PluginDefinition mien::ofx::boundary_blend_definition() {
   PluginDefinition p;
   p.identifier = kIdentifier;
   p.label = "Boundary Blend";
@@ -169,7 +173,3 @@ PluginDefinition boundary_blend_definition() {
   p.create = [](OfxImageEffectHandle handle) { return std::make_unique<BoundaryBlend>(handle); };
   return p;
 }
-
-}  // namespace
-
-MIEN_OFX_BUNDLE(boundary_blend_definition)

@@ -3,6 +3,8 @@
 // image at its render scale (output pixel p samples the retimed source frame at p + (R, G),
 // y down from the top as in the flow EXR of docs/formats.md), B = 0, A = face matte. A
 // compositor can drive their own STMap / IDistort with it; Boundary Blend reads it.
+#include "nodes.hpp"
+
 #include <memory>
 #include <mutex>
 
@@ -103,7 +105,9 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
   define_option_params(params, mien::expression_flow_option_table());
 }
 
-PluginDefinition expression_flow_definition() {
+}  // namespace
+
+PluginDefinition mien::ofx::expression_flow_definition() {
   PluginDefinition p;
   p.identifier = kIdentifier;
   p.label = "Expression Flow";
@@ -116,7 +120,3 @@ PluginDefinition expression_flow_definition() {
   p.create = [](OfxImageEffectHandle handle) { return std::make_unique<ExpressionFlow>(handle); };
   return p;
 }
-
-}  // namespace
-
-MIEN_OFX_BUNDLE(expression_flow_definition)

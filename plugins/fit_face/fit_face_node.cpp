@@ -3,6 +3,8 @@
 // the landmark file (Track Landmarks) with the model and writes the fit sidecar atomically;
 // rendering reads the sidecar and draws the fit over Source: the fitted mesh, each
 // landmark's fitted vertex against its tracked point, the jaw line's silhouette matches.
+#include "nodes.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -189,7 +191,9 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
       .set_int(kOfxParamPropEnabled, 0);
 }
 
-PluginDefinition fit_face_definition() {
+}  // namespace
+
+PluginDefinition mien::ofx::fit_face_definition() {
   PluginDefinition p;
   p.identifier = kIdentifier;
   p.label = "Fit Face";
@@ -202,7 +206,3 @@ PluginDefinition fit_face_definition() {
   p.create = [](OfxImageEffectHandle handle) { return std::make_unique<FitFace>(handle); };
   return p;
 }
-
-}  // namespace
-
-MIEN_OFX_BUNDLE(fit_face_definition)

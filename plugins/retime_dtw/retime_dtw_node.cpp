@@ -5,6 +5,8 @@
 // position s(t): at a whole frame an identity at another time, so hosts fetch that frame
 // themselves; between two frames both interpolated by optical flow; frames outside the edit
 // pass through.
+#include "nodes.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -312,7 +314,9 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
       .set_int(kOfxParamPropEnabled, 0);
 }
 
-PluginDefinition retime_dtw_definition() {
+}  // namespace
+
+PluginDefinition mien::ofx::retime_dtw_definition() {
   PluginDefinition p;
   p.identifier = kIdentifier;
   p.label = "Retime DTW";
@@ -327,7 +331,3 @@ PluginDefinition retime_dtw_definition() {
   p.create = [](OfxImageEffectHandle handle) { return std::make_unique<RetimeDtw>(handle); };
   return p;
 }
-
-}  // namespace
-
-MIEN_OFX_BUNDLE(retime_dtw_definition)

@@ -3,6 +3,8 @@
 // cancel) and writes the landmark sidecar atomically; rendering reads only the sidecar and
 // draws the landmarks over Source, so renders are cheap and every frame is the same on any
 // machine that has the sidecar.
+#include "nodes.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <memory>
@@ -176,7 +178,9 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
       .set_int(kOfxParamPropEnabled, 0);
 }
 
-PluginDefinition track_landmarks_definition() {
+}  // namespace
+
+PluginDefinition mien::ofx::track_landmarks_definition() {
   PluginDefinition p;
   p.identifier = kIdentifier;
   p.label = "Track Landmarks";
@@ -189,7 +193,3 @@ PluginDefinition track_landmarks_definition() {
   p.create = [](OfxImageEffectHandle handle) { return std::make_unique<TrackLandmarks>(handle); };
   return p;
 }
-
-}  // namespace
-
-MIEN_OFX_BUNDLE(track_landmarks_definition)

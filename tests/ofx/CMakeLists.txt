@@ -86,8 +86,7 @@ set_tests_properties(pixel_nodes_test PROPERTIES ENVIRONMENT "MIEN_CACHE_DEFAULT
 # and blend --threads, mien-render --threads, the multithread suite, the sidecar cache), so
 # that the ThreadSanitizer build of scripts/test.sh builds these and nothing else.
 add_custom_target(concurrency_tests)
-add_dependencies(concurrency_tests mien mien-render MienExpressionFlow MienBoundaryBlend
-                 MienTestEffects MienTestGain mien_render_test support_gain_test sidecar_cache_test)
+add_dependencies(concurrency_tests mien mien-render Mien MienTestEffects MienTestGain mien_render_test support_gain_test sidecar_cache_test)
 
 # The five nodes as the demo graph against `mien edit`, threads, the Retime DTW map, overlays
 # at render scale 0.5, stale and foreign sidecars, the listing.
@@ -107,5 +106,4 @@ mien_ofx_test(option_agreement_test option_agreement_test.cpp ${PROJECT_SOURCE_D
               LIBRARIES mien_render_fixture)
 target_include_directories(option_agreement_test PRIVATE ${PROJECT_SOURCE_DIR}/tools/mien)
 target_compile_definitions(option_agreement_test PRIVATE MIEN_PATH="$<TARGET_FILE:mien>")
-add_dependencies(option_agreement_test mien mien-render MienFitFace MienRetimeDTW MienExpressionFlow
-                 MienBoundaryBlend)
+add_dependencies(option_agreement_test mien mien-render Mien)

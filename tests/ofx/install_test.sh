@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# `cmake --install` lays the five bundles out as hosts look for them (under DESTDIR, so that
+# `cmake --install` lays the bundle of the five nodes out as hosts look for them (under DESTDIR, so that
 # the test touches nothing of the machine), and the host finds them there.
 # Usage: install_test.sh BUILD_DIR MIEN_RENDER
 set -uo pipefail
@@ -10,12 +10,12 @@ DESTDIR="$scratch/root" cmake --install "$build" --component ofx >"$scratch/log"
   { echo "FAIL: cmake --install: $(cat "$scratch/log")"; exit 1; }
 folder=$(grep -o 'MIEN_OFX_INSTALL_DIR:PATH=.*' "$build/CMakeCache.txt" | cut -d= -f2)
 [[ -n "$folder" ]] || fail "MIEN_OFX_INSTALL_DIR is not in the cache"
-for name in MienTrackLandmarks MienFitFace MienRetimeDTW MienExpressionFlow MienBoundaryBlend; do
-  bundle="$scratch/root$folder/$name.ofx.bundle/Contents"
-  [[ -f "$bundle/Linux-x86-64/$name.ofx" ]] || fail "$name: no $bundle/Linux-x86-64/$name.ofx"
-  [[ -f "$bundle/Info.plist" ]] || fail "$name: no Info.plist"
-done
+bundle="$scratch/root$folder/Mien.ofx.bundle/Contents"
+[[ -f "$bundle/Linux-x86-64/Mien.ofx" ]] || fail "no $bundle/Linux-x86-64/Mien.ofx"
+[[ -f "$bundle/Info.plist" ]] || fail "no Info.plist"
 OFX_PLUGIN_PATH="$scratch/root$folder" "$render" --list >"$scratch/list" 2>&1 || fail "--list: $(cat "$scratch/list")"
-[[ $(grep -c 'org\.mien\.' "$scratch/list") -ge 5 ]] || fail "the host lists fewer than five nodes from the install: $(cat "$scratch/list")"
+for node in TrackLandmarks FitFace RetimeDTW ExpressionFlow BoundaryBlend; do
+  grep -q "org\.mien\.$node .*Mien\.ofx\.bundle" "$scratch/list" || fail "the host does not list org.mien.$node from the install: $(cat "$scratch/list")"
+done
 if ((failures)); then echo "$failures failed"; exit 1; fi
-echo "install: five bundles in $folder, all listed"
+echo "install: Mien.ofx.bundle in $folder, its five nodes listed"
