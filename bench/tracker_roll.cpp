@@ -19,6 +19,7 @@
 #include "mien/image/frame_sequence.hpp"
 #include "mien/model/model_file.hpp"
 #include "mien/sidecar/landmark_track.hpp"
+#include "mien/stage/track_stage.hpp"
 #include "mien/track/fit_guided_track.hpp"
 #include "mien/track/landmark_tracker.hpp"
 #include "rotated_frames.hpp"

@@ -63,6 +63,7 @@ add_library(mien_core
   src/stage/fit_stage.cpp
   src/stage/flow_stage.cpp
   src/stage/retime_stage.cpp
+  src/stage/track_stage.cpp
   src/stage/track_refinement.cpp
   src/review/jaw_width.cpp
   src/review/mesh_render.cpp

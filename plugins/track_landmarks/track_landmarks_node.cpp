@@ -12,6 +12,7 @@
 
 #include "mien/base/error.hpp"
 #include "mien/image/frame_rate.hpp"
+#include "mien/image/frame_sequence.hpp"
 #include "mien/ofx/analyse.hpp"
 #include "mien/ofx/clip.hpp"
 #include "mien/ofx/core_view.hpp"
@@ -22,6 +23,7 @@
 #include "mien/ofx/source_copy.hpp"
 #include "mien/review/overlay.hpp"
 #include "mien/sidecar/landmark_track.hpp"
+#include "mien/stage/track_stage.hpp"
 #include "mien/track/landmark_tracker.hpp"
 
 namespace {
@@ -73,51 +75,57 @@ class TrackLandmarks : public Effect {
     mien::TrackerOptions options;
     if (const std::string predictor = predictor_file_.value(time); !predictor.empty())
       options.predictor_path = predictor;
-    mien::LandmarkTracker tracker(options);
     const bool display_encoded = source_encoding_.value(time) == 1;
-    mien::LandmarkTrack track;
-    track.source = "Track Landmarks node (dlib shape predictor " + options.predictor_path + ")";
-    const AnalyseResult result = analyse_clip(handle(), source_, "Tracking landmarks", [&](double t, const Image& image) {
-      if (image.view().render_scale.x != 1.0 || image.view().render_scale.y != 1.0)
-        throw mien::Error({{}, static_cast<int>(t), kOfxImageEffectSimpleSourceClipName},
-                          "the host gave a reduced (proxy) image: track at full resolution");
-      const OfxRectD rod = source_.region_of_definition(t);
-      const int width = static_cast<int>(std::lround((rod.x2 - rod.x1) / image.view().pixel_aspect));
-      const int height = static_cast<int>(std::lround(rod.y2 - rod.y1));
-      mien::Image frame = to_core_image(image.view(), width, height);
-      frame.pixel_aspect = static_cast<float>(image.view().pixel_aspect);  // the tracker squares it
-      if (display_encoded) frame.file_pixel_type = mien::PixelType::uint8;  // encoding_of(): display-referred
-      if (track.frames.empty()) {
-        track.image_width = width;
-        track.image_height = height;
-        track.pixel_aspect = mien::track_pixel_aspect(frame, {}, static_cast<int>(t));
-      } else if (width != track.image_width || height != track.image_height) {
-        throw mien::Error({{}, static_cast<int>(t), kOfxImageEffectSimpleSourceClipName},
-                          "the frame's size differs from the first frame's: one track is one shot");
-      }
-      track.frames.push_back(tracker.track(frame, static_cast<int>(t)));
-    }, range_at(time));
+    mien::TrackStage stage(
+        options, "Track Landmarks node (dlib shape predictor " + options.predictor_path + ")");
+    const AnalyseResult result = analyse_clip(
+        handle(), source_, "Tracking landmarks",
+        [&](double t, const Image& image) {
+          const int number = static_cast<int>(t);
+          if (image.view().render_scale.x != 1.0 || image.view().render_scale.y != 1.0)
+            throw mien::Error({{}, number, kOfxImageEffectSimpleSourceClipName},
+                              "the host gave a reduced (proxy) image: track at full resolution");
+          const OfxRectD rod = source_.region_of_definition(t);
+          const int width =
+              static_cast<int>(std::lround((rod.x2 - rod.x1) / image.view().pixel_aspect));
+          const int height = static_cast<int>(std::lround(rod.y2 - rod.y1));
+          mien::Image frame = to_core_image(image.view(), width, height);
+          frame.pixel_aspect =
+              static_cast<float>(image.view().pixel_aspect);  // the tracker squares it
+          if (display_encoded)
+            frame.file_pixel_type = mien::PixelType::uint8;  // encoding_of(): display-referred
+          stage.add(frame, number, {});  // one shot: every frame the first's size and pixel aspect
+        },
+        range_at(time));
     if (result.cancelled) {
       post_message(handle(), kOfxMessageMessage, "Tracking cancelled: the landmark file was not changed.");
       return;
     }
+    mien::LandmarkTrack track = std::move(stage).take();
     if (track.frames.empty())
-      throw mien::Error({{}, {}, kOfxImageEffectSimpleSourceClipName}, "the host gave no Source frame to track");
-    int lost = 0;
-    for (const mien::LandmarkFrame& frame : track.frames) lost += frame.state == mien::TrackState::lost;
+      throw mien::Error({{}, {}, kOfxImageEffectSimpleSourceClipName},
+                        "the host gave no Source frame to track");
     // As `mien track`: no face anywhere is an error, and the file on disk stays as it was.
-    if (lost == static_cast<int>(track.frames.size()))
-      throw mien::Error({path, {}, {}}, "no face was found in any of the " + std::to_string(lost) +
-                                            " frames; the landmark file was not changed");
+    mien::require_a_face(track, {path, {}, {}}, "the landmark file was not changed");
+    const mien::TrackSummary summary = mien::summarize_track(track);
     // The host's rate of the Source clip, as `mien track` states the frames' framesPerSecond:
     // Fit Face carries it to Retime DTW, whose limits are in seconds. 0: the host does not say.
     if (const double rate = source_.frame_rate(); mien::is_valid_frame_rate(rate)) track.frame_rate = rate;
     mien::write_landmark_track(path, track);
     revision_.set_value(revision_.value(time) + 1);  // the output changed: hosts re-render
-    if (lost > 0)
-      post_message(handle(), kOfxMessageWarning,
-                   "Tracked " + std::to_string(track.frames.size()) + " frames; the face was lost in " +
-                       std::to_string(lost) + " of them (red border): Fit Face fills those in.");
+    // The warnings `mien track` gives, in one message (a host may show each as a dialog).
+    std::string warning;
+    if (!summary.lost.empty())
+      warning = "Tracked " + std::to_string(track.frames.size()) +
+                " frames; the face was lost in " + std::to_string(summary.lost.size()) +
+                " of them (" + mien::format_frame_range(summary.lost) +
+                ", red border): Fit Face fills those in. ";
+    if (summary.median_face_width_px < mien::kSmallestTrackedFaceWidth)
+      warning += "The face is " + std::to_string(std::lround(summary.median_face_width_px)) +
+                 " px wide; the detector and predictor work on faces from " +
+                 std::to_string(std::lround(mien::kSmallestTrackedFaceWidth)) +
+                 " px, so its points are coarse.";
+    if (!warning.empty()) post_message(handle(), kOfxMessageWarning, warning);
   }
 
   void render(const RenderArguments& args) override {

@@ -10,6 +10,7 @@
 #include "mien/fit/fit.hpp"
 #include "mien/image/frame_sequence.hpp"
 #include "mien/model/model_file.hpp"
+#include "mien/stage/track_stage.hpp"
 #include "mien/track/landmark_tracker.hpp"
 #include "test_support.hpp"
 

@@ -18,6 +18,7 @@
 #include "mien/stage/fit_stage.hpp"
 #include "mien/stage/flow_stage.hpp"
 #include "mien/stage/retime_stage.hpp"
+#include "mien/stage/track_stage.hpp"
 #include "synthetic_shot.hpp"
 #include "test_support.hpp"
 
@@ -239,6 +240,50 @@ TEST(StageTest, TheFlowStageDrawsTheEditsFlowAndRefusesAChangedFit) {
       ExpressionFlowStage(shared, std::make_shared<const FitSidecar>(read_fit_sidecar(fit_path)),
                           fit_path, retime, retime_path),
       Error);
+}
+
+// A grey frame of this size: no face in it.
+Image grey_frame(int width, int height) {
+  Image image;
+  image.display_window = image.data_window = {0, 0, width, height};
+  image.channels = {"R", "G", "B"};
+  image.pixels.assign(image.value_count(), 0.4f);
+  return image;
+}
+
+TEST(StageTest, TheTrackStageKeepsToOneShotAndRefusesATrackWithoutAFace) {
+  TrackStage stage({}, "test");
+  stage.add(grey_frame(96, 64), 7, "a.0007.exr");
+  stage.add(grey_frame(96, 64), 8, "a.0008.exr");
+  try {  // another size: another shot
+    stage.add(grey_frame(64, 96), 9, "a.0009.exr");
+    ADD_FAILURE() << "a frame of another size was tracked";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.context().file, "a.0009.exr");
+    EXPECT_EQ(error.context().frame, 9);
+  }
+  Image stretched = grey_frame(96, 64);
+  stretched.pixel_aspect = 2;
+  EXPECT_THROW(stage.add(stretched, 9, "a.0009.exr"), Error);
+  const LandmarkTrack track = std::move(stage).take();
+  ASSERT_EQ(track.frames.size(), 2u);
+  EXPECT_EQ(track.image_width, 96);
+  EXPECT_EQ(track.source, "test");
+
+  const TrackSummary summary = summarize_track(track);
+  EXPECT_EQ(summary.detected + summary.tracked, 0);
+  EXPECT_EQ(summary.lost, (std::vector<int>{7, 8}));
+  EXPECT_EQ(summary.median_face_width_px, 0);
+  try {
+    require_a_face(track, {"a.####.exr", {}, {}}, "no track written");
+    ADD_FAILURE() << "a track without a face passed";
+  } catch (const Error& error) {
+    EXPECT_EQ(error.context().file, "a.####.exr");
+    EXPECT_NE(error.message().find("no face found in any of the 2 frames (7-8); no track written"),
+              std::string::npos)
+        << error.message();
+  }
+  require_a_face(LandmarkTrack{}, {}, "");  // nothing tracked: nothing to refuse
 }
 
 TEST(StageTest, OptionsOutOfRangeAreRefusedNamingTheOption) {

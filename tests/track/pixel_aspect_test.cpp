@@ -22,6 +22,7 @@
 #include "mien/model/pose.hpp"
 #include "mien/sidecar/fit_sidecar.hpp"
 #include "mien/sidecar/landmark_track.hpp"
+#include "mien/stage/track_stage.hpp"
 #include "mien/track/landmark_tracker.hpp"
 #include "test_support.hpp"
 

@@ -16,6 +16,7 @@
 #include "mien/review/overlay.hpp"
 #include "mien/sidecar/fit_sidecar.hpp"
 #include "mien/stage/track_refinement.hpp"
+#include "mien/stage/track_stage.hpp"
 #include "mien/track/fit_guided_track.hpp"
 #include "mien/track/landmark_tracker.hpp"
 #include "model_path.hpp"
@@ -42,11 +43,6 @@ const char* kUsage =
     "              result again. The track refined is the fit's own (--landmarks: its path)\n"
     "  --fps       the shot's frames per second, stated in the track (default: the frames'\n"
     "              framesPerSecond, which mien seq convert writes; none: unknown)\n";
-
-// The face's width (x extent of its points) below which a warning says the landmarks will be
-// coarse: dlib's detector scans 80 px windows, and the predictor was trained on faces at least
-// that size; smaller faces are upsampled, which adds no detail.
-constexpr double kSmallestFaceWidth = 80.0;
 
 // --overlay: each frame with its points drawn, for review.
 void write_overlays(const Arguments& a, const FrameSequence& sequence, const LandmarkTrack& track,
@@ -149,27 +145,14 @@ int run_track(const std::vector<std::string>& args) {
   });
   bar.finish();
 
-  int detected = 0, tracked = 0;
-  std::vector<int> lost;
-  for (const auto& frame : track.frames) {
-    if (frame.state == TrackState::detected)
-      ++detected;
-    else if (frame.state == TrackState::tracked)
-      ++tracked;
-    else
-      lost.push_back(frame.frame);
-  }
-  // The rule: a track without a single face is an error (exit 1, nothing written), since
-  // every later stage would refuse it anyway; some lost frames are a warning listing them.
-  if (!track.frames.empty() && lost.size() == track.frames.size())
-    throw Error({sequence.pattern(), {}, {}}, "no face found in any of the " +
-                                                  std::to_string(lost.size()) + " frames (" +
-                                                  format_frame_range(lost) + "); no track written");
+  // No face in any frame: an error (exit 1, nothing written); some lost frames: a warning.
+  require_a_face(track, {sequence.pattern(), {}, {}}, "no track written");
+  const TrackSummary summary = summarize_track(track);
   const std::optional<double> header_fps = track.frame_rate;
   if (fps) track.frame_rate = fps;
   write_landmark_track(out, track);
   std::printf("wrote %s: %zu frames (%d detected, %d tracked, %zu lost)\n", out.c_str(),
-              track.frames.size(), detected, tracked, lost.size());
+              track.frames.size(), summary.detected, summary.tracked, summary.lost.size());
   if (track.pixel_aspect != 1)
     std::printf("pixel aspect %g: tracked in square pixels, points in the frame's pixels\n",
                 track.pixel_aspect);
@@ -180,21 +163,15 @@ int run_track(const std::vector<std::string>& args) {
                              : "--fps");
   else
     std::printf("frame rate unknown: the frames state none (--fps R states it for the retime)\n");
-  if (!lost.empty())
-    std::fprintf(stderr, "mien: warning: no face in %zu of %zu frames: %s\n", lost.size(),
-                 track.frames.size(), format_frame_range(lost).c_str());
-  std::vector<double> widths;
-  for (const auto& frame : track.frames)
-    if (frame.points.cols() > 0)
-      widths.push_back((frame.points.row(0).maxCoeff() - frame.points.row(0).minCoeff()) *
-                       track.pixel_aspect);  // in the square pixels the predictor sees
-  std::nth_element(widths.begin(), widths.begin() + widths.size() / 2, widths.end());
-  if (widths[widths.size() / 2] < kSmallestFaceWidth)
+  if (!summary.lost.empty())
+    std::fprintf(stderr, "mien: warning: no face in %zu of %zu frames: %s\n", summary.lost.size(),
+                 track.frames.size(), format_frame_range(summary.lost).c_str());
+  if (summary.median_face_width_px < kSmallestTrackedFaceWidth)
     std::fprintf(stderr,
                  "mien: warning: the face is %.0f px wide (median of the frames with a face); the "
                  "detector and predictor work on faces from %.0f px, so its points are coarse "
                  "(upsampled pixels add no detail)\n",
-                 widths[widths.size() / 2], kSmallestFaceWidth);
+                 summary.median_face_width_px, kSmallestTrackedFaceWidth);
 
   write_overlays(a, sequence, track, threads);
   return 0;

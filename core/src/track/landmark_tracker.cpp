@@ -406,61 +406,9 @@ LandmarkFrame LandmarkTracker::predict_from(const Image& frame, int frame_number
   return s.finish(working, p.points, frame_number, TrackState::tracked, p.confidence);
 }
 
-LandmarkTrack track_sequence(const FrameSequence& sequence, const std::vector<int>& frames,
-                             const TrackerOptions& options, const TrackProgress& progress) {
-  LandmarkTracker tracker(options);
-  LandmarkTrack track;
-  track.point_count = 68;
-  track.source = "dlib " + std::to_string(DLIB_MAJOR_VERSION) + "." +
-                 std::to_string(DLIB_MINOR_VERSION) + " frontal_face_detector + shape_predictor " +
-                 options.predictor_path;
-  int done = 0;
-  std::optional<FrameRateRatio> first_rate;  // the first frame's framesPerSecond, if it has one
-  for (int frame_number : frames) {
-    Image frame;
-    try {
-      frame = read_image(sequence.path(frame_number));
-    } catch (const Error& error) {
-      throw Error({error.context().file, frame_number, error.context().field}, error.message());
-    }
-    if (frame.frames_per_second)
-      require_valid_frame_rate(*frame.frames_per_second,
-                               {sequence.path(frame_number), frame_number, "FramesPerSecond"});
-    if (track.frames.empty()) {
-      first_rate = frame.frames_per_second;
-      if (first_rate) track.frame_rate = first_rate->value();
-    } else if (frame.frames_per_second != first_rate) {
-      // A rate that changes (or appears, or goes) inside the range: frames of two clips.
-      const auto said = [](const std::optional<FrameRateRatio>& rate) {
-        return rate ? std::to_string(rate->numerator) + "/" + std::to_string(rate->denominator) +
-                          " fps"
-                    : std::string("none");
-      };
-      throw Error({sequence.path(frame_number), frame_number, "FramesPerSecond"},
-                  "frame rate " + said(frame.frames_per_second) + " differs from the first frame's (" +
-                      std::to_string(frames.front()) + ": " + said(first_rate) +
-                      "): one track is one shot");
-    }
-    if (track.frames.empty()) {
-      track.image_width = frame.display_window.width;
-      track.image_height = frame.display_window.height;
-      track.pixel_aspect = track_pixel_aspect(frame, sequence.path(frame_number), frame_number);
-    } else if (frame.display_window.width != track.image_width ||
-               frame.display_window.height != track.image_height) {
-      throw Error({sequence.path(frame_number), frame_number, "display window"},
-                  "frame size differs from the sequence's first frame");
-    } else if (track_pixel_aspect(frame, sequence.path(frame_number), frame_number) !=
-               track.pixel_aspect) {
-      throw Error({sequence.path(frame_number), frame_number, "PixelAspectRatio"},
-                  "pixel aspect " + std::to_string(frame.pixel_aspect) +
-                      " differs from the sequence's first frame's " +
-                      std::to_string(track.pixel_aspect) + ": one track is one shot");
-    }
-    track.frames.push_back(tracker.track(frame, frame_number));
-    ++done;
-    if (progress && !progress(done, static_cast<int>(frames.size()))) break;
-  }
-  return track;
+std::string tracker_description(const TrackerOptions& options) {
+  return "dlib " + std::to_string(DLIB_MAJOR_VERSION) + "." + std::to_string(DLIB_MINOR_VERSION) +
+         " frontal_face_detector + shape_predictor " + options.predictor_path;
 }
 
 }  // namespace mien

@@ -87,17 +87,11 @@ class LandmarkTracker {
 // kMaxPixelAspect] (a zero, NaN or absurd PixelAspectRatio header).
 double track_pixel_aspect(const Image& frame, const std::string& file, int frame_number);
 
-// Progress of a long run: frames done of total; return false to cancel.
-using TrackProgress = std::function<bool(int done, int total)>;
+// What a track made with these options records as its source: the dlib version, the detector
+// and the predictor's path.
+std::string tracker_description(const TrackerOptions& options);
 
-// Tracks `frames` of `sequence` in order. Throws mien::Error for unreadable frames (naming
-// file and frame); returns the frames tracked so far when cancelled. The track's frame_rate
-// is the frames' framesPerSecond, absent when they state none; a rate that is not positive,
-// or that differs from the first frame's (present in one frame, absent in another included),
-// is refused naming the frame.
-LandmarkTrack track_sequence(const FrameSequence& sequence, const std::vector<int>& frames,
-                             const TrackerOptions& options, const TrackProgress& progress = {});
-
+// (track_sequence, a shot's frame files tracked: mien/stage/track_stage.hpp)
 // (draw_landmarks, the review frames: mien/review/overlay.hpp)
 
 }  // namespace mien
