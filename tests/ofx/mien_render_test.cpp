@@ -250,6 +250,37 @@ struct GraphError {
   const char* message;
 };
 
+// A write node may replace neither a read node's frames (however the path is spelt) nor
+// another write node's: refused before any frame is written, every input byte for byte kept.
+TEST(MienRender, AWriteNodeOverItsInputOrAnotherWriteNodeIsRefusedBeforeAnyFrame) {
+  TempDir dir;
+  const std::string in = write_fixture(dir / "src", "plate", 1, 2, kDisplay);
+  const std::string before = file_bytes(FrameSequence(in).path(1));
+  fs::create_directory_symlink(dir / "src", dir / "linked");
+  const std::string respelt = (dir / "src" / ".." / "src" / "plate.####.exr").string();
+  const std::string linked = (dir / "linked" / "plate.####.exr").string();
+  const std::string out = (dir / "out.####.exr").string();
+  for (const std::string& target : {in, respelt, linked}) {
+    const std::string graph =
+        write_graph(dir / "g.json", "1-2", {read_node("p", in), write_node("o", target, "p")});
+    const RunResult run = run_render({graph});
+    EXPECT_EQ(run.status, 1) << target;
+    EXPECT_NE(run.errors.find("write node 'o': "), std::string::npos) << run.errors;
+    EXPECT_NE(run.errors.find("refusing to overwrite"), std::string::npos) << run.errors;
+    EXPECT_EQ(file_bytes(FrameSequence(in).path(1)), before) << target;
+  }
+  const std::string twice =
+      write_graph(dir / "g.json", "1-2",
+                  {read_node("p", in), write_node("a", out, "p"), write_node("b", out, "p")});
+  const RunResult run = run_render({twice});
+  EXPECT_EQ(run.status, 1);
+  EXPECT_NE(run.errors.find("write node 'b': "), std::string::npos) << run.errors;
+  EXPECT_NE(run.errors.find("is also written by write node 'a': give two outputs two names"),
+            std::string::npos)
+      << run.errors;
+  EXPECT_FALSE(fs::exists(FrameSequence(out).path(1)));
+}
+
 TEST(MienRender, GraphErrorsNameTheNodeAndExitNonZero) {
   TempDir dir;
   const std::string in = write_fixture(dir.path(), "plate", 1, 1, kDisplay);
@@ -305,6 +336,19 @@ TEST(MienRender, GraphErrorsNameTheNodeAndExitNonZero) {
     EXPECT_EQ(tiled.status, 2) << tile;
     EXPECT_NE(tiled.errors.find("--tile takes WxH"), std::string::npos) << tile << ": " << tiled.errors;
   }
+  // Render scales that pass no parser: not a number, or a frame of a pixel or two.
+  for (const char* scale : {"nan", "1e-300", "0.0001", "inf"}) {
+    const RunResult tiny = run_render({valid, "--proxy", scale});
+    EXPECT_EQ(tiny.status, 2) << scale;
+    EXPECT_NE(tiny.errors.find("N at most 64"), std::string::npos) << scale << ": " << tiny.errors;
+  }
+  // An empty --frames (a farm task's token that did not expand) renders nothing, not everything.
+  for (const char* empty : {"", "  "}) {
+    const RunResult none = run_render({valid, "--frames", empty});
+    EXPECT_EQ(none.status, 2);
+    EXPECT_NE(none.errors.find("--frames is empty"), std::string::npos) << none.errors;
+  }
+  EXPECT_FALSE(fs::exists(FrameSequence(out).path(1)));
   std::ofstream(dir / "broken.json") << "{\"schema\": ";
   const RunResult broken = run_render({(dir / "broken.json").string()});
   EXPECT_EQ(broken.status, 1);

@@ -1,14 +1,19 @@
 #include "graph.hpp"
 
+#include <filesystem>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <set>
 #include <sstream>
 
 #include "mien/base/error.hpp"
 #include "mien/image/frame_sequence.hpp"
+#include "mien/image/output_check.hpp"
 
 namespace mien::render {
+
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -160,6 +165,41 @@ Graph load_graph(const std::string& path) {
     fail(path, "", std::string("not valid JSON: ") + e.what());
   }
   return parse_graph(document, path);
+}
+
+void check_graph_outputs(const Graph& graph, const std::vector<int>& frames) {
+  std::vector<std::string> inputs;
+  for (const GraphNode& node : graph.nodes)
+    if (node.kind == GraphNode::Kind::read) {
+      // Any frame of the range: a retime reads frames other than the one it renders.
+      const std::vector<std::string> paths = sequence_paths(FrameSequence(node.path), graph.frames);
+      inputs.insert(inputs.end(), paths.begin(), paths.end());
+    }
+  std::map<std::string, const GraphNode*> written;  // each output file, as the system names it
+  for (const GraphNode& node : graph.nodes) {
+    if (node.kind != GraphNode::Kind::write) continue;
+    const std::vector<std::string> paths = sequence_paths(FrameSequence(node.path), frames);
+    // A folder the host will make holds no input; one that exists may hold one under any name.
+    if (const fs::path folder = fs::path(node.path).parent_path();
+        folder.empty() || fs::is_directory(folder)) {
+      try {
+        check_outputs(inputs, paths);
+      } catch (const Error& error) {
+        throw Error(
+            {graph.file, {}, "nodes." + node.name},
+            "write node '" + node.name + "': " + error.context().file + " " + error.message());
+      }
+    }
+    for (const std::string& path : paths) {
+      std::error_code failed;
+      const fs::path resolved = fs::weakly_canonical(fs::absolute(path), failed);  // links followed
+      const auto [other, fresh] = written.emplace(failed ? path : resolved.string(), &node);
+      if (!fresh && other->second != &node)
+        throw Error({graph.file, {}, "nodes." + node.name},
+                    "write node '" + node.name + "': " + path + " is also written by write node '" +
+                        other->second->name + "': give two outputs two names");
+    }
+  }
 }
 
 std::vector<const GraphNode*> evaluation_order(const Graph& graph) {

@@ -37,6 +37,12 @@ struct Graph {
 Graph load_graph(const std::string& path);
 Graph parse_graph(const nlohmann::json& document, const std::string& file);
 
+// Before any frame is written: refuses (mien::Error naming the write node and the file) a
+// write node whose frames over `frames` would replace a read node's frames over the graph's
+// range (the same file by device and inode, however spelt: `./src/../src/`, a symlinked
+// folder), or another write node's frames.
+void check_graph_outputs(const Graph& graph, const std::vector<int>& frames);
+
 // Nodes ordered so that every node comes after its inputs (the file's order otherwise).
 std::vector<const GraphNode*> evaluation_order(const Graph& graph);
 

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -36,11 +37,14 @@ constexpr const char* kUsage =
     "  --press-only       run the graph's \"press\" analyses (track, fit, retime...) and render nothing\n"
     "  --skip-press       render without running them (their sidecars are on disk: farm chunks)\n";
 
+// A proxy scale below 1/64 (a 1080p plate at 30 x 17 pixels) is a typing error, not a preview.
+constexpr int kMaxProxyFactor = 64;
+
 struct Arguments {
   bool list = false;
   std::string graph;
   std::vector<std::string> plugin_paths;
-  std::string frames;
+  std::optional<std::string> frames;  // --frames as given
   unsigned threads = 1;
   int proxy_factor = 1;
   int tile_width = 0, tile_height = 0;
@@ -71,6 +75,11 @@ Arguments parse(int argc, char** argv) {
       args.plugin_paths.push_back(value());
     } else if (arg == "--frames") {
       args.frames = value();
+      // A farm task whose frame token did not expand must not render the whole shot.
+      if (args.frames->find_first_not_of(" \t") == std::string::npos)
+        usage_error(
+            "--frames is empty: give a range, e.g. 1001-1020 (leave --frames out for the graph's "
+            "range)");
     } else if (arg == "--threads") {
       const std::string v = value();
       char* end = nullptr;
@@ -82,8 +91,10 @@ Arguments parse(int argc, char** argv) {
       char* end = nullptr;
       const double scale = std::strtod(v.c_str(), &end);
       const double factor = scale > 0 ? 1.0 / scale : 0;
-      if (*end || scale <= 0 || scale > 1 || std::abs(factor - std::round(factor)) > 1e-9)
-        usage_error("--proxy takes 1, 0.5, 0.25 or another 1/N");
+      if (*end || !std::isfinite(scale) || scale <= 0 || scale > 1 || factor > kMaxProxyFactor ||
+          std::abs(factor - std::round(factor)) > 1e-9)
+        usage_error("--proxy takes 1, 0.5, 0.25 or another 1/N, N at most " +
+                    std::to_string(kMaxProxyFactor));
       args.proxy_factor = static_cast<int>(std::round(factor));
     } else if (arg == "--tile") {
       const std::string v = value();
@@ -128,13 +139,14 @@ int main(int argc, char** argv) {
     }
     const Graph graph = load_graph(args.graph);
     std::vector<int> frames = graph.frames;
-    if (!args.frames.empty()) {
-      frames = mien::parse_frame_range(args.frames);
+    if (args.frames) {
+      frames = mien::parse_frame_range(*args.frames);
       for (int frame : frames)
         if (!std::binary_search(graph.frames.begin(), graph.frames.end(), frame))
           throw mien::Error({args.graph, frame, "--frames"}, "not in the graph's frame range " +
                                                                 mien::format_frame_range(graph.frames));
     }
+    check_graph_outputs(graph, frames);  // before any plug-in runs or frame is written
     set_timeline_bounds(graph.frames.front(), graph.frames.back());
     set_multithread_cpus(std::max(1u, std::thread::hardware_concurrency()));
     RenderOptions options;
