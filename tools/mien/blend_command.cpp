@@ -23,6 +23,7 @@
 #include "mien/stage/blend_stage.hpp"
 #include "mien/stage/retime_stage.hpp"
 #include "option_flags.hpp"
+#include "pipeline_jobs.hpp"
 
 namespace mien::cli {
 namespace {
@@ -60,24 +61,38 @@ Image read_source_at(const FrameSequence& source, double s) {
   return image;
 }
 
+BlendJob parse_blend(const std::vector<std::string>& args) {
+  const Arguments a(
+      args, with_option_flags({"retime", "flow", "out", "threads"}, boundary_blend_option_table()));
+  if (a.positional().empty() || a.positional().size() > 2)
+    throw Error({{}, {}, "blend"}, "\n" + usage());
+  BlendJob job;
+  job.retime = a.require("retime");
+  job.source = FrameSequence(a.positional()[0]).pattern();
+  job.flow = FrameSequence(a.require("flow")).pattern();
+  job.out = FrameSequence(a.require("out")).pattern();
+  read_option_flags(a, boundary_blend_option_table(), job.options);
+  job.threads = thread_count(a.get_int("threads", 0, 0, 1024));
+  if (a.positional().size() == 2) job.frames = parse_frame_range(a.positional()[1]);
+  return job;
+}
+
 int run_blend(const std::vector<std::string>& args) {
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
     std::cout << usage();
     return 0;
   }
-  const Arguments a(
-      args, with_option_flags({"retime", "flow", "out", "threads"}, boundary_blend_option_table()));
-  if (a.positional().empty() || a.positional().size() > 2)
-    throw Error({{}, {}, "blend"}, "\n" + usage());
-  const std::string retime_path = a.require("retime");
-  const FrameSequence source(a.positional()[0]);
-  const FrameSequence flow(a.require("flow"));
-  const FrameSequence out(a.require("out"));
-  BoundaryBlendOptions options;
-  read_option_flags(a, boundary_blend_option_table(), options);
-  BoundaryBlendStage stage(options);  // plans are not kept: each frame is rendered once, whole
-  const int threads = thread_count(a.get_int("threads", 0, 0, 1024));
+  run_blend_job(parse_blend(args));
+  return 0;
+}
 
+}  // namespace
+
+void run_blend_job(const BlendJob& job) {
+  const std::string& retime_path = job.retime;
+  const FrameSequence source(job.source), flow(job.flow), out(job.out);
+  BoundaryBlendStage stage(job.options);  // plans are not kept: each frame is rendered once, whole
+  const int threads = job.threads;
   const RetimeSidecar retime = read_retime_sidecar(retime_path);
   require_fresh_retime(retime, retime_path);
   const uint32_t retime_checksum = crc32_of_file(retime_path);
@@ -89,8 +104,8 @@ int run_blend(const std::vector<std::string>& args) {
     return s == before ? std::vector<int>{before} : std::vector<int>{before, before + 1};
   };
   std::vector<int> frames;
-  if (a.positional().size() == 2) {
-    frames = parse_frame_range(a.positional()[1]);
+  if (job.frames) {
+    frames = *job.frames;
   } else {
     for (const auto& [t, j] : source_of) frames.push_back(t);
   }
@@ -162,12 +177,11 @@ int run_blend(const std::vector<std::string>& args) {
   std::printf("wrote %s: %zu frames (%d left alone by the edit)\n", out.pattern().c_str(), frames.size(),
               left_alone);
   if (worst_seam_frame >= 0)
-    std::printf("seam: gradient energy along the blend's seams at most %.3f x the source's (frame %d; "
-                "docs/blend.md)\n", worst_seam, worst_seam_frame);
-  return 0;
+    std::printf(
+        "seam: gradient energy along the blend's seams at most %.3f x the source's (frame %d; "
+        "docs/blend.md)\n",
+        worst_seam, worst_seam_frame);
 }
-
-}  // namespace
 
 Command blend_command() {
   return {"blend", "edited frames: face flow, background flow, MLS blend (§4)", run_blend,

@@ -1,8 +1,8 @@
 // `mien edit SOURCE.####.exr [RANGE] --alpha A ... -o EDITED.####.exr`: the whole edit in one
 // command — track (or given landmarks), fit, edit and retime, flow, blend — then a before /
-// after preview. Each stage is the subcommand of the same name run with the arguments this
-// one derives, so `mien edit` gives exactly what the stages give one by one (and the nodes
-// give the same frames, tests/ofx/edit_graph_test.sh).
+// after preview. Each stage is the job its subcommand runs (pipeline_jobs.hpp), built here from
+// this command's flags, so `mien edit` gives exactly what the stages give one by one (and the
+// nodes give the same frames, tests/ofx/edit_graph_test.sh).
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -11,6 +11,7 @@
 #include "arguments.hpp"
 #include "command.hpp"
 #include "edit_review.hpp"
+#include "frame_pool.hpp"
 #include "mien/base/error.hpp"
 #include "mien/edit/retime_option_table.hpp"
 #include "mien/image/frame_rate.hpp"
@@ -23,6 +24,7 @@
 #include "mien/sidecar/retime_sidecar.hpp"
 #include "model_path.hpp"
 #include "option_flags.hpp"
+#include "pipeline_jobs.hpp"
 #include "preview.hpp"
 #include "retime_flags.hpp"
 #include "retime_plot.hpp"
@@ -84,18 +86,12 @@ EditSpec edit_spec_of(const RetimeSidecar& retime, const std::string& path) {
   return parse_edit_spec(retime.edit.dump(), path);
 }
 
-const Command& stage(const std::string& name) {
-  for (const Command& command : commands())
-    if (name == command.name) return command;
-  throw Error({}, "no stage " + name);
-}
-
-// Runs one stage, with a heading, and stops the edit when it fails.
-void run_stage(const std::string& name, const std::vector<std::string>& args) {
-  std::printf("== mien %s\n", name.c_str());
+// Runs one stage, with a heading; a stage that fails stops the edit with its own error.
+template <typename Job>
+void run_stage(const char* name, void (*run)(const Job&), const Job& job) {
+  std::printf("== mien %s\n", name);
   std::fflush(stdout);
-  if (const int status = stage(name).run(args); status != 0)
-    throw Error({{}, {}, name}, "the " + name + " stage failed (exit status " + std::to_string(status) + ")");
+  run(job);
 }
 
 int run_edit(const std::vector<std::string>& args) {
@@ -122,20 +118,20 @@ int run_edit(const std::vector<std::string>& args) {
       a.positional().size() == 2 ? parse_frame_range(a.positional()[1]) : source.discover();
   if (frames.empty()) throw Error({source.pattern(), {}, {}}, "no frames on disk match this pattern");
   const std::string range = format_frame_range(frames);
-  {  // The retime's, the flow's and the blend's flags are read here too, so a bad one stops the
-     // edit before it starts.
-    read_retime_flags(a);
-    ExpressionFlowOptions flow_options;
-    read_option_flags(a, expression_flow_option_table(), flow_options);
-    BoundaryBlendOptions blend_options;
-    read_option_flags(a, boundary_blend_option_table(), blend_options);
-  }
+  // Every stage's values from the flags, before any stage runs: a bad one stops the edit
+  // before it starts.
+  RetimeOptions retime_options = read_retime_flags(a);
+  // The retime takes the frame rate from the fit, which states --fps when it is given (as
+  // `mien retime --fit` run on that fit would).
+  retime_options.frame_rate.reset();
+  const std::optional<EditSpec> flags_edit =
+      a.has("alpha") ? std::optional<EditSpec>(read_edit_flags(a)) : std::nullopt;
+  ExpressionFlowOptions flow_options;
+  read_option_flags(a, expression_flow_option_table(), flow_options);
+  BoundaryBlendOptions blend_options;
+  read_option_flags(a, boundary_blend_option_table(), blend_options);
   const std::optional<double> fps = frame_rate_option(a);
-  // Every stage that states or uses the rate gets the one given (the track and the fit state
-  // it, the retime converts its limits with the fit's).
-  std::vector<std::string> fps_args;
-  if (fps) fps_args = {"--fps", a.get("fps", "")};
-  const std::string threads = std::to_string(a.get_int("threads", 0, 0, 1024));
+  const int threads = thread_count(a.get_int("threads", 0, 0, 1024));
   const std::string model = a.get("model", "default");
   const fs::path work = a.has("work") ? fs::path(a.get("work", "")) : fs::path(out.pattern()).parent_path() / "mien_edit";
   // The edited frames against the source and a given track, before any stage runs or folder
@@ -151,63 +147,80 @@ int run_edit(const std::vector<std::string>& args) {
   if (const fs::path folder = fs::path(out.pattern()).parent_path(); !folder.empty()) fs::create_directories(folder);
   const auto in_work = [&](const std::string& name) { return (work / name).string(); };
 
+  // The track of the source frames, or of the edited frames (--check).
+  const auto track_job = [&](const std::string& pattern, const std::string& out_path) {
+    TrackJob job;
+    job.source = pattern;
+    job.frames = frames;
+    job.out = out_path;
+    job.threads = thread_count(0);
+    return job;
+  };
   std::string landmarks = a.get("landmarks", "");
   if (landmarks.empty()) {
     landmarks = in_work("landmarks.json");
-    std::vector<std::string> track = {source.pattern(), range, "-o", landmarks};
-    track.insert(track.end(), fps_args.begin(), fps_args.end());
-    run_stage("track", track);
+    TrackJob job = track_job(source.pattern(), landmarks);
+    job.fps = fps;  // the track states the rate given
+    run_stage("track", run_track_job, job);
   }
   // A given --landmarks may state no frame rate: --fps reaches every fit.
-  const auto fit_args = [&](const std::string& track, const std::string& out) {
-    std::vector<std::string> args = {"--landmarks", track, "--model", model, "--out", out, "--quiet"};
-    args.insert(args.end(), fps_args.begin(), fps_args.end());
-    return args;
+  const auto fit_job = [&](const std::string& track, const std::string& out_path) {
+    FitJob job;
+    job.landmarks = track;
+    job.out = out_path;
+    job.model = model;
+    job.options = default_fit_options(FitOptions{}.method);
+    job.fps = fps;
+    job.quiet = true;
+    return job;
   };
   if (a.has("refine")) {
     // The first fit keeps its own name: the refined track records it (provenance).
-    run_stage("fit", fit_args(landmarks, in_work("fit.unrefined.json")));
-    const std::string refined = in_work("landmarks.refined.json");
-    run_stage("track", {source.pattern(), range, "--refine-with", in_work("fit.unrefined.json"), "--landmarks",
-                        landmarks, "--model", model, "-o", refined});
-    landmarks = refined;
+    run_stage("fit", run_fit_job, fit_job(landmarks, in_work("fit.unrefined.json")));
+    TrackJob refine = track_job(source.pattern(), in_work("landmarks.refined.json"));
+    refine.refine_with = in_work("fit.unrefined.json");
+    refine.landmarks = landmarks;
+    refine.model = model;
+    run_stage("track", run_track_job, refine);
+    landmarks = refine.out;
   }
-  run_stage("fit", fit_args(landmarks, in_work("fit.json")));
-  std::vector<std::string> retime = {"--fit", in_work("fit.json"), "--model", model, "-o", in_work("retime.json"),
-                                     "--plot", in_work("retime.png")};
-  for (const char* option : {"alpha", "edit", "components", "frames", "neutral", "neutral-frame"})
-    if (a.has(option)) retime.insert(retime.end(), {std::string("--") + option, a.get(option, "")});
-  for (const std::string& arg : passed_option_flags(a, retime_option_table()))
-    retime.push_back(arg);
-  run_stage("retime", retime);
+  run_stage("fit", run_fit_job, fit_job(landmarks, in_work("fit.json")));
+  RetimeJob retime;
+  retime.fit = in_work("fit.json");
+  retime.out = in_work("retime.json");
+  retime.model = model;
+  retime.edit = flags_edit;
+  retime.edit_file = a.get("edit", "");
+  retime.options = retime_options;
+  retime.plot = in_work("retime.png");
+  run_stage("retime", run_retime_job, retime);
   const std::string flow = in_work("flow/flow.####.exr");
-  std::vector<std::string> flow_args = {"--fit",
-                                        in_work("fit.json"),
-                                        "--retime",
-                                        in_work("retime.json"),
-                                        "--model",
-                                        model,
-                                        source.pattern(),
-                                        range,
-                                        "-o",
-                                        flow,
-                                        "--threads",
-                                        threads};
-  for (const std::string& arg : passed_option_flags(a, expression_flow_option_table()))
-    flow_args.push_back(arg);
-  run_stage("flow", flow_args);
-  std::vector<std::string> blend_args = {
-      source.pattern(), range,       "--retime", in_work("retime.json"), "--flow", flow, "-o",
-      out.pattern(),    "--threads", threads};
-  for (const std::string& arg : passed_option_flags(a, boundary_blend_option_table()))
-    blend_args.push_back(arg);
-  run_stage("blend", blend_args);
+  FlowJob flow_job;
+  flow_job.fit = in_work("fit.json");
+  flow_job.retime = in_work("retime.json");
+  flow_job.model = model;
+  flow_job.source = source.pattern();
+  flow_job.out = flow;
+  flow_job.frames = frames;
+  flow_job.options = flow_options;
+  flow_job.threads = threads;
+  run_stage("flow", run_flow_job, flow_job);
+  BlendJob blend;
+  blend.source = source.pattern();
+  blend.retime = in_work("retime.json");
+  blend.flow = flow;
+  blend.out = out.pattern();
+  blend.frames = frames;
+  blend.options = blend_options;
+  blend.threads = threads;
+  run_stage("blend", run_blend_job, blend);
 
   if (a.has("check")) {
     // The closed loop: the edited frames tracked and fitted like a shot of their own; their
     // strength against the target's, drawn into check.png beside the source and the target.
-    run_stage("track", {out.pattern(), range, "-o", in_work("check.landmarks.json")});
-    run_stage("fit", fit_args(in_work("check.landmarks.json"), in_work("check.fit.json")));
+    run_stage("track", run_track_job, track_job(out.pattern(), in_work("check.landmarks.json")));
+    run_stage("fit", run_fit_job,
+              fit_job(in_work("check.landmarks.json"), in_work("check.fit.json")));
     const auto shared_model = shared_face_model(resolve_model_path(model));  // read once per process
     const FaceModel& face_model = *shared_model;
     const FitSidecar fitted = read_fit_sidecar(in_work("fit.json")), refit = read_fit_sidecar(in_work("check.fit.json"));

@@ -14,6 +14,7 @@
 #include "mien/stage/fit_stage.hpp"
 #include "model_path.hpp"
 #include "option_flags.hpp"
+#include "pipeline_jobs.hpp"
 
 namespace mien::cli {
 namespace {
@@ -50,39 +51,57 @@ FitOptions read_fit_options(const Arguments& a) {
   return options;
 }
 
-int run_fit(const std::vector<std::string>& args) {
+FitJob parse_fit(const std::vector<std::string>& args) {
   const Arguments a(args,
                     with_option_flags({"landmarks", "out", "model", "smoothing", "plot", "fps"},
                                       fit_option_table()),
                     {"quiet"});
-  const std::string landmarks_path = a.require("landmarks"), out = a.require("out");
-  const std::optional<double> fps = frame_rate_option(a);
+  FitJob job;
+  job.landmarks = a.require("landmarks");
+  job.out = a.require("out");
+  job.fps = frame_rate_option(a);
   // Every flag is checked before the model and the track are read.
-  const FitOptions options = read_fit_options(a);
-  const SmoothingMode smoothing =
-      parse_smoothing_mode(a.get("smoothing", "default"), "--smoothing");
-  if (smoothing == SmoothingMode::automatic && options.method != FitMethod::joint)
+  job.options = read_fit_options(a);
+  job.smoothing = parse_smoothing_mode(a.get("smoothing", "default"), "--smoothing");
+  if (job.smoothing == SmoothingMode::automatic && job.options.method != FitMethod::joint)
     throw Error({{}, {}, "--smoothing"}, "auto chooses the joint fit's temporal λ's; --method " +
-                                             std::string(fit_method_name(options.method)) + " has none to choose");
+                                             std::string(fit_method_name(job.options.method)) +
+                                             " has none to choose");
   // One rule in both front ends: auto chooses λ1 and λ2 around the defaults (the Fit Face
   // node disables its two parameters), so a value given for either would not be the one used.
   for (const char* flag : {"lambda-velocity", "lambda-acceleration"})
-    if (smoothing == SmoothingMode::automatic && a.has(flag))
+    if (job.smoothing == SmoothingMode::automatic && a.has(flag))
       throw Error({{}, {}, std::string("--") + flag},
                   "cannot be given with --smoothing auto, which chooses it for the shot; give "
                   "one or the other");
-  const std::string model_file = resolve_model_path(a.get("model", "default"));
-  std::vector<std::string> outputs = {out};
-  if (a.has("plot")) outputs.push_back(a.get("plot", ""));
-  check_outputs({landmarks_path, model_file}, outputs);
+  job.model = a.get("model", "default");
+  if (a.has("plot")) job.plot = a.get("plot", "");
+  job.quiet = a.has("quiet");
+  return job;
+}
+
+int run_fit(const std::vector<std::string>& args) {
+  run_fit_job(parse_fit(args));
+  return 0;
+}
+
+}  // namespace
+
+void run_fit_job(const FitJob& job) {
+  const FitOptions& options = job.options;
+  const std::string model_file = resolve_model_path(job.model);
+  std::vector<std::string> outputs = {job.out};
+  if (job.plot) outputs.push_back(*job.plot);
+  check_outputs({job.landmarks, model_file}, outputs);
   const auto shared_model = shared_face_model(model_file);  // read once per process
   const FaceModel& model = *shared_model;
-  FitStageResult fit = fit_landmarks_file(model, model_file, landmarks_path, options, {}, smoothing);
+  FitStageResult fit =
+      fit_landmarks_file(model, model_file, job.landmarks, options, {}, job.smoothing);
   if (fit.smoothing) std::fputs(smoothing_report(*fit.smoothing).c_str(), stderr);
-  if (fps) fit.sidecar.frame_rate = fps;  // overrides or supplies the track's
-  write_fit_sidecar(out, fit.sidecar);
+  if (job.fps) fit.sidecar.frame_rate = job.fps;  // overrides or supplies the track's
+  write_fit_sidecar(job.out, fit.sidecar);
 
-  std::cout << (a.has("quiet") ? fit.result.brief_report() + "\n" : fit.result.full_report());
+  std::cout << (job.quiet ? fit.result.brief_report() + "\n" : fit.result.full_report());
   std::printf(
       "frames %d-%d: %d fitted, %d without landmarks (pose interpolated); reprojection RMS %.3f "
       "px\n",
@@ -93,23 +112,20 @@ int run_fit(const std::vector<std::string>& args) {
                 fit.sidecar.pixel_aspect);
   if (fit.sidecar.frame_rate)
     std::printf("frame rate %s fps (%s)\n", format_frame_rate(*fit.sidecar.frame_rate).c_str(),
-                fps ? "--fps" : "the track's");
+                job.fps ? "--fps" : "the track's");
   if (fit.result.termination == FitTermination::iteration_cap)
     std::printf("warning: the fit stopped at its cap of %d iterations before converging (last "
                 "relative decrease %.2g, tolerance %.2g); the sidecar is usable, --iterations N "
                 "lets it go further\n",
                 options.max_iterations, fit.result.last_relative_decrease,
                 options.relative_tolerance);
-  std::printf("wrote %s\n", out.c_str());
-  if (a.has("plot")) {
-    write_fit_plot(a.get("plot", ""), fit.result);
+  std::printf("wrote %s\n", job.out.c_str());
+  if (job.plot) {
+    write_fit_plot(*job.plot, fit.result);
     std::printf("wrote %s (expression trajectory and energies, the paper's Fig. 3)\n",
-                a.get("plot", "").c_str());
+                job.plot->c_str());
   }
-  return 0;
 }
-
-}  // namespace
 
 Command fit_command() {
   return {"fit", "joint fit of identity, expressions and poses (Algorithm 1)", run_fit,

@@ -20,6 +20,7 @@
 #include "mien/stage/flow_stage.hpp"
 #include "model_path.hpp"
 #include "option_flags.hpp"
+#include "pipeline_jobs.hpp"
 
 namespace mien::cli {
 namespace {
@@ -43,30 +44,46 @@ const std::string& usage() {
   return text;
 }
 
+FlowJob parse_flow(const std::vector<std::string>& args) {
+  const Arguments a(args, with_option_flags({"fit", "retime", "out", "model", "threads"},
+                                            expression_flow_option_table()));
+  if (a.positional().empty() || a.positional().size() > 2)
+    throw Error({{}, {}, "flow"}, "\n" + usage());
+  FlowJob job;
+  job.fit = a.require("fit");
+  job.retime = a.require("retime");
+  job.source = FrameSequence(a.positional()[0]).pattern();
+  job.out = FrameSequence(a.require("out")).pattern();
+  read_option_flags(a, expression_flow_option_table(), job.options);
+  job.threads = thread_count(a.get_int("threads", 0, 0, 1024));
+  job.model = a.get("model", "default");
+  if (a.positional().size() == 2) job.frames = parse_frame_range(a.positional()[1]);
+  return job;
+}
+
 int run_flow(const std::vector<std::string>& args) {
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h")) {
     std::cout << usage();
     return 0;
   }
-  const Arguments a(args, with_option_flags({"fit", "retime", "out", "model", "threads"},
-                                            expression_flow_option_table()));
-  if (a.positional().empty() || a.positional().size() > 2)
-    throw Error({{}, {}, "flow"}, "\n" + usage());
-  const std::string fit_path = a.require("fit"), retime_path = a.require("retime");
-  const FrameSequence source(a.positional()[0]);
-  const FrameSequence out(a.require("out"));
-  ExpressionFlowOptions options;
-  read_option_flags(a, expression_flow_option_table(), options);
-  const int threads = thread_count(a.get_int("threads", 0, 0, 1024));
+  run_flow_job(parse_flow(args));
+  return 0;
+}
 
-  const std::string model_path = resolve_model_path(a.get("model", "default"));
+}  // namespace
+
+void run_flow_job(const FlowJob& job) {
+  const std::string &fit_path = job.fit, &retime_path = job.retime;
+  const FrameSequence source(job.source), out(job.out);
+  const ExpressionFlowOptions& options = job.options;
+  const int threads = job.threads;
+  const std::string model_path = resolve_model_path(job.model);
   const auto shared_model = shared_face_model(model_path);  // read once per process
   const auto fit = std::make_shared<const FitSidecar>(read_fit_sidecar(fit_path));
   const auto retime = std::make_shared<const RetimeSidecar>(read_retime_sidecar(retime_path));
   const ExpressionFlowStage stage(shared_model, fit, fit_path, retime, retime_path);
   const EditFrames& edit = stage.frames();
-  const std::vector<int> frames =
-      a.positional().size() == 2 ? parse_frame_range(a.positional()[1]) : edit.frames();
+  const std::vector<int> frames = job.frames ? *job.frames : edit.frames();
 
   // Everything is checked before the first frame is written.
   std::vector<std::string> inputs = sequence_paths(source, frames);
@@ -98,10 +115,7 @@ int run_flow(const std::vector<std::string>& args) {
   });
   std::printf("wrote %s: %zu frames (%d left alone by the edit), largest displacement %.1f px\n",
               out.pattern().c_str(), frames.size(), left_alone, largest);
-  return 0;
 }
-
-}  // namespace
 
 Command flow_command() {
   return {"flow", "expression flow images of a retimed edit (Eq. 24)", run_flow, usage().c_str()};

@@ -15,6 +15,7 @@
 #include "mien/stage/retime_stage.hpp"
 #include "model_path.hpp"
 #include "option_flags.hpp"
+#include "pipeline_jobs.hpp"
 #include "retime_flags.hpp"
 #include "retime_plot.hpp"
 
@@ -51,64 +52,50 @@ const std::string& usage() {
   return text;
 }
 
-// The magnitude edit the flags describe (the same fields an edit file holds).
-EditSpec edit_from_flags(const Arguments& a) {
-  ExpressionEdit edit;
-  edit.kind = ExpressionEdit::Kind::magnitude;
-  edit.alpha = a.get_double("alpha", 1.0, -1e3, 1e3);
-  if (a.has("frames")) {
-    const std::vector<int> frames = parse_frame_range(a.get("frames", ""));
-    if (frames.back() - frames.front() + 1 != static_cast<int>(frames.size()))
-      throw Error({{}, {}, "--frames"}, "must be one run FIRST-LAST");
-    edit.first_frame = frames.front();
-    edit.last_frame = frames.back();
-  }
-  if (a.has("neutral-frame") && a.has("neutral"))
-    throw Error({{}, {}, "--neutral"}, "give either --neutral or --neutral-frame, not both");
-  if (a.has("neutral-frame"))
-    edit.neutral_frame = a.get_int("neutral-frame", 0, -2'000'000'000, 2'000'000'000);
-  if (a.has("neutral")) {
-    const std::string neutral = a.get("neutral", "");
-    if (neutral != "shot" && neutral != "model")
-      throw Error({{}, {}, "--neutral"}, "'" + neutral + "' is not one of shot, model");
-    edit.model_neutral = neutral == "model";
-  }
-  if (a.has("components"))
-    edit.components = parse_expression_names(a.get("components", ""), "--components");
-  EditSpec spec;
-  spec.ease_frames = a.get_int("ease", spec.ease_frames, 0, 100000);
-  spec.edits = {edit};
-  return spec;
-}
-
-int run_retime(const std::vector<std::string>& args) {
+RetimeJob parse_retime(const std::vector<std::string>& args) {
   const OptionTable<RetimeOptions>& table = retime_option_table();
   const Arguments a(args, with_option_flags({"fit", "edit", "out", "model", "alpha", "frames",
                                              "components", "neutral-frame", "neutral", "fps",
                                              "band", "max-step", "max-hold", "ease", "plot"},
                                             table));
-  const std::string fit_path = a.require("fit"), out = a.require("out");
+  RetimeJob job;
+  job.fit = a.require("fit");
+  job.out = a.require("out");
   if (a.has("edit") == a.has("alpha"))
     throw Error({{}, {}, "--edit"}, "give either --edit FILE or --alpha A");
   // Every flag is checked before the model and the fit are read.
-  const RetimeOptions options = read_retime_flags(a);
-  const std::optional<EditSpec> flags_edit =
-      a.has("alpha") ? std::optional<EditSpec>(edit_from_flags(a)) : std::nullopt;
-  const std::string model_file = resolve_model_path(a.get("model", "default"));
-  std::vector<std::string> outputs = {out};
-  if (a.has("plot")) outputs.push_back(a.get("plot", ""));
-  check_outputs({fit_path, model_file, a.get("edit", "")}, outputs);
+  job.options = read_retime_flags(a);
+  if (a.has("alpha")) job.edit = read_edit_flags(a);
+  job.edit_file = a.get("edit", "");
+  job.model = a.get("model", "default");
+  if (a.has("plot")) job.plot = a.get("plot", "");
+  return job;
+}
+
+int run_retime(const std::vector<std::string>& args) {
+  run_retime_job(parse_retime(args));
+  return 0;
+}
+
+}  // namespace
+
+void run_retime_job(const RetimeJob& job) {
+  const RetimeOptions& options = job.options;
+  const std::string& fit_path = job.fit;
+  const std::string model_file = resolve_model_path(job.model);
+  std::vector<std::string> outputs = {job.out};
+  if (job.plot) outputs.push_back(*job.plot);
+  check_outputs({fit_path, model_file, job.edit_file}, outputs);
   const auto shared_model = shared_face_model(model_file);  // read once per process
   const FaceModel& model = *shared_model;
-  const EditSpec spec = flags_edit ? *flags_edit : read_edit_spec(a.get("edit", ""));
+  const EditSpec spec = job.edit ? *job.edit : read_edit_spec(job.edit_file);
   const RetimeStageResult stage = [&] {
     try {
       return retime_fit_file(model, fit_path, spec, options);
     } catch (const Error& error) {
       // The edit's own faults (its frames, names, neutral) are about the edit file.
-      if (!error.context().file.empty() || !a.has("edit")) throw;
-      throw Error({a.get("edit", ""), error.context().frame, error.context().field},
-                  error.message());
+      if (!error.context().file.empty() || job.edit) throw;
+      throw Error({job.edit_file, error.context().frame, error.context().field}, error.message());
     }
   }();
   const EditedShot& edited = stage.edited;
@@ -143,24 +130,22 @@ int run_retime(const std::vector<std::string>& args) {
                 format_frame_rate(limits.frame_rate).c_str(), rate_from, limits.dtw.band, options.speed.min_speed,
                 options.speed.max_speed, limits.max_acceleration_frames, stage.summary.flow_reaches,
                 stage.sidecar.frames.size());
-  write_retime_sidecar(out, stage.sidecar);
+  write_retime_sidecar(job.out, stage.sidecar);
   std::printf(
       "retimed frames %d-%d: %d of %zu show another source position (at most %s frames away, "
       "largest step %s frames), cost %.4g\n",
       stage.sidecar.source_first, stage.sidecar.source_last, stage.summary.moved, stage.sidecar.frames.size(),
       format_source_position(stage.summary.largest_jump).c_str(),
       format_source_position(stage.summary.largest_step).c_str(), stage.sidecar.cost);
-  std::printf("wrote %s\n", out.c_str());
-  if (a.has("plot")) {
-    write_retime_plot(a.get("plot", ""), model, read_fit_sidecar(fit_path), stage.sidecar, spec);
-    std::printf("wrote %s (strength of the edited components and the DTW map, the paper's "
-                "Fig. 5)\n",
-                a.get("plot", "").c_str());
+  std::printf("wrote %s\n", job.out.c_str());
+  if (job.plot) {
+    write_retime_plot(*job.plot, model, read_fit_sidecar(fit_path), stage.sidecar, spec);
+    std::printf(
+        "wrote %s (strength of the edited components and the DTW map, the paper's "
+        "Fig. 5)\n",
+        job.plot->c_str());
   }
-  return 0;
 }
-
-}  // namespace
 
 Command retime_command() {
   return {"retime", "edit expressions and retime: source positions per frame (Eq. 25, §4, §5)",

@@ -4,8 +4,10 @@
 #include <vector>
 
 #include "mien/base/error.hpp"
+#include "mien/edit/expression_edit.hpp"
 #include "mien/edit/retime_option_table.hpp"
 #include "mien/image/frame_rate.hpp"
+#include "mien/image/frame_sequence.hpp"
 #include "option_flags.hpp"
 
 namespace mien::cli {
@@ -41,6 +43,35 @@ RetimeOptions read_retime_flags(const Arguments& a) {
   if (a.has("max-hold")) options.max_hold_frames = a.get_int("max-hold", 0, 0, 100);
   options.validate();
   return options;
+}
+
+EditSpec read_edit_flags(const Arguments& a) {
+  ExpressionEdit edit;
+  edit.kind = ExpressionEdit::Kind::magnitude;
+  edit.alpha = a.get_double("alpha", 1.0, -1e3, 1e3);
+  if (a.has("frames")) {
+    const std::vector<int> frames = parse_frame_range(a.get("frames", ""));
+    if (frames.back() - frames.front() + 1 != static_cast<int>(frames.size()))
+      throw Error({{}, {}, "--frames"}, "must be one run FIRST-LAST");
+    edit.first_frame = frames.front();
+    edit.last_frame = frames.back();
+  }
+  if (a.has("neutral-frame") && a.has("neutral"))
+    throw Error({{}, {}, "--neutral"}, "give either --neutral or --neutral-frame, not both");
+  if (a.has("neutral-frame"))
+    edit.neutral_frame = a.get_int("neutral-frame", 0, -2'000'000'000, 2'000'000'000);
+  if (a.has("neutral")) {
+    const std::string neutral = a.get("neutral", "");
+    if (neutral != "shot" && neutral != "model")
+      throw Error({{}, {}, "--neutral"}, "'" + neutral + "' is not one of shot, model");
+    edit.model_neutral = neutral == "model";
+  }
+  if (a.has("components"))
+    edit.components = parse_expression_names(a.get("components", ""), "--components");
+  EditSpec spec;
+  spec.ease_frames = a.get_int("ease", spec.ease_frames, 0, 100000);
+  spec.edits = {edit};
+  return spec;
 }
 
 }  // namespace mien::cli

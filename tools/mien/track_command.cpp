@@ -20,6 +20,7 @@
 #include "mien/track/fit_guided_track.hpp"
 #include "mien/track/landmark_tracker.hpp"
 #include "model_path.hpp"
+#include "pipeline_jobs.hpp"
 #include "progress.hpp"
 
 namespace mien::cli {
@@ -45,28 +46,29 @@ const char* kUsage =
     "              framesPerSecond, which mien seq convert writes; none: unknown)\n";
 
 // --overlay: each frame with its points drawn, for review.
-void write_overlays(const Arguments& a, const FrameSequence& sequence, const LandmarkTrack& track,
-                    int threads) {
-  if (!a.has("overlay")) return;
-    const FrameSequence overlay(a.get("overlay", ""));
-    const SequenceLock lock(overlay);  // of two runs writing these overlays, one complete run wins
-    // Each overlay frame is independent: read, drawn and written on `threads` threads.
-    std::vector<int> numbers;
-    for (const auto& frame : track.frames) numbers.push_back(frame.frame);
-    for_each_frame(numbers, threads, "overlay", [&](int number) {
-      write_image(overlay.path(number),
-                  draw_landmarks(read_image(sequence.path(number)), *track.find(number)));
-    });
-    std::printf("wrote overlays %s\n", overlay.pattern().c_str());
+void write_overlays(const TrackJob& job, const FrameSequence& sequence,
+                    const LandmarkTrack& track) {
+  if (!job.overlay) return;
+  const FrameSequence overlay(*job.overlay);
+  const SequenceLock lock(overlay);  // of two runs writing these overlays, one complete run wins
+  // Each overlay frame is independent: read, drawn and written on `threads` threads.
+  std::vector<int> numbers;
+  for (const auto& frame : track.frames) numbers.push_back(frame.frame);
+  for_each_frame(numbers, job.threads, "overlay", [&](int number) {
+    write_image(overlay.path(number),
+                draw_landmarks(read_image(sequence.path(number)), *track.find(number)));
+  });
+  std::printf("wrote overlays %s\n", overlay.pattern().c_str());
 }
 
 // `--refine-with FIT.json`: the fit's own track re-weighted by the fit's residuals, drifted
 // frames predicted again (fit_guided_track.hpp). Refuses a fit of another track or model.
-void refine(const Arguments& a, const FrameSequence& sequence, const TrackerOptions& options,
-            const std::string& out, int threads) {
-  const std::string fit_path = a.get("refine-with", "");
+void refine(const TrackJob& job, const FrameSequence& sequence) {
+  const std::string& fit_path = *job.refine_with;
+  const std::string& out = job.out;
+  const TrackerOptions& options = job.tracker;
   const FitSidecar fit = read_fit_sidecar(fit_path);
-  std::string track_path = a.get("landmarks", "");
+  std::string track_path = job.landmarks;
   if (track_path.empty()) {
     const std::optional<std::string> found = locate_reference(fit.landmarks, fit_path);
     if (!found)
@@ -75,7 +77,7 @@ void refine(const Arguments& a, const FrameSequence& sequence, const TrackerOpti
                                                         ") is not found; give it with --landmarks");
     track_path = *found;
   }
-  const std::string model_file = resolve_model_path(a.get("model", "default"));
+  const std::string model_file = resolve_model_path(job.model);
   check_outputs({fit_path, track_path, model_file, options.predictor_path}, {out});
   const auto shared_model = shared_face_model(model_file);  // read once per process
   const FaceModel& model = *shared_model;
@@ -91,7 +93,38 @@ void refine(const Arguments& a, const FrameSequence& sequence, const TrackerOpti
   if (!report.repredicted.empty())
     std::printf("predicted again: %s\n", format_frame_range(report.repredicted).c_str());
   std::printf("fit it again: mien fit --landmarks %s ...\n", out.c_str());
-  write_overlays(a, sequence, refined, threads);
+  write_overlays(job, sequence, refined);
+}
+
+TrackJob parse_track(const std::vector<std::string>& args) {
+  const Arguments a(args, {"out", "overlay", "predictor", "follow", "threads", "refine-with",
+                            "landmarks", "model", "fps"},
+                    {"detect-every-frame"});
+  TrackJob job;
+  job.threads = thread_count(a.get_int("threads", 0, 0, 256));
+  if (a.positional().empty() || a.positional().size() > 2)
+    throw Error({{}, {}, "track"}, std::string("\n") + kUsage);
+  job.source = FrameSequence(a.positional()[0]).pattern();
+  job.frames = a.positional().size() == 2 ? parse_frame_range(a.positional()[1])
+                                          : FrameSequence(job.source).discover();
+  if (job.frames.empty()) throw Error({job.source, {}, {}}, "no frames on disk match this pattern");
+  job.out = a.require("out");
+  job.fps = frame_rate_option(a);
+  job.tracker.predictor_path = a.get("predictor", job.tracker.predictor_path);
+  if (a.has("overlay")) job.overlay = a.get("overlay", "");
+  job.tracker.detect_every_frame = a.has("detect-every-frame");
+  if (a.has("follow")) {
+    const std::string text = a.get("follow", "");
+    const size_t comma = text.find(',');
+    if (comma == std::string::npos) throw Error({{}, {}, "--follow"}, "expected X,Y in pixels");
+    job.tracker.follow_point =
+        Eigen::Vector2d(parse_double(text.substr(0, comma), "--follow (x)", -1e6, 1e6),
+                        parse_double(text.substr(comma + 1), "--follow (y)", -1e6, 1e6));
+  }
+  if (a.has("refine-with")) job.refine_with = a.get("refine-with", "");
+  job.landmarks = a.get("landmarks", "");
+  job.model = a.get("model", "default");
+  return job;
 }
 
 int run_track(const std::vector<std::string>& args) {
@@ -99,44 +132,30 @@ int run_track(const std::vector<std::string>& args) {
     std::cout << kUsage;
     return 0;
   }
-  const Arguments a(args, {"out", "overlay", "predictor", "follow", "threads", "refine-with",
-                            "landmarks", "model", "fps"},
-                    {"detect-every-frame"});
-  const int threads = thread_count(a.get_int("threads", 0, 0, 256));
-  if (a.positional().empty() || a.positional().size() > 2)
-    throw Error({{}, {}, "track"}, std::string("\n") + kUsage);
-  const FrameSequence sequence(a.positional()[0]);
-  const std::vector<int> frames =
-      a.positional().size() == 2 ? parse_frame_range(a.positional()[1]) : sequence.discover();
-  if (frames.empty())
-    throw Error({sequence.pattern(), {}, {}}, "no frames on disk match this pattern");
-  const std::string out = a.require("out");
-  const std::optional<double> fps = frame_rate_option(a);
-  require_frames_on_disk(sequence, frames);  // before minutes of work, not after
+  run_track_job(parse_track(args));
+  return 0;
+}
 
-  TrackerOptions options;
-  options.predictor_path = a.get("predictor", options.predictor_path);
+}  // namespace
+
+void run_track_job(const TrackJob& job) {
+  const FrameSequence sequence(job.source);
+  const std::vector<int>& frames = job.frames;
+  const std::string& out = job.out;
+  const std::optional<double>& fps = job.fps;
+  require_frames_on_disk(sequence, frames);  // before minutes of work, not after
+  const TrackerOptions& options = job.tracker;
   // Every source frame, the predictor, the track and every overlay frame: none may be another.
   std::vector<std::string> inputs = sequence_paths(sequence, frames), outputs = {out};
   inputs.push_back(options.predictor_path);
-  if (a.has("overlay")) {
-    const std::vector<std::string> overlays =
-        sequence_paths(FrameSequence(a.get("overlay", "")), frames);
+  if (job.overlay) {
+    const std::vector<std::string> overlays = sequence_paths(FrameSequence(*job.overlay), frames);
     outputs.insert(outputs.end(), overlays.begin(), overlays.end());
   }
   check_outputs(inputs, outputs);
-  options.detect_every_frame = a.has("detect-every-frame");
-  if (a.has("follow")) {
-    const std::string text = a.get("follow", "");
-    const size_t comma = text.find(',');
-    if (comma == std::string::npos) throw Error({{}, {}, "--follow"}, "expected X,Y in pixels");
-    options.follow_point =
-        Eigen::Vector2d(parse_double(text.substr(0, comma), "--follow (x)", -1e6, 1e6),
-                        parse_double(text.substr(comma + 1), "--follow (y)", -1e6, 1e6));
-  }
-  if (a.has("refine-with")) {
-    refine(a, sequence, options, out, threads);
-    return 0;
+  if (job.refine_with) {
+    refine(job, sequence);
+    return;
   }
   ProgressBar bar("track");
   LandmarkTrack track = track_sequence(sequence, frames, options, [&](int done, int total) {
@@ -173,11 +192,8 @@ int run_track(const std::vector<std::string>& args) {
                  "(upsampled pixels add no detail)\n",
                  summary.median_face_width_px, kSmallestTrackedFaceWidth);
 
-  write_overlays(a, sequence, track, threads);
-  return 0;
+  write_overlays(job, sequence, track);
 }
-
-}  // namespace
 
 Command track_command() {
   return {"track", "68-point landmark track of a frame sequence (dlib)", run_track, kUsage};
