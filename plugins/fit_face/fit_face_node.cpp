@@ -105,7 +105,7 @@ class FitFace : public Effect {
                                                                              : "Fitting the face");
     const mien::FitStageResult fit = mien::fit_landmarks_file(
         *model, model_path, landmarks, options,
-        [&](int iteration, int cap, double) { return progress.update(static_cast<double>(iteration) / cap); },
+        [&](const mien::ProgressStep& step) { return progress.update(step.fraction()); },
         smoothing);
     if (fit.result.termination == mien::FitTermination::cancelled) {
       post_message(handle(), kOfxMessageMessage, "Fit cancelled: the fit file was not changed.");

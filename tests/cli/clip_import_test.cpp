@@ -34,9 +34,9 @@ TEST(ClipImportTest, FranckFramesAreBitIdenticalToTheDataScripts) {
   test::TempDir dir;
   const FrameSequence out((dir / "franck.####.exr").string());
   int calls = 0;
-  convert_clip(clip, info, out, 3, 4, [&](int done, int total) {
-    EXPECT_EQ(total, 2);
-    EXPECT_EQ(done, ++calls);
+  convert_clip(clip, info, out, 3, 4, [&](const ProgressStep& step) {
+    EXPECT_EQ(step.total, 2);
+    EXPECT_EQ(step.done, ++calls);
     return true;
   });
   EXPECT_FALSE(std::filesystem::exists(out.path(2)));  // frames before the range are skipped

@@ -108,9 +108,9 @@ TEST(FitSmoothingTest, AutoKeepsTheSyntheticShotsJitterAndRecordsTheChoice) {
   const std::string track = (dir / "shot.landmarks.json").string();
   write_landmark_track(track, slow.track);
   int calls = 0;
-  const FitStageResult fit =
-      fit_landmarks_file(exact_model(), "additive50", track, default_fit_options(FitMethod::joint),
-                         [&](int, int, double) { return ++calls > 0; }, SmoothingMode::automatic);
+  const FitStageResult fit = fit_landmarks_file(
+      exact_model(), "additive50", track, default_fit_options(FitMethod::joint),
+      [&](const ProgressStep&) { return ++calls > 0; }, SmoothingMode::automatic);
   ASSERT_TRUE(fit.smoothing);
   EXPECT_GT(calls, 8);  // the search's iterations and the fit's
   std::vector<Eigen::VectorXd> beta;
@@ -160,9 +160,9 @@ TEST(FitSmoothingTest, CancelDuringTheSearchFitsNothing) {
   const test::TempDir dir;
   const std::string track = (dir / "shot.landmarks.json").string();
   write_landmark_track(track, shot(1).track);
-  const FitStageResult fit =
-      fit_landmarks_file(exact_model(), "additive50", track, default_fit_options(FitMethod::joint),
-                         [](int iteration, int, double) { return iteration < 3; }, SmoothingMode::automatic);
+  const FitStageResult fit = fit_landmarks_file(
+      exact_model(), "additive50", track, default_fit_options(FitMethod::joint),
+      [](const ProgressStep& step) { return step.done < 3; }, SmoothingMode::automatic);
   ASSERT_TRUE(fit.smoothing);
   EXPECT_TRUE(fit.smoothing->cancelled);
   EXPECT_EQ(fit.result.termination, FitTermination::cancelled);

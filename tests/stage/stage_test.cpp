@@ -157,6 +157,34 @@ TEST(StageTest, ARelativeInputIsFoundBesideTheSidecar) {
   EXPECT_FALSE(locate_reference({"nowhere.json", 0}, folder.file("shot.fit.json")));
 }
 
+// The stages take values as they take files: a track or a fit already read, with the file
+// it was read from, gives the sidecar the file gives, byte for byte.
+TEST(StageTest, TheFitAndRetimeStagesTakeValuesAsTheyTakeFiles) {
+  const Folder folder("values");
+  const std::string track = write_track(folder);
+  const FitOptions options = default_fit_options(FitMethod::joint);
+  write_fit_sidecar(folder.file("file.fit.json"),
+                    fit_landmarks_file(model(), "m", track, options).sidecar);
+  write_fit_sidecar(
+      folder.file("value.fit.json"),
+      fit_landmark_track(model(), "m", read_landmark_track(track), reference_to(track), options)
+          .sidecar);
+  EXPECT_EQ(test::file_bytes(folder.file("file.fit.json")),
+            test::file_bytes(folder.file("value.fit.json")));
+
+  const std::string fit_path = folder.file("file.fit.json");
+  EditSpec spec;
+  spec.edits.resize(1);
+  spec.edits[0].alpha = 0.5;
+  write_retime_sidecar(folder.file("file.retime.json"),
+                       retime_fit_file(model(), fit_path, spec).sidecar);
+  write_retime_sidecar(
+      folder.file("value.retime.json"),
+      retime_fit(model(), read_fit_sidecar(fit_path), reference_to(fit_path), spec).sidecar);
+  EXPECT_EQ(test::file_bytes(folder.file("file.retime.json")),
+            test::file_bytes(folder.file("value.retime.json")));
+}
+
 TEST(StageTest, RetimeStageRecordsTheFitAndRefusesAChangedFit) {
   const Folder folder("retime");
   const std::string track = write_track(folder);
@@ -332,12 +360,12 @@ TEST(StageTest, TheFitSaysWhenItStoppedAtItsCapAndCanBeCancelled) {
 
   options.max_iterations = 20;
   int calls = 0;
-  const FitResult cancelled = fit_shot(model(), shot.track, options, [&](int iteration, int cap, double energy) {
+  const FitResult cancelled = fit_shot(model(), shot.track, options, [&](const ProgressStep& step) {
     ++calls;
-    EXPECT_EQ(iteration, calls);
-    EXPECT_EQ(cap, 20);
-    EXPECT_GT(energy, 0);
-    return iteration < 2;
+    EXPECT_EQ(step.done, calls);
+    EXPECT_EQ(step.total, 20);
+    EXPECT_GT(step.energy.value_or(0), 0);
+    return step.done < 2;
   });
   EXPECT_EQ(cancelled.termination, FitTermination::cancelled);
   EXPECT_EQ(cancelled.iterations, 2);

@@ -216,7 +216,7 @@ ClipInfo probe_clip(const std::string& clip) {
 }
 
 void convert_clip(const std::string& clip, const ClipInfo& info, const FrameSequence& out,
-                  int first, int last, const ConvertProgress& progress) {
+                  int first, int last, const Progress& progress) {
   if (first < 1 || last < first || last > info.frame_count)
     throw Error({clip, {}, "frames"}, "frames " + std::to_string(first) + "-" +
                                           std::to_string(last) + " asked for; the clip has " +
@@ -261,7 +261,7 @@ void convert_clip(const std::string& clip, const ClipInfo& info, const FrameSequ
     for (size_t p = 0; p < values.size() / 3; ++p)
       for (int c = 0; c < 3; ++c) image.pixels[p * 4 + c] = values[p * 3 + c];
     write_image(out.path(frame), image);
-    if (progress && !progress(frame - first + 1, total)) return;
+    if (progress && !progress({frame - first + 1, total, {}})) return;
   }
   ffmpeg.finish();  // it stops by itself after `last` pictures
 }

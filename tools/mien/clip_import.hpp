@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 
+#include "mien/base/progress.hpp"
 #include "mien/image/frame_rate.hpp"
 #include "mien/image/frame_sequence.hpp"
 
@@ -39,14 +40,12 @@ struct ClipInfo {
 // when ffprobe is missing, cannot read it, or it holds no video.
 ClipInfo probe_clip(const std::string& clip);
 
-// Frames done of total; return false to stop.
-using ConvertProgress = std::function<bool(int done, int total)>;
-
 // Decodes pictures first..last (1-based, in decoding order: frame n is the n-th picture) and
 // writes picture n to out.path(n), each atomically. Throws mien::Error naming the clip and
 // frame when the range is outside the clip, ffmpeg is missing or fails, or a frame cannot be
-// written; frames already written stay (each is whole).
+// written; frames already written stay (each is whole). `progress` counts frames; cancelled,
+// the conversion stops after the frame written.
 void convert_clip(const std::string& clip, const ClipInfo& info, const FrameSequence& out,
-                  int first, int last, const ConvertProgress& progress = {});
+                  int first, int last, const Progress& progress = {});
 
 }  // namespace mien

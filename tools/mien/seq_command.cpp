@@ -120,8 +120,8 @@ int convert(const std::vector<std::string>& args) {
               info.range_tagged ? "from the stream" : "untagged: assumed", info.bits);
   const SequenceLock lock(out);  // of two runs writing these frames, one complete run wins
   ProgressBar bar("convert");
-  convert_clip(clip, info, out, first, last, [&](int done, int total) {
-    bar.update(done, total);
+  convert_clip(clip, info, out, first, last, [&](const ProgressStep& step) {
+    bar.update(step.done, step.total);
     return true;
   });
   bar.finish();

@@ -158,8 +158,8 @@ void run_track_job(const TrackJob& job) {
     return;
   }
   ProgressBar bar("track");
-  LandmarkTrack track = track_sequence(sequence, frames, options, [&](int done, int total) {
-    bar.update(done, total);
+  LandmarkTrack track = track_sequence(sequence, frames, options, [&](const ProgressStep& step) {
+    bar.update(step.done, step.total);
     return true;
   });
   bar.finish();

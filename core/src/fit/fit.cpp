@@ -174,7 +174,7 @@ void record(Descent& d, int iteration, const std::string& step, const fitting::E
 
 // Algorithm 1 on `problem` from `state`.
 Descent coordinate_descent(const Problem& problem, State& state, const FitOptions& options,
-                           const FitProgress& progress = {}) {
+                           const Progress& progress = {}) {
   Descent d;
   // The energy of `state`. A step that knows it sets `known` (the joint step evaluates its
   // accepted trial; contours that did not move leave it): every evaluation is a pass over
@@ -234,7 +234,7 @@ Descent coordinate_descent(const Problem& problem, State& state, const FitOption
       d.stop_reason = reason;
       return d;
     }
-    if (progress && !progress(iteration, options.max_iterations, total)) {
+    if (progress && !progress({iteration, options.max_iterations, total})) {
       std::snprintf(reason, sizeof reason, "cancelled after iteration %d (last relative decrease %.2g)",
                     iteration, d.last_relative_decrease);
       d.termination = FitTermination::cancelled;
@@ -378,7 +378,7 @@ FitResult descent_result(FitMethod method, const Problem& problem, const State& 
 }
 
 FitResult fit_shot(const FaceModel& model, const LandmarkTrack& track, const FitOptions& options,
-                   const FitProgress& progress) {
+                   const Progress& progress) {
   options.validate();
   const Problem problem = make_problem(model, track, options);
 
@@ -426,7 +426,7 @@ FitResult fit_shot(const FaceModel& model, const LandmarkTrack& track, const Fit
   };
   int capped = 0;
   for (int t = 0; t < problem.frame_count(); ++t) {
-    if (progress && !progress(t, problem.frame_count(), after.total)) {
+    if (progress && !progress({t, problem.frame_count(), after.total})) {
       // Half the frames fitted is no shot: nothing of it is meant to be kept.
       result.termination = FitTermination::cancelled;
       result.stop_reason = "cancelled after " + std::to_string(t) + " frames";
@@ -467,7 +467,7 @@ FitResult fit_shot(const FaceModel& model, const LandmarkTrack& track, const Fit
 
 FitResult fit_shot_from(const FaceModel& model, const LandmarkTrack& track,
                         const FitOptions& options, const FitResult& start,
-                        const FitProgress& progress) {
+                        const Progress& progress) {
   options.validate();
   if (options.method != FitMethod::joint || start.method != FitMethod::joint)
     throw Error({{}, {}, "method"}, "a warm start needs the joint fit");

@@ -108,7 +108,7 @@ void SmoothingSearchOptions::validate() const {
 
 SmoothingChoice choose_smoothing(const FaceModel& model, const LandmarkTrack& track,
                                  const FitOptions& options, const SmoothingSearchOptions& search,
-                                 const FitProgress& progress) {
+                                 const Progress& progress) {
   options.validate();
   search.validate();
   if (options.method != FitMethod::joint)
@@ -163,8 +163,8 @@ SmoothingChoice choose_smoothing(const FaceModel& model, const LandmarkTrack& tr
     int count = 0;
     for (Window& w : windows) {
       const int base = done;
-      const FitProgress step = [&](int iteration, int, double energy) {
-        return !progress || progress(base + iteration, total_iterations, energy);
+      const Progress step = [&](const ProgressStep& s) {
+        return !progress || progress({base + s.done, total_iterations, s.energy});
       };
       FitResult fit;
       if (from > 0) {

@@ -25,12 +25,22 @@ FitSummary summarize_fit(const std::vector<FitFrame>& frames) {
 
 FitStageResult fit_landmarks_file(const FaceModel& model, const std::string& model_label,
                                   const std::string& landmarks_path, const FitOptions& options,
-                                  const FitProgress& progress, SmoothingMode smoothing,
+                                  const Progress& progress, SmoothingMode smoothing,
                                   const SmoothingSearchOptions& search) {
   options.validate();
   if (smoothing == SmoothingMode::automatic) search.validate();
   const FileReference landmarks = reference_to(landmarks_path);
-  const LandmarkTrack track = read_landmark_track(landmarks_path);
+  return fit_landmark_track(model, model_label, read_landmark_track(landmarks_path), landmarks,
+                            options, progress, smoothing, search);
+}
+
+FitStageResult fit_landmark_track(const FaceModel& model, const std::string& model_label,
+                                  const LandmarkTrack& track, const FileReference& landmarks,
+                                  const FitOptions& options, const Progress& progress,
+                                  SmoothingMode smoothing, const SmoothingSearchOptions& search) {
+  options.validate();
+  if (smoothing == SmoothingMode::automatic) search.validate();
+  const std::string& landmarks_path = landmarks.path;
   FitStageResult out;
   FitOptions fitted = options;
   try {

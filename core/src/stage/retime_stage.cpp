@@ -26,8 +26,14 @@ RetimeStageResult retime_fit_file(const FaceModel& model, const std::string& fit
                                   const EditSpec& spec, const RetimeOptions& options) {
   options.validate();
   const FileReference fit_reference = reference_to(fit_path);
-  const FitSidecar fit = read_fit_sidecar(fit_path);
-  require_usable_fit(fit, fit_path, model);
+  return retime_fit(model, read_fit_sidecar(fit_path), fit_reference, spec, options);
+}
+
+RetimeStageResult retime_fit(const FaceModel& model, const FitSidecar& fit,
+                             const FileReference& fit_reference, const EditSpec& spec,
+                             const RetimeOptions& options) {
+  options.validate();
+  require_usable_fit(fit, fit_reference.path, model);
   RetimeStageResult out;
   // Errors about the edit (its frames, names, neutral) name its fields; the caller knows
   // whether the edit came from a file, flags or parameters.

@@ -63,7 +63,7 @@ void require_a_face(const LandmarkTrack& track, const ErrorContext& where,
 }
 
 LandmarkTrack track_sequence(const FrameSequence& sequence, const std::vector<int>& frames,
-                             const TrackerOptions& options, const TrackProgress& progress) {
+                             const TrackerOptions& options, const Progress& progress) {
   TrackStage stage(options, tracker_description(options));
   std::optional<double> frame_rate;
   int done = 0;
@@ -95,7 +95,7 @@ LandmarkTrack track_sequence(const FrameSequence& sequence, const std::vector<in
     }
     stage.add(frame, frame_number, sequence.path(frame_number));
     ++done;
-    if (progress && !progress(done, static_cast<int>(frames.size()))) break;
+    if (progress && !progress({done, static_cast<int>(frames.size()), {}})) break;
   }
   LandmarkTrack track = std::move(stage).take();
   track.frame_rate = frame_rate;

@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "mien/base/progress.hpp"
 #include "mien/model/face_model.hpp"
 #include "mien/sidecar/fit_sidecar.hpp"
 #include "mien/sidecar/landmark_track.hpp"
@@ -118,9 +119,8 @@ const char* fit_termination_name(FitTermination termination);
 // FitTermination::iteration_cap); false for sidecars older than the record.
 bool stopped_at_iteration_cap(const FitSidecar& fit);
 
-// Progress of the descent: iterations done of the cap, and the energy now. Return false to
-// cancel: the fit stops after the current iteration, with the state reached so far.
-using FitProgress = std::function<bool(int iteration, int max_iterations, double energy)>;
+// The fit's progress (mien/base/progress.hpp): iterations done of the cap, and the energy
+// now. Cancelled, the fit stops after the current iteration, with the state reached so far.
 
 struct FitResult {
   FitMethod method = FitMethod::joint;
@@ -148,13 +148,13 @@ struct FitResult {
 // more than 1000 frames without landmarks (docs/reliability.md, "Gaps in a track").
 // options.validate() is called first. `progress` is called after every iteration of the
 // joint and first-frame fits, and after every frame of the per-frame baseline (iteration =
-// frames done, max_iterations = frames).
+// frames done of the frames).
 // A track of non-square pixels (track.pixel_aspect ≠ 1) is fitted in square units (x times
 // the aspect: the weak-perspective camera is square, and a face is not squeezed by the
 // pixels it is filmed in); the poses returned carry the aspect (Pose::pixel_aspect), so they
 // project to the frame's pixels, and residual_px is in the frame's pixels too.
 FitResult fit_shot(const FaceModel& model, const LandmarkTrack& track,
-                   const FitOptions& options = {}, const FitProgress& progress = {});
+                   const FitOptions& options = {}, const Progress& progress = {});
 
 // The joint fit started from `start` (an earlier joint fit of the same track range: its γ,
 // β_t, poses and landmark vertices) instead of the mean face: what a search over the λ's
@@ -164,7 +164,7 @@ FitResult fit_shot(const FaceModel& model, const LandmarkTrack& track,
 // `start` covers another frame range.
 FitResult fit_shot_from(const FaceModel& model, const LandmarkTrack& track,
                         const FitOptions& options, const FitResult& start,
-                        const FitProgress& progress = {});
+                        const Progress& progress = {});
 
 // The sidecar record of a fit (model and landmark provenance filled by the caller).
 FitSidecar to_sidecar(const FitResult& result, const FaceModel& model, const LandmarkTrack& track,

@@ -81,7 +81,7 @@ struct SmoothingChoice {
 SmoothingChoice choose_smoothing(const FaceModel& model, const LandmarkTrack& track,
                                  const FitOptions& options,
                                  const SmoothingSearchOptions& search = {},
-                                 const FitProgress& progress = {});
+                                 const Progress& progress = {});
 
 // What the fit sidecar's options record of the search: {"mode": "auto", "held_out_every",
 // "sample_frames", "held_out_points", "candidates": [{λ1, λ2, held-out RMS}], "chosen"}.

@@ -7,10 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "mien/base/provenance.hpp"
 #include "mien/fit/fit.hpp"
 #include "mien/fit/smoothing.hpp"
 #include "mien/model/face_model.hpp"
 #include "mien/sidecar/fit_sidecar.hpp"
+#include "mien/sidecar/landmark_track.hpp"
 
 namespace mien {
 
@@ -39,7 +41,15 @@ struct FitStageResult {
 // termination is `cancelled` and nothing was fitted.
 FitStageResult fit_landmarks_file(const FaceModel& model, const std::string& model_label,
                                   const std::string& landmarks_path, const FitOptions& options,
-                                  const FitProgress& progress = {},
+                                  const Progress& progress = {},
+                                  SmoothingMode smoothing = SmoothingMode::given,
+                                  const SmoothingSearchOptions& search = {});
+
+// The same for a track already read from the file `landmarks` refers to: its path names it in
+// errors, and path and checksum are the sidecar's provenance.
+FitStageResult fit_landmark_track(const FaceModel& model, const std::string& model_label,
+                                  const LandmarkTrack& track, const FileReference& landmarks,
+                                  const FitOptions& options, const Progress& progress = {},
                                   SmoothingMode smoothing = SmoothingMode::given,
                                   const SmoothingSearchOptions& search = {});
 

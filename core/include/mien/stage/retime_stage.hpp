@@ -5,9 +5,11 @@
 
 #include <string>
 
+#include "mien/base/provenance.hpp"
 #include "mien/edit/expression_edit.hpp"
 #include "mien/edit/retime.hpp"
 #include "mien/model/face_model.hpp"
+#include "mien/sidecar/fit_sidecar.hpp"
 #include "mien/sidecar/retime_sidecar.hpp"
 
 namespace mien {
@@ -31,6 +33,12 @@ struct RetimeStageResult {
 // (require_usable_fit), and retimes it. Errors about the fit name `fit_path`.
 RetimeStageResult retime_fit_file(const FaceModel& model, const std::string& fit_path,
                                   const EditSpec& spec, const RetimeOptions& options = {});
+
+// The same for a fit already read from the file `fit_file` refers to (its path names it in
+// errors; path and checksum are the retime sidecar's provenance).
+RetimeStageResult retime_fit(const FaceModel& model, const FitSidecar& fit,
+                             const FileReference& fit_file, const EditSpec& spec,
+                             const RetimeOptions& options = {});
 
 // Before a retime sidecar is used without its fit (the blend): not stale, i.e. its fit file,
 // where it can be found, is still the one it was made from (mien/base/provenance.hpp).

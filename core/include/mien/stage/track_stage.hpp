@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "mien/base/error.hpp"
+#include "mien/base/progress.hpp"
 #include "mien/image/frame_sequence.hpp"
 #include "mien/image/image.hpp"
 #include "mien/sidecar/landmark_track.hpp"
@@ -61,16 +62,13 @@ class TrackStage {
   LandmarkTrack track_;
 };
 
-// Progress of a long run: frames done of total; return false to cancel.
-using TrackProgress = std::function<bool(int done, int total)>;
-
 // Tracks `frames` of `sequence` in order, through a TrackStage (its rules of one shot apply;
 // the caller applies finish()'s). Throws mien::Error for unreadable frames (naming file and
-// frame); returns the frames tracked so far when cancelled. The track's frame_rate is the
-// frames' framesPerSecond, absent when they state none; a rate that is not positive, or that
-// differs from the first frame's (present in one frame, absent in another included), is
-// refused naming the frame.
+// frame); `progress` counts frames, and cancelled the track holds the frames tracked so far. The
+// track's frame_rate is the frames' framesPerSecond, absent when they state none; a rate that is
+// not positive, or that differs from the first frame's (present in one frame, absent in another
+// included), is refused naming the frame.
 LandmarkTrack track_sequence(const FrameSequence& sequence, const std::vector<int>& frames,
-                             const TrackerOptions& options, const TrackProgress& progress = {});
+                             const TrackerOptions& options, const Progress& progress = {});
 
 }  // namespace mien
