@@ -30,6 +30,18 @@ Command overlay_command();
 Command preview_command();
 Command options_command();
 
+// A command made of sub-commands (`mien model build ...`, `mien seq convert ...`).
+struct Subcommand {
+  const char* name;
+  int (*run)(const std::vector<std::string>& args);  // the arguments after the sub-command
+};
+// Runs the sub-command args[0] names with the arguments after it. Without arguments prints
+// `usage` and returns 2; with --help or -h prints it and returns 0; an unknown sub-command is
+// an error naming it, with the usage.
+int run_subcommand(const char* command, const char* usage,
+                   const std::vector<Subcommand>& subcommands,
+                   const std::vector<std::string>& args);
+
 // Every subcommand, in the order `mien help` lists them.
 const std::vector<Command>& commands();
 

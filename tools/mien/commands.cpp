@@ -16,6 +16,18 @@ int run_version(const std::vector<std::string>& args) {
 
 }  // namespace
 
+int run_subcommand(const char* command, const char* usage,
+                   const std::vector<Subcommand>& subcommands,
+                   const std::vector<std::string>& args) {
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    std::cout << usage;
+    return args.empty() ? 2 : 0;
+  }
+  for (const Subcommand& subcommand : subcommands)
+    if (args[0] == subcommand.name) return subcommand.run({args.begin() + 1, args.end()});
+  throw Error({{}, {}, command}, "unknown subcommand '" + args[0] + "'\n" + usage);
+}
+
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
       {"version", "print the version", run_version, "usage: mien version\n"},

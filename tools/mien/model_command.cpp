@@ -235,16 +235,8 @@ int render(const std::vector<std::string>& args) {
 }
 
 int run_model(const std::vector<std::string>& args) {
-  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    std::cout << kUsage;
-    return args.empty() ? 2 : 0;
-  }
-  const std::vector<std::string> rest(args.begin() + 1, args.end());
-  if (args[0] == "build") return build(rest);
-  if (args[0] == "info") return info(rest);
-  if (args[0] == "obj") return obj(rest);
-  if (args[0] == "render") return render(rest);
-  throw Error({{}, {}, "model"}, "unknown subcommand '" + args[0] + "'\n" + kUsage);
+  return run_subcommand("model", kUsage,
+                        {{"build", build}, {"info", info}, {"obj", obj}, {"render", render}}, args);
 }
 
 }  // namespace

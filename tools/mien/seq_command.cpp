@@ -135,13 +135,7 @@ int convert(const std::vector<std::string>& args) {
 }
 
 int run_seq(const std::vector<std::string>& args) {
-  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    std::cout << kUsage;
-    return args.empty() ? 2 : 0;
-  }
-  if (args[0] == "info") return info({args.begin() + 1, args.end()});
-  if (args[0] == "convert") return convert({args.begin() + 1, args.end()});
-  throw Error({{}, {}, "seq"}, "unknown subcommand '" + args[0] + "'\n" + kUsage);
+  return run_subcommand("seq", kUsage, {{"info", info}, {"convert", convert}}, args);
 }
 
 }  // namespace

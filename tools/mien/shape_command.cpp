@@ -86,14 +86,7 @@ int jaw(const std::vector<std::string>& args) {
 }
 
 int run_shape(const std::vector<std::string>& args) {
-  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
-    std::cout << kUsage;
-    return args.empty() ? 2 : 0;
-  }
-  const std::vector<std::string> rest(args.begin() + 1, args.end());
-  if (args[0] == "render") return render(rest);
-  if (args[0] == "jaw") return jaw(rest);
-  throw Error({{}, {}, "shape"}, "unknown subcommand '" + args[0] + "'\n" + kUsage);
+  return run_subcommand("shape", kUsage, {{"render", render}, {"jaw", jaw}}, args);
 }
 
 }  // namespace
