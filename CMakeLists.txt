@@ -65,7 +65,8 @@ add_subdirectory(plugins)
 add_subdirectory(tools)
 
 # What the README's main job runs, and all that examples/franck_smile.sh builds: the command
-# line, the headless host and the five bundles (tests and benchmarks are the test command's).
+# line, the headless host and the bundles, Mien.ofx.bundle of the five nodes (tests and
+# benchmarks are the test command's).
 add_custom_target(main_job)
 get_property(mien_bundles GLOBAL PROPERTY MIEN_OFX_BUNDLES)
 add_dependencies(main_job mien mien-render ${mien_bundles})

@@ -9,10 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <deque>
 #include <memory>
-#include <mutex>
-#include <utility>
 
 #include "mien/base/error.hpp"
 #include "mien/ofx/clip.hpp"
@@ -114,7 +111,7 @@ class BoundaryBlend : public Effect {
       key.inputs = text + ids[0] + "|" + ids[1] + "|" + ids[2];
       key.owner = std::make_shared<const Sidecars>(Sidecars{fit, retime});
     }
-    stage_for(options_.value(args.time))->render(blend, out, roi, key);
+    stage_.render(blend, options_.value(args.time), out, roi, key);
   }
 
  private:
@@ -124,27 +121,12 @@ class BoundaryBlend : public Effect {
     std::shared_ptr<const mien::RetimeSidecar> retime;
   };
 
-  // The stage for these options: its kept plans are for the options they were made with, and
-  // a host may render frames with different (animated) options at once.
-  // Shared: a render that is using a stage keeps it when another drops it from the list.
-  std::shared_ptr<mien::BoundaryBlendStage> stage_for(const mien::BoundaryBlendOptions& options) {
-    const std::lock_guard<std::mutex> lock(stages_mutex_);
-    const std::string key = mien::options_key(mien::boundary_blend_option_table(), options);
-    for (const auto& [k, stage] : stages_)
-      if (k == key) return stage;
-    stages_.emplace_back(
-        key, std::make_shared<mien::BoundaryBlendStage>(options, 4));  // a few frames' tiles
-    if (stages_.size() > 2) stages_.pop_front();
-    return stages_.back().second;
-  }
-
   Clip source_, retimed_, flow_, output_;
   StringParam fit_file_, retime_file_;
   OptionParams<mien::BoundaryBlendOptions> options_;  // boundary_blend_option_table()
   SidecarCache<mien::FitSidecar> fits_{[](const std::string& path) { return mien::read_fit_sidecar(path); }};
   SidecarCache<mien::RetimeSidecar> retimes_{[](const std::string& path) { return mien::read_retime_sidecar(path); }};
-  std::mutex stages_mutex_;
-  std::deque<std::pair<std::string, std::shared_ptr<mien::BoundaryBlendStage>>> stages_;
+  mien::BoundaryBlendStage stage_{4};  // a few frames' plans: tiles of frames rendered at once
 };
 
 void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {

@@ -124,7 +124,8 @@ TEST_F(BoundaryBlendTest, TheStagePlansAFrameOnceForItsTilesAndGivesTheFunctions
   boundary_blend({view_of(target), view_of(source), false, view_of(flow)}, {}, view_of(expected),
                  expected.data_window);
 
-  BoundaryBlendStage stage({}, 2);
+  BoundaryBlendStage stage(2);
+  const BoundaryBlendOptions defaults;
   BlendStageFrame frame;
   frame.target = view_of(target);
   frame.source = view_of(source);
@@ -132,18 +133,18 @@ TEST_F(BoundaryBlendTest, TheStagePlansAFrameOnceForItsTilesAndGivesTheFunctions
   Image tiled = target;
   for (int ty = 0; ty < scene.height; ty += 100)
     for (int tx = 0; tx < scene.width; tx += 70)
-      stage.render(frame, view_of(tiled), intersect({tx, ty, 70, 100}, tiled.data_window),
+      stage.render(frame, defaults, view_of(tiled), intersect({tx, ty, 70, 100}, tiled.data_window),
                    {"frame 7", nullptr});
   EXPECT_EQ(std::memcmp(expected.pixels.data(), tiled.pixels.data(),
                         expected.pixels.size() * sizeof(float)),
             0);
   EXPECT_EQ(stage.plans_computed(), 1);  // one plan for every tile of the frame
-  stage.plan(frame, {"frame 8", nullptr});
+  stage.plan(frame, defaults, {"frame 8", nullptr});
   frame.same_frame = true;  // the same key, but s(t) = t: another plan (no background flow)
-  stage.plan(frame, {"frame 7", nullptr});
+  stage.plan(frame, defaults, {"frame 7", nullptr});
   EXPECT_EQ(stage.plans_computed(), 3);
-  stage.plan(frame, {});  // inputs that cannot be named: planned, never kept
-  stage.plan(frame, {});
+  stage.plan(frame, defaults, {});  // inputs that cannot be named: planned, never kept
+  stage.plan(frame, defaults, {});
   EXPECT_EQ(stage.plans_computed(), 3);
 
   // The channels warped: R, G, B and A when A follows, else R, G, B; anything else is refused.
@@ -152,7 +153,11 @@ TEST_F(BoundaryBlendTest, TheStagePlansAFrameOnceForItsTilesAndGivesTheFunctions
   EXPECT_THROW(blend_warped_channels({"Y", "A"}, "f.exr", 3), Error);
   BoundaryBlendOptions bad;
   bad.feather = -1;
-  EXPECT_THROW(BoundaryBlendStage{bad}, Error);
+  EXPECT_THROW(stage.plan(frame, bad, {"frame 9", nullptr}), Error);
+  BoundaryBlendOptions reach = defaults;  // the same key, other options: another plan
+  reach.correction_reach = 0.5;
+  stage.plan(frame, reach, {"frame 7", nullptr});
+  EXPECT_EQ(stage.plans_computed(), 4);
 }
 
 TEST_F(BoundaryBlendTest, TheSeamIsNoStrongerThanTheOriginalFramesEdges) {

@@ -167,35 +167,54 @@ Graph load_graph(const std::string& path) {
   return parse_graph(document, path);
 }
 
+namespace {
+
+// The frames of a read or write node over `frames`; a bad pattern names the node, as the
+// host's setup would.
+std::vector<std::string> node_frames(const Graph& graph, const GraphNode& node,
+                                     const std::vector<int>& frames) {
+  const char* kind = node.kind == GraphNode::Kind::read ? "read" : "write";
+  try {
+    return sequence_paths(FrameSequence(node.path), frames);
+  } catch (const Error& error) {
+    throw Error({graph.file, std::nullopt, "node '" + node.name + "'." + kind}, error.message());
+  }
+}
+
+}  // namespace
+
 void check_graph_outputs(const Graph& graph, const std::vector<int>& frames) {
   std::vector<std::string> inputs;
   for (const GraphNode& node : graph.nodes)
     if (node.kind == GraphNode::Kind::read) {
       // Any frame of the range: a retime reads frames other than the one it renders.
-      const std::vector<std::string> paths = sequence_paths(FrameSequence(node.path), graph.frames);
+      const std::vector<std::string> paths = node_frames(graph, node, graph.frames);
       inputs.insert(inputs.end(), paths.begin(), paths.end());
     }
   std::map<std::string, const GraphNode*> written;  // each output file, as the system names it
   for (const GraphNode& node : graph.nodes) {
     if (node.kind != GraphNode::Kind::write) continue;
-    const std::vector<std::string> paths = sequence_paths(FrameSequence(node.path), frames);
+    const std::string where = "node '" + node.name + "'.write";
+    const std::vector<std::string> paths = node_frames(graph, node, frames);
     // A folder the host will make holds no input; one that exists may hold one under any name.
+    std::error_code failed;
     if (const fs::path folder = fs::path(node.path).parent_path();
-        folder.empty() || fs::is_directory(folder)) {
+        folder.empty() || fs::is_directory(folder, failed)) {
       try {
         check_outputs(inputs, paths);
       } catch (const Error& error) {
-        throw Error(
-            {graph.file, {}, "nodes." + node.name},
-            "write node '" + node.name + "': " + error.context().file + " " + error.message());
+        throw Error({graph.file, {}, where}, "write node '" + node.name + "': " +
+                                                 error.context().file + " " + error.message());
       }
     }
     for (const std::string& path : paths) {
-      std::error_code failed;
-      const fs::path resolved = fs::weakly_canonical(fs::absolute(path), failed);  // links followed
+      // Links followed where the path exists, the rest normalised: two spellings of one file
+      // are one key.
+      fs::path resolved = fs::absolute(path, failed);
+      if (!failed) resolved = fs::weakly_canonical(resolved, failed);
       const auto [other, fresh] = written.emplace(failed ? path : resolved.string(), &node);
       if (!fresh && other->second != &node)
-        throw Error({graph.file, {}, "nodes." + node.name},
+        throw Error({graph.file, {}, where},
                     "write node '" + node.name + "': " + path + " is also written by write node '" +
                         other->second->name + "': give two outputs two names");
     }

@@ -91,7 +91,8 @@ int run_blend(const std::vector<std::string>& args) {
 void run_blend_job(const BlendJob& job) {
   const std::string& retime_path = job.retime;
   const FrameSequence source(job.source), flow(job.flow), out(job.out);
-  BoundaryBlendStage stage(job.options);  // plans are not kept: each frame is rendered once, whole
+  job.options.validate();    // before any file is read
+  BoundaryBlendStage stage;  // plans are not kept: each frame is rendered once, whole
   const int threads = job.threads;
   const RetimeSidecar retime = read_retime_sidecar(retime_path);
   require_fresh_retime(retime, retime_path);
@@ -168,7 +169,8 @@ void run_blend_job(const BlendJob& job) {
     frame.face_flow = view_of(face_flow);
     frame.warped_channels = blend_warped_channels(target.channels, source.path(t), t);
     Image edited = target;
-    const auto plan = stage.render(frame, view_of(edited), window_in_image_coordinates(edited));
+    const auto plan =
+        stage.render(frame, job.options, view_of(edited), window_in_image_coordinates(edited));
     write_image(out.path(t), edited);
     const double seam = BoundaryBlendStage::seam_ratio(frame, *plan, view_of(edited));
     const std::lock_guard<std::mutex> lock(mutex);

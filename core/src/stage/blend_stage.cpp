@@ -15,6 +15,15 @@ BlendFrame blend_frame(const BlendStageFrame& frame) {
   return blend;
 }
 
+// The options as the frame is blended: its warped channels (the caller's), checked.
+BoundaryBlendOptions frame_options(const BoundaryBlendOptions& given,
+                                   const BlendStageFrame& frame) {
+  BoundaryBlendOptions options = given;
+  options.warped_channels = frame.warped_channels;
+  options.validate();
+  return options;
+}
+
 }  // namespace
 
 int blend_warped_channels(const std::vector<std::string>& c, const std::string& path, int frame) {
@@ -23,20 +32,10 @@ int blend_warped_channels(const std::vector<std::string>& c, const std::string& 
   throw Error({path, frame, "channels"}, "needs R, G, B (and A) as its first channels");
 }
 
-BoundaryBlendStage::BoundaryBlendStage(const BoundaryBlendOptions& options, size_t kept_plans)
-    : options_(options), plans_(kept_plans) {
-  options_.validate();
-}
-
-BoundaryBlendOptions BoundaryBlendStage::options_for(const BlendStageFrame& frame) const {
-  BoundaryBlendOptions options = options_;
-  options.warped_channels = frame.warped_channels;
-  return options;
-}
-
 std::shared_ptr<const BlendPlan> BoundaryBlendStage::plan(const BlendStageFrame& frame,
+                                                          const BoundaryBlendOptions& given,
                                                           const BlendPlanKey& key) {
-  const BoundaryBlendOptions options = options_for(frame);
+  const BoundaryBlendOptions options = frame_options(given, frame);
   const auto compute = [&] {
     return KeptPlan{key.owner, plan_boundary_blend(blend_frame(frame), options)};
   };
@@ -53,10 +52,11 @@ std::shared_ptr<const BlendPlan> BoundaryBlendStage::plan(const BlendStageFrame&
 }
 
 std::shared_ptr<const BlendPlan> BoundaryBlendStage::render(const BlendStageFrame& frame,
+                                                            const BoundaryBlendOptions& given,
                                                             const ImageView& out, const Rect& roi,
                                                             const BlendPlanKey& key) {
-  const std::shared_ptr<const BlendPlan> planned = plan(frame, key);
-  render_boundary_blend(blend_frame(frame), *planned, options_for(frame), out, roi);
+  const std::shared_ptr<const BlendPlan> planned = plan(frame, given, key);
+  render_boundary_blend(blend_frame(frame), *planned, frame_options(given, frame), out, roi);
   return planned;
 }
 

@@ -36,17 +36,21 @@ TrackStage::TrackStage(const TrackerOptions& options, std::string source) : trac
   track_.source = std::move(source);
 }
 
-void TrackStage::add(const Image& frame, int number, const std::string& file) {
+void TrackStage::add(const Image& frame, int number, const std::string& file,
+                     const std::string& clip) {
   if (track_.frames.empty()) {
     track_.image_width = frame.display_window.width;
     track_.image_height = frame.display_window.height;
     track_.pixel_aspect = track_pixel_aspect(frame, file, number);
   } else if (frame.display_window.width != track_.image_width ||
              frame.display_window.height != track_.image_height) {
-    throw Error({file, number, "display window"},
-                "frame size differs from the sequence's first frame");
+    throw Error({file, number, clip.empty() ? "display window" : clip},
+                "frame size " + std::to_string(frame.display_window.width) + "x" +
+                    std::to_string(frame.display_window.height) +
+                    " differs from the first frame's (" + std::to_string(track_.image_width) + "x" +
+                    std::to_string(track_.image_height) + "): one track is one shot");
   } else if (track_pixel_aspect(frame, file, number) != track_.pixel_aspect) {
-    throw Error({file, number, "PixelAspectRatio"},
+    throw Error({file, number, clip.empty() ? "PixelAspectRatio" : clip},
                 "pixel aspect " + std::to_string(frame.pixel_aspect) +
                     " differs from the sequence's first frame's " +
                     std::to_string(track_.pixel_aspect) + ": one track is one shot");

@@ -11,7 +11,6 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <functional>
 #include <map>
 #include <string>
 #include <vector>

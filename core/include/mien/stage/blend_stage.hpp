@@ -46,35 +46,34 @@ struct BlendPlanKey {
 
 class BoundaryBlendStage {
  public:
-  // Throws mien::Error naming an option out of its range. Keeps the plans of the last
-  // `kept_plans` frames rendered with a key (a host renders a frame in tiles, each a call).
-  explicit BoundaryBlendStage(const BoundaryBlendOptions& options, size_t kept_plans = 0);
+  // Keeps the plans of the last `kept_plans` frames rendered with a key (a host renders a
+  // frame in tiles, each a call), whatever options they were made with.
+  explicit BoundaryBlendStage(size_t kept_plans = 0) : plans_(kept_plans) {}
 
-  const BoundaryBlendOptions& options() const { return options_; }
-
-  // The frame's plan: the kept one for the same key, or planned now.
-  std::shared_ptr<const BlendPlan> plan(const BlendStageFrame& frame, const BlendPlanKey& key = {});
+  // The frame's plan: the kept one for the same key and options, or planned now. Throws
+  // mien::Error naming an option out of its range.
+  std::shared_ptr<const BlendPlan> plan(const BlendStageFrame& frame,
+                                        const BoundaryBlendOptions& options,
+                                        const BlendPlanKey& key = {});
 
   // Frame t's edited pixels over `roi` of `out` (the channels of `frame.target`), planned as
   // plan() plans. Returns the plan, for the seam measure.
-  std::shared_ptr<const BlendPlan> render(const BlendStageFrame& frame, const ImageView& out,
+  std::shared_ptr<const BlendPlan> render(const BlendStageFrame& frame,
+                                          const BoundaryBlendOptions& options, const ImageView& out,
                                           const Rect& roi, const BlendPlanKey& key = {});
 
   // The seam measure of docs/blend.md over the frame rendered with `plan`.
   static double seam_ratio(const BlendStageFrame& frame, const BlendPlan& plan,
                            const ConstImageView& edited);
 
-  // How many plans were computed (for tests and diagnostics).
+  // How many plans were computed for a key, to be kept (for tests and diagnostics).
   int plans_computed() const { return plans_.computed(); }
 
  private:
-  BoundaryBlendOptions options_for(const BlendStageFrame& frame) const;
-
   struct KeptPlan {
     std::shared_ptr<const void> owner;
     BlendPlan plan;
   };
-  BoundaryBlendOptions options_;
   FrameCache<KeptPlan> plans_;
 };
 

@@ -6,8 +6,6 @@
 // so nothing is written; some lost frames are a warning naming them.
 #pragma once
 
-#include <functional>
-#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -49,9 +47,9 @@ class TrackStage {
   TrackStage(const TrackerOptions& options, std::string source);
 
   // Tracks frame `number` after the frames added before it. Throws mien::Error naming `file`
-  // (empty for a host's image) and the frame when its size or pixel aspect differs from the
-  // first frame's, or its pixel aspect is out of range.
-  void add(const Image& frame, int number, const std::string& file);
+  // and the frame when its size or pixel aspect differs from the first frame's, or its pixel
+  // aspect is out of range; `clip` names a host's input instead of a file's header field.
+  void add(const Image& frame, int number, const std::string& file, const std::string& clip = {});
 
   const LandmarkTrack& track() const { return track_; }
 
@@ -63,7 +61,7 @@ class TrackStage {
 };
 
 // Tracks `frames` of `sequence` in order, through a TrackStage (its rules of one shot apply;
-// the caller applies finish()'s). Throws mien::Error for unreadable frames (naming file and
+// the caller applies require_a_face). Throws mien::Error for unreadable frames (naming file and
 // frame); `progress` counts frames, and cancelled the track holds the frames tracked so far. The
 // track's frame_rate is the frames' framesPerSecond, absent when they state none; a rate that is
 // not positive, or that differs from the first frame's (present in one frame, absent in another

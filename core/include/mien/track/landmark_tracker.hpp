@@ -16,13 +16,11 @@
 #pragma once
 
 #include <Eigen/Core>
-#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
-#include "mien/image/frame_sequence.hpp"
 #include "mien/image/image.hpp"
 #include "mien/sidecar/landmark_track.hpp"
 

@@ -144,10 +144,10 @@ const std::vector<OfxPlugin>& plugins_of() {
 
 }  // namespace mien::ofx
 
-// A bundle's registration, one line at the end of the node's file (outside any namespace):
-//   MIEN_OFX_BUNDLE(fit_face_definition)
-// where `mien::ofx::PluginDefinition fit_face_definition()` describes the node. Several
-// definitions make a bundle of several plug-ins, listed in that order.
+// A bundle's registration, one line in one of its files (outside any namespace):
+//   MIEN_OFX_BUNDLE(mien::ofx::track_landmarks_definition, mien::ofx::fit_face_definition, ...)
+// where each `mien::ofx::PluginDefinition NAME()` describes a node; the bundle holds them in
+// that order (plugins/mien_bundle.cpp lists the five nodes, tests/ofx its test plug-ins).
 #define MIEN_OFX_BUNDLE(...)                                      \
   const std::vector<OfxPlugin>& mien::ofx::bundle_plugins() {    \
     return mien::ofx::plugins_of<__VA_ARGS__>();                  \
