@@ -19,6 +19,7 @@
 #include "mien/ofx/effect.hpp"
 #include "mien/ofx/messages.hpp"
 #include "mien/ofx/option_params.hpp"
+#include "mien/ofx/output_file.hpp"
 #include "mien/ofx/params.hpp"
 #include "mien/ofx/progress.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
@@ -90,6 +91,9 @@ class FitFace : public Effect {
     const std::string landmarks = landmarks_file_.value(time), out = fit_file_.value(time);
     if (landmarks.empty()) throw mien::Error({{}, {}, param::landmarks_file}, "choose the landmark file (Track Landmarks writes it)");
     if (out.empty()) throw mien::Error({{}, {}, param::fit_file}, "choose the fit file to write");
+    check_output_param(
+        {{param::landmarks_file, landmarks}, {param::model_file, model_path_at(time)}},
+        {param::fit_file, out}, mien::kFitSidecarSchema);
     const mien::FitOptions defaults = mien::default_fit_options(mien::FitMethod::joint);
     mien::FitOptions options = fit_options_.value(time, defaults);
     const auto smoothing = static_cast<mien::SmoothingMode>(smoothing_.value(time));

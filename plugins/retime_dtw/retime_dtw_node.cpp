@@ -25,6 +25,7 @@
 #include "mien/ofx/effect.hpp"
 #include "mien/ofx/messages.hpp"
 #include "mien/ofx/option_params.hpp"
+#include "mien/ofx/output_file.hpp"
 #include "mien/ofx/params.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
 #include "mien/ofx/source_copy.hpp"
@@ -129,6 +130,10 @@ class RetimeDtw : public Effect {
     if (!edited && !pressed(name, reason, kRetimeButton)) return;
     const std::string fit_path = fit_file_.value(time), out = retime_file_.value(time);
     if (fit_path.empty() || out.empty()) return;  // not set up yet: nothing to retime
+    check_output_param({{param::fit_file, fit_path},
+                        {param::model_file, model_path_at(time)},
+                        {param::edit_file, edit_file_.value(time)}},
+                       {param::retime_file, out}, mien::kRetimeSidecarSchema);
     const auto model = mien::shared_face_model(model_path_at(time));
     const mien::RetimeStageResult retime =
         mien::retime_fit_file(*model, fit_path, edit_at(time), options_at(time, fit_path));

@@ -10,6 +10,7 @@ add_library(mien_ofx_support STATIC
   src/image.cpp
   src/load_action.cpp
   src/messages.cpp
+  src/output_file.cpp
   src/params.cpp
   src/progress.cpp
   src/sidecar_cache.cpp

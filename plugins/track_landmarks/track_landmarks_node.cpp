@@ -18,6 +18,7 @@
 #include "mien/ofx/core_view.hpp"
 #include "mien/ofx/effect.hpp"
 #include "mien/ofx/messages.hpp"
+#include "mien/ofx/output_file.hpp"
 #include "mien/ofx/params.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
 #include "mien/ofx/source_copy.hpp"
@@ -75,6 +76,9 @@ class TrackLandmarks : public Effect {
     mien::TrackerOptions options;
     if (const std::string predictor = predictor_file_.value(time); !predictor.empty())
       options.predictor_path = predictor;
+    // Before minutes of tracking: a plate frame or another node's file is never replaced.
+    check_output_param({{param::predictor_file, options.predictor_path}},
+                       {param::landmarks_file, path}, mien::kLandmarkTrackSchema);
     const bool display_encoded = source_encoding_.value(time) == 1;
     mien::TrackStage stage(
         options, "Track Landmarks node (dlib shape predictor " + options.predictor_path + ")");
@@ -94,7 +98,8 @@ class TrackLandmarks : public Effect {
               static_cast<float>(image.view().pixel_aspect);  // the tracker squares it
           if (display_encoded)
             frame.file_pixel_type = mien::PixelType::uint8;  // encoding_of(): display-referred
-          stage.add(frame, number, {});  // one shot: every frame the first's size and pixel aspect
+          // One shot: every frame the first's size and pixel aspect.
+          stage.add(frame, number, {}, kOfxImageEffectSimpleSourceClipName);
         },
         range_at(time));
     if (result.cancelled) {

@@ -8,6 +8,7 @@
 #  - Fit Face with Smoothing auto records its search in the fit file;
 #  - a stale fit (its landmarks tracked again) and a fit used with another model are clear
 #    errors naming the node, with exit status 1 and no output frame; the host does not crash;
+#  - a node's button never writes over its inputs or a file of another kind;
 #  - mien-render --list shows the five nodes.
 # Usage: edit_graph_test.sh MIEN MIEN_RENDER PLUGIN_DIR
 set -uo pipefail
@@ -188,6 +189,38 @@ else
     fail "the model mismatch is not named: $(cat "$scratch/log")"
   [[ -z "$(ls -A "$scratch/graph/model_out" 2>/dev/null)" ]] || fail "frames written with another model's fit"
 fi
+
+# A button never writes over its node's inputs or over a file of another kind (#27, item 2):
+# Fit Face's fit file set to its landmark file (spelt ./), Retime DTW's retime file set to its
+# fit file, Track Landmarks' landmark file set to a plate frame. Each press fails naming both
+# parameters (or the kind), exit 1, and every file stays byte for byte.
+press_graph() {  # NAME PLUGIN PARAMS_JSON BUTTON
+  cat >"$scratch/graph/$1.graph.json" <<JSON
+{"schema": "mien-render-graph", "version": 1, "frames": "1-2", "frame_rate": 25,
+ "nodes": [
+  {"name": "plate", "read": "source/franck.####.exr"},
+  {"name": "node", "plugin": "$2", "inputs": {"Source": "plate"}, "params": $3, "press": ["$4"]},
+  {"name": "out", "write": "press_out/p.####.exr", "input": "node"}
+ ]}
+JSON
+}
+press_graph fit_over_track org.mien.FitFace '{"landmarks_file": "franck.landmarks.json", "fit_file": "./franck.landmarks.json"}' fit
+press_graph retime_over_fit org.mien.RetimeDTW '{"fit_file": "franck.fit.json", "retime_file": "franck.fit.json", "alpha": 0.5}' retime
+press_graph track_over_plate org.mien.TrackLandmarks '{"landmarks_file": "source/franck.0001.exr", "whole_clip": false, "first_frame": 1, "last_frame": 2}' track
+snapshot_inputs() { cksum "$scratch"/graph/franck.*.json "$scratch"/graph/source/franck.000[12].exr; }
+before=$(snapshot_inputs)
+for case in "fit_over_track:is the same file as the landmarks_file parameter's" \
+            "retime_over_fit:is the same file as the fit_file parameter's" \
+            "track_over_plate:exists and is not a mien.landmarks file"; do
+  name=${case%%:*} message=${case#*:}
+  if (cd "$scratch/graph" && "$render" --plugin-path "$plugins" "$name.graph.json" --press-only) >"$scratch/log" 2>&1; then
+    fail "$name: the press was not refused"
+  else
+    grep -qF "$message" "$scratch/log" && grep -q "node 'node'" "$scratch/log" ||
+      fail "$name: the refusal does not say '$message': $(cat "$scratch/log")"
+  fi
+done
+[[ "$(snapshot_inputs)" == "$before" ]] || fail "a refused press changed a file"
 
 # The five nodes are listed.
 "$render" --list --plugin-path "$plugins" >"$scratch/list" 2>&1 || fail "--list failed: $(cat "$scratch/list")"

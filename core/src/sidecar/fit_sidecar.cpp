@@ -19,7 +19,7 @@ using json_fields::Fields;
 using json_fields::Json;
 using json_fields::vector_json;
 
-constexpr const char* kSchema = "mien.fit";
+constexpr const char* kSchema = kFitSidecarSchema;
 constexpr int kVersion = 1;
 
 // Options are free-form to this layer (the fitter owns their meaning), but they must be

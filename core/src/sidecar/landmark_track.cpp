@@ -13,7 +13,7 @@ namespace {
 using json_fields::Fields;
 using json_fields::Json;
 
-constexpr const char* kSchema = "mien.landmarks";
+constexpr const char* kSchema = kLandmarkTrackSchema;
 constexpr int kVersion = 1;
 
 }  // namespace

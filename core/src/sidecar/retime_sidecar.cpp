@@ -16,7 +16,7 @@ namespace {
 using json_fields::Fields;
 using json_fields::Json;
 
-constexpr const char* kSchema = "mien.retime";
+constexpr const char* kSchema = kRetimeSidecarSchema;
 constexpr int kOldestVersion = 1;  // whole source frames (`source_frame`)
 constexpr int kVersion = 2;        // source positions, real numbers (`source_position`)
 

@@ -17,6 +17,9 @@
 
 namespace mien {
 
+// The file's "schema" (docs/formats.md): what a writer checks before replacing a file.
+inline constexpr const char* kFitSidecarSchema = "mien.fit";
+
 struct FitFrame {
   int frame = 0;
   Eigen::VectorXd beta;  // E expression coefficients

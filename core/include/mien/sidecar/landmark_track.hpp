@@ -17,6 +17,9 @@
 
 namespace mien {
 
+// The file's "schema" (docs/formats.md): what a writer checks before replacing a file.
+inline constexpr const char* kLandmarkTrackSchema = "mien.landmarks";
+
 // The pixel aspects a track or fit may state: anamorphic 2× and DV/phone 0.9-1.5 lie well
 // inside; a value beyond is a wrong header or a typed-in mistake, not footage.
 constexpr double kMinPixelAspect = 0.25;

@@ -18,6 +18,9 @@
 
 namespace mien {
 
+// The file's "schema" (docs/formats.md): what a writer checks before replacing a file.
+inline constexpr const char* kRetimeSidecarSchema = "mien.retime";
+
 struct RetimeFrame {
   int frame = 0;                // t, the output frame
   double source_position = 0;   // s(t): a source frame number, or a point between two
