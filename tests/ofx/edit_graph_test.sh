@@ -193,7 +193,8 @@ fi
 # A button never writes over its node's inputs or over a file of another kind (#27, item 2):
 # Fit Face's fit file set to its landmark file (spelt ./), Retime DTW's retime file set to its
 # fit file, Track Landmarks' landmark file set to a plate frame. Each press fails naming both
-# parameters (or the kind), exit 1, and every file stays byte for byte.
+# parameters (or the kind), exit 1, and every file stays byte for byte; a fit file in a folder
+# that does not exist is refused as such, not as an input.
 press_graph() {  # NAME PLUGIN PARAMS_JSON BUTTON
   cat >"$scratch/graph/$1.graph.json" <<JSON
 {"schema": "mien-render-graph", "version": 1, "frames": "1-2", "frame_rate": 25,
@@ -206,11 +207,13 @@ JSON
 }
 press_graph fit_over_track org.mien.FitFace '{"landmarks_file": "franck.landmarks.json", "fit_file": "./franck.landmarks.json"}' fit
 press_graph retime_over_fit org.mien.RetimeDTW '{"fit_file": "franck.fit.json", "retime_file": "franck.fit.json", "alpha": 0.5}' retime
+press_graph fit_into_no_folder org.mien.FitFace '{"landmarks_file": "franck.landmarks.json", "fit_file": "no/such/f.json"}' fit
 press_graph track_over_plate org.mien.TrackLandmarks '{"landmarks_file": "source/franck.0001.exr", "whole_clip": false, "first_frame": 1, "last_frame": 2}' track
 snapshot_inputs() { cksum "$scratch"/graph/franck.*.json "$scratch"/graph/source/franck.000[12].exr; }
 before=$(snapshot_inputs)
 for case in "fit_over_track:is the same file as the landmarks_file parameter's" \
             "retime_over_fit:is the same file as the fit_file parameter's" \
+            "fit_into_no_folder:the folder 'no/such' does not exist" \
             "track_over_plate:exists and is not a mien.landmarks file"; do
   name=${case%%:*} message=${case#*:}
   if (cd "$scratch/graph" && "$render" --plugin-path "$plugins" "$name.graph.json" --press-only) >"$scratch/log" 2>&1; then

@@ -1,11 +1,12 @@
 #include "mien/ofx/output_file.hpp"
 
+#include <sys/stat.h>
+
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "mien/base/error.hpp"
-#include "mien/image/output_check.hpp"
 
 namespace mien::ofx {
 namespace {
@@ -24,17 +25,18 @@ std::string schema_of(const std::string& path) {
 
 void check_output_param(const std::vector<FileParam>& inputs, const FileParam& output,
                         const std::string& schema) {
-  for (const FileParam& input : inputs) {
-    if (input.path.empty()) continue;
-    try {
-      check_outputs({input.path}, {output.path});
-    } catch (const Error&) {
-      throw Error({output.path, {}, output.param},
-                  "is the same file as the " + std::string(input.param) + " parameter's (" +
-                      input.path +
-                      "): refusing to overwrite an input of this node; choose another file");
+  // The same file, by device and inode after links: only a file that exists can be an input.
+  struct stat output_file {};
+  if (::stat(output.path.c_str(), &output_file) == 0)
+    for (const FileParam& input : inputs) {
+      struct stat input_file {};
+      if (input.path.empty() || ::stat(input.path.c_str(), &input_file) != 0) continue;
+      if (input_file.st_dev == output_file.st_dev && input_file.st_ino == output_file.st_ino)
+        throw Error({output.path, {}, output.param},
+                    "is the same file as the " + std::string(input.param) + " parameter's (" +
+                        input.path +
+                        "): refusing to overwrite an input of this node; choose another file");
     }
-  }
   std::error_code error;
   if (!std::filesystem::exists(output.path, error)) return;
   if (std::filesystem::is_directory(output.path, error))
