@@ -39,6 +39,15 @@ mien_ofx_test(mien_render_test mien_render_test.cpp LIBRARIES mien_render_fixtur
 # The test runs these: build them first.
 add_dependencies(mien_render_test mien-render MienTestEffects MienTestGain)
 
+# Test plug-ins that declare what openfx-misc's do (an optional Alpha-only Mask clip, a
+# temporal offset as an identity, a moved region of definition, RGB and Alpha clips), and
+# the host rendering them exactly, with its read nodes' before/after rules.
+mien_add_ofx_bundle(MienTestHostMapping IDENTIFIER org.mien.test.mapping SOURCES host_mapping_test_plugins.cpp)
+set_source_files_properties(host_mapping_test_plugins.cpp host_mapping_test.cpp PROPERTIES
+                            COMPILE_OPTIONS -ffp-contract=off)
+mien_ofx_test(host_mapping_test host_mapping_test.cpp LIBRARIES mien_render_fixture)
+add_dependencies(host_mapping_test mien-render MienTestHostMapping)
+
 # The support layer's test plug-in.
 mien_add_ofx_bundle(MienTestGain IDENTIFIER org.mien.test.gain SOURCES support_gain_plugin.cpp
                     LIBRARIES mien_ofx_plugin)

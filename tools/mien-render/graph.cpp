@@ -45,7 +45,13 @@ GraphNode parse_node(const nlohmann::json& item, size_t index, const std::string
   if (item.contains("read")) {
     node.kind = GraphNode::Kind::read;
     node.path = text_field(item, "read", file, where);
-    allowed.insert("read");
+    for (auto [key, value] : {std::pair{"before", &node.before}, std::pair{"after", &node.after}}) {
+      if (!item.contains(key)) continue;
+      *value = text_field(item, key, file, where);
+      if (*value != "hold" && *value != "black" && *value != "error")
+        fail(file, where + "." + key, "must be \"hold\", \"black\" or \"error\"");
+    }
+    allowed.insert({"read", "before", "after"});
   } else if (item.contains("write")) {
     node.kind = GraphNode::Kind::write;
     node.path = text_field(item, "write", file, where);

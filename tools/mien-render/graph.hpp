@@ -15,6 +15,10 @@ struct GraphNode {
   Kind kind = Kind::effect;
   std::string name;
   std::string path;                       // read and write: the sequence pattern
+  // read: what a frame before the first on disk / after the last is: "hold" (that first or
+  // last frame, the default, as Nuke's and Natron's Read), "black" (transparent black over
+  // its region) or "error" (the render of that frame fails naming the node and the frame).
+  std::string before = "hold", after = "hold";
   std::string pixel_type = "float";       // write: "float" or "half"
   std::string plugin;                     // effect: identifier
   std::optional<unsigned> major_version;  // effect: required major version

@@ -27,7 +27,9 @@ PropertySet& host_properties() {
     // Plug-ins may be tiled: whole regions of definition, or render windows of --tile WxH.
     p.set_int(kOfxImageEffectPropSupportsTiles, {1});
     p.set_int(kOfxImageEffectPropTemporalClipAccess, {1});
-    p.set_string(kOfxImageEffectPropSupportedComponents, {kOfxImageComponentRGBA});
+    // Images are RGBA between nodes; clips that take RGB or Alpha only get them mapped.
+    p.set_string(kOfxImageEffectPropSupportedComponents,
+                 {kOfxImageComponentRGBA, kOfxImageComponentRGB, kOfxImageComponentAlpha});
     p.set_string(kOfxImageEffectPropSupportedContexts,
                  {kOfxImageEffectContextFilter, kOfxImageEffectContextGeneral});
     p.set_string(kOfxImageEffectPropSupportedPixelDepths, {kOfxBitDepthFloat});
@@ -71,6 +73,10 @@ std::atomic<double> g_first{1};
 std::atomic<double> g_last{1};
 
 }  // namespace
+
+void set_temporal_clip_access(bool offered) {
+  host_properties().set_int(kOfxImageEffectPropTemporalClipAccess, {offered ? 1 : 0});
+}
 
 OfxHost* ofx_host() {
   static OfxHost host{host_properties().handle(), fetch_suite};

@@ -170,7 +170,7 @@ OfxPropertySetHandle register_image(std::shared_ptr<HostImage> pixels, const Ofx
   const double par = pixels->pixel_aspect;
   p.set_string(kOfxPropType, {kOfxTypeImage});
   p.set_string(kOfxImageEffectPropPixelDepth, {kOfxBitDepthFloat});
-  p.set_string(kOfxImageEffectPropComponents, {kOfxImageComponentRGBA});
+  p.set_string(kOfxImageEffectPropComponents, {component_name(pixels->components)});
   p.set_string(kOfxImageEffectPropPreMultiplication, {pixels->premultiplication});
   p.set_double(kOfxImageEffectPropRenderScale, {scale, scale});
   p.set_double(kOfxImagePropPixelAspectRatio, {par});

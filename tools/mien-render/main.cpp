@@ -26,6 +26,7 @@ constexpr const char* kUsage =
     "usage: mien-render --list [--plugin-path DIR]...\n"
     "       mien-render GRAPH.json [--plugin-path DIR]... [--frames RANGE] [--threads N]\n"
     "                   [--proxy SCALE] [--tile WxH] [--keep-going] [--press-only | --skip-press]\n"
+    "                   [--emulate QUIRK]...\n"
     "  --plugin-path DIR  also look for *.ofx.bundle under DIR (after $OFX_PLUGIN_PATH)\n"
     "  --frames RANGE     render these frames of the graph's range, e.g. 1001-1020 (a farm chunk)\n"
     "  --threads N        frames rendered at once (default 1)\n"
@@ -34,8 +35,14 @@ constexpr const char* kUsage =
     "                     pixels, each its own output image, as tiling hosts do (default:\n"
     "                     the whole frame at once)\n"
     "  --keep-going       render the other frames after one fails (the exit status is still 1)\n"
-    "  --press-only       run the graph's \"press\" analyses (track, fit, retime...) and render nothing\n"
-    "  --skip-press       render without running them (their sidecars are on disk: farm chunks)\n";
+    "  --press-only       run the graph's \"press\" analyses (track, fit, retime...) and render "
+    "nothing\n"
+    "  --skip-press       render without running them (their sidecars are on disk: farm chunks)\n"
+    "  --emulate QUIRK    behave as some other hosts do, to test plug-ins against them "
+    "(repeatable):\n"
+    "                     rod-in-pixels       clip regions of definition in pixels at the render\n"
+    "                                         scale, not canonical units (MLT's melt)\n"
+    "                     no-temporal-access  no frames but the one rendered (melt)\n";
 
 // A proxy scale below 1/64 (a 1080p plate at 30 x 17 pixels) is a typing error, not a preview.
 constexpr int kMaxProxyFactor = 64;
@@ -51,6 +58,8 @@ struct Arguments {
   bool keep_going = false;
   bool press_only = false;
   bool skip_press = false;
+  bool rod_in_pixels = false;
+  bool no_temporal_access = false;
 };
 
 [[noreturn]] void usage_error(const std::string& what) {
@@ -111,6 +120,14 @@ Arguments parse(int argc, char** argv) {
       args.press_only = true;
     } else if (arg == "--skip-press") {
       args.skip_press = true;
+    } else if (arg == "--emulate") {
+      const std::string quirk = value();
+      if (quirk == "rod-in-pixels")
+        args.rod_in_pixels = true;
+      else if (quirk == "no-temporal-access")
+        args.no_temporal_access = true;
+      else
+        usage_error("--emulate takes rod-in-pixels or no-temporal-access");
     } else if (!arg.empty() && arg[0] == '-') {
       usage_error("unknown option " + arg);
     } else if (args.graph.empty()) {
@@ -130,6 +147,7 @@ int main(int argc, char** argv) {
   const Arguments args = parse(argc, argv);
   using namespace mien::render;
   try {
+    if (args.no_temporal_access) set_temporal_clip_access(false);
     PluginCache plugins;
     plugins.scan(args.plugin_paths);
     if (args.list) {
@@ -156,6 +174,7 @@ int main(int argc, char** argv) {
     options.tile_height = args.tile_height;
     options.keep_going = args.keep_going;
     options.press = !args.skip_press;
+    options.rod_in_pixels = args.rod_in_pixels;
     int failed = 0;
     {
       Renderer renderer(graph, plugins, options);

@@ -18,6 +18,26 @@ std::string RenderNode::label() const {
   return text;
 }
 
+std::optional<ReadFrame> read_frame_at(const RenderNode& node, double time) {
+  const double whole = std::round(time);
+  if (whole != time || std::abs(whole) > 1e9) return std::nullopt;
+  const int frame = static_cast<int>(whole);
+  if (node.file_frames.count(frame)) return ReadFrame{frame, false};
+  const int first = *node.file_frames.begin(), last = *node.file_frames.rbegin();
+  const std::string on_disk =
+      " (on disk: " + std::to_string(first) + "-" + std::to_string(last) + ")";
+  const std::string at = node.label() + ": frame " + std::to_string(frame);
+  if (frame > first && frame < last)
+    throw Error({},
+                at + " is missing inside the sequence: " + node.sequence->path(frame) + on_disk);
+  const char* side = frame < first ? "before" : "after";
+  const std::string& rule = frame < first ? node.graph->before : node.graph->after;
+  if (rule == "error")
+    throw Error({}, at + " is " + side + " the sequence" + on_disk + " and its \"" + side +
+                        "\" rule is \"error\"");
+  return ReadFrame{frame < first ? first : last, rule == "black"};
+}
+
 namespace {
 
 [[noreturn]] void fail(const RenderNode& node, const std::string& what) {
@@ -45,8 +65,18 @@ std::string choose_context(RenderNode& node) {
   }
   bool only_source = true;
   for (const auto& [clip, source] : node.graph->inputs) only_source &= clip == "Source";
-  if (only_source && contexts.count(kOfxImageEffectContextFilter))
-    return kOfxImageEffectContextFilter;
+  // The filter context unless it has a mandatory clip the graph leaves unconnected (a Mask
+  // that only the general context makes optional, as openfx-misc's TransformMasked has).
+  auto filter_fits = [&] {
+    auto filter = contexts.find(kOfxImageEffectContextFilter);
+    if (filter == contexts.end()) return false;
+    for (const auto& clip : filter->second->clips())
+      if (!clip->is_output() && !node.graph->inputs.count(clip->name()) &&
+          !clip->props().get_int(kOfxImageClipPropOptional, 0, 0))
+        return false;
+    return true;
+  };
+  if (only_source && filter_fits()) return kOfxImageEffectContextFilter;
   if (contexts.count(kOfxImageEffectContextGeneral)) return kOfxImageEffectContextGeneral;
   if (contexts.count(kOfxImageEffectContextFilter)) return kOfxImageEffectContextFilter;
   fail(node, "the plug-in supports neither the filter nor the general context");
@@ -63,17 +93,18 @@ std::string default_premultiplication(const RenderNode& node) {
   return result;
 }
 
-void set_clip_state(Clip& clip, const RenderNode* input, double frame_rate, const OfxRangeD& range,
-                    double project_aspect) {
+// `components`: the count the clip is mapped to (0: unconnected). Inputs are RGBA unmapped.
+void set_clip_state(Clip& clip, const RenderNode* input, int components, double frame_rate,
+                    const OfxRangeD& range, double project_aspect) {
   PropertySet& p = clip.props();
   const bool connected = input != nullptr || clip.is_output();
   p.set_int(kOfxImageClipPropConnected, {connected ? 1 : 0});
   const char* depth = connected ? kOfxBitDepthFloat : kOfxBitDepthNone;
-  const char* components = connected ? kOfxImageComponentRGBA : kOfxImageComponentNone;
   p.set_string(kOfxImageEffectPropPixelDepth, {depth});
   p.set_string(kOfxImageClipPropUnmappedPixelDepth, {depth});
-  p.set_string(kOfxImageEffectPropComponents, {components});
-  p.set_string(kOfxImageClipPropUnmappedComponents, {components});
+  p.set_string(kOfxImageEffectPropComponents, {component_name(components)});
+  p.set_string(kOfxImageClipPropUnmappedComponents,
+               {input ? kOfxImageComponentRGBA : component_name(components)});
   p.set_string(kOfxImageEffectPropPreMultiplication,
                {input ? input->premultiplication : std::string(kOfxImageOpaque)});
   p.set_double(kOfxImagePropPixelAspectRatio, {input ? input->pixel_aspect : project_aspect});
@@ -86,6 +117,27 @@ void set_clip_state(Clip& clip, const RenderNode* input, double frame_rate, cons
   p.set_int(kOfxImageClipPropContinuousSamples, {0});
 }
 
+// A spatial double whose default is stated in normalised coordinates (0.5: the middle of the
+// frame, as Transform's centre) gets it in canonical ones: value × project size (this host's
+// project offset is 0).
+void canonical_default(Param& param, const ProjectFormat& project) {
+  PropertySet& p = param.props();
+  if (param.is_text() || param.is_integer() ||
+      p.get_string(kOfxParamPropDefaultCoordinateSystem, 0, "") != kOfxParamCoordinatesNormalised)
+    return;
+  const std::string type = p.get_string(kOfxParamPropDoubleType, 0, "");
+  const double size[2] = {project.display.width * project.pixel_aspect,
+                          static_cast<double>(project.display.height)};
+  const bool x = type == kOfxParamDoubleTypeX || type == kOfxParamDoubleTypeXAbsolute;
+  const bool y = type == kOfxParamDoubleTypeY || type == kOfxParamDoubleTypeYAbsolute;
+  const bool xy = type == kOfxParamDoubleTypeXY || type == kOfxParamDoubleTypeXYAbsolute;
+  if (!x && !y && !xy) return;
+  std::vector<double> value = p.get_doubles(kOfxParamPropDefault);
+  for (size_t i = 0; i < value.size() && i < 2; ++i) value[i] *= size[y ? 1 : (xy ? i : 0)];
+  p.set_double(kOfxParamPropDefault, value);
+  p.set_string(kOfxParamPropDefaultCoordinateSystem, {kOfxParamCoordinatesCanonical});
+}
+
 void run_action(RenderNode& node, const char* action, PropertySet* in, PropertySet* out,
                 bool must_trap = false) {
   ActionScope scope(node.instance.get(), action, std::nullopt);
@@ -95,6 +147,23 @@ void run_action(RenderNode& node, const char* action, PropertySet* in, PropertyS
   if (status == kOfxStatOK || (!must_trap && status == kOfxStatReplyDefault)) return;
   fail(node, std::string(action) + " failed: " +
                  failure_text(node.instance.get(), scope.context(), status));
+}
+
+// Each connected input as a user's connection, as interactive hosts announce it: openfx-misc's
+// filters take the Source's premultiplication from it (Invert unpremultiplies then).
+void announce_connected_clips(RenderNode& node, double time) {
+  for (const auto& [clip, input] : node.inputs) {
+    PropertySet bracket, in;
+    bracket.set_string(kOfxPropChangeReason, {kOfxChangeUserEdited});
+    in.set_string(kOfxPropType, {kOfxTypeClip});
+    in.set_string(kOfxPropName, {clip});
+    in.set_string(kOfxPropChangeReason, {kOfxChangeUserEdited});
+    in.set_double(kOfxPropTime, {time});
+    in.set_double(kOfxImageEffectPropRenderScale, {1.0, 1.0});
+    run_action(node, kOfxActionBeginInstanceChanged, &bracket, nullptr);
+    run_action(node, kOfxActionInstanceChanged, &in, nullptr);
+    run_action(node, kOfxActionEndInstanceChanged, &bracket, nullptr);
+  }
 }
 
 }  // namespace
@@ -186,37 +255,51 @@ void setup_effect(RenderNode& node, PluginCache& plugins, const ProjectFormat& p
     if (!clip || clip->is_output())
       fail(node, "no input clip '" + clip_name + "' (its clips: " + join(clip_names) + ")");
   }
+  // What each clip gets: an unconnected optional clip nothing (it is not checked: a Mask clip
+  // that takes Alpha only is common); a connected one the closest layout it takes.
   for (const auto& clip : instance->clips()) {
-    if (clip->is_output()) continue;
+    const bool connected = clip->is_output() || node.inputs.count(clip->name());
     const bool optional = clip->props().get_int(kOfxImageClipPropOptional, 0, 0) != 0;
-    if (!node.inputs.count(clip->name()) && !optional)
+    if (!connected && !optional)
       fail(node, "its clip '" + clip->name() + "' is not optional and not connected");
-    if (!contains(clip->props().get_strings(kOfxImageEffectPropSupportedComponents),
-                  kOfxImageComponentRGBA))
-      fail(node, "clip '" + clip->name() + "' does not take RGBA, the only components this host renders");
+    if (!connected) continue;
+    const auto supported = clip->props().get_strings(kOfxImageEffectPropSupportedComponents);
+    // An output that declares nothing is taken to be RGBA, as its inputs are.
+    const std::string components = clip->is_output() && supported.empty()
+                                       ? kOfxImageComponentRGBA
+                                       : closest_components(supported);
+    if (components.empty())
+      fail(node, "clip '" + clip->name() + "' takes none of RGBA, RGB and Alpha (it takes " +
+                     join(supported) + "), the components this host maps");
+    node.clip_components[clip->name()] = component_count(components);
   }
   for (const auto& clip : instance->clips()) {
     auto it = node.inputs.find(clip->name());
-    set_clip_state(*clip, it == node.inputs.end() ? nullptr : it->second, graph.frame_rate,
-                   node.frame_range, project.pixel_aspect);
+    auto components = node.clip_components.find(clip->name());
+    set_clip_state(*clip, it == node.inputs.end() ? nullptr : it->second,
+                   components == node.clip_components.end() ? 0 : components->second,
+                   graph.frame_rate, node.frame_range, project.pixel_aspect);
   }
   for (const auto& param : descriptor.params().params()) {
     Param* copy = instance->params().add(param->type(), param->name());
     copy->props() = param->props();
+    canonical_default(*copy, project);
     copy->reset_to_default();
   }
   node.instance = std::move(instance);
   apply_params(*node.instance, g.params, node.label());
 
   run_action(node, kOfxActionCreateInstance, nullptr, nullptr);
+  announce_connected_clips(node, graph.frames.front());
 
-  // Clip preferences: this host maps nothing, so a plug-in may only confirm RGBA float; it
-  // does choose the output's premultiplication.
+  // Clip preferences: a plug-in may map any connected clip to RGBA, RGB or Alpha (the host
+  // converts at its boundary), must keep float, and chooses the output's premultiplication.
   PropertySet out;
   const std::string premultiplied = default_premultiplication(node);
   for (const auto& clip : node.instance->clips()) {
     if (!clip->is_output() && !node.inputs.count(clip->name())) continue;
-    out.set_string("OfxImageClipPropComponents_" + clip->name(), {kOfxImageComponentRGBA});
+    out.set_string("OfxImageClipPropComponents_" + clip->name(),
+                   {component_name(node.clip_components.at(clip->name()))});
     out.set_string("OfxImageClipPropDepth_" + clip->name(), {kOfxBitDepthFloat});
     out.set_double("OfxImageClipPropPAR_" + clip->name(),
                    {clip->props().get_double(kOfxImagePropPixelAspectRatio, 0, 1.0)});
@@ -229,12 +312,16 @@ void setup_effect(RenderNode& node, PluginCache& plugins, const ProjectFormat& p
   run_action(node, kOfxImageEffectActionGetClipPreferences, nullptr, &out);
   for (const auto& clip : node.instance->clips()) {
     if (!clip->is_output() && !node.inputs.count(clip->name())) continue;
-    if (out.get_string("OfxImageClipPropComponents_" + clip->name(), 0, kOfxImageComponentRGBA) !=
-            kOfxImageComponentRGBA ||
-        out.get_string("OfxImageClipPropDepth_" + clip->name(), 0, kOfxBitDepthFloat) !=
-            kOfxBitDepthFloat)
-      fail(node, "asks for clip '" + clip->name() +
-                     "' in other components or depth than RGBA float, which this host cannot map");
+    const std::string components =
+        out.get_string("OfxImageClipPropComponents_" + clip->name(), 0,
+                       component_name(node.clip_components.at(clip->name())));
+    if (!component_count(components) || out.get_string("OfxImageClipPropDepth_" + clip->name(), 0,
+                                                       kOfxBitDepthFloat) != kOfxBitDepthFloat)
+      fail(node, "asks for clip '" + clip->name() + "' as " + components + " " +
+                     out.get_string("OfxImageClipPropDepth_" + clip->name(), 0, "") +
+                     "; this host maps float RGBA, RGB and Alpha only");
+    node.clip_components[clip->name()] = component_count(components);
+    clip->props().set_string(kOfxImageEffectPropComponents, {components});
   }
   node.premultiplication = out.get_string(kOfxImageEffectPropPreMultiplication, 0, premultiplied);
   node.pixel_aspect = project.pixel_aspect;

@@ -76,6 +76,8 @@ void set_param_defaults(Param& param) {
     p.set_double(kOfxParamPropIncrement, {1.0});
     p.set_int(kOfxParamPropDigits, {2});
     p.set_string(kOfxParamPropDoubleType, {kOfxParamDoubleTypePlain});
+    // Stated, so that plug-ins see this host reads it (openfx-misc's Transform, CornerPin).
+    p.set_string(kOfxParamPropDefaultCoordinateSystem, {kOfxParamCoordinatesCanonical});
   }
   if (n >= 2 && param.type() != kOfxParamTypeRGB && param.type() != kOfxParamTypeRGBA)
     p.set_string(kOfxParamPropDimensionLabel,

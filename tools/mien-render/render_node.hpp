@@ -5,6 +5,7 @@
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <string>
 
@@ -37,6 +38,9 @@ struct RenderNode {
   bool temporal = false;
   std::string thread_safety = kOfxImageEffectRenderInstanceSafe;
   int sequential = 0;
+  // Components (4, 3 or 1) of each connected clip and of Output, as the clip preferences
+  // settled them: images cross the plug-in's boundary mapped to these.
+  std::map<std::string, int> clip_components;
   // Every node but a writer: what its output is.
   std::string premultiplication = kOfxImageOpaque;
   double pixel_aspect = 1.0;
@@ -47,6 +51,17 @@ struct RenderNode {
   // "node 'name' (identifier 1.0)" for effects, "node 'name'" otherwise.
   std::string label() const;
 };
+
+// Read nodes: the frame on disk that stands for `time`. `black` when the node's before/after
+// rule makes it transparent black over that frame's region; nullopt at a time between two
+// whole frames (no image, as the specification allows). Throws mien::Error naming the node,
+// the frame and the file for a frame missing inside the sequence (a hole is never guessed)
+// and for one outside it under the "error" rule.
+struct ReadFrame {
+  int frame = 0;
+  bool black = false;
+};
+std::optional<ReadFrame> read_frame_at(const RenderNode& node, double time);
 
 void setup_read(RenderNode& node, const std::string& graph_file);
 void setup_write(RenderNode& node);

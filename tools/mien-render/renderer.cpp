@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <thread>
 #include <tuple>
 
@@ -25,6 +26,7 @@ struct Renderer::Job {
 struct Renderer::RenderCall {
   Effect* instance = nullptr;
   double time = 0;
+  int factor = 1;  // the inputs' scale factor
   ImagePtr output;
   OfxRectD output_region{0, 0, 0, 0};
   std::map<std::pair<std::string, double>, std::pair<ImagePtr, OfxRectD>> inputs;
@@ -76,7 +78,15 @@ Renderer::~Renderer() {
   }
 }
 
-RenderNode& Renderer::node_of(const Effect& instance) { return *by_instance_.at(&instance); }
+RenderNode& Renderer::node_of(const Effect& instance) {
+  if (auto it = by_instance_.find(&instance); it != by_instance_.end()) return *it->second;
+  // An instance still in its set-up (prepare() indexes it after): its create-instance and
+  // clip announcements may already ask for regions and images (openfx-misc's Transform
+  // centres itself on Source's region when Source is connected).
+  for (auto& node : nodes_)
+    if (node->instance.get() == &instance) return *node;
+  throw std::out_of_range("mien-render: an effect instance of no node");
+}
 
 void Renderer::prepare() {
   std::map<std::string, RenderNode*> by_name;
@@ -101,6 +111,7 @@ void Renderer::prepare() {
     switch (node->graph->kind) {
       case GraphNode::Kind::read:
         if (!node->sequence) setup_read(*node, graph_.file);
+        note_range_beyond(*node);
         break;
       case GraphNode::Kind::write:
         setup_write(*node);
@@ -113,6 +124,22 @@ void Renderer::prepare() {
         break;
     }
   }
+}
+
+// A render range past a read node's sequence is held or black there, as Nuke's and Natron's
+// Read do; a farm range that missed the shot is then said once, not only seen in the frames.
+void Renderer::note_range_beyond(const RenderNode& node) const {
+  const int first = *node.file_frames.begin(), last = *node.file_frames.rbegin();
+  const int from = graph_.frames.front(), to = graph_.frames.back();
+  auto note = [&](int a, int b, const char* side, const std::string& rule) {
+    if (rule == "error") return;  // the frames fail, naming the node
+    std::fprintf(
+        stderr,
+        "mien-render: note: node '%s': frames %d-%d of the range are %s its sequence (%d-%d): %s\n",
+        node.graph->name.c_str(), a, b, side, first, last, rule == "hold" ? "held" : "black");
+  };
+  if (from < first) note(from, std::min(to, first - 1), "before", node.graph->before);
+  if (to > last) note(std::max(from, last + 1), to, "after", node.graph->after);
 }
 
 void Renderer::sequence_action(RenderNode& node, const char* action, double first, double last) {
@@ -229,6 +256,17 @@ void Renderer::render_frame(int frame) {
     ~Reset() { t_job = nullptr; }
   } reset;
   std::vector<std::pair<RenderNode*, Image>> outputs;
+  try {
+    render_writes(frame, job, outputs);
+  } catch (const Error& e) {
+    if (e.context().frame) throw;
+    throw Error({"", frame, ""}, e.what());  // a read node's fault, named at this frame
+  }
+  for (auto& [node, image] : outputs) write_image(node->sequence->path(frame), image);
+}
+
+void Renderer::render_writes(int frame, Job& job,
+                             std::vector<std::pair<RenderNode*, Image>>& outputs) {
   for (auto& node : nodes_) {
     if (node->graph->kind != GraphNode::Kind::write) continue;
     RenderNode& input = *node->inputs.at("Source");
@@ -237,7 +275,6 @@ void Renderer::render_frame(int frame) {
     const PixelType type = node->graph->pixel_type == "half" ? PixelType::half : PixelType::float32;
     outputs.emplace_back(node.get(), file_image(*image, project_, options_.proxy_factor, type));
   }
-  for (auto& [node, image] : outputs) write_image(node->sequence->path(frame), image);
 }
 
 Renderer::ImagePtr Renderer::evaluate(RenderNode& node, double time, int factor, Job& job) {
@@ -245,12 +282,12 @@ Renderer::ImagePtr Renderer::evaluate(RenderNode& node, double time, int factor,
   if (auto it = job.images.find(key); it != job.images.end()) return it->second;
   ImagePtr image;
   if (node.graph->kind == GraphNode::Kind::read) {
-    const double whole = std::round(time);
-    if (whole == time && node.file_frames.count(static_cast<int>(whole))) {
-      const std::string id = node.graph->name + "@" + std::to_string(static_cast<int>(whole));
-      image = read_frame(node.sequence->path(static_cast<int>(whole)), id);
+    if (const auto file = read_frame_at(node, time)) {
+      image = read_frame(node.sequence->path(file->frame), "");
       if (factor > 1) image = downscale(*image, factor);
-      image->unique_id = node.graph->name + "@" + std::to_string(time) + "/" + std::to_string(factor);
+      if (file->black) std::fill(image->storage.begin(), image->storage.end(), 0.0f);
+      image->unique_id = node.graph->name + "@" + std::to_string(file->frame) + "/" +
+                         std::to_string(factor) + (file->black ? "/black" : "");
     }
   } else if (!node.multi_resolution && factor > 1) {
     // A plug-in that cannot render at other scales renders at full size; the host scales.
@@ -268,12 +305,20 @@ OfxRectD Renderer::region(RenderNode& node, double time, int factor, Job& job) {
   if (auto it = job.regions.find(key); it != job.regions.end()) return it->second;
   OfxRectD rod{0, 0, 0, 0};
   if (node.graph->kind == GraphNode::Kind::read) {
-    const double whole = std::round(time);
-    if (whole == time && node.file_frames.count(static_cast<int>(whole)))
-      rod = canonical_region(read_image_header(node.sequence->path(static_cast<int>(whole))));
+    if (const auto file = read_frame_at(node, time))
+      rod = canonical_region(read_image_header(node.sequence->path(file->frame)));
   } else {
-    // Default: the union of the connected inputs (the Source clip's, for a filter).
-    for (const auto& [clip, input] : node.inputs) rod = unite(rod, region(*input, time, factor, job));
+    // Default: the union of the connected inputs (the Source clip's, for a filter). An input
+    // that has no frame at this time (a hole in a sequence) fails only a plug-in that takes
+    // the default: one that states its own region may read other frames (a time offset).
+    std::exception_ptr no_default;
+    try {
+      for (const auto& [clip, input] : node.inputs)
+        rod = unite(rod, region(*input, time, factor, job));
+    } catch (const Error&) {
+      no_default = std::current_exception();
+      rod = {0, 0, 0, 0};
+    }
     if (node.inputs.empty())
       rod = {0, 0, project_.display.width * project_.pixel_aspect,
              static_cast<double>(project_.display.height)};
@@ -288,6 +333,7 @@ OfxRectD Renderer::region(RenderNode& node, double time, int factor, Job& job) {
     if (!accepted(status))
       fail(node, time, "region of definition failed: " +
                            failure_text(node.instance.get(), scope.context(), status));
+    if (status != kOfxStatOK && no_default) std::rethrow_exception(no_default);
     if (status == kOfxStatOK) {
       rod = {out.get_double(kOfxImageEffectPropRegionOfDefinition, 0, rod.x1),
              out.get_double(kOfxImageEffectPropRegionOfDefinition, 1, rod.y1),
@@ -309,6 +355,7 @@ Renderer::ImagePtr Renderer::render_effect(RenderNode& node, double time, int fa
   RenderCall call;
   call.instance = &instance;
   call.time = time;
+  call.factor = factor;
 
   // Frames needed from each input: asked only of plug-ins that declared temporal access;
   // the others get the frame being rendered, as specified.
@@ -334,12 +381,14 @@ Renderer::ImagePtr Renderer::render_effect(RenderNode& node, double time, int fa
       const double last = std::floor(std::max(r[k], r[k + 1]));
       if (last - first > 10000) fail(node, time, "asks for more than 10000 frames of clip " + clip);
       for (double t = first; t <= last; t += 1) {
-        ImagePtr image = evaluate(*input, t, factor, job);
+        ImagePtr image =
+            map_components(evaluate(*input, t, factor, job), node.clip_components.at(clip));
         call.inputs[{clip, t}] = {image, region(*input, t, factor, job)};
       }
     }
   }
 
+  const int output_components = node.clip_components.at(kOfxImageEffectOutputClipName);
   const OfxRectD rod = region(node, time, factor, job);
   const OfxRectI window = pixel_bounds(rod, scale, node.pixel_aspect);
 
@@ -378,11 +427,14 @@ Renderer::ImagePtr Renderer::render_effect(RenderNode& node, double time, int fa
       auto input = node.inputs.find(clip);
       if (input == node.inputs.end())
         fail(node, time, "is identity names clip '" + clip + "', which is not connected");
-      return evaluate(*input->second, out.get_double(kOfxPropTime, 0, time), factor, job);
+      // Passed through in the output's components, as a render of it would be.
+      const ImagePtr same =
+          evaluate(*input->second, out.get_double(kOfxPropTime, 0, time), factor, job);
+      return to_rgba(map_components(same, output_components));
     }
   }
 
-  const ImagePtr whole = make_image(window);
+  ImagePtr whole = make_image(window, output_components);
   whole->pixel_aspect = node.pixel_aspect;
   whole->render_scale = scale;
   whole->premultiplication = node.premultiplication;
@@ -406,7 +458,7 @@ Renderer::ImagePtr Renderer::render_effect(RenderNode& node, double time, int fa
     if (windows.size() == 1) {
       call.output = whole;
     } else {
-      call.output = make_image(tile);
+      call.output = make_image(tile, output_components);
       call.output->pixel_aspect = whole->pixel_aspect;
       call.output->render_scale = whole->render_scale;
       call.output->premultiplication = whole->premultiplication;
@@ -433,7 +485,8 @@ Renderer::ImagePtr Renderer::render_effect(RenderNode& node, double time, int fa
     if (status != kOfxStatOK) break;
     if (call.output != whole)
       for (int y = tile.y1; y < tile.y2; ++y)
-        std::copy_n(call.output->pixel(tile.x1, y), 4 * (tile.x2 - tile.x1), whole->pixel(tile.x1, y));
+        std::copy_n(call.output->pixel(tile.x1, y), output_components * (tile.x2 - tile.x1),
+                    whole->pixel(tile.x1, y));
   }
   t_call = previous_call;
   {
@@ -441,11 +494,12 @@ Renderer::ImagePtr Renderer::render_effect(RenderNode& node, double time, int fa
     calls_.erase(std::find(calls_.begin(), calls_.end(), &call));
   }
   if (status != kOfxStatOK) fail(node, time, "render failed: " + why);
-  return whole;
+  return to_rgba(whole);
 }
 
 OfxStatus Renderer::get_image(Effect& instance, const std::string& clip, double time,
                               OfxPropertySetHandle* image) {
+  RenderCall* on_demand = nullptr;  // a frame the render's own thread asks without declaring it
   {
     RenderCall* call = static_cast<RenderCall*>(t_call);
     std::lock_guard<std::mutex> lock(calls_mutex_);
@@ -468,9 +522,33 @@ OfxStatus Renderer::get_image(Effect& instance, const std::string& clip, double 
         return kOfxStatOK;
       }
       auto it = call->inputs.find({clip, time});
-      if (it == call->inputs.end() || !it->second.first) return kOfxStatFailed;
-      *image = register_image(it->second.first, it->second.second);
+      if (it != call->inputs.end()) {
+        if (!it->second.first) return kOfxStatFailed;
+        *image = register_image(it->second.first, it->second.second);
+        return kOfxStatOK;
+      }
+      // A temporal plug-in may fetch a clip at frames it did not declare (openfx-misc's
+      // FrameBlend declares Source's range and fetches its FgM clip over it): rendered on
+      // demand, on the render's own thread, as interactive hosts do.
+      if (call != t_call || !node_of(instance).temporal || !node_of(instance).inputs.count(clip))
+        return kOfxStatFailed;
+      on_demand = call;
+    }
+  }
+  if (on_demand) {
+    RenderNode& node = node_of(instance);
+    RenderNode& input = *node.inputs.at(clip);
+    try {
+      Job& job = *static_cast<Job*>(t_job);
+      ImagePtr pixels = map_components(evaluate(input, time, on_demand->factor, job),
+                                       node.clip_components.at(clip));
+      if (!pixels) return kOfxStatFailed;
+      *image = register_image(pixels, region(input, time, on_demand->factor, job));
       return kOfxStatOK;
+    } catch (const std::exception& e) {
+      if (ActionContext* context = current_action())
+        context->messages.emplace_back(kOfxMessageError, e.what());
+      return kOfxStatFailed;
     }
   }
   // A user-edited instance change (a pressed button) may fetch inputs: rendered on demand,
@@ -481,7 +559,8 @@ OfxStatus Renderer::get_image(Effect& instance, const std::string& clip, double 
   if (input == node.inputs.end()) return kOfxStatFailed;
   Job job;  // one per fetch: an analysis over a long clip must not hold all its frames
   try {
-    ImagePtr pixels = evaluate(*input->second, time, options_.proxy_factor, job);
+    ImagePtr pixels = map_components(evaluate(*input->second, time, options_.proxy_factor, job),
+                                     node.clip_components.at(clip));
     if (!pixels) return kOfxStatFailed;
     *image = register_image(pixels, region(*input->second, time, options_.proxy_factor, job));
   } catch (const std::exception& e) {
@@ -511,6 +590,10 @@ OfxStatus Renderer::region_of_definition(Effect& instance, const std::string& cl
   }
   try {
     *rod = region(*input->second, time, factor, job);
+    if (options_.rod_in_pixels) {
+      const double scale = 1.0 / factor, par = input->second->pixel_aspect;
+      *rod = {rod->x1 * scale / par, rod->y1 * scale, rod->x2 * scale / par, rod->y2 * scale};
+    }
   } catch (const std::exception& e) {
     if (ActionContext* context = current_action()) context->messages.emplace_back(kOfxMessageError, e.what());
     return kOfxStatFailed;

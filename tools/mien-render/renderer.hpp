@@ -29,6 +29,9 @@ struct RenderOptions {
   // tile_width × tile_height pixels, each into an output image of just that window, as
   // tiling hosts do (0: one window over the whole region of definition).
   int tile_width = 0, tile_height = 0;
+  // --emulate rod-in-pixels: clipGetRegionOfDefinition answers in pixels at the render scale,
+  // as MLT's melt does, not in canonical coordinates.
+  bool rod_in_pixels = false;
 };
 
 class Renderer : public ClipSource {
@@ -53,9 +56,12 @@ class Renderer : public ClipSource {
   using ImagePtr = std::shared_ptr<HostImage>;
 
   void render_frame(int frame);
+  // Every write node's image of `frame`, in memory.
+  void render_writes(int frame, Job& job, std::vector<std::pair<RenderNode*, Image>>& outputs);
   ImagePtr evaluate(RenderNode& node, double time, int factor, Job& job);
   ImagePtr render_effect(RenderNode& node, double time, int factor, Job& job);
   OfxRectD region(RenderNode& node, double time, int factor, Job& job);
+  void note_range_beyond(const RenderNode& node) const;
   void sequence_action(RenderNode& node, const char* action, double first, double last);
   // The graph's "press": instance-changed actions for each push button, as a user's click.
   void press_buttons(RenderNode& node);
