@@ -15,9 +15,11 @@
 #include "mien/ofx/clip.hpp"
 #include "mien/ofx/core_view.hpp"
 #include "mien/ofx/effect.hpp"
+#include "mien/ofx/host_frame.hpp"
 #include "mien/ofx/option_params.hpp"
 #include "mien/ofx/params.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
+#include "mien/ofx/sidecar_frames.hpp"
 #include "mien/pixels/boundary_blend.hpp"
 #include "mien/pixels/edit_frames.hpp"
 #include "mien/stage/blend_stage.hpp"
@@ -55,11 +57,13 @@ class BoundaryBlend : public Effect {
         output_(handle, kOfxImageEffectOutputClipName),
         fit_file_(handle, param::fit_file),
         retime_file_(handle, param::retime_file),
-        options_(handle, mien::boundary_blend_option_table()) {}
+        options_(handle, mien::boundary_blend_option_table()),
+        frame_offset_(handle) {}
 
   std::optional<Identity> is_identity(const RenderArguments& args) override {
     if (!mien::edit_leaves_frame_alone(*fits_.get(fit_file_.value(args.time)),
-                                       *retimes_.get(retime_file_.value(args.time)), static_cast<int>(args.time)))
+                                       *retimes_.get(retime_file_.value(args.time)),
+                                       frame_offset_.sidecar_frame(args.time)))
       return std::nullopt;
     return Identity{kOfxImageEffectSimpleSourceClipName, args.time};
   }
@@ -76,14 +80,17 @@ class BoundaryBlend : public Effect {
     // Every render: a sidecar goes stale when its input changes, which its own cache cannot see.
     mien::require_fresh_fit(*fit, fit_path);
     mien::check_retime_made_from(*retime, retime_path, fit_path);
-    const int frame = static_cast<int>(args.time);
+    const int frame = frame_offset_.sidecar_frame(args.time);
     const Image output = output_.fetch(args.time), source = source_.fetch(args.time);
     if (!output) throw mien::Error({}, "the host gave no output image");
     if (!source) throw mien::Error({{}, frame, kOfxImageEffectSimpleSourceClipName}, "no Source image");
-    const int frame_height = static_cast<int>(std::lround(fit->image_height * args.render_scale.y));
+    const int frame_height = host_frame(source_, source, args.time, args.render_scale).height;
     const mien::ImageView out = to_core_view(output.view(), frame_height);
     const mien::Rect roi = mien::intersect(to_core_rect(args.window, frame_height), out.bounds);
     const mien::RetimeFrame* retimed_frame = mien::find_retime_frame(*retime, frame);
+    if (!retimed_frame && !retime->frames.empty())
+      warn_frame_not_in_sidecar(handle(), source_, args.time, frame, retime->frames.front().frame,
+                                retime->frames.back().frame, "the retime file " + retime_path);
     if (!retimed_frame || mien::edit_leaves_frame_alone(*fit, *retime, frame)) {
       mien::copy_pixels(to_core_view(source.view(), frame_height), out, roi);  // outside the edit
       return;
@@ -124,6 +131,7 @@ class BoundaryBlend : public Effect {
   Clip source_, retimed_, flow_, output_;
   StringParam fit_file_, retime_file_;
   OptionParams<mien::BoundaryBlendOptions> options_;  // boundary_blend_option_table()
+  FrameOffsetParam frame_offset_;
   SidecarCache<mien::FitSidecar> fits_{[](const std::string& path) { return mien::read_fit_sidecar(path); }};
   SidecarCache<mien::RetimeSidecar> retimes_{[](const std::string& path) { return mien::read_retime_sidecar(path); }};
   mien::BoundaryBlendStage stage_{4};  // a few frames' plans: tiles of frames rendered at once
@@ -138,6 +146,7 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
   define_sidecar_param(params, param::fit_file, "Fit file", "the fit sidecar of the shot (mien fit, Fit Face)");
   define_sidecar_param(params, param::retime_file, "Retime file", "the retime sidecar of the edit (mien retime, Retime DTW)");
   define_option_params(params, mien::boundary_blend_option_table());
+  define_frame_offset_param(params);
 }
 
 }  // namespace

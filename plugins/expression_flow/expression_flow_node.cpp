@@ -14,9 +14,11 @@
 #include "mien/ofx/clip.hpp"
 #include "mien/ofx/core_view.hpp"
 #include "mien/ofx/effect.hpp"
+#include "mien/ofx/host_frame.hpp"
 #include "mien/ofx/option_params.hpp"
 #include "mien/ofx/params.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
+#include "mien/ofx/sidecar_frames.hpp"
 #include "mien/pixels/expression_flow.hpp"
 #include "mien/stage/flow_stage.hpp"
 #include "mien/stage/retime_stage.hpp"
@@ -49,7 +51,8 @@ class ExpressionFlow : public Effect {
         fit_file_(handle, param::fit_file),
         retime_file_(handle, param::retime_file),
         model_file_(handle, param::model_file),
-        options_(handle, mien::expression_flow_option_table()) {}
+        options_(handle, mien::expression_flow_option_table()),
+        frame_offset_(handle) {}
 
   void render(const RenderArguments& args) override {
     const Image output = output_.fetch(args.time);
@@ -57,12 +60,14 @@ class ExpressionFlow : public Effect {
     const PixelView& out = output.view();
     if (out.components != 4) throw mien::Error({}, "the flow is an RGBA image");
     const std::shared_ptr<const mien::ExpressionFlowStage> stage = stage_at(args.time);
-    const int frame_height =
-        static_cast<int>(std::lround(stage->fit().image_height * args.render_scale.y));
-    const mien::ImageView view = to_core_view(out, frame_height);
-    const mien::Rect roi = mien::intersect(to_core_rect(args.window, frame_height), view.bounds);
-    stage->render(static_cast<int>(args.time), options_.value(args.time), view, roi,
-                  args.render_scale.x, args.render_scale.y);
+    // The fit's full-resolution frame on the host's, at its render scale.
+    const HostFrame frame = host_frame(source_, output, args.time, args.render_scale);
+    const double to_frame = sidecar_to_frame_scale(
+        frame, stage->fit().image_width, stage->fit().image_height, fit_file_.value(args.time));
+    const mien::ImageView view = to_core_view(out, frame.height);
+    const mien::Rect roi = mien::intersect(to_core_rect(args.window, frame.height), view.bounds);
+    stage->render(frame_offset_.sidecar_frame(args.time), options_.value(args.time), view, roi,
+                  frame.render_scale.x * to_frame, frame.render_scale.y * to_frame);
   }
 
  private:
@@ -88,6 +93,7 @@ class ExpressionFlow : public Effect {
   StringParam retime_file_;
   StringParam model_file_;
   OptionParams<mien::ExpressionFlowOptions> options_;  // expression_flow_option_table()
+  FrameOffsetParam frame_offset_;
   SidecarCache<mien::FitSidecar> fits_{[](const std::string& path) { return mien::read_fit_sidecar(path); }};
   SidecarCache<mien::RetimeSidecar> retimes_{[](const std::string& path) { return mien::read_retime_sidecar(path); }};
   std::mutex mutex_;  // guards stage_
@@ -103,6 +109,7 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
   params.define_string(param::model_file, "Model file", "", kOfxParamStringIsFilePath,
                        "the face model the fit was made with; empty: the cache's default model");
   define_option_params(params, mien::expression_flow_option_table());
+  define_frame_offset_param(params);
 }
 
 }  // namespace

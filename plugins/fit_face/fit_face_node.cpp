@@ -23,6 +23,7 @@
 #include "mien/ofx/params.hpp"
 #include "mien/ofx/progress.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
+#include "mien/ofx/sidecar_frames.hpp"
 #include "mien/ofx/source_copy.hpp"
 #include "mien/review/overlay.hpp"
 #include "mien/stage/fit_stage.hpp"
@@ -81,7 +82,8 @@ class FitFace : public Effect {
         fit_options_(handle, mien::fit_option_table()),
         smoothing_(handle, param::smoothing),
         show_overlay_(handle, param::show_overlay),
-        revision_(handle, param::revision) {
+        revision_(handle, param::revision),
+        frame_offset_(handle) {
     enable_chosen_params(0);  // as the project left the smoothing
   }
 
@@ -136,15 +138,23 @@ class FitFace : public Effect {
                              "The fit stopped at its iteration cap before converging (" + fit->stop_reason +
                                  "): raise Iterations and fit again if the overlay looks off.");
     if (!show_overlay_.value(args.time)) return;
-    const int t = static_cast<int>(args.time);
+    const int t = frame_offset_.sidecar_frame(args.time);
     const mien::FitFrame* frame = fit->find(t);
-    if (!frame) return;
+    if (!frame) {
+      if (!fit->frames.empty())
+        warn_frame_not_in_sidecar(handle(), source_, args.time, t, fit->frames.front().frame,
+                                  fit->frames.back().frame, "the fit file " + fit_path);
+      return;
+    }
     std::shared_ptr<const mien::LandmarkTrack> track;
     if (const std::string landmarks = landmarks_file_.value(args.time); !landmarks.empty() && std::filesystem::exists(landmarks))
       track = tracks_.get(landmarks);
+    // The fit's full-resolution coordinates on the host's frame, at its render scale.
+    const double to_frame =
+        sidecar_to_frame_scale(copy.frame, fit->image_width, fit->image_height, fit_path);
     mien::OverlayTransform transform;
-    transform.scale_x = args.render_scale.x;
-    transform.scale_y = args.render_scale.y;
+    transform.scale_x = copy.frame.render_scale.x * to_frame;
+    transform.scale_y = copy.frame.render_scale.y * to_frame;
     mien::draw_fit_overlay(out, roi, *model, *fit, *frame, track ? track->find(t) : nullptr,
                            track ? track->point_count : 68, transform);
   }
@@ -169,6 +179,7 @@ class FitFace : public Effect {
   ChoiceParam smoothing_;
   BoolParam show_overlay_;
   IntParam revision_;
+  FrameOffsetParam frame_offset_;
   SidecarCache<mien::FitSidecar> fits_{[](const std::string& path) { return mien::read_fit_sidecar(path); }};
   SidecarCache<mien::LandmarkTrack> tracks_{[](const std::string& path) { return mien::read_landmark_track(path); }};
 };
@@ -190,6 +201,7 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
       "held-out mouth landmarks (auto: a search of a few seconds before the fit, the two λ's "
       "disabled; the choice is written to the fit file)");
   params.define_bool(param::show_overlay, "Show fit", true, "draw the fit over Source");
+  define_frame_offset_param(params);
   define_analyse_button(params, kFitButton, "Fit", "fit the landmark file and write the fit file");
   params.define_int(param::revision, "Revision", 0, 0, 1 << 30, "how many times Fit has run")
       .set_int(kOfxParamPropEnabled, 0);

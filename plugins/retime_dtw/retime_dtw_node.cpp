@@ -23,11 +23,13 @@
 #include "mien/ofx/clip.hpp"
 #include "mien/ofx/core_view.hpp"
 #include "mien/ofx/effect.hpp"
+#include "mien/ofx/host_frame.hpp"
 #include "mien/ofx/messages.hpp"
 #include "mien/ofx/option_params.hpp"
 #include "mien/ofx/output_file.hpp"
 #include "mien/ofx/params.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
+#include "mien/ofx/sidecar_frames.hpp"
 #include "mien/ofx/source_copy.hpp"
 #include "mien/pixels/edit_frames.hpp"
 #include "mien/pixels/frame_interpolation.hpp"
@@ -120,7 +122,8 @@ class RetimeDtw : public Effect {
         key_frame_(handle, param::key_frame),
         training_identity_(handle, param::training_identity),
         ease_(handle, param::ease),
-        revision_(handle, param::revision) {
+        revision_(handle, param::revision),
+        frame_offset_(handle) {
     enable_method_params(0);  // as the project left the method
   }
 
@@ -179,8 +182,7 @@ class RetimeDtw : public Effect {
         throw mien::Error({{}, static_cast<int>(at), kOfxImageEffectSimpleSourceClipName},
                           "no Source image at frame " + std::to_string(static_cast<int>(at)) +
                               ", which source position " + mien::format_source_position(s) + " interpolates");
-    const OfxRectD rod = source_.region_of_definition(args.time);
-    const int frame_height = static_cast<int>(std::lround((rod.y2 - rod.y1) * args.render_scale.y));
+    const int frame_height = host_frame(source_, before, std::floor(s), args.render_scale).height;
     const mien::ImageView out = to_core_view(output.view(), frame_height);
     const mien::ConstImageView from = to_core_view(before.view(), frame_height),
                                to = to_core_view(after.view(), frame_height);
@@ -208,8 +210,15 @@ class RetimeDtw : public Effect {
     const auto retime = retimes_.get(retime_path);
     const auto fit = fits_.get(fit_path);
     mien::require_usable_retime(*retime, retime_path, *fit, fit_path, *mien::shared_face_model(model_path_at(time)));
-    const mien::RetimeFrame* frame = mien::find_retime_frame(*retime, static_cast<int>(std::lround(time)));
-    return frame ? frame->source_position : time;
+    const int number = frame_offset_.sidecar_frame(time);
+    const mien::RetimeFrame* frame = mien::find_retime_frame(*retime, number);
+    if (!frame) {
+      if (!retime->frames.empty())
+        warn_frame_not_in_sidecar(handle(), source_, time, number, retime->frames.front().frame,
+                                  retime->frames.back().frame, "the retime file " + retime_path);
+      return time;
+    }
+    return frame_offset_.host_time(frame->source_position, time);
   }
 
   std::string model_path_at(double time) const {
@@ -280,6 +289,7 @@ class RetimeDtw : public Effect {
   OptionParams<mien::RetimeOptions> retime_options_;
   BoolParam whole_shot_;
   IntParam first_frame_, last_frame_, neutral_frame_, key_frame_, training_identity_, ease_, revision_;
+  FrameOffsetParam frame_offset_;
   SidecarCache<mien::FitSidecar> fits_{[](const std::string& path) { return mien::read_fit_sidecar(path); }};
   SidecarCache<mien::RetimeSidecar> retimes_{[](const std::string& path) { return mien::read_retime_sidecar(path); }};
   mien::FrameCache<mien::FrameInterpolationPlan> plans_{
@@ -314,6 +324,7 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
   params.define_int(param::training_identity, "Training identity", 0, 0, 100000, "identity: the model's training identity");
   params.define_int(param::ease, "Ease (frames)", 4, 0, 100000, "frames over which a section's edit eases in and out");
   define_option_params(params, mien::retime_option_table());
+  define_frame_offset_param(params);
   define_analyse_button(params, kRetimeButton, "Retime", "write the retime file now");
   params.define_int(param::revision, "Revision", 0, 0, 1 << 30, "how many times the retime was written")
       .set_int(kOfxParamPropEnabled, 0);

@@ -15,6 +15,8 @@ add_library(mien_ofx_support STATIC
   src/progress.cpp
   src/sidecar_cache.cpp
   src/source_copy.cpp
+  src/host_frame.cpp
+  src/sidecar_frames.cpp
   src/property_set.cpp
   src/suites.cpp
   src/threading.cpp

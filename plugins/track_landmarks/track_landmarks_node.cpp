@@ -21,6 +21,7 @@
 #include "mien/ofx/output_file.hpp"
 #include "mien/ofx/params.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
+#include "mien/ofx/sidecar_frames.hpp"
 #include "mien/ofx/source_copy.hpp"
 #include "mien/review/overlay.hpp"
 #include "mien/sidecar/landmark_track.hpp"
@@ -67,7 +68,8 @@ class TrackLandmarks : public Effect {
         whole_clip_(handle, param::whole_clip),
         first_frame_(handle, param::first_frame),
         last_frame_(handle, param::last_frame),
-        revision_(handle, param::revision) {}
+        revision_(handle, param::revision),
+        frame_offset_(handle) {}
 
   void changed_param(const std::string& name, const std::string& reason, double time) override {
     if (!pressed(name, reason, kTrackButton)) return;
@@ -85,7 +87,8 @@ class TrackLandmarks : public Effect {
     const AnalyseResult result = analyse_clip(
         handle(), source_, "Tracking landmarks",
         [&](double t, const Image& image) {
-          const int number = static_cast<int>(t);
+          const int number =
+              frame_offset_.sidecar_frame(t);  // the track numbers frames as the files
           if (image.view().render_scale.x != 1.0 || image.view().render_scale.y != 1.0)
             throw mien::Error({{}, number, kOfxImageEffectSimpleSourceClipName},
                               "the host gave a reduced (proxy) image: track at full resolution");
@@ -144,11 +147,20 @@ class TrackLandmarks : public Effect {
       return;
     }
     const auto track = tracks_.get(path);
-    const mien::LandmarkFrame* frame = track->find(static_cast<int>(args.time));
-    if (!frame) return;  // outside the tracked range: Source as it is
+    const int number = frame_offset_.sidecar_frame(args.time);
+    const mien::LandmarkFrame* frame = track->find(number);
+    if (!frame) {  // outside the tracked range: Source as it is
+      if (!track->frames.empty())
+        warn_frame_not_in_sidecar(handle(), source_, args.time, number, track->frames.front().frame,
+                                  track->frames.back().frame, "the landmark file " + path);
+      return;
+    }
+    // The track's full-resolution coordinates on the host's frame, at its render scale.
+    const double to_frame =
+        sidecar_to_frame_scale(copy.frame, track->image_width, track->image_height, path);
     mien::OverlayTransform transform;
-    transform.scale_x = args.render_scale.x;
-    transform.scale_y = args.render_scale.y;
+    transform.scale_x = copy.frame.render_scale.x * to_frame;
+    transform.scale_y = copy.frame.render_scale.y * to_frame;
     mien::draw_landmark_overlay(out, roi, *frame, track->point_count, transform);
   }
 
@@ -166,6 +178,7 @@ class TrackLandmarks : public Effect {
   ChoiceParam source_encoding_;
   BoolParam show_overlay_, whole_clip_;
   IntParam first_frame_, last_frame_, revision_;
+  FrameOffsetParam frame_offset_;
   SidecarCache<mien::LandmarkTrack> tracks_{[](const std::string& path) { return mien::read_landmark_track(path); }};
 };
 
@@ -185,6 +198,7 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
   constexpr int kFrameLimit = 2'000'000'000;
   params.define_int(param::first_frame, "First frame", 1, -kFrameLimit, kFrameLimit, "the first frame to track");
   params.define_int(param::last_frame, "Last frame", 1, -kFrameLimit, kFrameLimit, "the last frame to track");
+  define_frame_offset_param(params);
   define_analyse_button(params, kTrackButton, "Track", "track the clip (or the frames set) and write the landmark file");
   // Bumped by every Track: the output depends on the landmark file, which hosts do not see.
   params.define_int(param::revision, "Revision", 0, 0, 1 << 30, "how many times Track has run")

@@ -105,6 +105,14 @@ add_test(NAME edit_graph_test
 set_tests_properties(edit_graph_test PROPERTIES ENVIRONMENT "MIEN_CACHE_DEFAULT=${MIEN_DATA_DIR}"
                      LABELS long)
 
+# The overlay nodes as other hosts drive them: regions in pixels at render scale, a clip numbered
+# from 0 (the frame offset), a larger frame than the sidecars', no temporal access (issue 26).
+add_test(NAME host_profiles_test
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/host_profiles_test.sh $<TARGET_FILE:mien>
+                 $<TARGET_FILE:mien-render> ${MIEN_OFX_PLUGIN_DIR})
+set_tests_properties(host_profiles_test PROPERTIES ENVIRONMENT "MIEN_CACHE_DEFAULT=${MIEN_DATA_DIR}"
+                     LABELS long)
+
 # cmake --install (into a scratch DESTDIR) and the host finding the installed bundles.
 add_test(NAME install_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
                                    $<TARGET_FILE:mien-render>)

@@ -43,7 +43,47 @@ Effect& require_instance(OfxImageEffectHandle effect) {
   return *instance;
 }
 
+// Whether the host hands plug-ins other frames than the one rendered (a host that does not
+// say is taken not to).
+bool host_offers_temporal_access() {
+  const OfxHost* host = suites().host;
+  return host && host->host &&
+         PropertySet(host->host).get_int_or(kOfxImageEffectPropTemporalClipAccess, 0) != 0;
+}
+
+// Whether the host hands plug-ins float images (a host that lists no depths is not refused:
+// the images' own depth is checked where they are used).
+bool host_offers_float_images() {
+  const OfxHost* host = suites().host;
+  if (!host || !host->host) return true;
+  const PropertySet props(host->host);
+  int count = 0;
+  if (property_suite().propGetDimension(host->host, kOfxImageEffectPropSupportedPixelDepths,
+                                        &count) != kOfxStatOK ||
+      count <= 0)
+    return true;
+  for (int i = 0; i < count; ++i)
+    if (props.get_string_or(kOfxImageEffectPropSupportedPixelDepths, "", i) == kOfxBitDepthFloat)
+      return true;
+  return false;
+}
+
 void describe(const PluginDefinition& d, OfxImageEffectHandle effect) {
+  // A node that reads other frames than the one it renders (a retime) would be handed frame
+  // t for every frame it asks in such a host, and render wrong frames in silence: it refuses
+  // to load, as the specification has plug-ins refuse a missing feature (as openfx-misc's
+  // TimeOffset does), so the host does not offer it.
+  if (d.temporal_access && !host_offers_temporal_access())
+    throw StatusError(kOfxStatErrMissingHostFeature,
+                      std::string(d.label) +
+                          " needs temporal clip access (frames other than the one "
+                          "rendered), which this host does not offer: it is not loaded");
+  if (!host_offers_float_images())
+    throw StatusError(
+        kOfxStatErrMissingHostFeature,
+        std::string(d.label) +
+            " works on float images (its flow is signed displacement, "
+            "its edits linear light), which this host does not offer: it is not loaded");
   const PropertySet p = effect_props(effect);
   p.set_string(kOfxPropLabel, d.label);
   p.set_string(kOfxImageEffectPluginPropGrouping, d.grouping);

@@ -16,8 +16,8 @@ SourceCopy copy_source_to_output(const Clip& source, const Clip& output, const R
   if (!copy.output) throw mien::Error({}, "the host gave no output image");
   if (!copy.source)
     throw mien::Error({{}, static_cast<int>(std::lround(source_time)), source.name()}, "no Source image");
-  const OfxRectD rod = source.region_of_definition(args.time);
-  const int frame_height = static_cast<int>(std::lround((rod.y2 - rod.y1) * args.render_scale.y));
+  copy.frame = host_frame(source, copy.source, source_time, args.render_scale);
+  const int frame_height = copy.frame.height;
   copy.view = to_core_view(copy.output.view(), frame_height);
   copy.roi = mien::intersect(to_core_rect(args.window, frame_height), copy.view.bounds);
   mien::copy_pixels(to_core_view(copy.source.view(), frame_height), copy.view, copy.roi);

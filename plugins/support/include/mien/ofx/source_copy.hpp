@@ -6,6 +6,7 @@
 #include "mien/image/image_view.hpp"
 #include "mien/ofx/clip.hpp"
 #include "mien/ofx/effect.hpp"
+#include "mien/ofx/host_frame.hpp"
 
 namespace mien::ofx {
 
@@ -13,6 +14,7 @@ struct SourceCopy {
   Image output, source;  // held so that the views stay valid
   mien::ImageView view;  // the output, core's coordinates (y down)
   mien::Rect roi;        // the render window within it
+  HostFrame frame;       // the frame the host renders (host_frame.hpp)
 };
 
 // Source at `source_time` (the render time unless a retime says otherwise). Throws
