@@ -11,6 +11,9 @@ step_done() { echo "test.sh: $1 done at $((SECONDS - start)) s"; }
 bash "$repo_root/scripts/setup-deps.sh"
 # The tests need the first 300 frames of the footage only; that keeps CI fast.
 bash "$repo_root/scripts/fetch-data.sh" --frames 1-300
+# ... and franck's frames 2376-2415, which tests/cli/frame_rate_cli_test.sh retimes (a
+# smile of the main job's section); nothing is converted when they are present.
+bash "$repo_root/scripts/fetch-data.sh" --frames 2376-2415 --clip franck
 step_done "setup and data"
 # CI runs no benchmark, and they were an eighth of the build; `scripts/build.sh
 # -DMIEN_BUILD_BENCH=ON` builds them again in the same tree.
