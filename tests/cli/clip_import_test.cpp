@@ -44,10 +44,13 @@ TEST(ClipImportTest, FranckFramesAreBitIdenticalToTheDataScripts) {
     const Image mine = read_image(out.path(frame));
     const Image script = read_image(test::footage_frame("franck", frame).string());
     EXPECT_EQ(mine.file_pixel_type, PixelType::half);
-    // The stream's rate in every frame's header (the data script's frames state none).
+    // The stream's rate in every frame's header, as in the data script's.
     ASSERT_TRUE(mine.frames_per_second) << "frame " << frame;
     EXPECT_EQ(mine.frames_per_second->numerator, 25);
     EXPECT_EQ(mine.frames_per_second->denominator, 1);
+    ASSERT_TRUE(script.frames_per_second) << "frame " << frame;
+    EXPECT_EQ(script.frames_per_second->numerator, 25);
+    EXPECT_EQ(script.frames_per_second->denominator, 1);
     EXPECT_EQ(mine.channels, script.channels);
     ASSERT_EQ(mine.pixels.size(), script.pixels.size());
     size_t differing = 0;

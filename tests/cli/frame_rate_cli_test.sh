@@ -2,7 +2,7 @@
 # The shot's frame rate through the command line (issue 15): `mien seq convert` writes the
 # stream's rate into each EXR (framesPerSecond 50/1, 30000/1001), and a 50 fps copy of franck
 # 2376-2415 (the same frames, the header saying 50) carries it through track and fit into the
-# retime, which runs with twice the 25 fps frame limits. The 25 fps frames (no rate stated) get
+# retime, which runs with twice the 25 fps frame limits. Copies that state no rate get
 # today's limits with a warning naming the assumption; --fps overrides; a rate that changes
 # inside the range and a negative frame_rate in a sidecar are refused naming the frame, or the
 # file and the field.
@@ -32,11 +32,15 @@ for rate in 50 30000/1001; do
 done
 has "$scratch/log" "frame rate   29.97 fps (framesPerSecond 30000/1001)"
 
-# 2. franck 2376-2415 at 50 fps, and as the data script made it (no rate: 25 assumed).
+# 2. franck 2376-2415 at 50 fps, and with no rate stated (25 assumed). The data script's
+# frames state 25/1 (as mien seq convert's do); the copies without a rate have it erased.
 range=2376-2415
 mkdir -p "$scratch/f25" "$scratch/f50"
+oiiotool --info -v "$cache/footage/franck/franck.2376.exr" | grep -q "framesPerSecond: 25/1" ||
+  fail "the data script's frames do not state framesPerSecond 25/1"
 for f in $(seq 2376 2415); do
-  cp "$cache/footage/franck/franck.$f.exr" "$scratch/f25/"
+  oiiotool "$cache/footage/franck/franck.$f.exr" --eraseattrib framesPerSecond -d half \
+    --compression zip -o "$scratch/f25/franck.$f.exr" || { echo "FAIL: oiiotool"; exit 1; }
   oiiotool "$scratch/f25/franck.$f.exr" --attrib:type=rational framesPerSecond 50/1 -d half \
     --compression zip -o "$scratch/f50/franck.$f.exr" || { echo "FAIL: oiiotool"; exit 1; }
 done

@@ -54,7 +54,10 @@ FrameSequence copies_at(const test::TempDir& dir, const std::vector<int>& frames
 TEST(FrameRateTest, ExrHeaderKeepsTheRationalRateUnderOpenExrsName) {
   test::TempDir dir;
   Image image = read_image(franck().path(1));
-  ASSERT_FALSE(image.frames_per_second) << "the data script's frames state no rate";
+  // The data script writes the clip's rate into every frame, as mien seq convert does.
+  ASSERT_TRUE(image.frames_per_second) << "the data script's frames state no rate";
+  EXPECT_EQ(image.frames_per_second->numerator, 25);
+  EXPECT_EQ(image.frames_per_second->denominator, 1);
   image.frames_per_second = FrameRateRatio{30000, 1001};
   write_image((dir / "ntsc.exr").string(), image);
   const ImageHeader header = read_image_header((dir / "ntsc.exr").string());
