@@ -6,22 +6,17 @@
 #include "nodes.hpp"
 
 #include <memory>
-#include <mutex>
 
-#include "mien/base/cache_paths.hpp"
 #include "mien/base/error.hpp"
-#include "mien/model/model_cache.hpp"
 #include "mien/ofx/clip.hpp"
 #include "mien/ofx/core_view.hpp"
 #include "mien/ofx/effect.hpp"
+#include "mien/ofx/flow_stage_cache.hpp"
 #include "mien/ofx/host_frame.hpp"
 #include "mien/ofx/option_params.hpp"
 #include "mien/ofx/params.hpp"
-#include "mien/ofx/sidecar_cache.hpp"
 #include "mien/ofx/sidecar_frames.hpp"
 #include "mien/pixels/expression_flow.hpp"
-#include "mien/stage/flow_stage.hpp"
-#include "mien/stage/retime_stage.hpp"
 
 namespace {
 
@@ -31,7 +26,6 @@ using namespace mien::ofx;
 namespace param {
 constexpr const char* fit_file = "fit_file";
 constexpr const char* retime_file = "retime_file";
-constexpr const char* model_file = "model_file";
 }  // namespace param
 
 constexpr const char* kIdentifier = "org.mien.ExpressionFlow";
@@ -50,7 +44,7 @@ class ExpressionFlow : public Effect {
         output_(handle, kOfxImageEffectOutputClipName),
         fit_file_(handle, param::fit_file),
         retime_file_(handle, param::retime_file),
-        model_file_(handle, param::model_file),
+        model_file_(handle, kModelFileParam),
         options_(handle, mien::expression_flow_option_table()),
         frame_offset_(handle) {}
 
@@ -59,7 +53,8 @@ class ExpressionFlow : public Effect {
     if (!output) throw mien::Error({}, "the host gave no output image");
     const PixelView& out = output.view();
     if (out.components != 4) throw mien::Error({}, "the flow is an RGBA image");
-    const std::shared_ptr<const mien::ExpressionFlowStage> stage = stage_at(args.time);
+    const std::shared_ptr<const mien::ExpressionFlowStage> stage = stages_.get(
+        model_file_.value(args.time), fit_file_.value(args.time), retime_file_.value(args.time));
     // The fit's full-resolution frame on the host's, at its render scale.
     const HostFrame frame = host_frame(source_, output, args.time, args.render_scale);
     const double to_frame = sidecar_to_frame_scale(
@@ -71,22 +66,6 @@ class ExpressionFlow : public Effect {
   }
 
  private:
-  // The stage for the files as they are now, built once per content of the three files.
-  std::shared_ptr<const mien::ExpressionFlowStage> stage_at(double time) {
-    const std::string model_name = model_file_.value(time);
-    auto model = mien::shared_face_model(mien::resolve_model_path(model_name.empty() ? "default" : model_name));
-    const std::string fit_path = fit_file_.value(time), retime_path = retime_file_.value(time);
-    auto fit = fits_.get(fit_path);
-    auto retime = retimes_.get(retime_path);
-    // Every render: a sidecar goes stale when its input changes, which its own cache cannot see.
-    mien::require_usable_retime(*retime, retime_path, *fit, fit_path, *model);
-    const std::lock_guard<std::mutex> lock(mutex_);
-    if (stage_ && stage_->made_from(model, fit, retime)) return stage_;
-    stage_ = std::make_shared<const mien::ExpressionFlowStage>(model, fit, fit_path, retime,
-                                                               retime_path);
-    return stage_;
-  }
-
   Clip source_;
   Clip output_;
   StringParam fit_file_;
@@ -94,10 +73,7 @@ class ExpressionFlow : public Effect {
   StringParam model_file_;
   OptionParams<mien::ExpressionFlowOptions> options_;  // expression_flow_option_table()
   FrameOffsetParam frame_offset_;
-  SidecarCache<mien::FitSidecar> fits_{[](const std::string& path) { return mien::read_fit_sidecar(path); }};
-  SidecarCache<mien::RetimeSidecar> retimes_{[](const std::string& path) { return mien::read_retime_sidecar(path); }};
-  std::mutex mutex_;  // guards stage_
-  std::shared_ptr<const mien::ExpressionFlowStage> stage_;
+  FlowStageCache stages_;
 };
 
 void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
@@ -106,9 +82,7 @@ void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {
   const ParamDefiner params(descriptor);
   define_sidecar_param(params, param::fit_file, "Fit file", "the fit sidecar of the shot (mien fit, Fit Face)");
   define_sidecar_param(params, param::retime_file, "Retime file", "the retime sidecar of the edit (mien retime, Retime DTW)");
-  params.define_string(param::model_file, "Model file", "", kOfxParamStringIsFilePath,
-                       "the face model the fit was made with; empty: the cache's default model");
-  define_option_params(params, mien::expression_flow_option_table());
+  define_flow_params(params);
   define_frame_offset_param(params);
 }
 
@@ -120,7 +94,7 @@ PluginDefinition mien::ofx::expression_flow_definition() {
   p.label = "Expression Flow";
   p.description = kDescription;
   p.contexts = {kOfxImageEffectContextFilter, kOfxImageEffectContextGeneral};
-  p.thread_safety = kOfxImageEffectRenderFullySafe;  // the shared edit context is locked
+  p.thread_safety = kOfxImageEffectRenderFullySafe;  // the stage cache is locked
   p.supports_tiles = true;
   p.multi_resolution = true;
   p.describe_in_context = describe_in_context;

@@ -7,6 +7,7 @@ add_library(mien_ofx_support STATIC
   src/core_view.cpp
   src/dispatcher.cpp
   src/error_boundary.cpp
+  src/flow_stage_cache.cpp
   src/image.cpp
   src/load_action.cpp
   src/messages.cpp

@@ -1,7 +1,10 @@
 #!/usr/bin/env bash
 # The Expression Flow and Boundary Blend nodes through the headless host, on franck frames
 # 1-12, against the command line: the node graph's frames equal `mien flow`'s and `mien
-# blend`'s value for value; a missing sidecar is a clear error naming the node and the frame.
+# blend`'s value for value; Boundary Blend without a Flow input draws that flow itself, and
+# in the filter context (Source alone, as melt gives it) renders an identity retime's edit
+# value for value and a moved frame from frame t with a warning; a missing sidecar is a clear
+# error naming the node and the frame.
 # Usage: pixel_nodes_test.sh MIEN MIEN_RENDER PLUGIN_DIR
 set -uo pipefail
 mien=$1 render=$2 plugins=$3
@@ -98,6 +101,71 @@ idiff -q -fail 0.1 -failpercent 0.1 -warn 0.1 -warnpercent 0.1 "$scratch/node_in
 idiff -q -fail 0.35 -failpercent 1 -warn 0.35 -warnpercent 1 "$scratch/node_flow/f.0006.exr" "$scratch/half_cli.exr" \
   >"$scratch/log" 2>&1 ||
   fail "the flow at proxy 0.5 disagrees with the full-size flow halved: $(cat "$scratch/log")"
+
+# Boundary Blend without a Flow input draws the flow itself: the same frames as with it.
+sed -e 's|, "Flow": "flow"||' -e 's|/node_out/|/drawn_out/|' "$scratch/blend.graph.json" >"$scratch/drawn.graph.json"
+grep -q '"Flow"' "$scratch/drawn.graph.json" && fail "the drawn-flow graph still connects Flow"
+"$render" --plugin-path "$plugins" "$scratch/drawn.graph.json" --threads 2 --tile 100x70 >"$scratch/log" 2>&1 ||
+  fail "blend graph without Flow: $(cat "$scratch/log")"
+for f in $(seq -f %04g 1 12); do
+  same_pixels "$scratch/drawn_out/e.$f.exr" "$scratch/cli_out/e.$f.exr" || fail "Boundary Blend drawing its flow: frame $f differs from mien blend"
+done
+
+# The filter context (Source alone): an identity retime's edit (band 0), value for value as
+# the command line makes it, and an edit (the frames differ from the plate).
+mkdir -p "$scratch/id_flow" "$scratch/id_out"
+step "$mien" retime --fit "$scratch/t.fit.json" --alpha 2.0 --neutral-frame 1 --band-seconds 0 -o "$scratch/id.retime.json"
+step "$mien" flow --fit "$scratch/t.fit.json" --retime "$scratch/id.retime.json" "$shot" -o "$scratch/id_flow/f.####.exr"
+step "$mien" blend "$shot" --retime "$scratch/id.retime.json" --flow "$scratch/id_flow/f.####.exr" -o "$scratch/id_out/e.####.exr"
+filter_graph() {  # RETIME OUT
+  cat <<JSON
+{"schema": "mien-render-graph", "version": 1, "frames": "1-12", "frame_rate": 25,
+ "nodes": [
+  {"name": "plate", "read": "$shot"},
+  {"name": "blend", "plugin": "org.mien.BoundaryBlend", "context": "filter", "inputs": {"Source": "plate"},
+   "params": {"fit_file": "$scratch/t.fit.json", "retime_file": "$1"}},
+  {"name": "out", "write": "$2/e.####.exr", "input": "blend", "pixel_type": "half"}
+ ]}
+JSON
+}
+filter_graph "$scratch/id.retime.json" "$scratch/filter_id" >"$scratch/filter_id.graph.json"
+"$render" --plugin-path "$plugins" "$scratch/filter_id.graph.json" --threads 2 >"$scratch/log" 2>&1 ||
+  fail "the filter-context blend: $(cat "$scratch/log")"
+grep -q "draws it from" "$scratch/log" && fail "an identity retime was warned about: $(cat "$scratch/log")"
+edited=0
+for f in $(seq -f %04g 1 12); do
+  same_pixels "$scratch/filter_id/e.$f.exr" "$scratch/id_out/e.$f.exr" || fail "filter context, identity retime: frame $f differs from mien blend"
+  same_pixels "$scratch/filter_id/e.$f.exr" "$scratch/shot/franck.$f.exr" || edited=$((edited + 1))
+done
+((edited >= 8)) || fail "the filter-context edit changed only $edited of 12 frames"
+
+# The filter context with the paper's DTW: frames it keeps in place are mien blend's; a moved
+# frame is rendered from frame t (the flow alone) with a warning naming it and the remedy.
+filter_graph "$scratch/t.retime.json" "$scratch/filter_dtw" >"$scratch/filter_dtw.graph.json"
+"$render" --plugin-path "$plugins" "$scratch/filter_dtw.graph.json" --threads 2 >"$scratch/log" 2>&1 ||
+  fail "the filter-context blend over the DTW retime: $(cat "$scratch/log")"
+moved=0
+while read -r t j; do
+  f=$(printf %04d "$t")
+  if [[ "$t" == "$j" ]]; then
+    same_pixels "$scratch/filter_dtw/e.$f.exr" "$scratch/cli_out/e.$f.exr" || fail "filter context: frame $t, kept in place, differs from mien blend"
+  else
+    moved=$((moved + 1))
+    grep -q "Frame $t: .*draws it from source position $j.*band of 0" "$scratch/log" ||
+      fail "filter context: moved frame $t ($j) rendered without the warning: $(cat "$scratch/log")"
+    same_pixels "$scratch/filter_dtw/e.$f.exr" "$scratch/shot/franck.$f.exr" && fail "filter context: moved frame $t is the plate as it is"
+  fi
+done < <(awk '/"frame":/ { gsub(/[^0-9]/, "", $2); t = $2 } /"source_position":/ { sub(/\.0,?$/, "", $2); gsub(/[^0-9]/, "", $2); print t, $2 }' \
+  "$scratch/t.retime.json")
+((moved > 0)) || fail "the DTW retime moved no frame: the warning went untested"
+
+# A Flow input without Retimed over a moved frame moves the wrong face: refused, naming both.
+sed -e 's|"Retimed": "retimed", ||' -e 's|/node_out/|/flow_only_out/|' "$scratch/blend.graph.json" >"$scratch/flow_only.graph.json"
+if "$render" --plugin-path "$plugins" "$scratch/flow_only.graph.json" >"$scratch/log" 2>&1; then
+  fail "a Flow input without Retimed over a moved frame was used"
+else
+  grep -q "Retimed is not connected" "$scratch/log" || fail "the refusal does not say why: $(cat "$scratch/log")"
+fi
 
 # A missing sidecar: an error naming the node and the frame, no output frame.
 sed 's/t\.fit\.json/missing.fit.json/; s|node_flow|missing_out|' "$scratch/flow.graph.json" >"$scratch/missing.graph.json"

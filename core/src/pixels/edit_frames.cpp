@@ -33,10 +33,12 @@ SourceFace source_face(const FitSidecar& fit, const RetimeFrame& frame) {
           interpolate_pose(before.pose, after.pose, after_weight)};
 }
 
-bool edit_leaves_frame_alone(const FitSidecar& fit, const RetimeSidecar& retime, int t) {
+bool edit_leaves_frame_alone(const FitSidecar& fit, const RetimeSidecar& retime, int t,
+                             FlowStart start) {
   const RetimeFrame* frame = find_retime_frame(retime, t);
   const FitFrame* fitted = fit.find(t);
-  if (!frame || !fitted || frame->source_position != t) return false;
+  if (!frame || !fitted) return false;
+  if (start == FlowStart::retimed_source && frame->source_position != t) return false;
   return retime.target_gamma == fit.gamma && frame->target_beta == fitted->beta;
 }
 
@@ -90,9 +92,11 @@ bool EditFrames::leaves_alone(int t) const {
   return edit_leaves_frame_alone(fit_, retime_, t);
 }
 
-FlowFaces EditFrames::faces(int t) const {
+FlowFaces EditFrames::faces(int t, FlowStart start) const {
   const RetimeFrame& frame = retime_frame(t);
-  const SourceFace source = source_face(fit_, frame);
+  const SourceFace source = start == FlowStart::frame_itself
+                                ? SourceFace{fit_frame(t).beta, fit_frame(t).pose}
+                                : source_face(fit_, frame);
   FlowFaces faces;
   faces.source_shape = as_shape(mean_ + source_basis_ * source.beta);
   faces.source_pose = source.pose;

@@ -20,7 +20,8 @@ ExpressionFlowStage::ExpressionFlowStage(std::shared_ptr<const FaceModel> model,
 }
 
 void ExpressionFlowStage::render(int t, const ExpressionFlowOptions& options, const ImageView& out,
-                                 const Rect& roi, double scale_x, double scale_y) const {
+                                 const Rect& roi, double scale_x, double scale_y,
+                                 FlowStart start) const {
   if (out.channels != 4) throw Error({}, "the flow is an RGBA image");
   if (!frames_->has_frame(t)) {  // outside the edit: no face moves
     for (int y = roi.y; y < roi.y + roi.height; ++y)
@@ -28,8 +29,8 @@ void ExpressionFlowStage::render(int t, const ExpressionFlowOptions& options, co
     return;
   }
   // Scaling by 1 leaves every coordinate as it is: the frame itself is drawn bit for bit.
-  const FlowMesh mesh =
-      scaled_flow_mesh(build_flow_mesh(*topology_, frames_->faces(t), options), scale_x, scale_y);
+  const FlowMesh mesh = scaled_flow_mesh(
+      build_flow_mesh(*topology_, frames_->faces(t, start), options), scale_x, scale_y);
   render_expression_flow(*topology_, mesh, out, roi);
 }
 

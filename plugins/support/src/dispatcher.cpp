@@ -33,6 +33,14 @@ PropertySet effect_props(OfxImageEffectHandle effect) {
   return PropertySet(props);
 }
 
+}  // namespace
+
+std::string Effect::context() const {
+  return effect_props(handle_).get_string(kOfxImageEffectPropContext);
+}
+
+namespace {
+
 Effect* instance_of(OfxImageEffectHandle effect) {
   return static_cast<Effect*>(effect_props(effect).get_pointer(kOfxPropInstanceData));
 }

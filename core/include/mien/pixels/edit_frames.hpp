@@ -13,6 +13,12 @@
 
 namespace mien {
 
+// Where frame t's flow starts. A retimed edit moves the face of the image at s(t); in a host
+// that gives a node no other frame than t (OpenFX's filter context: melt and the editors built
+// on it) the flow starts from frame t itself and alone moves its face to the target, which is
+// the retimed edit exactly wherever s(t) = t (every frame of an identity retime, band 0).
+enum class FlowStart { retimed_source, frame_itself };
+
 // The retime record of output frame t, or nullptr when the sidecar has none.
 const RetimeFrame* find_retime_frame(const RetimeSidecar& retime, int t);
 
@@ -24,10 +30,12 @@ struct SourceFace {
 };
 SourceFace source_face(const FitSidecar& fit, const RetimeFrame& frame);
 
-// True when the edit leaves frame t alone: s(t) = t, β'_t = β_t and γ' = γ exactly (false for a
-// frame the sidecars do not both hold). Needs no model: a Boundary Blend node answers its
-// host's identity question with it.
-bool edit_leaves_frame_alone(const FitSidecar& fit, const RetimeSidecar& retime, int t);
+// True when the edit leaves frame t alone: the flow starts from frame t (s(t) = t, or
+// `start` is frame_itself), β'_t = β_t and γ' = γ exactly (false for a frame the sidecars do
+// not both hold). Needs no model: a Boundary Blend node answers its host's identity question
+// with it.
+bool edit_leaves_frame_alone(const FitSidecar& fit, const RetimeSidecar& retime, int t,
+                             FlowStart start = FlowStart::retimed_source);
 
 class EditFrames {
  public:
@@ -44,9 +52,9 @@ class EditFrames {
   // True when the edit leaves frame t alone: s(t) = t, β'_t = β_t and γ' = γ exactly. Such a
   // frame's output is I_t itself, without any flow being computed.
   bool leaves_alone(int t) const;
-  // The two faces of frame t (3 × N shapes, cm). Between two source frames the source face's
-  // β and pose are theirs interpolated linearly.
-  FlowFaces faces(int t) const;
+  // The two faces of frame t (3 × N shapes, cm). The source face is s(t)'s (between two
+  // source frames their β and pose interpolated linearly), or frame t's own for frame_itself.
+  FlowFaces faces(int t, FlowStart start = FlowStart::retimed_source) const;
 
  private:
   const RetimeFrame& retime_frame(int t) const;

@@ -40,10 +40,12 @@ class ExpressionFlowStage {
   }
 
   // Frame t's flow over `roi` of `out` (4 float channels), the face drawn at `scale_x`,
-  // `scale_y` times the fit's pixels (a host's render scale; 1 for the frame itself). A frame
-  // the retime does not hold has no flow: zeros over `roi`.
+  // `scale_y` times the fit's pixels (a host's render scale; 1 for the frame itself), starting
+  // from the face of s(t) or of frame t itself (`start`). A frame the retime does not hold
+  // has no flow: zeros over `roi`.
   void render(int t, const ExpressionFlowOptions& options, const ImageView& out, const Rect& roi,
-              double scale_x = 1, double scale_y = 1) const;
+              double scale_x = 1, double scale_y = 1,
+              FlowStart start = FlowStart::retimed_source) const;
 
  private:
   std::shared_ptr<const FaceModel> model_;

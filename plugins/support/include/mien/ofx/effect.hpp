@@ -63,6 +63,8 @@ class Effect {
   Effect& operator=(const Effect&) = delete;
 
   OfxImageEffectHandle handle() const { return handle_; }
+  // The context the host made this instance in (kOfxImageEffectContextFilter, ...General).
+  std::string context() const;
 
   virtual void render(const RenderArguments& args) = 0;
   // Nothing: the host uses its default.

@@ -1,0 +1,44 @@
+// The expression flow stage of a node's files as they are now: Expression Flow renders it as
+// an image, Boundary Blend draws it inside when no Flow clip is connected. Built once per
+// content of the model, fit and retime files and shared by the instance's concurrent renders;
+// the model itself is the process's (mien/model/model_cache.hpp), so an instance per frame
+// loads it once.
+#pragma once
+
+#include <memory>
+#include <mutex>
+#include <string>
+
+#include "mien/ofx/params.hpp"
+#include "mien/ofx/sidecar_cache.hpp"
+#include "mien/sidecar/fit_sidecar.hpp"
+#include "mien/sidecar/retime_sidecar.hpp"
+#include "mien/stage/flow_stage.hpp"
+
+namespace mien::ofx {
+
+// The parameter naming the face model the fit was made with, as every node that draws the
+// flow spells it.
+inline constexpr const char* kModelFileParam = "model_file";
+
+// Declares the model file and the flow's options (expression_flow_option_table()).
+void define_flow_params(const ParamDefiner& params);
+
+class FlowStageCache {
+ public:
+  // `model_name`: a model file, or empty for the cache's default model. Every call checks the
+  // sidecars against each other and the model (they go stale when an input changes, which
+  // their caches cannot see); errors name the file.
+  std::shared_ptr<const ExpressionFlowStage> get(const std::string& model_name,
+                                                 const std::string& fit_path,
+                                                 const std::string& retime_path);
+
+ private:
+  SidecarCache<FitSidecar> fits_{[](const std::string& path) { return read_fit_sidecar(path); }};
+  SidecarCache<RetimeSidecar> retimes_{
+      [](const std::string& path) { return read_retime_sidecar(path); }};
+  std::mutex mutex_;  // guards stage_
+  std::shared_ptr<const ExpressionFlowStage> stage_;
+};
+
+}  // namespace mien::ofx
