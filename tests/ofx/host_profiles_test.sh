@@ -10,7 +10,13 @@
 #  - a frame larger than the sidecar's (a 720 x 576 profile over the 360 x 288 plate): the
 #    overlay is scaled with it; another aspect is refused naming both sizes;
 #  - a host without temporal clip access (`--emulate no-temporal-access`): Retime DTW does not
-#    load, and says why; the other four do.
+#    load, and says why; the other four do;
+#  - an instance per frame (`--emulate instance-per-frame`, melt): the same frames, overlays
+#    and the filter-context edit alike;
+#  - a host that lists byte and short depths only: no node loads, each says why;
+#  - a suite missing: without the property, image effect or parameter suite the render fails
+#    cleanly (exit 1, no signal) naming the missing feature; without the others the nodes
+#    render the same frames.
 # Usage: host_profiles_test.sh MIEN MIEN_RENDER PLUGIN_DIR
 set -uo pipefail
 mien=$1 render=$2 plugins=$3
@@ -110,5 +116,92 @@ for label in "Track Landmarks" "Fit Face" "Expression Flow" "Boundary Blend"; do
   grep -q "label: $label" "$scratch/list" || fail "$label is not described without temporal access"
 done
 grep -q "label: Retime DTW" "$scratch/list" && fail "Retime DTW is described though the host offers no temporal access"
+
+# 5. An instance per frame: the overlays, the whole retimed edit (Retime DTW moving frames,
+# Expression Flow, Boundary Blend) and the filter-context edit (an identity retime's, the one
+# melt can run) as with one instance for the whole range; no fresh instance rewrites the
+# retime file.
+step "$mien" retime --fit "$scratch/fit.json" --alpha 2.0 --neutral-frame $first --band-seconds 0 -o "$scratch/id.retime.json"
+moving=(--alpha 3.0 --reach-cm 0.2 --max-acceleration 25 --speed-cost 0)
+step "$mien" retime --fit "$scratch/fit.json" "${moving[@]}" -o "$scratch/moving.retime.json"
+grep -o '"source_position": *[0-9.]*' "$scratch/moving.retime.json" |
+  awk -v f=$first '{ if ($2 + 0 != f + NR - 1) moved = 1 } END { exit !moved }' ||
+  fail "the α 3.0 retime moves no frame: Retime DTW's part of the check proves nothing"
+cp "$scratch/moving.retime.json" "$scratch/moving.before.json"
+edit_graph() {  # NAME
+  cat >"$scratch/$1.json" <<JSON
+{"schema": "mien-render-graph", "version": 1, "frames": "$first-$last", "frame_rate": 25,
+ "nodes": [
+  {"name": "plate", "read": "$scratch/plate/franck.####.exr"},
+  {"name": "flow", "plugin": "org.mien.ExpressionFlow", "inputs": {"Source": "plate"},
+   "params": {"fit_file": "$scratch/fit.json", "retime_file": "$scratch/id.retime.json"}},
+  {"name": "blend", "plugin": "org.mien.BoundaryBlend", "context": "filter", "inputs": {"Source": "plate"},
+   "params": {"fit_file": "$scratch/fit.json", "retime_file": "$scratch/id.retime.json"}},
+  {"name": "retime", "plugin": "org.mien.RetimeDTW", "inputs": {"Source": "plate"},
+   "params": {"fit_file": "$scratch/fit.json", "retime_file": "$scratch/moving.retime.json", "alpha": 3.0,
+              "reach_cm": 0.2, "max_acceleration": 25, "speed_cost": 0}},
+  {"name": "retimed_flow", "plugin": "org.mien.ExpressionFlow", "inputs": {"Source": "retime"},
+   "params": {"fit_file": "$scratch/fit.json", "retime_file": "$scratch/moving.retime.json"}},
+  {"name": "retimed_blend", "plugin": "org.mien.BoundaryBlend", "context": "general",
+   "inputs": {"Source": "plate", "Retimed": "retime", "Flow": "retimed_flow"},
+   "params": {"fit_file": "$scratch/fit.json", "retime_file": "$scratch/moving.retime.json"}},
+  {"name": "flow_out", "write": "$scratch/$1/flow.####.exr", "input": "flow"},
+  {"name": "blend_out", "write": "$scratch/$1/blend.####.exr", "input": "blend"},
+  {"name": "retimed_out", "write": "$scratch/$1/retimed.####.exr", "input": "retimed_blend"}]}
+JSON
+}
+edit_graph edit
+step "$render" --plugin-path "$plugins" "$scratch/edit.json" --threads 2
+graph per_frame "$scratch/plate/franck.####.exr" $first-$last
+step "$render" --plugin-path "$plugins" "$scratch/per_frame.json" --emulate instance-per-frame
+frames_equal spec per_frame 0
+edit_graph edit_per_frame
+step "$render" --plugin-path "$plugins" "$scratch/edit_per_frame.json" --emulate instance-per-frame
+for f in $(seq $first $last); do
+  for node in flow blend retimed; do
+    same_pixels "$scratch/edit_per_frame/$node.$(pad $f).exr" "$scratch/edit/$node.$(pad $f).exr" ||
+      fail "instance per frame: $node frame $f differs"
+  done
+done
+cmp -s "$scratch/moving.retime.json" "$scratch/moving.before.json" || fail "a fresh Retime DTW instance rewrote the retime file"
+changed=0
+for f in $(seq $first $last); do
+  same_pixels "$scratch/edit/blend.$(pad $f).exr" "$scratch/plate/franck.$(pad $f).exr" || changed=$((changed + 1))
+done
+((changed >= 5)) || fail "the filter-context edit changed only $changed of the 10 frames"
+
+# 6. A host whose images are bytes and shorts: no node loads, and each says why.
+"$render" --plugin-path "$plugins" --list --emulate depths=OfxBitDepthByte,OfxBitDepthShort >"$scratch/list" 2>&1
+for label in "Track Landmarks" "Fit Face" "Retime DTW" "Expression Flow" "Boundary Blend"; do
+  grep -q "label: $label" "$scratch/list" && fail "$label is described by a host without float images"
+  grep -q "$label works on float images" "$scratch/list" || fail "$label did not say why it is not loaded: $(cat "$scratch/list")"
+done
+
+# 7. Suites missing. Without the property, image effect or parameter suite nothing can work:
+# the render fails, exit 1 (no crash), naming the missing feature. Without the others the
+# nodes render the same frames (messages and progress are then unseen).
+for suite in OfxPropertySuite OfxImageEffectSuite OfxParameterSuite; do
+  "$render" --plugin-path "$plugins" "$scratch/spec.json" --frames $first --emulate no-suite=$suite >"$scratch/suite.log" 2>&1
+  status=$?
+  ((status == 1)) || fail "without $suite the render exited $status: $(tail -c 400 "$scratch/suite.log")"
+  grep -q "MissingHostFeature\|has no parameter suite" "$scratch/suite.log" ||
+    fail "without $suite the error does not name the missing feature: $(tail -c 400 "$scratch/suite.log")"
+done
+for suite in OfxMessageSuite OfxMultiThreadSuite OfxMemorySuite OfxProgressSuite OfxTimeLineSuite; do
+  graph "no_$suite" "$scratch/plate/franck.####.exr" $first-$last
+  step "$render" --plugin-path "$plugins" "$scratch/no_$suite.json" --frames $first-$((first + 1)) --emulate no-suite=$suite
+  edit_graph "edit_no_$suite"
+  step "$render" --plugin-path "$plugins" "$scratch/edit_no_$suite.json" --frames $first-$((first + 1)) --emulate no-suite=$suite
+  for f in $first $((first + 1)); do
+    for node in track fit; do
+      same_pixels "$scratch/no_$suite/$node.$(pad $f).exr" "$scratch/spec/$node.$(pad $f).exr" ||
+        fail "without $suite: $node frame $f differs"
+    done
+    for node in flow blend; do
+      same_pixels "$scratch/edit_no_$suite/$node.$(pad $f).exr" "$scratch/edit/$node.$(pad $f).exr" ||
+        fail "without $suite: $node frame $f differs"
+    done
+  done
+done
 
 exit $((failures > 0))

@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <cstring>
+#include <set>
 
 #include "ofxImageEffect.h"
 #include "ofxProperty.h"
@@ -54,9 +55,15 @@ PropertySet& host_properties() {
 
 bool is(const char* name, const char* suite) { return name && std::strcmp(name, suite) == 0; }
 
+std::set<std::string>& withheld_suites() {
+  static std::set<std::string> names;
+  return names;
+}
+
 // No interact suite: a batch host draws nothing, and plug-ins must cope with a NULL suite.
 const void* fetch_suite(OfxPropertySetHandle host, const char* name, int version) {
   if (host != host_properties().handle()) return nullptr;
+  if (name && withheld_suites().count(name)) return nullptr;
   if (is(name, kOfxPropertySuite) && version == 1) return property_suite();
   if (is(name, kOfxImageEffectSuite) && version == 1) return image_effect_suite();
   if (is(name, kOfxParameterSuite) && version == 1) return parameter_suite();
@@ -77,6 +84,12 @@ std::atomic<double> g_last{1};
 void set_temporal_clip_access(bool offered) {
   host_properties().set_int(kOfxImageEffectPropTemporalClipAccess, {offered ? 1 : 0});
 }
+
+void set_supported_pixel_depths(const std::vector<std::string>& depths) {
+  host_properties().set_string(kOfxImageEffectPropSupportedPixelDepths, depths);
+}
+
+void withhold_suite(const std::string& name) { withheld_suites().insert(name); }
 
 OfxHost* ofx_host() {
   static OfxHost host{host_properties().handle(), fetch_suite};

@@ -2,6 +2,7 @@
 // a node graph (docs/formats.md, "mien-render graph") on EXR sequences:
 //   mien-render --list [--plugin-path DIR]...
 //   mien-render GRAPH.json [--frames 1001-1100] [--threads N] [--proxy 0.5] [--tile WxH] [--keep-going]
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -16,6 +17,7 @@
 #include "listing.hpp"
 #include "mien/base/error.hpp"
 #include "mien/image/frame_sequence.hpp"
+#include "ofxImageEffect.h"
 #include "plugin_cache.hpp"
 #include "renderer.hpp"
 #include "suites.hpp"
@@ -42,7 +44,13 @@ constexpr const char* kUsage =
     "(repeatable):\n"
     "                     rod-in-pixels       clip regions of definition in pixels at the render\n"
     "                                         scale, not canonical units (MLT's melt)\n"
-    "                     no-temporal-access  no frames but the one rendered (melt)\n";
+    "                     no-temporal-access  no frames but the one rendered (melt)\n"
+    "                     instance-per-frame  every effect instance destroyed and created again\n"
+    "                                         for each frame, frames one at a time (melt)\n"
+    "                     depths=D1,D2        the pixel depths the host says it takes, e.g.\n"
+    "                                         OfxBitDepthByte,OfxBitDepthShort (images stay "
+    "float)\n"
+    "                     no-suite=NAME       no suite NAME, e.g. OfxParameterSuite (repeatable)\n";
 
 // A proxy scale below 1/64 (a 1080p plate at 30 x 17 pixels) is a typing error, not a preview.
 constexpr int kMaxProxyFactor = 64;
@@ -60,11 +68,33 @@ struct Arguments {
   bool skip_press = false;
   bool rod_in_pixels = false;
   bool no_temporal_access = false;
+  bool instance_per_frame = false;
+  std::vector<std::string> pixel_depths;  // empty: float, this host's
+  std::vector<std::string> withheld_suites;
 };
 
 [[noreturn]] void usage_error(const std::string& what) {
   std::fprintf(stderr, "mien-render: error: %s\n%s", what.c_str(), kUsage);
   std::exit(2);
+}
+
+// --emulate depths=: the specification's depth names, comma separated.
+std::vector<std::string> depth_list(const std::string& text) {
+  static const char* const known[] = {kOfxBitDepthNone, kOfxBitDepthByte, kOfxBitDepthShort,
+                                      kOfxBitDepthHalf, kOfxBitDepthFloat};
+  std::vector<std::string> depths;
+  size_t start = 0;
+  for (;;) {
+    const size_t comma = text.find(',', start);
+    const std::string depth = text.substr(start, comma - start);
+    if (std::find(std::begin(known), std::end(known), depth) == std::end(known))
+      usage_error("--emulate depths=: '" + depth +
+                  "' is not a depth (OfxBitDepthByte, OfxBitDepthShort, OfxBitDepthHalf, "
+                  "OfxBitDepthFloat)");
+    depths.push_back(depth);
+    if (comma == std::string::npos) return depths;
+    start = comma + 1;
+  }
 }
 
 Arguments parse(int argc, char** argv) {
@@ -126,8 +156,16 @@ Arguments parse(int argc, char** argv) {
         args.rod_in_pixels = true;
       else if (quirk == "no-temporal-access")
         args.no_temporal_access = true;
+      else if (quirk == "instance-per-frame")
+        args.instance_per_frame = true;
+      else if (quirk.rfind("depths=", 0) == 0)
+        args.pixel_depths = depth_list(quirk.substr(7));
+      else if (quirk.rfind("no-suite=", 0) == 0 && quirk.size() > 9)
+        args.withheld_suites.push_back(quirk.substr(9));
       else
-        usage_error("--emulate takes rod-in-pixels or no-temporal-access");
+        usage_error(
+            "--emulate takes rod-in-pixels, no-temporal-access, instance-per-frame, depths=LIST "
+            "or no-suite=NAME");
     } else if (!arg.empty() && arg[0] == '-') {
       usage_error("unknown option " + arg);
     } else if (args.graph.empty()) {
@@ -148,6 +186,8 @@ int main(int argc, char** argv) {
   using namespace mien::render;
   try {
     if (args.no_temporal_access) set_temporal_clip_access(false);
+    if (!args.pixel_depths.empty()) set_supported_pixel_depths(args.pixel_depths);
+    for (const std::string& suite : args.withheld_suites) withhold_suite(suite);
     PluginCache plugins;
     plugins.scan(args.plugin_paths);
     if (args.list) {
@@ -175,6 +215,7 @@ int main(int argc, char** argv) {
     options.keep_going = args.keep_going;
     options.press = !args.skip_press;
     options.rod_in_pixels = args.rod_in_pixels;
+    options.instance_per_frame = args.instance_per_frame;
     int failed = 0;
     {
       Renderer renderer(graph, plugins, options);

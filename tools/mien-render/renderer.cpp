@@ -71,11 +71,17 @@ Renderer::Renderer(const Graph& graph, PluginCache& plugins, RenderOptions optio
     : graph_(graph), plugins_(plugins), options_(options) {}
 
 Renderer::~Renderer() {
-  for (auto& node : nodes_) {
-    if (!node->instance) continue;
-    ActionScope scope(node->instance.get(), kOfxActionDestroyInstance, std::nullopt);
-    node->plugin->call(kOfxActionDestroyInstance, node->instance->handle(), nullptr, nullptr);
+  for (auto& node : nodes_) destroy_instance(*node);
+}
+
+void Renderer::destroy_instance(RenderNode& node) {
+  if (!node.instance) return;
+  {
+    ActionScope scope(node.instance.get(), kOfxActionDestroyInstance, std::nullopt);
+    node.plugin->call(kOfxActionDestroyInstance, node.instance->handle(), nullptr, nullptr);
   }
+  by_instance_.erase(node.instance.get());
+  node.instance.reset();
 }
 
 RenderNode& Renderer::node_of(const Effect& instance) {
@@ -205,10 +211,41 @@ int Renderer::render(const std::vector<int>& frames) {
     std::fprintf(stderr, "mien-render: a plug-in needs sequential rendering: 1 thread\n");
     threads = 1;
   }
+  if (options_.instance_per_frame)  // one instance per frame, one frame at a time
+    return render_frames(frames, 1, [this](int frame) { render_in_fresh_instances(frame); });
   for (auto& node : nodes_)
     if (node->instance)
       sequence_action(*node, kOfxImageEffectActionBeginSequenceRender, frames.front(), frames.back());
+  const int failed = render_frames(frames, threads, [this](int frame) { render_frame(frame); });
+  for (auto& node : nodes_)
+    if (node->instance)
+      sequence_action(*node, kOfxImageEffectActionEndSequenceRender, frames.front(), frames.back());
+  return failed;
+}
 
+void Renderer::render_in_fresh_instances(int frame) {
+  // prepare()'s instances for the first frame, fresh ones for every other (also after a
+  // frame whose set-up failed: its nodes may have no instance).
+  for (auto& node : nodes_) {
+    if (node->graph->kind != GraphNode::Kind::effect) continue;
+    if (rendered_in_instances_) {
+      destroy_instance(*node);
+      setup_effect(*node, plugins_, project_, graph_, this);
+      by_instance_[node->instance.get()] = node.get();
+    }
+  }
+  rendered_in_instances_ = true;
+  for (auto& node : nodes_)
+    if (node->instance)
+      sequence_action(*node, kOfxImageEffectActionBeginSequenceRender, frame, frame);
+  render_frame(frame);
+  for (auto& node : nodes_)
+    if (node->instance)
+      sequence_action(*node, kOfxImageEffectActionEndSequenceRender, frame, frame);
+}
+
+int Renderer::render_frames(const std::vector<int>& frames, unsigned threads,
+                            const std::function<void(int frame)>& render_one) {
   std::atomic<size_t> next{0};
   std::atomic<int> failed{0};
   std::atomic<int> done{0};
@@ -220,7 +257,7 @@ int Renderer::render(const std::vector<int>& frames) {
       const size_t i = next++;
       if (i >= frames.size()) return;
       try {
-        render_frame(frames[i]);
+        render_one(frames[i]);
       } catch (const std::exception& e) {
         ++failed;
         std::lock_guard<std::mutex> lock(report_mutex);
@@ -239,10 +276,6 @@ int Renderer::render(const std::vector<int>& frames) {
   worker();
   for (auto& w : workers) w.join();
   if (terminal) std::fprintf(stderr, "\n");
-
-  for (auto& node : nodes_)
-    if (node->instance)
-      sequence_action(*node, kOfxImageEffectActionEndSequenceRender, frames.front(), frames.back());
   return failed;
 }
 

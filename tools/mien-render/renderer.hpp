@@ -6,6 +6,7 @@
 #pragma once
 
 #include <atomic>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -32,6 +33,9 @@ struct RenderOptions {
   // --emulate rod-in-pixels: clipGetRegionOfDefinition answers in pixels at the render scale,
   // as MLT's melt does, not in canonical coordinates.
   bool rod_in_pixels = false;
+  // --emulate instance-per-frame: every effect's instance is destroyed after each frame and
+  // created again for the next, as MLT's melt does (frames then render one at a time).
+  bool instance_per_frame = false;
 };
 
 class Renderer : public ClipSource {
@@ -63,6 +67,12 @@ class Renderer : public ClipSource {
   OfxRectD region(RenderNode& node, double time, int factor, Job& job);
   void note_range_beyond(const RenderNode& node) const;
   void sequence_action(RenderNode& node, const char* action, double first, double last);
+  // Runs `render_one` for each of `frames` on `threads` threads; how many failed.
+  int render_frames(const std::vector<int>& frames, unsigned threads,
+                    const std::function<void(int frame)>& render_one);
+  void destroy_instance(RenderNode& node);
+  // --emulate instance-per-frame: frame by frame, each in instances of its own.
+  void render_in_fresh_instances(int frame);
   // The graph's "press": instance-changed actions for each push button, as a user's click.
   void press_buttons(RenderNode& node);
   RenderNode& node_of(const Effect& instance);
@@ -77,6 +87,7 @@ class Renderer : public ClipSource {
   std::vector<RenderCall*> calls_;  // render actions running now
   const Effect* pressing_ = nullptr;  // instance in a user-edited instance change (may fetch)
   bool sequential_ = false;
+  bool rendered_in_instances_ = false;  // --emulate instance-per-frame: prepare()'s are used
 };
 
 }  // namespace mien::render
