@@ -216,5 +216,40 @@ TEST(HostMapping, AShiftedRegionOfDefinitionMovesTheDataWindowAtEveryScale) {
   }
 }
 
+// A region of definition no image can have (#27, item 12): the frame fails naming the node,
+// the frame and the region, before anything is allocated; the other frames are not affected
+// by it (--keep-going renders nothing either way, each frame asks the same region).
+TEST(HostMapping, ARegionOfDefinitionThatIsNotAnImageFailsNamingTheNode) {
+  TempDir dir;
+  const std::string in = write_fixture(dir.path(), "plate", 1, 2, kDisplay);
+  const std::pair<int, const char*> faults[] = {
+      {1, "(0, 0)-(nan, 6) is not a finite rectangle"},
+      {2, "(0, 0)-(60000, 60000) is 60000 x 60000 pixels, larger than this host renders"},
+      {3, "(0, 0)-(1e+09, 6) is 1000000008 x 6 pixels, larger than this host renders"},
+      {4, "(8, 0)-(0, 6) is inverted"},
+      {5, "(1.5e+09, 0)-(1.5e+09, 6) lies beyond 2^30 pixels"}};
+  for (const auto& [fault, message] : faults) {
+    SCOPED_TRACE(message);
+    const std::string out = (dir / ("out" + std::to_string(fault) + ".####.exr")).string();
+    const std::string graph =
+        write_graph(dir / "g.json", "1-2",
+                    {read_node("plate", in),
+                     effect_node("shift", "org.mien.test.Shift", {{"Source", "plate"}},
+                                 {{"region_fault", fault}}),
+                     write_node("out", out, "shift")});
+    const RunResult run = run_render({graph, "--keep-going"});
+    EXPECT_EQ(run.status, 1);
+    for (int frame : {1, 2}) {
+      EXPECT_NE(
+          run.errors.find("frame " + std::to_string(frame) +
+                          ": node 'shift' (org.mien.test.Shift 1.0): its region of definition " +
+                          message),
+          std::string::npos)
+          << run.errors;
+      EXPECT_FALSE(fs::exists(FrameSequence(out).path(frame)));
+    }
+  }
+}
+
 }  // namespace
 }  // namespace mien::test

@@ -7,7 +7,9 @@
 //   org.mien.test.TimeOffset    filter, temporal access: Source at t - offset, as an identity
 //                               (as openfx-misc's TimeOffset answers)
 //   org.mien.test.Shift         filter: Source moved by (dx, dy) canonical pixels, its region
-//                               of definition with it (a Transform's translation)
+//                               of definition with it (a Transform's translation); with
+//                               `region_fault` 1-5 the region is NaN, 60000 x 60000, 1e9
+//                               wide, inverted or 1.5e9 away (what a broken plug-in states)
 //   org.mien.test.Matte         filter: Source taken as RGB only, Output given as Alpha only:
 //                               A = R + G
 // Each fails with a persistent message when the host hands it images in other components
@@ -152,6 +154,7 @@ OfxStatus shift_main(const char* action, const void* handle, OfxPropertySetHandl
     define_clip(effect, kOfxImageEffectOutputClipName);
     define_int_param(effect, "dx");
     define_int_param(effect, "dy");
+    define_int_param(effect, "region_fault");
     return kOfxStatOK;
   }
   double time = 0;
@@ -163,7 +166,26 @@ OfxStatus shift_main(const char* action, const void* handle, OfxPropertySetHandl
     g_effects->clipGetHandle(effect, kOfxImageEffectSimpleSourceClipName, &source, nullptr);
     if (g_effects->clipGetRegionOfDefinition(source, time, &rod) != kOfxStatOK)
       return fail_with(effect, "no region of definition for Source");
-    const double shifted[4] = {rod.x1 + dx, rod.y1 + dy, rod.x2 + dx, rod.y2 + dy};
+    double shifted[4] = {rod.x1 + dx, rod.y1 + dy, rod.x2 + dx, rod.y2 + dy};
+    switch (param_int(effect, "region_fault", time)) {
+      case 1:
+        shifted[2] = std::nan("");
+        break;
+      case 2:
+        shifted[2] = shifted[0] + 60000, shifted[3] = shifted[1] + 60000;
+        break;
+      case 3:
+        shifted[2] += 1e9;
+        break;
+      case 4:
+        std::swap(shifted[0], shifted[2]);
+        break;
+      case 5:
+        shifted[0] += 1.5e9, shifted[2] += 1.5e9;
+        break;
+      default:
+        break;
+    }
     g_props->propSetDoubleN(out, kOfxImageEffectPropRegionOfDefinition, 4, shifted);
     return kOfxStatOK;
   }

@@ -65,6 +65,38 @@ bool is_infinite(const OfxRectD& r) {
 
 bool accepted(OfxStatus status) { return status == kOfxStatOK || status == kOfxStatReplyDefault; }
 
+// The largest image this host allocates: 65,536 pixels on a side, 2^28 pixels in all (4 GiB of
+// float RGBA), within 2^30 pixels of the frame's origin (an int pixel coordinate at any scale).
+constexpr double kMaxRegionSide = 65536, kMaxRegionPixels = 268435456,
+                 kMaxRegionCoordinate = 1073741824;
+
+// A plug-in's region of definition before anything is allocated from it: a region that is not
+// a number, inverted, or larger than an image this host makes fails the frame, naming the node
+// (it would otherwise cast NaN to int or ask for terabytes).
+void check_region(const RenderNode& node, double time, const OfxRectD& r, double pixel_aspect,
+                  int factor) {
+  char text[200];
+  std::snprintf(text, sizeof text, "(%g, %g)-(%g, %g)", r.x1, r.y1, r.x2, r.y2);
+  const std::string region = text;
+  for (const double v : {r.x1, r.y1, r.x2, r.y2}) {
+    if (!std::isfinite(v))
+      fail(node, time, "its region of definition " + region + " is not a finite rectangle");
+    if (std::fabs(v) > kMaxRegionCoordinate)
+      fail(node, time,
+           "its region of definition " + region +
+               " lies beyond 2^30 pixels from the frame's origin");
+  }
+  if (r.x2 < r.x1 || r.y2 < r.y1)
+    fail(node, time, "its region of definition " + region + " is inverted");
+  const double width = (r.x2 - r.x1) / pixel_aspect / factor, height = (r.y2 - r.y1) / factor;
+  if (width > kMaxRegionSide || height > kMaxRegionSide || width * height > kMaxRegionPixels) {
+    std::snprintf(text, sizeof text, "%.0f x %.0f pixels", std::ceil(width), std::ceil(height));
+    fail(node, time,
+         "its region of definition " + region + " is " + text +
+             ", larger than this host renders (65536 on a side, 268435456 pixels)");
+  }
+}
+
 }  // namespace
 
 Renderer::Renderer(const Graph& graph, PluginCache& plugins, RenderOptions options)
@@ -376,6 +408,7 @@ OfxRectD Renderer::region(RenderNode& node, double time, int factor, Job& job) {
       if (is_infinite(rod))
         rod = {0, 0, project_.display.width * project_.pixel_aspect,
                static_cast<double>(project_.display.height)};
+      check_region(node, time, rod, node.pixel_aspect, node.multi_resolution ? factor : 1);
     }
   }
   job.regions[key] = rod;
