@@ -11,6 +11,7 @@ add_library(mien_core
   src/base/option_table.cpp
   src/base/provenance.cpp
   src/base/text_file.cpp
+  src/base/utf8.cpp
   src/image/frame_rate.cpp
   src/image/frame_sequence.cpp
   src/image/image.cpp

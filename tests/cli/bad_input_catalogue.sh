@@ -368,5 +368,15 @@ expect "edit -o = the source pattern" 1 "plates/plate.0001.exr: is also an input
 expect "edit -o = the source, spelt another way" 1 "is the same file as the input 'plates/plate.0001.exr'" \
   "$mien" edit 'plates/plate.####.exr' 1-3 -o './plates/../plates/plate.%04d.exr' --alpha 0.5
 
+# A file name that is not UTF-8 (Latin-1 bytes) cannot be recorded in a JSON sidecar: refused
+# before any work (#27, item 13), the bytes shown escaped. The whole fit ran first, then
+# failed writing its sidecar ("invalid UTF-8 byte"), naming no file.
+landmarks_json >$'lm\xff\xfe.json'
+expect "fit of a track with a Latin-1 name" 2 "argument 3 ('lm\\xff\\xfe.json') is not UTF-8 text ... rename the file" \
+  "$mien" fit --landmarks $'lm\xff\xfe.json' --out fit.json --quiet
+expect "retime into a Latin-1 name" 2 "('r\\xe9.json') is not UTF-8 text" \
+  "$mien" retime --fit fit.json --alpha 0.5 -o $'r\xe9.json'
+rm -f $'lm\xff\xfe.json'
+
 echo "# $passed passed, $failures failed"
 ((failures == 0))

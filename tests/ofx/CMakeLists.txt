@@ -73,6 +73,7 @@ target_compile_definitions(partial_host_test PRIVATE MIEN_OFX_PLUGIN_DIR="${MIEN
 add_dependencies(partial_host_test MienTestGain)
 
 mien_ofx_test(support_params_test support_params_test.cpp LIBRARIES mien_ofx_support mien_core)
+mien_ofx_test(output_param_test output_param_test.cpp LIBRARIES mien_ofx_support mien_core)
 
 # The nodes through mien-render on non-square pixels: Track Landmarks equals mien track on the
 # same frames (the aspect and the host's rate stated, the plate passed through), the demo graph

@@ -16,6 +16,7 @@
 #include "host.hpp"
 #include "listing.hpp"
 #include "mien/base/error.hpp"
+#include "mien/base/utf8.hpp"
 #include "mien/image/frame_sequence.hpp"
 #include "ofxImageEffect.h"
 #include "plugin_cache.hpp"
@@ -101,6 +102,10 @@ Arguments parse(int argc, char** argv) {
   Arguments args;
   for (int i = 1; i < argc; ++i) {
     const std::string arg = argv[i];
+    // Names reach the nodes' JSON sidecars, which hold UTF-8 only (mien/base/utf8.hpp).
+    if (!mien::is_utf8(arg))
+      usage_error("argument " + std::to_string(i) + " ('" + mien::escape_non_utf8(arg) +
+                  "') is not UTF-8 text; rename the file");
     auto value = [&]() -> std::string {
       if (i + 1 >= argc) usage_error(arg + " needs a value");
       return argv[++i];

@@ -8,6 +8,7 @@
 #include "arguments.hpp"
 #include "command.hpp"
 #include "mien/base/error.hpp"
+#include "mien/base/utf8.hpp"
 
 namespace {
 
@@ -29,6 +30,14 @@ int main(int argc, char** argv) {
   }
   if (args[0] == "--version") return mien::cli::commands().front().run({});
 
+  // Before any work: names end up in JSON sidecars, which hold UTF-8 only (mien/base/utf8.hpp).
+  for (size_t i = 0; i < args.size(); ++i)
+    if (!mien::is_utf8(args[i])) {
+      std::cerr << "mien: error: argument " << i + 1 << " ('" << mien::escape_non_utf8(args[i])
+                << "') is not UTF-8 text: the sidecars record file names as JSON, which holds "
+                   "UTF-8 only; rename the file\n";
+      return 2;
+    }
   for (const auto& command : mien::cli::commands()) {
     if (args[0] != command.name) continue;
     try {

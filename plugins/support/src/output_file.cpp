@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "mien/base/error.hpp"
+#include "mien/base/utf8.hpp"
 
 namespace mien::ofx {
 namespace {
@@ -25,6 +26,17 @@ std::string schema_of(const std::string& path) {
 
 void check_output_param(const std::vector<FileParam>& inputs, const FileParam& output,
                         const std::string& schema) {
+  // The sidecar records its inputs' names and is JSON, which holds UTF-8 only: refused before
+  // the analysis runs, not after (mien/base/utf8.hpp).
+  for (const FileParam& file : inputs)
+    if (!is_utf8(file.path))
+      throw Error({{}, {}, file.param}, "the file name '" + escape_non_utf8(file.path) +
+                                            "' is not UTF-8 text, which the sidecar (JSON) must "
+                                            "record; rename the file");
+  if (!is_utf8(output.path))
+    throw Error({{}, {}, output.param}, "the file name '" + escape_non_utf8(output.path) +
+                                            "' is not UTF-8 text, which a sidecar (JSON) must be "
+                                            "named in; rename the file");
   // The same file, by device and inode after links: only a file that exists can be an input.
   struct stat output_file {};
   if (::stat(output.path.c_str(), &output_file) == 0)
