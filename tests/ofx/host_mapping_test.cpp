@@ -216,6 +216,32 @@ TEST(HostMapping, AShiftedRegionOfDefinitionMovesTheDataWindowAtEveryScale) {
   }
 }
 
+// One frame of another size in a plate (#27, item 5): it would be composed into the first
+// frame's project at the wrong place and size. That frame fails naming its file and both
+// sizes; the others render.
+TEST(HostMapping, AFrameOfAnotherSizeInAReadNodeFailsNamingTheFile) {
+  TempDir dir;
+  const std::string in = write_fixture(dir.path(), "plate", 1, 3, kDisplay);
+  write_fixture(dir.path(), "plate", 2, 2, Rect{0, 0, 16, 12});
+  const std::string out = (dir / "out.####.exr").string();
+  const std::string graph =
+      write_graph(dir / "g.json", "1-3",
+                  {read_node("plate", in),
+                   effect_node("shift", "org.mien.test.Shift", {{"Source", "plate"}}, {{"dx", 1}}),
+                   write_node("out", out, "shift")});
+  const RunResult run = run_render({graph, "--keep-going"});
+  EXPECT_EQ(run.status, 1);
+  EXPECT_NE(
+      run.errors.find(FrameSequence(in).path(2) +
+                      ": frame 2: node 'plate': the frame is 16x12 (pixel aspect 1), "
+                      "the sequence's first frame 8x6 (pixel aspect 1): one read node is one shot"),
+      std::string::npos)
+      << run.errors;
+  EXPECT_FALSE(fs::exists(FrameSequence(out).path(2)));
+  EXPECT_TRUE(fs::exists(FrameSequence(out).path(1))) << run.errors;
+  EXPECT_TRUE(fs::exists(FrameSequence(out).path(3))) << run.errors;
+}
+
 // A region of definition no image can have (#27, item 12): the frame fails naming the node,
 // the frame and the region, before anything is allocated; the other frames are not affected
 // by it (--keep-going renders nothing either way, each frame asks the same region).

@@ -181,6 +181,7 @@ void setup_read(RenderNode& node, const std::string& graph_file) {
   node.file_frames.insert(frames.begin(), frames.end());
   const ImageHeader header = read_image_header(node.sequence->path(frames.front()));
   node.pixel_aspect = header.pixel_aspect;
+  node.display = header.display_window;
   const bool alpha = std::find(header.channels.begin(), header.channels.end(), "A") !=
                      header.channels.end();
   node.premultiplication = alpha ? kOfxImagePreMultiplied : kOfxImageOpaque;

@@ -29,6 +29,9 @@ struct RenderNode {
   // Read and write nodes.
   std::unique_ptr<FrameSequence> sequence;
   std::set<int> file_frames;  // read nodes: the frames on disk
+  // Read nodes: the first frame's display window; every frame must share its size (one
+  // sequence is one shot, as the command line holds it).
+  Rect display;
   // Effects.
   Plugin* plugin = nullptr;
   std::string context;

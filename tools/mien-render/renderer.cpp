@@ -11,6 +11,7 @@
 
 #include "action_context.hpp"
 #include "mien/base/error.hpp"
+#include "mien/base/option_table.hpp"
 #include "sequence_io.hpp"
 
 namespace mien::render {
@@ -50,6 +51,22 @@ std::vector<OfxRectI> tiles_of(const OfxRectI& window, int width, int height) {
 
 [[noreturn]] void fail(const RenderNode& node, double time, const std::string& what) {
   throw Error({"", static_cast<int>(std::lround(time)), ""}, node.label() + ": " + what);
+}
+
+// A read node's frame of another size or pixel aspect than its first frame's would be composed
+// into the first frame's project at the wrong place and size: the frame fails, naming the file.
+void require_sequence_frame(const RenderNode& node, const ImageHeader& header,
+                            const std::string& path, int frame) {
+  const Rect& d = header.display_window;
+  if (d.width != node.display.width || d.height != node.display.height ||
+      header.pixel_aspect != node.pixel_aspect)
+    throw Error({path, frame, ""},
+                "node '" + node.graph->name + "': the frame is " + std::to_string(d.width) + "x" +
+                    std::to_string(d.height) + " (pixel aspect " +
+                    format_option_number(header.pixel_aspect) + "), the sequence's first frame " +
+                    std::to_string(node.display.width) + "x" + std::to_string(node.display.height) +
+                    " (pixel aspect " + format_option_number(node.pixel_aspect) +
+                    "): one read node is one shot");
 }
 
 OfxRectD unite(const OfxRectD& a, const OfxRectD& b) {
@@ -370,8 +387,12 @@ OfxRectD Renderer::region(RenderNode& node, double time, int factor, Job& job) {
   if (auto it = job.regions.find(key); it != job.regions.end()) return it->second;
   OfxRectD rod{0, 0, 0, 0};
   if (node.graph->kind == GraphNode::Kind::read) {
-    if (const auto file = read_frame_at(node, time))
-      rod = canonical_region(read_image_header(node.sequence->path(file->frame)));
+    if (const auto file = read_frame_at(node, time)) {
+      const std::string path = node.sequence->path(file->frame);
+      const ImageHeader header = read_image_header(path);
+      require_sequence_frame(node, header, path, file->frame);
+      rod = canonical_region(header);
+    }
   } else {
     // Default: the union of the connected inputs (the Source clip's, for a filter). An input
     // that has no frame at this time (a hole in a sequence) fails only a plug-in that takes
