@@ -213,7 +213,8 @@ class BoundaryBlend : public Effect {
                                              int frame, mien::FlowStart start,
                                              const mien::Rect& bounds) {
     const std::string fit_path = fit_file_.value(args.time);
-    auto stage = flows_.get(model_file_.value(args.time), fit_path, retime_file_.value(args.time));
+    auto stage =
+        shared_flow_stage(model_file_.value(args.time), fit_path, retime_file_.value(args.time));
     const double to_frame =
         sidecar_to_frame_scale(host, stage->fit().image_width, stage->fit().image_height, fit_path);
     const mien::ExpressionFlowOptions options = flow_options_.value(args.time);
@@ -253,8 +254,8 @@ class BoundaryBlend : public Effect {
   OptionParams<mien::ExpressionFlowOptions> flow_options_;  // expression_flow_option_table()
   FrameOffsetParam frame_offset_;
   SidecarCache<mien::FitSidecar> fits_{[](const std::string& path) { return mien::read_fit_sidecar(path); }};
-  SidecarCache<mien::RetimeSidecar> retimes_{[](const std::string& path) { return mien::read_retime_sidecar(path); }};
-  FlowStageCache flows_;
+  SidecarCache<mien::RetimeSidecar> retimes_{
+      [](const std::string& path) { return mien::read_retime_sidecar(path); }};
   mien::FrameCache<DrawnFlow> drawn_flows_{2};  // the frames being rendered in tiles
   mien::BoundaryBlendStage stage_{4};  // a few frames' plans: tiles of frames rendered at once
 };

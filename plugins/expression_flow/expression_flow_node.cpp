@@ -53,7 +53,7 @@ class ExpressionFlow : public Effect {
     if (!output) throw mien::Error({}, "the host gave no output image");
     const PixelView& out = output.view();
     if (out.components != 4) throw mien::Error({}, "the flow is an RGBA image");
-    const std::shared_ptr<const mien::ExpressionFlowStage> stage = stages_.get(
+    const std::shared_ptr<const mien::ExpressionFlowStage> stage = shared_flow_stage(
         model_file_.value(args.time), fit_file_.value(args.time), retime_file_.value(args.time));
     // The fit's full-resolution frame on the host's, at its render scale.
     const HostFrame frame = host_frame(source_, output, args.time, args.render_scale);
@@ -73,7 +73,6 @@ class ExpressionFlow : public Effect {
   StringParam model_file_;
   OptionParams<mien::ExpressionFlowOptions> options_;  // expression_flow_option_table()
   FrameOffsetParam frame_offset_;
-  FlowStageCache stages_;
 };
 
 void describe_in_context(OfxImageEffectHandle descriptor, const std::string&) {

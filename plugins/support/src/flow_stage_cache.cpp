@@ -1,5 +1,8 @@
 #include "mien/ofx/flow_stage_cache.hpp"
 
+#include <deque>
+#include <tuple>
+
 #include "mien/base/cache_paths.hpp"
 #include "mien/model/model_cache.hpp"
 #include "mien/ofx/option_params.hpp"
@@ -25,6 +28,35 @@ std::shared_ptr<const ExpressionFlowStage> FlowStageCache::get(const std::string
   if (stage_ && stage_->made_from(model, fit, retime)) return stage_;
   stage_ = std::make_shared<const ExpressionFlowStage>(model, fit, fit_path, retime, retime_path);
   return stage_;
+}
+
+std::shared_ptr<const ExpressionFlowStage> shared_flow_stage(const std::string& model_name,
+                                                             const std::string& fit_path,
+                                                             const std::string& retime_path) {
+  using Names = std::tuple<std::string, std::string, std::string>;
+  struct Entry {
+    Names names;
+    std::shared_ptr<FlowStageCache> cache;
+  };
+  // A few shots or edits open at once; each cache holds one stage (a frame-sized mesh basis).
+  constexpr size_t kKept = 4;
+  static std::mutex mutex;
+  static std::deque<Entry> entries;  // most recently used first
+  const Names names{model_name, fit_path, retime_path};
+  std::shared_ptr<FlowStageCache> cache;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    for (auto it = entries.begin(); it != entries.end(); ++it)
+      if (it->names == names) {
+        cache = it->cache;
+        entries.erase(it);
+        break;
+      }
+    if (!cache) cache = std::make_shared<FlowStageCache>();
+    entries.push_front({names, cache});
+    if (entries.size() > kKept) entries.pop_back();
+  }
+  return cache->get(model_name, fit_path, retime_path);  // its own lock: other files go on
 }
 
 }  // namespace mien::ofx

@@ -1,8 +1,9 @@
 // The expression flow stage of a node's files as they are now: Expression Flow renders it as
 // an image, Boundary Blend draws it inside when no Flow clip is connected. Built once per
-// content of the model, fit and retime files and shared by the instance's concurrent renders;
-// the model itself is the process's (mien/model/model_cache.hpp), so an instance per frame
-// loads it once.
+// content of the model, fit and retime files and shared by every instance in the process
+// (shared_flow_stage): a host that makes an instance per frame (MLT's melt) would otherwise
+// build the edit's frames and the mesh topology again for every frame. The model itself is the
+// process's too (mien/model/model_cache.hpp).
 #pragma once
 
 #include <memory>
@@ -40,5 +41,11 @@ class FlowStageCache {
   std::mutex mutex_;  // guards stage_
   std::shared_ptr<const ExpressionFlowStage> stage_;
 };
+
+// The stage of these files from a process-wide set of caches, one per (model, fit, retime)
+// names, the last few used kept. Thread-safe.
+std::shared_ptr<const ExpressionFlowStage> shared_flow_stage(const std::string& model_name,
+                                                             const std::string& fit_path,
+                                                             const std::string& retime_path);
 
 }  // namespace mien::ofx
