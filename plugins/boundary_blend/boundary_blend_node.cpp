@@ -134,8 +134,14 @@ class BoundaryBlend : public Effect {
     Image retimed;
     if (!blend.same_frame) {
       retimed = retimed_->fetch(args.time);
+      // Connected (flow_start() says so), so the host had no image there: the source frame
+      // the retime draws from is what is missing, more likely than the connection.
       if (!retimed)
-        throw mien::Error({{}, frame, kRetimed}, "no Retimed image (connect Retime DTW's output)");
+        throw mien::Error({{}, frame, kRetimed},
+                          "the Retimed input gave no image for frame " + std::to_string(frame) +
+                              " (its source position " +
+                              mien::format_option_number(retimed_frame->source_position) +
+                              "): is that source frame missing from the plate?");
       blend.source = to_core_view(retimed.view(), host.height);
     } else {
       blend.source = blend.target;  // not read: s(t) = t

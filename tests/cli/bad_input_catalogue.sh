@@ -368,6 +368,13 @@ expect "edit -o = the source pattern" 1 "plates/plate.0001.exr: is also an input
 expect "edit -o = the source, spelt another way" 1 "is the same file as the input 'plates/plate.0001.exr'" \
   "$mien" edit 'plates/plate.####.exr' 1-3 -o './plates/../plates/plate.%04d.exr' --alpha 0.5
 
+# Every file of the edit's work folder is checked before any stage runs (#27, item 14): a
+# before_after.mp4 that is a folder failed only after track, fit, retime, flow and blend.
+mkdir -p w/before_after.mp4
+expect "edit with a before_after.mp4 that is a folder" 1 "w/before_after.mp4: is a directory ... regular files only" \
+  "$mien" edit 'plates/plate.####.exr' 1-3 -o 'edited/e.####.exr' --alpha 0.5 --work w
+rmdir w/before_after.mp4 w
+
 # A file name that is not UTF-8 (Latin-1 bytes) cannot be recorded in a JSON sidecar: refused
 # before any work (#27, item 13), the bytes shown escaped. The whole fit ran first, then
 # failed writing its sidecar ("invalid UTF-8 byte"), naming no file.

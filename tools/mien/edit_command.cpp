@@ -12,6 +12,7 @@
 #include "command.hpp"
 #include "edit_review.hpp"
 #include "frame_pool.hpp"
+#include "mien/base/atomic_file.hpp"
 #include "mien/base/error.hpp"
 #include "mien/edit/retime_option_table.hpp"
 #include "mien/image/frame_rate.hpp"
@@ -142,6 +143,19 @@ int run_edit(const std::vector<std::string>& args) {
     std::vector<std::string> inputs = sequence_paths(source, frames);
     if (a.has("landmarks")) inputs.push_back(a.get("landmarks", ""));
     check_outputs(inputs, sequence_paths(out, frames));
+  }
+  // Every file the edit writes in its work folder, before any stage runs or folder is made: a
+  // before_after.mp4 that is a folder failed only after the whole edit (docs/reliability.md,
+  // "Output paths"). A work folder that does not exist yet holds nothing in the way.
+  if (fs::is_directory(work)) {
+    std::vector<std::string> written = {"fit.json",          "retime.json", "retime.png",
+                                        "contact_sheet.png", "fastest.png", "before_after.mp4"};
+    if (!a.has("landmarks")) written.push_back("landmarks.json");
+    if (a.has("refine"))
+      written.insert(written.end(), {"fit.unrefined.json", "landmarks.refined.json"});
+    if (a.has("check"))
+      written.insert(written.end(), {"check.landmarks.json", "check.fit.json", "check.png"});
+    for (const std::string& name : written) resolve_output_path((work / name).string());
   }
   fs::create_directories(work / "flow");
   if (const fs::path folder = fs::path(out.pattern()).parent_path(); !folder.empty()) fs::create_directories(folder);

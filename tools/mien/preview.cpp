@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "canvas.hpp"
+#include "mien/base/atomic_file.hpp"
 #include "mien/base/error.hpp"
 #include "mien/image/image.hpp"
 #include "mien/image/image_view.hpp"
@@ -88,8 +89,10 @@ bool write_before_after_movie(const FrameSequence& source, const FrameSequence& 
   const cv::Mat first = display_frame(source.path(frames.front()));
   // Even sizes for yuv420p: the side-by-side frame is padded by a pixel where needed.
   const int width = (2 * first.cols + 1) / 2 * 2, height = (first.rows + 1) / 2 * 2;
-  const std::filesystem::path target(path);
-  const std::string temporary = (target.parent_path() / ("." + target.filename().string() + ".mien-tmp.mp4")).string();
+  // Written as every output is (mien/base/atomic_file.hpp): a folder or device refused, a link
+  // written through, a temporary named by host and process that a dead run's cleanup removes.
+  AtomicFile file(path);
+  const std::string& temporary = file.temporary_path();
   const std::string command = "ffmpeg -v error -nostdin -y -f rawvideo -pix_fmt bgr24 -s " + std::to_string(width) +
                               "x" + std::to_string(height) + " -framerate " + std::to_string(fps) +
                               " -i - -c:v libx264 -pix_fmt yuv420p -crf 16 " + shell_quote(temporary);
@@ -101,18 +104,15 @@ bool write_before_after_movie(const FrameSequence& source, const FrameSequence& 
     const cv::Mat before = display_frame(source.path(frame)), after = display_frame(edited.path(frame));
     if (before.size() != first.size() || after.size() != first.size()) {
       pclose(pipe);
-      std::filesystem::remove(temporary);
       throw Error({edited.path(frame), frame, {}}, "frame size differs from the first source frame's");
     }
     before.copyTo(both(cv::Rect(0, 0, first.cols, first.rows)));
     after.copyTo(both(cv::Rect(first.cols, 0, first.cols, first.rows)));
     written = written && std::fwrite(both.data, 1, both.total() * 3, pipe) == both.total() * 3;
   }
-  if (pclose(pipe) != 0 || !written) {
-    std::filesystem::remove(temporary);
+  if (pclose(pipe) != 0 || !written)
     throw Error({path, {}, {}}, "ffmpeg failed to encode the preview");
-  }
-  std::filesystem::rename(temporary, target);
+  file.commit();
   return true;
 }
 
