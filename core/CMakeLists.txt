@@ -10,6 +10,7 @@ add_library(mien_core
   src/base/error.cpp
   src/base/option_table.cpp
   src/base/provenance.cpp
+  src/base/run_lock.cpp
   src/base/text_file.cpp
   src/base/utf8.cpp
   src/image/frame_rate.cpp

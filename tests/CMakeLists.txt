@@ -38,6 +38,7 @@ endfunction()
 mien_test(base/atomic_file_test)
 mien_test(base/frame_cache_test)
 mien_test(base/utf8_test)
+mien_test(base/run_lock_test)
 mien_test(fit/banded_solver_test)
 mien_test(pixels/boundary_blend_test support/face_render.cpp)
 # The command line's clip import (it runs ffmpeg: a front end's work, not core's).

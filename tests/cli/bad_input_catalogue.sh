@@ -12,10 +12,11 @@ trap 'rm -rf "$work"' EXIT
 cd "$work" || exit 1
 failures=0 passed=0
 
-# Everything under the folder: kinds, link targets, and checksums of regular files.
+# Everything under the folder: kinds, link targets, and checksums of regular files (a lock
+# file's content excepted: it records who last held it, mien/base/run_lock.hpp).
 snapshot() {
   find . -mindepth 1 -printf '%y %p -> %l\n' | sort
-  find . -path ./big -prune -o -type f -print0 | sort -z | xargs -0 -r sha256sum
+  find . -path ./big -prune -o -type f ! -name '*.mien-lock' -print0 | sort -z | xargs -0 -r sha256sum
 }
 fail() {
   echo "not ok - $1: $2"
@@ -374,6 +375,19 @@ mkdir -p w/before_after.mp4
 expect "edit with a before_after.mp4 that is a folder" 1 "w/before_after.mp4: is a directory ... regular files only" \
   "$mien" edit 'plates/plate.####.exr' 1-3 -o 'edited/e.####.exr' --alpha 0.5 --work w
 rmdir w/before_after.mp4 w
+
+# One run at a time into a work folder and into an output pattern (#27, item 3): with the
+# lock held (here by flock(1), as a running edit or blend holds it), a second run is refused
+# before any work, naming the folder or the pattern; nothing is written. (mien blend takes
+# its lock once its inputs are checked: edit_graph_test runs it on real frames.)
+mkdir -p w/flow edited
+: >w/.mien-edit.mien-lock
+: >edited/.e.####.exr.mien-lock
+expect "edit into a work folder in use" 1 "w: is in use by another run ... wait for it to end" \
+  flock w/.mien-edit.mien-lock "$mien" edit 'plates/plate.####.exr' 1-3 -o 'edited/e.####.exr' --alpha 0.5 --work w
+expect "edit into an output pattern in use" 1 "edited/e.####.exr: is in use by another run" \
+  flock edited/.e.####.exr.mien-lock "$mien" edit 'plates/plate.####.exr' 1-3 -o 'edited/e.####.exr' --alpha 0.5 --work w
+rm -rf w edited
 
 # A file name that is not UTF-8 (Latin-1 bytes) cannot be recorded in a JSON sidecar: refused
 # before any work (#27, item 13), the bytes shown escaped. The whole fit ran first, then

@@ -102,6 +102,17 @@ idiff -q -fail 0.35 -failpercent 1 -warn 0.35 -warnpercent 1 "$scratch/node_flow
   >"$scratch/log" 2>&1 ||
   fail "the flow at proxy 0.5 disagrees with the full-size flow halved: $(cat "$scratch/log")"
 
+# mien blend into a pattern another run is writing (its lock held, here by flock(1)): refused
+# once the inputs are checked, naming the pattern; the frames there stay as they are.
+before=$(sha256sum "$scratch"/cli_out/e.*.exr)
+if flock "$scratch/cli_out/.e.####.exr.mien-lock" "$mien" blend "$shot" --retime "$scratch/t.retime.json" \
+  --flow "$scratch/cli_flow/f.####.exr" -o "$scratch/cli_out/e.####.exr" >"$scratch/log" 2>&1; then
+  fail "mien blend wrote into a pattern another run holds"
+else
+  grep -q "cli_out/e.####.exr: is in use by another run" "$scratch/log" || fail "the refusal does not name the pattern: $(cat "$scratch/log")"
+fi
+[[ "$(sha256sum "$scratch"/cli_out/e.*.exr)" == "$before" ]] || fail "a refused mien blend changed the frames"
+
 # Boundary Blend without a Flow input draws the flow itself: the same frames as with it.
 sed -e 's|, "Flow": "flow"||' -e 's|/node_out/|/drawn_out/|' "$scratch/blend.graph.json" >"$scratch/drawn.graph.json"
 grep -q '"Flow"' "$scratch/drawn.graph.json" && fail "the drawn-flow graph still connects Flow"

@@ -7,6 +7,7 @@
 #include <iostream>
 #include <map>
 #include <mutex>
+#include <optional>
 
 #include "arguments.hpp"
 #include "command.hpp"
@@ -16,6 +17,7 @@
 #include "mien/image/frame_sequence.hpp"
 #include "mien/image/image_view.hpp"
 #include "mien/image/output_check.hpp"
+#include "mien/image/sequence_lock.hpp"
 #include "mien/pixels/boundary_blend.hpp"
 #include "mien/pixels/flow_image.hpp"
 #include "mien/pixels/frame_interpolation.hpp"
@@ -147,6 +149,11 @@ void run_blend_job(const BlendJob& job) {
       throw Error({flow.path(t), t, "mien:frame"}, "is the flow of frame " + std::to_string(provenance.frame) +
                                                       " (from " + format_source_position(provenance.source_position) + ")");
   }
+
+  // One blend at a time into an output pattern: two runs of different edits into one -o both
+  // exited 0 with their frames mixed. The second is refused, naming the first.
+  std::optional<SequenceLock> lock;
+  if (job.lock_output) lock.emplace(out, RunLock::IfHeld::refuse, "mien blend");
 
   std::mutex mutex;
   int left_alone = 0, worst_seam_frame = -1;

@@ -14,10 +14,12 @@
 #include "frame_pool.hpp"
 #include "mien/base/atomic_file.hpp"
 #include "mien/base/error.hpp"
+#include "mien/base/run_lock.hpp"
 #include "mien/edit/retime_option_table.hpp"
 #include "mien/image/frame_rate.hpp"
 #include "mien/image/frame_sequence.hpp"
 #include "mien/image/output_check.hpp"
+#include "mien/image/sequence_lock.hpp"
 #include "mien/model/model_cache.hpp"
 #include "mien/pixels/boundary_blend.hpp"
 #include "mien/pixels/expression_flow.hpp"
@@ -159,6 +161,12 @@ int run_edit(const std::vector<std::string>& args) {
   }
   fs::create_directories(work / "flow");
   if (const fs::path folder = fs::path(out.pattern()).parent_path(); !folder.empty()) fs::create_directories(folder);
+  // One edit at a time in a work folder and into an output pattern, for the whole run: two
+  // runs into one --work folder mixed their sidecars, and the first exited 0 with the
+  // second's frames. A second run is refused, naming the first (mien/base/run_lock.hpp).
+  const RunLock work_lock((work / ".mien-edit.mien-lock").string(), work.string(), "mien edit",
+                          RunLock::IfHeld::refuse);
+  const SequenceLock output_lock(out, RunLock::IfHeld::refuse, "mien edit");
   const auto in_work = [&](const std::string& name) { return (work / name).string(); };
 
   // The track of the source frames, or of the edited frames (--check).
@@ -227,6 +235,7 @@ int run_edit(const std::vector<std::string>& args) {
   blend.frames = frames;
   blend.options = blend_options;
   blend.threads = threads;
+  blend.lock_output = false;  // held for the whole edit (output_lock)
   run_stage("blend", run_blend_job, blend);
 
   if (a.has("check")) {

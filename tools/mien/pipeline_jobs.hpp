@@ -75,6 +75,9 @@ struct BlendJob {
   std::optional<std::vector<int>> frames;  // default: every frame of the retime
   BoundaryBlendOptions options;
   int threads = 1;
+  // Take the output pattern's lock (refusing a run that holds it) once the inputs are checked;
+  // off for a caller that holds it already (mien edit, for its whole run).
+  bool lock_output = true;
 };
 void run_blend_job(const BlendJob& job);
 

@@ -1,14 +1,5 @@
 #include "mien/image/sequence_lock.hpp"
 
-#include <fcntl.h>
-#include <sys/file.h>
-#include <unistd.h>
-
-#include <cerrno>
-#include <cstring>
-
-#include "mien/base/error.hpp"
-
 namespace mien {
 
 std::string SequenceLock::lock_path(const FrameSequence& sequence) {
@@ -21,22 +12,8 @@ std::string SequenceLock::lock_path(const FrameSequence& sequence) {
          sequence.suffix() + ".mien-lock";
 }
 
-SequenceLock::SequenceLock(const FrameSequence& sequence) {
-  const std::string path = lock_path(sequence);
-  fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-  if (fd_ < 0)
-    throw Error({sequence.pattern(), {}, {}},
-                "cannot create the sequence's lock file '" + path + "': " + std::strerror(errno));
-  while (::flock(fd_, LOCK_EX) != 0) {
-    if (errno == EINTR) continue;
-    const std::string reason = std::strerror(errno);
-    ::close(fd_);
-    throw Error({sequence.pattern(), {}, {}}, "cannot lock '" + path + "': " + reason);
-  }
-}
-
-SequenceLock::~SequenceLock() {
-  if (fd_ >= 0) ::close(fd_);  // closing drops the lock
-}
+SequenceLock::SequenceLock(const FrameSequence& sequence, RunLock::IfHeld if_held,
+                           const std::string& holder)
+    : lock_(lock_path(sequence), sequence.pattern(), holder, if_held) {}
 
 }  // namespace mien

@@ -9,16 +9,23 @@
 // kernel drops the lock when its process ends, killed or not.
 #pragma once
 
+#include <memory>
+#include <string>
+
+#include "mien/base/run_lock.hpp"
 #include "mien/image/frame_sequence.hpp"
 
 namespace mien {
 
 class SequenceLock {
  public:
-  // Waits until no other process holds the lock of `sequence`. Throws mien::Error naming
-  // the pattern when the lock file cannot be created (a missing or read-only folder).
-  explicit SequenceLock(const FrameSequence& sequence);
-  ~SequenceLock();
+  // Waits until no other process holds the lock of `sequence` (or, with IfHeld::refuse,
+  // throws mien::Error naming the pattern and the run that holds it). Throws mien::Error
+  // naming the pattern when the lock file cannot be created (a missing or read-only folder).
+  // `holder` is recorded in the lock file for such messages (mien/base/run_lock.hpp).
+  explicit SequenceLock(const FrameSequence& sequence,
+                        RunLock::IfHeld if_held = RunLock::IfHeld::wait,
+                        const std::string& holder = "mien");
   SequenceLock(const SequenceLock&) = delete;
   SequenceLock& operator=(const SequenceLock&) = delete;
 
@@ -26,7 +33,7 @@ class SequenceLock {
   static std::string lock_path(const FrameSequence& sequence);
 
  private:
-  int fd_ = -1;
+  RunLock lock_;
 };
 
 }  // namespace mien
