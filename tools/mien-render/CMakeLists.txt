@@ -3,6 +3,7 @@
 add_executable(mien-render
   action_context.cpp
   cpu_guard.cpp
+  bundle_probe.cpp
   graph.cpp
   host.cpp
   host_image.cpp
@@ -19,6 +20,7 @@ add_executable(mien-render
   plugin_cache.cpp
   progress_suite.cpp
   property_set.cpp
+  render_thread.cpp
   renderer.cpp
   sequence_io.cpp
   thread_pool.cpp

@@ -1,8 +1,8 @@
 #include "graph.hpp"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <map>
 #include <set>
 #include <sstream>
@@ -19,6 +19,7 @@ namespace {
 
 constexpr const char* kSchema = "mien-render-graph";
 constexpr int kVersion = 1;
+constexpr int kMaxJsonDepth = 64;  // as the sidecars' readers (docs/reliability.md)
 
 [[noreturn]] void fail(const std::string& file, const std::string& field, const std::string& what) {
   throw Error({file, std::nullopt, field}, what);
@@ -157,17 +158,41 @@ Graph parse_graph(const nlohmann::json& document, const std::string& file) {
     }
   }
   if (!any_writer) fail(file, "nodes", "no write node: nothing would be rendered");
-  evaluation_order(graph);  // throws on a cycle
+  // Rendering a node evaluates its inputs first, one call deeper per node of the longest
+  // chain: the limit bounds that depth (the render threads' stacks are sized for it).
+  std::map<const GraphNode*, int> depth;
+  for (const GraphNode* node : evaluation_order(graph)) {  // throws on a cycle
+    int& d = depth[node];
+    for (const auto& [clip, source] : node->inputs)
+      d = std::max(d, depth.at(graph.find(source)) + 1);
+    if (node->kind == GraphNode::Kind::effect && d > kMaxGraphDepth)
+      fail(file, "node '" + node->name + "'",
+           "lies more than " + std::to_string(kMaxGraphDepth) +
+               " nodes downstream of a read node: split the graph into several renders");
+  }
   return graph;
 }
 
 Graph load_graph(const std::string& path) {
+  std::error_code error;
+  if (fs::is_directory(path, error)) fail(path, "", "is a folder, not a graph file");
   std::ifstream in(path);
   if (!in) fail(path, "", "cannot open the graph file");
+  // Nesting is limited while parsing: walking or freeing a document nested 300,000 deep
+  // recurses that deep. A graph needs 5 levels (a parameter's list of values).
+  const nlohmann::json::parser_callback_t limit_depth =
+      [&](int depth, nlohmann::json::parse_event_t event, nlohmann::json&) {
+        using Event = nlohmann::json::parse_event_t;
+        if (depth >= kMaxJsonDepth && (event == Event::object_start || event == Event::array_start))
+          fail(path, "",
+               "nests objects and lists deeper than " + std::to_string(kMaxJsonDepth) +
+                   " levels: not a graph file");
+        return true;
+      };
   nlohmann::json document;
   try {
-    document = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
+    document = nlohmann::json::parse(in, limit_depth);
+  } catch (const nlohmann::json::exception& e) {  // parse_error, and out_of_range for 1e999
     fail(path, "", std::string("not valid JSON: ") + e.what());
   }
   return parse_graph(document, path);
@@ -228,18 +253,34 @@ void check_graph_outputs(const Graph& graph, const std::vector<int>& frames) {
 }
 
 std::vector<const GraphNode*> evaluation_order(const Graph& graph) {
+  // Depth first, with a stack of its own: a file sets the graph's depth, so the walk must not
+  // recurse once per node (a chain of 6,000 nodes overflowed the thread's stack).
   std::vector<const GraphNode*> order;
   std::map<std::string, int> state;  // 1 visiting, 2 done
-  std::function<void(const GraphNode&)> visit = [&](const GraphNode& node) {
-    int& s = state[node.name];
-    if (s == 2) return;
-    if (s == 1) fail(graph.file, "node '" + node.name + "'", "is part of a cycle");
-    s = 1;
-    for (const auto& [clip, source] : node.inputs) visit(*graph.find(source));
-    state[node.name] = 2;
-    order.push_back(&node);
+  struct Visit {
+    const GraphNode* node;
+    std::map<std::string, std::string>::const_iterator next_input;
   };
-  for (const auto& node : graph.nodes) visit(node);
+  for (const auto& root : graph.nodes) {
+    if (state[root.name] == 2) continue;
+    std::vector<Visit> stack{{&root, root.inputs.begin()}};
+    state[root.name] = 1;
+    while (!stack.empty()) {
+      Visit& top = stack.back();
+      if (top.next_input == top.node->inputs.end()) {
+        state[top.node->name] = 2;
+        order.push_back(top.node);
+        stack.pop_back();
+        continue;
+      }
+      const GraphNode& input = *graph.find((top.next_input++)->second);
+      int& s = state[input.name];
+      if (s == 1) fail(graph.file, "node '" + input.name + "'", "is part of a cycle");
+      if (s == 2) continue;
+      s = 1;
+      stack.push_back({&input, input.inputs.begin()});
+    }
+  }
   return order;
 }
 

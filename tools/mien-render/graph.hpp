@@ -47,6 +47,9 @@ Graph parse_graph(const nlohmann::json& document, const std::string& file);
 // folder), or another write node's frames.
 void check_graph_outputs(const Graph& graph, const std::vector<int>& frames);
 
+// The most effect nodes a path from a read node to a write node may hold (docs/formats.md).
+constexpr int kMaxGraphDepth = 1000;
+
 // Nodes ordered so that every node comes after its inputs (the file's order otherwise).
 std::vector<const GraphNode*> evaluation_order(const Graph& graph);
 

@@ -32,7 +32,7 @@ std::string short_context(const std::string& context) {
 
 bool list_plugins(PluginCache& plugins, std::ostream& out) {
   bool all_ok = true;
-  for (const auto& plugin : plugins.plugins()) {
+  for (const auto& plugin : plugins.all_plugins()) {
     out << plugin->identifier() << " " << plugin->major() << "." << plugin->minor() << "  ("
         << plugin->binary().bundle_path << ")\n";
     try {

@@ -205,8 +205,12 @@ void setup_effect(RenderNode& node, PluginCache& plugins, const ProjectFormat& p
   node.plugin = plugins.find(g.plugin, g.major_version);
   if (!node.plugin) {
     std::string version = g.major_version ? " version " + std::to_string(*g.major_version) : "";
+    const size_t skipped = plugins.problems().size();
     fail(node, "no plug-in '" + g.plugin + "'" + version +
-                   " on the plug-in path (OFX_PLUGIN_PATH and --plugin-path)");
+                   " on the plug-in path (OFX_PLUGIN_PATH and --plugin-path)" +
+                   (skipped ? "; " + std::to_string(skipped) +
+                                  " binaries or plug-ins there were skipped: --list says why"
+                            : ""));
   }
   node.plugin->ensure_described();
   node.context = choose_context(node);

@@ -125,42 +125,30 @@ void Plugin::unload() {
   loaded_ = false;
 }
 
-void PluginCache::open_binary(const std::string& bundle, const std::string& binary) {
+void PluginCache::open(PluginBinary& binary) {
+  if (binary.opened) return;
+  binary.opened = true;
   // RTLD_LOCAL: each bundle keeps its own symbols (two bundles may both link libmien).
-  void* library = dlopen(binary.c_str(), RTLD_NOW | RTLD_LOCAL);
-  if (!library) {
+  void* library = dlopen(binary.binary_path.c_str(), RTLD_NOW | RTLD_LOCAL);
+  if (!library) {  // it opened in the child a moment ago
     const char* why = dlerror();
-    problems_.push_back(binary + ": cannot open: " + (why ? why : "unknown reason"));
+    problems_.push_back(binary.binary_path + ": cannot open: " + (why ? why : "unknown reason"));
     return;
   }
-  using Count = int (*)();
-  using Get = OfxPlugin* (*)(int);
-  using SetHost = OfxStatus (*)(const OfxHost*);
-  auto count = reinterpret_cast<Count>(dlsym(library, "OfxGetNumberOfPlugins"));
-  auto get = reinterpret_cast<Get>(dlsym(library, "OfxGetPlugin"));
-  auto set_host = reinterpret_cast<SetHost>(dlsym(library, "OfxSetHost"));
-  if (!count || !get) {
-    problems_.push_back(binary + ": not an OFX plug-in (no OfxGetNumberOfPlugins/OfxGetPlugin)");
-    return;
-  }
-  // OfxSetHost (1.4) comes first when present; kOfxStatFailed means "not for this host".
+  const auto [count, get, set_host] = entry_points(library);
+  binary.library = library;
+  if (!count || !get) return;
   if (set_host && set_host(ofx_host()) == kOfxStatFailed) return;
-  auto entry = std::make_unique<PluginBinary>();
-  entry->bundle_path = bundle;
-  entry->binary_path = binary;
-  entry->library = library;
+  // The child listed these already (bundle_probe.cpp): the same checks, without its messages.
   const int n = count();
+  if (n < 0 || n > kMaxPluginsPerBinary) return;
   for (int i = 0; i < n; ++i) {
     OfxPlugin* plugin = get(i);
     if (!plugin || !plugin->pluginApi || !plugin->pluginIdentifier) continue;
-    if (std::string(plugin->pluginApi) != kOfxImageEffectPluginApi || plugin->apiVersion != 1) {
-      problems_.push_back(binary + ": " + plugin->pluginIdentifier +
-                          ": not an image effect of API version 1, skipped");
+    if (std::string(plugin->pluginApi) != kOfxImageEffectPluginApi || plugin->apiVersion != 1)
       continue;
-    }
-    plugins_.push_back(std::make_unique<Plugin>(entry.get(), plugin));
+    plugins_.push_back(std::make_unique<Plugin>(&binary, plugin));
   }
-  binaries_.push_back(std::move(entry));
 }
 
 void PluginCache::scan(const std::vector<std::string>& extra_paths) {
@@ -172,7 +160,8 @@ void PluginCache::scan(const std::vector<std::string>& extra_paths) {
       if (!item.empty()) folders.push_back(item);
   }
   std::set<std::string> seen;
-  auto open_bundle = [&](const fs::path& bundle) {
+  std::vector<std::string> found_bundles, found_binaries;
+  auto add_bundle = [&](const fs::path& bundle) {
     std::error_code error;
     const std::string canonical = fs::weakly_canonical(bundle, error).string();
     if (!seen.insert(canonical).second) return;
@@ -190,7 +179,8 @@ void PluginCache::scan(const std::vector<std::string>& extra_paths) {
       problems_.push_back(bundle.string() + ": no Contents/Linux-x86-64/*.ofx binary");
       return;
     }
-    open_binary(bundle.string(), binary.string());
+    found_bundles.push_back(bundle.string());
+    found_binaries.push_back(binary.string());
   };
   auto is_bundle = [](const fs::path& p) {
     const std::string name = p.filename().string();
@@ -199,7 +189,7 @@ void PluginCache::scan(const std::vector<std::string>& extra_paths) {
   for (const std::string& folder : folders) {
     std::error_code error;
     if (is_bundle(folder)) {
-      open_bundle(folder);
+      add_bundle(folder);
       continue;
     }
     if (!fs::is_directory(folder, error)) continue;
@@ -213,20 +203,45 @@ void PluginCache::scan(const std::vector<std::string>& extra_paths) {
       }
     }
     std::sort(bundles.begin(), bundles.end());  // a stable order, whatever the file system's
-    for (const auto& bundle : bundles) open_bundle(bundle);
+    for (const auto& bundle : bundles) add_bundle(bundle);
+  }
+  std::vector<BinaryProbe> probes = probe_binaries(found_binaries, ofx_host());
+  for (size_t i = 0; i < probes.size(); ++i) {
+    problems_.insert(problems_.end(), probes[i].problems.begin(), probes[i].problems.end());
+    if (!probes[i].usable) continue;
+    auto entry = std::make_unique<PluginBinary>();
+    entry->bundle_path = found_bundles[i];
+    entry->binary_path = found_binaries[i];
+    entry->listed = std::move(probes[i].plugins);
+    binaries_.push_back(std::move(entry));
   }
 }
 
 Plugin* PluginCache::find(const std::string& identifier, std::optional<unsigned> major) {
-  Plugin* best = nullptr;
-  for (auto& plugin : plugins_) {
-    if (plugin->identifier() != identifier) continue;
-    if (major && plugin->major() != *major) continue;
-    if (!best || plugin->major() > best->major() ||
-        (plugin->major() == best->major() && plugin->minor() > best->minor()))
-      best = plugin.get();
-  }
-  return best;
+  PluginBinary* best_binary = nullptr;
+  const ProbedPlugin* best = nullptr;
+  for (auto& binary : binaries_)
+    for (const ProbedPlugin& plugin : binary->listed) {
+      if (plugin.identifier != identifier) continue;
+      if (major && plugin.major != *major) continue;
+      if (!best || plugin.major > best->major ||
+          (plugin.major == best->major && plugin.minor > best->minor)) {
+        best = &plugin;
+        best_binary = binary.get();
+      }
+    }
+  if (!best) return nullptr;
+  open(*best_binary);
+  for (auto& plugin : plugins_)
+    if (&plugin->binary() == best_binary && plugin->identifier() == identifier &&
+        plugin->major() == best->major && plugin->minor() == best->minor)
+      return plugin.get();
+  return nullptr;  // the binary listed it in the child, but not here
+}
+
+const std::vector<std::unique_ptr<Plugin>>& PluginCache::all_plugins() {
+  for (auto& binary : binaries_) open(*binary);
+  return plugins_;
 }
 
 void PluginCache::unload_all() {

@@ -1,5 +1,6 @@
-// The plug-ins on the plug-in path: bundles found, binaries opened, and each image effect
-// loaded and described on first use (all of them for --list).
+// The plug-ins on the plug-in path: bundles found and their binaries listed in a child
+// process each (bundle_probe.hpp); a binary opened in this process, and each image effect
+// loaded and described, on first use (all of them for --list).
 #pragma once
 
 #include <map>
@@ -9,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "bundle_probe.hpp"
 #include "host_objects.hpp"
 #include "ofxCore.h"
 
@@ -17,6 +19,8 @@ namespace mien::render {
 struct PluginBinary {
   std::string bundle_path;
   std::string binary_path;
+  std::vector<ProbedPlugin> listed;  // what the child process found in it
+  bool opened = false;
   void* library = nullptr;
 };
 
@@ -58,18 +62,20 @@ class Plugin {
 
 class PluginCache {
  public:
-  // Bundles under the folders of $OFX_PLUGIN_PATH (':'-separated) and `extra_paths`.
+  // Bundles under the folders of $OFX_PLUGIN_PATH (':'-separated) and `extra_paths`, each
+  // binary listed in a child process. Call before the process starts threads.
   void scan(const std::vector<std::string>& extra_paths);
   // Highest minor version of `identifier` with the major version asked for (any when
-  // absent); nullptr when there is none.
+  // absent), its binary opened; nullptr when there is none.
   Plugin* find(const std::string& identifier, std::optional<unsigned> major);
-  const std::vector<std::unique_ptr<Plugin>>& plugins() const { return plugins_; }
-  // Binaries that could not be opened or were not OFX, with the reason.
+  // Every listed binary opened: all the plug-ins (--list).
+  const std::vector<std::unique_ptr<Plugin>>& all_plugins();
+  // Binaries that could not be opened or listed, or were not OFX, with the reason.
   const std::vector<std::string>& problems() const { return problems_; }
   void unload_all();
 
  private:
-  void open_binary(const std::string& bundle, const std::string& binary);
+  void open(PluginBinary& binary);
   std::vector<std::unique_ptr<PluginBinary>> binaries_;
   std::vector<std::unique_ptr<Plugin>> plugins_;
   std::vector<std::string> problems_;

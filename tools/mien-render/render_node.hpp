@@ -50,6 +50,10 @@ struct RenderNode {
   OfxRangeD frame_range{0, 0};
   // Inputs by clip name ("Source" for a writer).
   std::map<std::string, RenderNode*> inputs;
+  // The clips of other nodes this one is connected to, and whether any of them belongs to a
+  // temporal effect (which may read this node's image of a frame more than once).
+  int consumers = 0;
+  bool read_by_temporal = false;
 
   // "node 'name' (identifier 1.0)" for effects, "node 'name'" otherwise.
   std::string label() const;

@@ -6,12 +6,14 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
+#include <memory>
 #include <thread>
 #include <tuple>
 
 #include "action_context.hpp"
 #include "mien/base/error.hpp"
 #include "mien/base/option_table.hpp"
+#include "render_thread.hpp"
 #include "sequence_io.hpp"
 
 namespace mien::render {
@@ -21,6 +23,7 @@ struct Renderer::Job {
   int frame = 0;
   std::map<std::tuple<const RenderNode*, double, int>, ImagePtr> images;
   std::map<std::tuple<const RenderNode*, double, int>, OfxRectD> regions;
+  std::map<std::tuple<const RenderNode*, double, int>, int> uses;  // consumers that rendered
 };
 
 // A render action in progress: its output and the input images it declared it needs.
@@ -179,6 +182,66 @@ void Renderer::prepare() {
         break;
     }
   }
+  for (auto& node : nodes_)
+    for (auto& [clip, input] : node->inputs) {
+      ++input->consumers;
+      input->read_by_temporal |= node->temporal;
+    }
+}
+
+namespace {
+
+// The read node at the end of the chain of main inputs (Source, the clip filters have and
+// general effects are built around) upstream of `node`; nullptr when the chain ends at an
+// effect without one (a generator).
+const RenderNode* main_read_node(const RenderNode& node) {
+  const RenderNode* at = &node;
+  while (at->graph->kind == GraphNode::Kind::effect) {
+    const auto source = at->inputs.find(kOfxImageEffectSimpleSourceClipName);
+    if (source == at->inputs.end()) return nullptr;
+    at = source->second;
+  }
+  return at->graph->kind == GraphNode::Kind::read ? at : nullptr;
+}
+
+bool has_other_channels(const ImageHeader& header) {
+  return std::any_of(header.channels.begin(), header.channels.end(), [](const std::string& c) {
+    return c != "R" && c != "G" && c != "B" && c != "A";
+  });
+}
+
+}  // namespace
+
+// An image is kept for the frame only while a node that reads it has still to render, so a
+// frame's memory follows the graph's width rather than its length (a chain of 1,000 nodes
+// held 1,000 images). An image read by a temporal effect, or asked for outside the counted
+// uses (an identity's other time, an undeclared frame), stays for the whole frame: dropping
+// less than possible costs memory, never a wrong pixel.
+// A frame whose data window lies entirely outside its display window renders, but none of
+// it is seen: most likely a plate rendered with a wrong data window. Said once per frame.
+void Renderer::warn_if_unseen(const RenderNode& node, const HostImage& image,
+                              const std::string& path, int frame) {
+  const OfxRectI& b = image.bounds;  // from the display window's corner (sequence_io.hpp)
+  if (overlaps({b.x1, b.y1, b.x2 - b.x1, b.y2 - b.y1},
+               {0, 0, node.display.width, node.display.height}))
+    return;
+  std::lock_guard<std::mutex> lock(calls_mutex_);
+  if (!warned_unseen_.insert({&node, frame}).second) return;
+  std::fprintf(stderr,
+               "mien-render: warning: frame %d: node '%s': %s: its data window lies entirely "
+               "outside its display window: nothing of it is seen\n",
+               frame, node.graph->name.c_str(), path.c_str());
+}
+
+void Renderer::release_inputs(const RenderNode& node, double time, int factor, Job& job) {
+  if (node.temporal) return;  // its inputs are kept (read_by_temporal)
+  for (const auto& [clip, input] : node.inputs) release_use(job, *input, time, factor);
+}
+
+void Renderer::release_use(Job& job, const RenderNode& input, double time, int factor) {
+  if (input.read_by_temporal) return;
+  const auto key = std::make_tuple(&input, time, factor);
+  if (++job.uses[key] == input.consumers) job.images.erase(key);
 }
 
 // A render range past a read node's sequence is held or black there, as Nuke's and Natron's
@@ -320,10 +383,13 @@ int Renderer::render_frames(const std::vector<int>& frames, unsigned threads,
       }
     }
   };
-  std::vector<std::thread> workers;
-  for (unsigned t = 1; t < threads; ++t) workers.emplace_back(worker);
-  worker();
-  for (auto& w : workers) w.join();
+  {
+    // Every frame renders on a RenderThread, whose stack holds the deepest graph (the main
+    // thread's may be smaller); the threads are joined at the end of the block.
+    std::vector<std::unique_ptr<RenderThread>> workers;
+    for (unsigned t = 0; t < threads; ++t)
+      workers.push_back(std::make_unique<RenderThread>(worker));
+  }
   if (terminal) std::fprintf(stderr, "\n");
   return failed;
 }
@@ -355,7 +421,31 @@ void Renderer::render_writes(int frame, Job& job,
     ImagePtr image = evaluate(input, frame, options_.proxy_factor, job);
     if (!image) fail(*node, frame, "its input '" + input.graph->name + "' has no image at this frame");
     const PixelType type = node->graph->pixel_type == "half" ? PixelType::half : PixelType::float32;
-    outputs.emplace_back(node.get(), file_image(*image, project_, options_.proxy_factor, type));
+    // As the command line keeps a plate's channels: an image that is RGB, or opaque over an
+    // RGB-only plate, is written RGB; the plate's other layers (Z, diffuse.R...) pass around
+    // the graph, at full scale only (a proxy render is a preview of the colour).
+    const RenderNode* plate = main_read_node(input);
+    std::optional<ReadFrame> read;
+    ImageHeader plate_header;
+    try {  // the plate's frame at this time, when it has one (a time offset may read others)
+      if (plate && (read = read_frame_at(*plate, frame)) && !read->black)
+        plate_header = read_image_header(plate->sequence->path(read->frame));
+    } catch (const Error&) {
+      plate_header = {};  // none: RGBA, and no other layers
+    }
+    const bool rgb_only_plate =
+        !plate_header.channels.empty() &&
+        std::find(plate_header.channels.begin(), plate_header.channels.end(), "A") ==
+            plate_header.channels.end();
+    const bool alpha = input.graph->kind == GraphNode::Kind::read
+                           ? !rgb_only_plate
+                           : input.clip_components.at(kOfxImageEffectOutputClipName) != 3 &&
+                                 !(input.premultiplication == kOfxImageOpaque && rgb_only_plate);
+    Image file = file_image(*image, project_, options_.proxy_factor, type, alpha);
+    release_use(job, input, frame, options_.proxy_factor);
+    if (options_.proxy_factor == 1 && has_other_channels(plate_header))
+      add_other_channels(file, read_image(plate->sequence->path(read->frame)));
+    outputs.emplace_back(node.get(), std::move(file));
   }
 }
 
@@ -365,7 +455,10 @@ Renderer::ImagePtr Renderer::evaluate(RenderNode& node, double time, int factor,
   ImagePtr image;
   if (node.graph->kind == GraphNode::Kind::read) {
     if (const auto file = read_frame_at(node, time)) {
-      image = read_frame(node.sequence->path(file->frame), "");
+      ImageHeader header;
+      image = read_frame(node.sequence->path(file->frame), "", &header);
+      require_sequence_frame(node, header, node.sequence->path(file->frame), file->frame);
+      warn_if_unseen(node, *image, node.sequence->path(file->frame), file->frame);
       if (factor > 1) image = downscale(*image, factor);
       if (file->black) std::fill(image->storage.begin(), image->storage.end(), 0.0f);
       image->unique_id = node.graph->name + "@" + std::to_string(file->frame) + "/" +
@@ -517,7 +610,9 @@ Renderer::ImagePtr Renderer::render_effect(RenderNode& node, double time, int fa
       // Passed through in the output's components, as a render of it would be.
       const ImagePtr same =
           evaluate(*input->second, out.get_double(kOfxPropTime, 0, time), factor, job);
-      return to_rgba(map_components(same, output_components));
+      ImagePtr output = to_rgba(map_components(same, output_components));
+      release_inputs(node, time, factor, job);
+      return output;
     }
   }
 
@@ -581,6 +676,7 @@ Renderer::ImagePtr Renderer::render_effect(RenderNode& node, double time, int fa
     calls_.erase(std::find(calls_.begin(), calls_.end(), &call));
   }
   if (status != kOfxStatOK) fail(node, time, "render failed: " + why);
+  release_inputs(node, time, factor, job);
   return to_rgba(whole);
 }
 

@@ -10,6 +10,8 @@
 #include <map>
 #include <memory>
 #include <mutex>
+#include <set>
+#include <utility>
 #include <vector>
 
 #include "graph.hpp"
@@ -65,6 +67,13 @@ class Renderer : public ClipSource {
   ImagePtr evaluate(RenderNode& node, double time, int factor, Job& job);
   ImagePtr render_effect(RenderNode& node, double time, int factor, Job& job);
   OfxRectD region(RenderNode& node, double time, int factor, Job& job);
+  // A consumer of `input` has rendered its image of (time, factor): the last one drops it
+  // from the frame's cache.
+  void release_use(Job& job, const RenderNode& input, double time, int factor);
+  void warn_if_unseen(const RenderNode& node, const HostImage& image, const std::string& path,
+                      int frame);
+  // release_use() for each input of a (non-temporal) effect that has rendered at `time`.
+  void release_inputs(const RenderNode& node, double time, int factor, Job& job);
   void note_range_beyond(const RenderNode& node) const;
   void sequence_action(RenderNode& node, const char* action, double first, double last);
   // Runs `render_one` for each of `frames` on `threads` threads; how many failed.
@@ -84,6 +93,8 @@ class Renderer : public ClipSource {
   std::vector<std::unique_ptr<RenderNode>> nodes_;  // in evaluation order
   std::map<const Effect*, RenderNode*> by_instance_;
   std::mutex calls_mutex_;
+  std::set<std::pair<const RenderNode*, int>>
+      warned_unseen_;               // warn_if_unseen(), under calls_mutex_
   std::vector<RenderCall*> calls_;  // render actions running now
   const Effect* pressing_ = nullptr;  // instance in a user-edited instance change (may fetch)
   bool sequential_ = false;

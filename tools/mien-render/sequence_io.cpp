@@ -25,8 +25,15 @@ Rect scaled_display(const ProjectFormat& project, int factor) {
 
 }  // namespace
 
-std::shared_ptr<HostImage> read_frame(const std::string& path, const std::string& unique_id) {
+std::shared_ptr<HostImage> read_frame(const std::string& path, const std::string& unique_id,
+                                      ImageHeader* header) {
   const Image file = read_image(path);
+  if (header) {
+    header->display_window = file.display_window;
+    header->data_window = file.data_window;
+    header->channels = file.channels;
+    header->pixel_aspect = file.pixel_aspect;
+  }
   const Rect& dw = file.data_window;
   const Rect& disp = file.display_window;
   auto image = std::make_shared<HostImage>();
@@ -76,11 +83,13 @@ OfxRectI pixel_bounds(const OfxRectD& rod, double scale, double pixel_aspect) {
 }
 
 Image file_image(const HostImage& image, const ProjectFormat& project, int factor,
-                 PixelType pixel_type) {
+                 PixelType pixel_type, bool alpha) {
   const Rect display = scaled_display(project, factor);
   Image file;
   file.display_window = display;
   file.channels = {"R", "G", "B", "A"};
+  if (!alpha) file.channels.pop_back();
+  const int channels = alpha ? 4 : 3;
   file.pixel_aspect = project.pixel_aspect;
   file.file_pixel_type = pixel_type;
   const OfxRectI& b = image.bounds;
@@ -92,10 +101,37 @@ Image file_image(const HostImage& image, const ProjectFormat& project, int facto
   for (int row = 0; row < file.data_window.height; ++row) {
     const int y = b.y2 - 1 - row;  // file rows run top down
     const float* in = image.pixel(b.x1, y);
-    std::copy(in, in + 4 * file.data_window.width,
-              file.pixels.begin() + static_cast<size_t>(row) * file.data_window.width * 4);
+    float* out = file.pixels.data() + static_cast<size_t>(row) * file.data_window.width * channels;
+    for (int x = 0; x < file.data_window.width; ++x, in += 4, out += channels)
+      std::copy(in, in + channels, out);
   }
   return file;
+}
+
+void add_other_channels(Image& out, const Image& plate) {
+  std::vector<int> others;
+  for (int c = 0; c < plate.channel_count(); ++c) {
+    const std::string& name = plate.channels[c];
+    if (name != "R" && name != "G" && name != "B" && name != "A") others.push_back(c);
+  }
+  if (others.empty()) return;
+  const int before = out.channel_count(), after = before + static_cast<int>(others.size());
+  const Rect& w = out.data_window;
+  const Rect& p = plate.data_window;
+  std::vector<float> pixels(static_cast<size_t>(w.width) * w.height * after, 0.0f);
+  for (int y = 0; y < w.height; ++y)
+    for (int x = 0; x < w.width; ++x) {
+      const float* from = out.pixels.data() + (static_cast<size_t>(y) * w.width + x) * before;
+      float* to = pixels.data() + (static_cast<size_t>(y) * w.width + x) * after;
+      std::copy(from, from + before, to);
+      const int px = w.x + x - p.x, py = w.y + y - p.y;  // in the plate's data window
+      if (px < 0 || py < 0 || px >= p.width || py >= p.height) continue;
+      const float* in =
+          plate.pixels.data() + (static_cast<size_t>(py) * p.width + px) * plate.channel_count();
+      for (size_t k = 0; k < others.size(); ++k) to[before + k] = in[others[k]];
+    }
+  for (const int c : others) out.channels.push_back(plate.channels[c]);
+  out.pixels = std::move(pixels);
 }
 
 }  // namespace mien::render

@@ -24,6 +24,13 @@ struct Rect {
   }
 };
 
+// Whether the two rectangles share a pixel. A data window that shares none with its display
+// window (all overscan) shows nothing of the frame.
+inline bool overlaps(const Rect& a, const Rect& b) {
+  return a.width > 0 && a.height > 0 && b.width > 0 && b.height > 0 && a.x < b.x + b.width &&
+         b.x < a.x + a.width && a.y < b.y + b.height && b.y < a.y + a.height;
+}
+
 enum class PixelType { half, float32, uint8, uint16 };
 
 struct Image {
