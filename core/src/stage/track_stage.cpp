@@ -55,7 +55,12 @@ void TrackStage::add(const Image& frame, int number, const std::string& file,
                     " differs from the sequence's first frame's " +
                     std::to_string(track_.pixel_aspect) + ": one track is one shot");
   }
-  track_.frames.push_back(tracker_.track(frame, number));
+  try {
+    track_.frames.push_back(tracker_.track(frame, number));
+  } catch (const Error& e) {  // the tracker names the frame; the file is known here
+    if (!e.context().file.empty()) throw;
+    throw Error({file, number, clip}, e.message());
+  }
 }
 
 void require_a_face(const LandmarkTrack& track, const ErrorContext& where,

@@ -22,6 +22,13 @@ namespace {
 // predictor copes: on franck turned by 20° compensation did not help, from 35° it did).
 constexpr double kDegree = 3.14159265358979323846 / 180.0;
 constexpr double kUprightRoll = 20.0 * kDegree;
+
+// The frames the tracker takes (docs/reliability.md). Below the shorter side no face is
+// found; past the longer side (at the working scale, after upsampling) OpenCV's remap
+// asserts (it indexes with 16-bit coordinates) and dlib's detector pyramid overran its
+// buffer on a 16384 x 16 frame (upsampled to 131072 x 128).
+constexpr int kMinTrackedSide = 32;
+constexpr long kMaxWorkingSide = 16384;
 // When the upright detector finds nothing: copies of the frame turned by these angles
 // (the detector's own filters cover about ±30° of roll around each).
 constexpr double kDetectionRolls[] = {30.0 * kDegree, -30.0 * kDegree, 60.0 * kDegree,
@@ -147,7 +154,33 @@ struct LandmarkTracker::State {
     }
   };
 
-  Working prepare(const Image& frame) const {
+  // Throws mien::Error naming the frame when its size is not one the tracker takes.
+  void require_trackable(const Image& frame, int frame_number) const {
+    const long width = std::max(1L, std::lround(frame.display_window.width * frame.pixel_aspect));
+    const long height = frame.display_window.height;
+    const long shorter = std::min(width, height), longer = std::max(width, height);
+    int levels = 0;  // as prepare() upsamples
+    while (options.detection_min_side > 0 && (shorter << levels) < options.detection_min_side &&
+           levels < 3)
+      ++levels;
+    const std::string size = std::to_string(frame.display_window.width) + "x" +
+                             std::to_string(frame.display_window.height);
+    if (shorter < kMinTrackedSide)
+      throw Error({{}, frame_number, {}},
+                  "a " + size +
+                      " frame is too small to track: the tracker takes frames whose "
+                      "shorter side is at least " +
+                      std::to_string(kMinTrackedSide) + " px");
+    if ((longer << levels) > kMaxWorkingSide)
+      throw Error({{}, frame_number, {}},
+                  "a " + size + " frame is too long to track: with a shorter side of " +
+                      std::to_string(shorter) + " px (upsampled x" + std::to_string(1 << levels) +
+                      " to find faces) the tracker takes a longer side of at most " +
+                      std::to_string(kMaxWorkingSide >> levels) + " px");
+  }
+
+  Working prepare(const Image& frame, int frame_number) const {
+    require_trackable(frame, frame_number);
     Working working;
     working.gray = to_gray(frame);
     working.x_scale = resample_to_square_pixels(working.gray, frame.pixel_aspect);
@@ -364,7 +397,7 @@ void LandmarkTracker::reset() {
 
 LandmarkFrame LandmarkTracker::detect(const Image& frame, int frame_number,
                                       const std::optional<Eigen::Vector4d>& near_box) {
-  const State::Working working = state_->prepare(frame);
+  const State::Working working = state_->prepare(frame, frame_number);
   std::optional<Box> prefer;
   if (near_box) {
     const Eigen::Vector2d low = working.from_frame(near_box->head<2>()),
@@ -378,7 +411,7 @@ LandmarkFrame LandmarkTracker::detect(const Image& frame, int frame_number,
 
 LandmarkFrame LandmarkTracker::track(const Image& frame, int frame_number) {
   State& s = *state_;
-  const State::Working working = s.prepare(frame);
+  const State::Working working = s.prepare(frame, frame_number);
   const std::optional<Eigen::Vector2d> follow =
       s.options.follow_point ? std::optional<Eigen::Vector2d>(working.from_frame(*s.options.follow_point))
                              : std::nullopt;
@@ -397,7 +430,7 @@ LandmarkFrame LandmarkTracker::predict_from(const Image& frame, int frame_number
     throw Error({{}, frame_number, "guess"}, "the predictor starts from 68 points, not " +
                                                  std::to_string(guess.cols()));
   State& s = *state_;
-  const State::Working working = s.prepare(frame);
+  const State::Working working = s.prepare(frame, frame_number);
   Eigen::Matrix2Xd points(2, guess.cols());
   for (Eigen::Index k = 0; k < guess.cols(); ++k) points.col(k) = working.from_frame(guess.col(k));
   s.last_points = points;
