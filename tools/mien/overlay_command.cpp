@@ -8,6 +8,7 @@
 #include "arguments.hpp"
 #include "command.hpp"
 #include "mien/base/error.hpp"
+#include "mien/base/provenance.hpp"
 #include "mien/image/frame_sequence.hpp"
 #include "mien/image/image.hpp"
 #include "mien/image/output_check.hpp"
@@ -63,7 +64,13 @@ int run_overlay(const std::vector<std::string>& args) {
   const std::string model_path = resolve_model_path(a.get("model", "default"));
 
   const FitSidecar fit = read_fit_sidecar(fit_path);
-  const std::string track_path = a.get("landmarks", fit.landmarks.path);
+  // The fit's own record is followed only to the bytes it recorded (a sidecar's path is not
+  // the user's word; mien/base/provenance.hpp).
+  const std::string track_path =
+      a.has("landmarks")
+          ? a.get("landmarks", "")
+          : locate_verified_reference(fit.landmarks, fit_path, "landmarks",
+                                      "the track it was fitted to", "give it with --landmarks");
   std::vector<std::string> inputs = sequence_paths(source, frames);
   for (const std::string& path : {fit_path, model_path, track_path}) inputs.push_back(path);
   check_outputs(inputs, sequence_paths(out, frames));

@@ -69,14 +69,10 @@ void refine(const TrackJob& job, const FrameSequence& sequence) {
   const TrackerOptions& options = job.tracker;
   const FitSidecar fit = read_fit_sidecar(fit_path);
   std::string track_path = job.landmarks;
-  if (track_path.empty()) {
-    const std::optional<std::string> found = locate_reference(fit.landmarks, fit_path);
-    if (!found)
-      throw Error({fit_path, {}, "landmarks.file"}, "the track it was fitted to (" +
-                                                        fit.landmarks.path +
-                                                        ") is not found; give it with --landmarks");
-    track_path = *found;
-  }
+  if (track_path.empty())  // followed only to the bytes the fit recorded (provenance.hpp)
+    track_path =
+        locate_verified_reference(fit.landmarks, fit_path, "landmarks",
+                                  "the track it was fitted to", "give it with --landmarks");
   const std::string model_file = resolve_model_path(job.model);
   check_outputs({fit_path, track_path, model_file, options.predictor_path}, {out});
   const auto shared_model = shared_face_model(model_file);  // read once per process

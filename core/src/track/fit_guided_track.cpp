@@ -137,8 +137,9 @@ void require_fit_of_track(const FitSidecar& fit, const std::string& fit_path,
     throw Error(
         {fit_path, {}, "landmarks.checksum"},
         "the fit was made from " + fit.landmarks.path + " (crc32 " + hex32(fit.landmarks.checksum) +
-            "), not from " + track.path + " (crc32 " + hex32(track.checksum) +
-            "): refine a track only with its own fit (mien fit --landmarks " + track.path + ")");
+            "), not from " + track.path +
+            " (its bytes differ): refine a track only with its own fit (mien fit --landmarks " +
+            track.path + ")");
 }
 
 }  // namespace mien
