@@ -32,6 +32,7 @@
 #include "mien/ofx/messages.hpp"
 #include "mien/ofx/option_params.hpp"
 #include "mien/ofx/params.hpp"
+#include "mien/ofx/sequence_snapshot.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
 #include "mien/ofx/sidecar_frames.hpp"
 #include "mien/pixels/boundary_blend.hpp"
@@ -86,9 +87,14 @@ class BoundaryBlend : public Effect {
   }
 
   std::optional<Identity> is_identity(const RenderArguments& args) override {
-    if (!mien::edit_leaves_frame_alone(*fits_.get(fit_file_.value(args.time)),
-                                       *retimes_.get(retime_file_.value(args.time)),
-                                       frame_offset_.sidecar_frame(args.time), flow_start()))
+    const std::string fit_path = fit_file_.value(args.time),
+                      retime_path = retime_file_.value(args.time);
+    const auto fit = fits_.get(fit_path);
+    const auto retime = retimes_.get(retime_path);
+    snapshot_.check(fit_path);
+    snapshot_.check(retime_path);
+    if (!mien::edit_leaves_frame_alone(*fit, *retime, frame_offset_.sidecar_frame(args.time),
+                                       flow_start()))
       return std::nullopt;
     return Identity{kOfxImageEffectSimpleSourceClipName, args.time};
   }
@@ -105,6 +111,8 @@ class BoundaryBlend : public Effect {
     const std::string fit_path = fit_file_.value(args.time), retime_path = retime_file_.value(args.time);
     const auto fit = fits_.get(fit_path);
     const auto retime = retimes_.get(retime_path);
+    snapshot_.check(fit_path);
+    snapshot_.check(retime_path);
     // Every render: a sidecar goes stale when its input changes, which its own cache cannot see.
     mien::require_fresh_fit(*fit, fit_path);
     mien::check_retime_made_from(*retime, retime_path, fit_path);
@@ -253,8 +261,12 @@ class BoundaryBlend : public Effect {
             "target. For such a host, retime with a DTW band of 0 s (the identity map).");
   }
 
+  void begin_sequence(double, double) override { snapshot_.begin(); }
+  void end_sequence(double, double) override { snapshot_.end(); }
+
   Clip source_, output_;
   std::optional<Clip> retimed_, flow_;  // the general context's
+  SequenceSnapshot snapshot_;
   StringParam fit_file_, retime_file_, model_file_;
   OptionParams<mien::BoundaryBlendOptions> options_;        // boundary_blend_option_table()
   OptionParams<mien::ExpressionFlowOptions> flow_options_;  // expression_flow_option_table()

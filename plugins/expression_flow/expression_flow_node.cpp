@@ -15,6 +15,7 @@
 #include "mien/ofx/host_frame.hpp"
 #include "mien/ofx/option_params.hpp"
 #include "mien/ofx/params.hpp"
+#include "mien/ofx/sequence_snapshot.hpp"
 #include "mien/ofx/sidecar_frames.hpp"
 #include "mien/pixels/expression_flow.hpp"
 
@@ -55,6 +56,8 @@ class ExpressionFlow : public Effect {
     if (out.components != 4) throw mien::Error({}, "the flow is an RGBA image");
     const std::shared_ptr<const mien::ExpressionFlowStage> stage = shared_flow_stage(
         model_file_.value(args.time), fit_file_.value(args.time), retime_file_.value(args.time));
+    snapshot_.check(fit_file_.value(args.time));
+    snapshot_.check(retime_file_.value(args.time));
     // The fit's full-resolution frame on the host's, at its render scale.
     const HostFrame frame = host_frame(source_, output, args.time, args.render_scale);
     const double to_frame = sidecar_to_frame_scale(
@@ -65,9 +68,13 @@ class ExpressionFlow : public Effect {
                   frame.render_scale.x * to_frame, frame.render_scale.y * to_frame);
   }
 
+  void begin_sequence(double, double) override { snapshot_.begin(); }
+  void end_sequence(double, double) override { snapshot_.end(); }
+
  private:
   Clip source_;
   Clip output_;
+  SequenceSnapshot snapshot_;
   StringParam fit_file_;
   StringParam retime_file_;
   StringParam model_file_;

@@ -15,6 +15,7 @@ add_library(mien_ofx_support STATIC
   src/params.cpp
   src/progress.cpp
   src/sidecar_cache.cpp
+  src/sequence_snapshot.cpp
   src/source_copy.cpp
   src/host_frame.cpp
   src/sidecar_frames.cpp
