@@ -123,11 +123,13 @@ void run_blend_job(const BlendJob& job) {
 
   // Everything is checked before the first frame is written: every frame t, its source frame
   // j and its flow exist, agree in size, and the flow was made from this retime sidecar.
+  std::vector<int> unseen;  // frames whose data window lies outside the display window
   for (const int t : frames) {
     const auto found = source_of.find(t);
     if (found == source_of.end()) throw Error({retime_path, t, {}}, "no such output frame in the retime sidecar");
     const ImageHeader target = read_image_header(source.path(t));
     blend_warped_channels(target.channels, source.path(t), t);
+    if (!overlaps(target.data_window, target.display_window)) unseen.push_back(t);
     for (const int j : source_frames(found->second)) {
       const ImageHeader from = read_image_header(source.path(j));
       if (!(from.display_window == target.display_window) || !(from.data_window == target.data_window) ||
@@ -149,6 +151,15 @@ void run_blend_job(const BlendJob& job) {
       throw Error({flow.path(t), t, "mien:frame"}, "is the flow of frame " + std::to_string(provenance.frame) +
                                                       " (from " + format_source_position(provenance.source_position) + ")");
   }
+
+  // Such a frame is edited like any other, but no pixel of the edit is seen: most likely a
+  // plate rendered with a wrong data window, which the user should hear of.
+  if (!unseen.empty())
+    std::fprintf(stderr,
+                 "mien: warning: %s: the data window of %zu frame(s) (%s) lies entirely outside "
+                 "its display window: nothing of those frames, or of their edit, is seen\n",
+                 source.path(unseen.front()).c_str(), unseen.size(),
+                 format_frame_range(unseen).c_str());
 
   // One blend at a time into an output pattern: two runs of different edits into one -o both
   // exited 0 with their frames mixed. The second is refused, naming the first.
