@@ -7,54 +7,12 @@
 # Usage: bad_input_catalogue.sh MIEN_BINARY
 set -uo pipefail
 mien=$(realpath "$1")
+here=$(dirname "$(realpath "$0")")
 work=$(mktemp -d "${TMPDIR:-/tmp}/mien-catalogue-XXXXXX")
 trap 'rm -rf "$work"' EXIT
 cd "$work" || exit 1
-failures=0 passed=0
-
-# Everything under the folder: kinds, link targets, and checksums of regular files (a lock
-# file's content excepted: it records who last held it, mien/base/run_lock.hpp).
-snapshot() {
-  find . -mindepth 1 -printf '%y %p -> %l\n' | sort
-  find . -path ./big -prune -o -type f ! -name '*.mien-lock' -print0 | sort -z | xargs -0 -r sha256sum
-}
-fail() {
-  echo "not ok - $1: $2"
-  failures=$((failures + 1))
-}
-# Whether the text holds each part of FRAGMENT split at " ... ", in that order.
-holds() {
-  local text=$1 rest=$2 part
-  while [[ -n $rest ]]; do
-    part=${rest%% ... *}
-    [[ $text == *"$part"* ]] || return 1
-    text=${text#*"$part"}
-    [[ $rest == *" ... "* ]] && rest=${rest#*" ... "} || rest=""
-  done
-}
-# expect NAME STATUS FRAGMENT COMMAND...: exit STATUS, FRAGMENT in the output (its parts
-# split at " ... ", in order), no file changed.
-expect() {
-  local name=$1 status=$2 fragment=$3
-  shift 3
-  local before after output code
-  before=$(snapshot)
-  # A guard against hangs, not a time limit: under ASan at -O1 on 2 loaded cores, tracking 3
-  # frames without a face (each searched upright and turned ±30°, ±60°) took over a minute.
-  output=$(timeout 600 "$@" 2>&1)
-  code=$?
-  after=$(snapshot)
-  if [[ $code != "$status" ]]; then
-    fail "$name" "exit status $code, expected $status; output: $output"
-  elif ! holds "$output" "$fragment"; then
-    fail "$name" "the message lacks '$fragment': $output"
-  elif [[ $before != "$after" ]]; then
-    fail "$name" "files changed: $(diff <(echo "$before") <(echo "$after") | head -5)"
-  else
-    echo "ok - $name"
-    passed=$((passed + 1))
-  fi
-}
+# expect NAME STATUS FRAGMENT COMMAND... and the other checks (big/ is compared by kind only).
+source "$here/../support/catalogue_checks.sh"
 
 # A valid 68-point landmark track of two frames.
 landmarks_json() {

@@ -114,6 +114,19 @@ add_test(NAME host_profiles_test
 set_tests_properties(host_profiles_test PROPERTIES ENVIRONMENT "MIEN_CACHE_DEFAULT=${MIEN_DATA_DIR}"
                      LABELS long)
 
+# The host's bad-input catalogue (issue 27): bad graphs, frames, flags and plug-in binaries,
+# each refused or bounded with a clear message and no file changed. Needs no data.
+add_test(NAME host_catalogue
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/host_catalogue.sh $<TARGET_FILE:mien-render>
+                 ${MIEN_OFX_PLUGIN_DIR})
+
+# The nodes' and the tracker's cases of that catalogue, on franck frames (data).
+add_test(NAME node_catalogue
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/node_catalogue.sh $<TARGET_FILE:mien>
+                 $<TARGET_FILE:mien-render> ${MIEN_OFX_PLUGIN_DIR})
+set_tests_properties(node_catalogue PROPERTIES ENVIRONMENT "MIEN_CACHE_DEFAULT=${MIEN_DATA_DIR}"
+                     LABELS long)
+
 # cmake --install (into a scratch DESTDIR) and the host finding the installed bundles.
 add_test(NAME install_test COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${PROJECT_BINARY_DIR}
                                    $<TARGET_FILE:mien-render>)
