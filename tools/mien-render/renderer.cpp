@@ -212,11 +212,6 @@ bool has_other_channels(const ImageHeader& header) {
 
 }  // namespace
 
-// An image is kept for the frame only while a node that reads it has still to render, so a
-// frame's memory follows the graph's width rather than its length (a chain of 1,000 nodes
-// held 1,000 images). An image read by a temporal effect, or asked for outside the counted
-// uses (an identity's other time, an undeclared frame), stays for the whole frame: dropping
-// less than possible costs memory, never a wrong pixel.
 // A frame whose data window lies entirely outside its display window renders, but none of
 // it is seen: most likely a plate rendered with a wrong data window. Said once per frame.
 void Renderer::warn_if_unseen(const RenderNode& node, const HostImage& image,
@@ -233,6 +228,11 @@ void Renderer::warn_if_unseen(const RenderNode& node, const HostImage& image,
                frame, node.graph->name.c_str(), path.c_str());
 }
 
+// An image is kept for the frame only while a node that reads it has still to render, so a
+// frame's memory follows the graph's width rather than its length (a chain of 1,000 nodes
+// held 1,000 images). An image read by a temporal effect, or asked for outside the counted
+// uses (an identity's other time, an undeclared frame), stays for the whole frame: dropping
+// less than possible costs memory, never a wrong pixel.
 void Renderer::release_inputs(const RenderNode& node, double time, int factor, Job& job) {
   if (node.temporal) return;  // its inputs are kept (read_by_temporal)
   for (const auto& [clip, input] : node.inputs) release_use(job, *input, time, factor);
