@@ -102,7 +102,7 @@ std::string signal_name(int number) {
 }
 
 // Reads the child's lines until it closes the pipe, the timeout passes or the cap is hit.
-// Returns false on the timeout.
+// Returns false on the timeout (the child is then stopped).
 bool read_listing(int in, std::string& text) {
   const auto deadline = std::chrono::steady_clock::now() + kProbeTimeout;
   char buffer[65536];
@@ -113,17 +113,13 @@ bool read_listing(int in, std::string& text) {
     pollfd ready{in, POLLIN, 0};
     const int polled = poll(&ready, 1, static_cast<int>(left.count()));
     if (polled < 0 && errno == EINTR) continue;
-    if (polled <= 0) return polled == 0 ? false : true;
+    if (polled <= 0) return false;  // the time is up, or the pipe cannot be polled: stop it
     const ssize_t n = read(in, buffer, sizeof buffer);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) return true;
     if (text.size() < kMaxProbeOutput) text.append(buffer, static_cast<size_t>(n));
   }
 }
-
-}  // namespace
-
-namespace {
 
 struct RunningProbe {
   pid_t child = -1;  // -1: the child could not start (the problem is recorded)

@@ -16,8 +16,7 @@ FileReference reference_to(const std::string& path) { return {path, crc32_of_fil
 namespace {
 
 // A file a sidecar may lead to: a regular file, not one of the kernel's (whose bytes are the
-// reader's environment or the machine's state, not a shot's), and not larger than any input
-// mien reads.
+// reader's environment or the machine's state, not a shot's). Its size is matches_reference's.
 bool followable(const fs::path& path) {
   std::error_code error;
   if (!fs::is_regular_file(path, error)) return false;
