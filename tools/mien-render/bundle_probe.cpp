@@ -58,7 +58,7 @@ std::string child_listing(const std::string& binary, const OfxHost* host) {
   // OfxSetHost (1.4) comes first when present; kOfxStatFailed means "not for this host".
   if (set_host && set_host(host) == kOfxStatFailed) return "S\n";
   const int n = count();
-  if (n < 0 || n > kMaxPluginsPerBinary) {
+  if (!plugin_count_taken(n)) {
     lines << "X\tOfxGetNumberOfPlugins says " << n << " plug-ins (this host takes 0 to "
           << kMaxPluginsPerBinary << ")\n";
     return lines.str();
@@ -70,7 +70,7 @@ std::string child_listing(const std::string& binary, const OfxHost* host) {
       lines << "X\tplug-in " << i << ": its identifier is not a line of printable text, skipped\n";
       continue;
     }
-    if (std::strcmp(plugin->pluginApi, kOfxImageEffectPluginApi) != 0 || plugin->apiVersion != 1) {
+    if (!plugin_taken(plugin)) {
       lines << "X\t" << plugin->pluginIdentifier
             << ": not an image effect of API version 1, skipped\n";
       continue;
@@ -210,6 +210,13 @@ void finish_probe(const std::string& binary, RunningProbe running, BinaryProbe& 
 }
 
 }  // namespace
+
+bool plugin_count_taken(int count) { return count >= 0 && count <= kMaxPluginsPerBinary; }
+
+bool plugin_taken(const OfxPlugin* plugin) {
+  return plugin && plugin->pluginApi && plugin->pluginIdentifier &&
+         std::strcmp(plugin->pluginApi, kOfxImageEffectPluginApi) == 0 && plugin->apiVersion == 1;
+}
 
 EntryPoints entry_points(void* library) {
   EntryPoints entry;

@@ -34,6 +34,12 @@ struct EntryPoints {
 };
 EntryPoints entry_points(void* library);
 
+// Whether the host takes a binary's count of plug-ins, and one of its plug-ins (an image
+// effect of API version 1 with an identifier): the child's listing and the host's opening
+// apply the same rule.
+bool plugin_count_taken(int count);
+bool plugin_taken(const OfxPlugin* plugin);
+
 // One probe per binary, in its order. Call before the process starts threads of its own (it
 // forks). `host` is handed to each binary's OfxSetHost, as the host proper will.
 std::vector<BinaryProbe> probe_binaries(const std::vector<std::string>& binaries,

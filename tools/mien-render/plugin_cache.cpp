@@ -141,14 +141,10 @@ void PluginCache::open(PluginBinary& binary) {
   if (set_host && set_host(ofx_host()) == kOfxStatFailed) return;
   // The child listed these already (bundle_probe.cpp): the same checks, without its messages.
   const int n = count();
-  if (n < 0 || n > kMaxPluginsPerBinary) return;
-  for (int i = 0; i < n; ++i) {
-    OfxPlugin* plugin = get(i);
-    if (!plugin || !plugin->pluginApi || !plugin->pluginIdentifier) continue;
-    if (std::string(plugin->pluginApi) != kOfxImageEffectPluginApi || plugin->apiVersion != 1)
-      continue;
-    plugins_.push_back(std::make_unique<Plugin>(&binary, plugin));
-  }
+  if (!plugin_count_taken(n)) return;
+  for (int i = 0; i < n; ++i)
+    if (OfxPlugin* plugin = get(i); plugin_taken(plugin))
+      plugins_.push_back(std::make_unique<Plugin>(&binary, plugin));
 }
 
 void PluginCache::scan(const std::vector<std::string>& extra_paths) {

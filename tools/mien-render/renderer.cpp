@@ -205,9 +205,7 @@ const RenderNode* main_read_node(const RenderNode& node) {
 }
 
 bool has_other_channels(const ImageHeader& header) {
-  return std::any_of(header.channels.begin(), header.channels.end(), [](const std::string& c) {
-    return c != "R" && c != "G" && c != "B" && c != "A";
-  });
+  return std::any_of(header.channels.begin(), header.channels.end(), is_other_channel);
 }
 
 }  // namespace

@@ -108,12 +108,14 @@ Image file_image(const HostImage& image, const ProjectFormat& project, int facto
   return file;
 }
 
+bool is_other_channel(const std::string& name) {
+  return name != "R" && name != "G" && name != "B" && name != "A";
+}
+
 void add_other_channels(Image& out, const Image& plate) {
   std::vector<int> others;
-  for (int c = 0; c < plate.channel_count(); ++c) {
-    const std::string& name = plate.channels[c];
-    if (name != "R" && name != "G" && name != "B" && name != "A") others.push_back(c);
-  }
+  for (int c = 0; c < plate.channel_count(); ++c)
+    if (is_other_channel(plate.channels[c])) others.push_back(c);
   if (others.empty()) return;
   const int before = out.channel_count(), after = before + static_cast<int>(others.size());
   const Rect& w = out.data_window;

@@ -29,6 +29,9 @@ OfxRectI pixel_bounds(const OfxRectD& rod, double scale, double pixel_aspect);
 Image file_image(const HostImage& image, const ProjectFormat& project, int factor,
                  PixelType pixel_type, bool alpha = true);
 
+// Whether a channel is one an OFX image does not carry (Z, diffuse.R...): not R, G, B or A.
+bool is_other_channel(const std::string& name);
+
 // Appends `plate`'s channels other than R, G, B and A to `out`, at the same pixels (0 where
 // `plate`'s data window does not reach), in `plate`'s order: the layers an OFX graph cannot
 // carry (Z, diffuse.R...) pass around it, as compositing hosts pass them. Both images are of

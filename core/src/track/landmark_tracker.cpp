@@ -154,15 +154,22 @@ struct LandmarkTracker::State {
     }
   };
 
+  // How many times prepare() doubles a frame whose shorter side (in square pixels) is this,
+  // so that detection sees small faces.
+  int upsampling_levels(long shorter) const {
+    int levels = 0;
+    while (options.detection_min_side > 0 && (shorter << levels) < options.detection_min_side &&
+           levels < 3)
+      ++levels;
+    return levels;
+  }
+
   // Throws mien::Error naming the frame when its size is not one the tracker takes.
   void require_trackable(const Image& frame, int frame_number) const {
     const long width = std::max(1L, std::lround(frame.display_window.width * frame.pixel_aspect));
     const long height = frame.display_window.height;
     const long shorter = std::min(width, height), longer = std::max(width, height);
-    int levels = 0;  // as prepare() upsamples
-    while (options.detection_min_side > 0 && (shorter << levels) < options.detection_min_side &&
-           levels < 3)
-      ++levels;
+    const int levels = upsampling_levels(shorter);
     const std::string size = std::to_string(frame.display_window.width) + "x" +
                              std::to_string(frame.display_window.height);
     if (shorter < kMinTrackedSide)
@@ -184,12 +191,8 @@ struct LandmarkTracker::State {
     Working working;
     working.gray = to_gray(frame);
     working.x_scale = resample_to_square_pixels(working.gray, frame.pixel_aspect);
-    const int min_side = options.detection_min_side;
-    while (min_side > 0 && std::min(working.gray.nr(), working.gray.nc()) < min_side &&
-           working.levels < 3) {
-      dlib::pyramid_up(working.gray);
-      ++working.levels;
-    }
+    const int levels = upsampling_levels(std::min(working.gray.nr(), working.gray.nc()));
+    for (; working.levels < levels; ++working.levels) dlib::pyramid_up(working.gray);
     return working;
   }
 
