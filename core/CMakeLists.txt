@@ -6,6 +6,7 @@ add_library(mien_core
   src/base/atomic_file.cpp
   src/base/cache_paths.cpp
   src/base/checksum.cpp
+  src/base/remembered_checksum.cpp
   src/base/cpu_level.cpp
   src/base/error.cpp
   src/base/option_table.cpp
@@ -61,6 +62,7 @@ add_library(mien_core
   src/pixels/frame_interpolation.cpp
   src/pixels/mls.cpp
   src/pixels/rasterizer.cpp
+  src/pixels/triangle_bins.cpp
   src/stage/blend_stage.cpp
   src/stage/fit_stage.cpp
   src/stage/flow_stage.cpp

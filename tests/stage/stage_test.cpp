@@ -256,6 +256,21 @@ TEST(StageTest, TheFlowStageDrawsTheEditsFlowAndRefusesAChangedFit) {
     for (size_t i = 3; i < drawn.pixels.size(); i += 4) matte += drawn.pixels[i];
     EXPECT_GT(matte, 100 * scale * scale) << "the face covers the frame's middle";
   }
+  EXPECT_EQ(stage.meshes_computed(), 2) << "one mesh per scale";
+  // A host's tiles (odd sizes, so they straddle the face's edges): the pixels of the whole,
+  // from the mesh the whole frame's render made.
+  Image whole = rgba(fit->image_width, fit->image_height, -7);
+  stage.render(t, options, view_of(whole), whole.data_window);
+  Image tiled = rgba(fit->image_width, fit->image_height, -7);
+  for (int y = 0; y < fit->image_height; y += 5)
+    for (int x = 0; x < fit->image_width; x += 7)
+      stage.render(t, options, view_of(tiled), intersect(Rect{x, y, 7, 5}, tiled.data_window));
+  EXPECT_EQ(tiled.pixels, whole.pixels);
+  EXPECT_EQ(stage.meshes_computed(), 2) << "the tiles drew the kept mesh";
+  ExpressionFlowOptions unlimited;
+  unlimited.max_residual_cm = 0;
+  stage.render(t, unlimited, view_of(tiled), tiled.data_window);
+  EXPECT_EQ(stage.meshes_computed(), 3) << "other options, another mesh";
   Image outside = rgba(8, 8, 7);
   stage.render(fit->last_frame + 5, options, view_of(outside), outside.data_window);
   EXPECT_TRUE(

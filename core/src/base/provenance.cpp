@@ -6,6 +6,7 @@
 
 #include "mien/base/checksum.hpp"
 #include "mien/base/error.hpp"
+#include "mien/base/remembered_checksum.hpp"
 
 namespace mien {
 
@@ -49,7 +50,8 @@ bool matches_reference(const FileReference& reference, const std::string& path) 
   std::error_code error;
   const std::uintmax_t size = fs::file_size(path, error);
   if (error || size > kMaxReferencedBytes) return false;
-  return crc32_of_file(path) == reference.checksum;
+  // Remembered: a plug-in checks its sidecars' references on every render call (each tile).
+  return remembered_crc32_of_file(path) == reference.checksum;
 }
 
 std::string locate_verified_reference(const FileReference& reference,

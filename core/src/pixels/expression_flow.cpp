@@ -205,7 +205,7 @@ Rect flow_mesh_bounds(const FlowMesh& mesh, const Rect& frame) {
 }
 
 void render_expression_flow(const FlowTopology& topology, const FlowMesh& mesh,
-                            const ImageView& flow, const Rect& roi) {
+                            const ImageView& flow, const Rect& roi, const TriangleBins* bins) {
   if (flow.channels < 4) throw Error({}, "flow: the flow image needs 4 channels (R, G, B, A)");
   if (!contains(flow.bounds, roi)) throw Error({}, "flow: the region of interest lies outside the flow image");
   if (mesh.target.cols() != topology.vertex_count() || mesh.source.cols() != topology.vertex_count())
@@ -219,6 +219,7 @@ void render_expression_flow(const FlowTopology& topology, const FlowMesh& mesh,
                     roi.height + 2 * kMargin};
   RasterOptions raster_options;
   raster_options.coverage = true;
+  raster_options.bins = bins;
   const Raster raster = rasterize(mesh.target, topology.triangles(), region, raster_options);
 
   const auto displacement_at = [&](int rx, int ry) -> Eigen::Vector2d {

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <limits>
 
+#include "mien/base/error.hpp"
+
 namespace mien {
 
 namespace {
@@ -15,7 +17,21 @@ namespace {
 // 4 × 4 sub-samples, which keeps the cost near that of the centres alone. The region's own
 // border pixels count as silhouette, so a pixel's coverage depends only on its neighbours,
 // never on where the region ends.
-void add_coverage(const Eigen::Matrix3Xd& screen, const Eigen::Matrix3Xi& triangles, Raster& raster) {
+// Calls `draw(t)` for every triangle that may reach `region`, in ascending order (the
+// z-buffer keeps the first of equally near triangles, so the order is part of the result).
+template <typename Draw>
+void for_each_candidate(const Eigen::Matrix3Xi& triangles, const Rect& region,
+                        const TriangleBins* bins, const Draw& draw) {
+  std::vector<int> near;
+  if (bins && bins->near(region, near)) {
+    for (const int t : near) draw(t);
+  } else {
+    for (Eigen::Index t = 0; t < triangles.cols(); ++t) draw(static_cast<int>(t));
+  }
+}
+
+void add_coverage(const Eigen::Matrix3Xd& screen, const Eigen::Matrix3Xi& triangles,
+                  const TriangleBins* bins, Raster& raster) {
   const int w = raster.width, h = raster.height;
   std::vector<unsigned char> silhouette(static_cast<size_t>(w) * h, 0);
   for (int y = 0; y < h; ++y)
@@ -30,11 +46,11 @@ void add_coverage(const Eigen::Matrix3Xd& screen, const Eigen::Matrix3Xi& triang
       raster.coverage[index] = mixed ? 0 : (centre ? 0xffff : 0);
     }
   const Rect& region = raster.region;
-  for (Eigen::Index t = 0; t < triangles.cols(); ++t) {
+  for_each_candidate(triangles, region, bins, [&](int t) {
     const Eigen::Vector3d a = screen.col(triangles(0, t)), b = screen.col(triangles(1, t)),
                           c = screen.col(triangles(2, t));
     const double area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-    if (!(std::abs(area) >= 1e-12)) continue;
+    if (!(std::abs(area) >= 1e-12)) return;
     const int x0 = std::max(region.x, static_cast<int>(std::floor(std::min({a.x(), b.x(), c.x()}))));
     const int x1 = std::min(region.x + w - 1, static_cast<int>(std::ceil(std::max({a.x(), b.x(), c.x()}))));
     const int y0 = std::max(region.y, static_cast<int>(std::floor(std::min({a.y(), b.y(), c.y()}))));
@@ -49,11 +65,12 @@ void add_coverage(const Eigen::Matrix3Xd& screen, const Eigen::Matrix3Xi& triang
             const double px = x + 0.125 + 0.25 * sx, py = y + 0.125 + 0.25 * sy;
             const double wa = ((b.x() - px) * (c.y() - py) - (b.y() - py) * (c.x() - px)) / area;
             const double wb = ((c.x() - px) * (a.y() - py) - (c.y() - py) * (a.x() - px)) / area;
-            if (wa >= 0 && wb >= 0 && 1.0 - wa - wb >= 0) mask |= static_cast<std::uint16_t>(1u << (4 * sy + sx));
+            if (wa >= 0 && wb >= 0 && 1.0 - wa - wb >= 0)
+              mask |= static_cast<std::uint16_t>(1u << (4 * sy + sx));
           }
         raster.coverage[index] |= mask;
       }
-  }
+  });
 }
 
 }  // namespace
@@ -78,16 +95,18 @@ Raster rasterize(const Eigen::Matrix3Xd& screen, const Eigen::Matrix3Xi& triangl
   if (pixels == 0) return raster;
   const int region_x1 = region.x + raster.width - 1, region_y1 = region.y + raster.height - 1;
 
-  for (Eigen::Index t = 0; t < triangles.cols(); ++t) {
+  if (options.bins && options.bins->triangle_count() != triangles.cols())
+    throw Error({}, "rasterize: the triangle bins were made for another mesh");
+  for_each_candidate(triangles, region, options.bins, [&](int t) {
     const Eigen::Vector3d a = screen.col(triangles(0, t)), b = screen.col(triangles(1, t)),
                           c = screen.col(triangles(2, t));
     const double area = (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-    if (!(std::abs(area) >= 1e-12)) continue;  // seen edge-on, or not finite
+    if (!(std::abs(area) >= 1e-12)) return;  // seen edge-on, or not finite
     const double lowest_x = std::min({a.x(), b.x(), c.x()}), highest_x = std::max({a.x(), b.x(), c.x()});
     const double lowest_y = std::min({a.y(), b.y(), c.y()}), highest_y = std::max({a.y(), b.y(), c.y()});
     if (highest_x < region.x || lowest_x > region_x1 + 1.0 || highest_y < region.y ||
         lowest_y > region_y1 + 1.0)
-      continue;
+      return;
     const int x0 = std::max(region.x, static_cast<int>(std::floor(lowest_x)));
     const int x1 = std::min(region_x1, static_cast<int>(std::ceil(highest_x)));
     const int y0 = std::max(region.y, static_cast<int>(std::floor(lowest_y)));
@@ -112,8 +131,8 @@ Raster rasterize(const Eigen::Matrix3Xd& screen, const Eigen::Matrix3Xi& triangl
             Eigen::Vector3f(static_cast<float>(wa), static_cast<float>(wb), static_cast<float>(wc));
       }
     }
-  }
-  if (options.coverage) add_coverage(screen, triangles, raster);
+  });
+  if (options.coverage) add_coverage(screen, triangles, options.bins, raster);
   return raster;
 }
 

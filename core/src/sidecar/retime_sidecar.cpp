@@ -6,6 +6,7 @@
 #include "mien/base/atomic_file.hpp"
 #include "mien/base/checksum.hpp"
 #include "mien/base/error.hpp"
+#include "mien/base/remembered_checksum.hpp"
 #include "mien/base/text_file.hpp"
 #include "sidecar/file_reference_json.hpp"
 #include "sidecar/model_reference_json.hpp"
@@ -104,7 +105,7 @@ void write_retime_sidecar(const std::string& path, const RetimeSidecar& retime) 
 
 void check_retime_made_from(const RetimeSidecar& retime, const std::string& retime_path,
                             const std::string& fit_path) {
-  const uint32_t actual = crc32_of_file(fit_path);
+  const uint32_t actual = remembered_crc32_of_file(fit_path);  // checked on every render call
   if (actual != retime.fit.checksum)
     throw Error({retime_path, {}, "fit.checksum"},
                 "made from a fit with checksum " + hex32(retime.fit.checksum) + ", but " +

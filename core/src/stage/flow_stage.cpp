@@ -28,10 +28,19 @@ void ExpressionFlowStage::render(int t, const ExpressionFlowOptions& options, co
       std::fill(out.pixel(roi.x, y), out.pixel(roi.x, y) + 4 * roi.width, 0.0f);
     return;
   }
-  // Scaling by 1 leaves every coordinate as it is: the frame itself is drawn bit for bit.
-  const FlowMesh mesh = scaled_flow_mesh(
-      build_flow_mesh(*topology_, frames_->faces(t, start), options), scale_x, scale_y);
-  render_expression_flow(*topology_, mesh, out, roi);
+  // Everything the mesh depends on besides the sidecars this stage was made from.
+  const std::string key = std::to_string(t) + "|" +
+                          (start == FlowStart::frame_itself ? "itself" : "source") + "|" +
+                          options_key(expression_flow_option_table(), options) + "|" +
+                          format_option_number(scale_x) + "|" + format_option_number(scale_y);
+  const std::shared_ptr<const DrawnMesh> drawn = meshes_.get(key, [&] {
+    // Scaling by 1 leaves every coordinate as it is: the frame itself is drawn bit for bit.
+    FlowMesh mesh = scaled_flow_mesh(build_flow_mesh(*topology_, frames_->faces(t, start), options),
+                                     scale_x, scale_y);
+    TriangleBins bins(mesh.target, topology_->triangles());
+    return DrawnMesh{std::move(mesh), std::move(bins)};
+  });
+  render_expression_flow(*topology_, drawn->mesh, out, roi, &drawn->bins);
 }
 
 }  // namespace mien

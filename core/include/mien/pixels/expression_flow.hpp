@@ -29,6 +29,7 @@
 #include "mien/image/image_view.hpp"
 #include "mien/model/face_model.hpp"
 #include "mien/model/pose.hpp"
+#include "mien/pixels/triangle_bins.hpp"
 
 namespace mien {
 
@@ -100,7 +101,10 @@ Rect flow_mesh_bounds(const FlowMesh& mesh, const Rect& frame);
 // are (0, 0, 0, 0); a silhouette pixel whose centre is uncovered takes the mean
 // displacement of its covered neighbours. `flow` has at least 4 channels; others are left
 // as they are. Any tiling of a frame into ROIs gives the pixels of the whole frame.
+// `bins`, the topology's triangles binned on `mesh.target`, makes a small ROI cheap (a
+// host's tile); the pixels are the same without.
 void render_expression_flow(const FlowTopology& topology, const FlowMesh& mesh,
-                            const ImageView& flow, const Rect& roi);
+                            const ImageView& flow, const Rect& roi,
+                            const TriangleBins* bins = nullptr);
 
 }  // namespace mien

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "mien/image/image.hpp"
+#include "mien/pixels/triangle_bins.hpp"
 
 namespace mien {
 
@@ -33,6 +34,9 @@ struct Raster {
 
 struct RasterOptions {
   bool coverage = false;  // also record the 4 × 4 sub-sample coverage (anti-aliased mattes)
+  // The same triangles binned on the same screen: only those near the region are tested.
+  // The raster is the same with or without; with, a small region costs little.
+  const TriangleBins* bins = nullptr;
 };
 
 // `screen` holds per vertex (x, y) in pixels (y down, pixel centres at +0.5) and a depth

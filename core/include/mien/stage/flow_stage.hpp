@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "mien/base/frame_cache.hpp"
 #include "mien/image/image_view.hpp"
 #include "mien/model/face_model.hpp"
 #include "mien/pixels/edit_frames.hpp"
@@ -42,10 +43,14 @@ class ExpressionFlowStage {
   // Frame t's flow over `roi` of `out` (4 float channels), the face drawn at `scale_x`,
   // `scale_y` times the fit's pixels (a host's render scale; 1 for the frame itself), starting
   // from the face of s(t) or of frame t itself (`start`). A frame the retime does not hold
-  // has no flow: zeros over `roi`.
+  // has no flow: zeros over `roi`. The frame's mesh is made once and kept for the frame's
+  // other tiles (the last few frames, any options), so a tile costs little beyond its pixels.
   void render(int t, const ExpressionFlowOptions& options, const ImageView& out, const Rect& roi,
               double scale_x = 1, double scale_y = 1,
               FlowStart start = FlowStart::retimed_source) const;
+
+  // How many frame meshes were made, to be kept for the frame's tiles (for tests).
+  int meshes_computed() const { return meshes_.computed(); }
 
  private:
   std::shared_ptr<const FaceModel> model_;
@@ -53,6 +58,13 @@ class ExpressionFlowStage {
   std::shared_ptr<const RetimeSidecar> retime_;
   std::unique_ptr<EditFrames> frames_;
   std::unique_ptr<FlowTopology> topology_;
+  // A frame's mesh at one render scale with its triangles binned, for all its tiles.
+  struct DrawnMesh {
+    FlowMesh mesh;
+    TriangleBins bins;
+  };
+  // Two frames at once, each perhaps at two scales (a host's viewer and its render).
+  mutable FrameCache<DrawnMesh> meshes_{4};
 };
 
 }  // namespace mien
