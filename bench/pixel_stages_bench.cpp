@@ -1,15 +1,19 @@
 // Cost of the pixel stages per frame (face raster, DIS background flow, MLS plan, remap and
 // composite, and the whole edit of a frame), against the floor of reading and writing the
-// same frame as a half-float EXR, measured in the same run. A rendered synthetic face at
-// 1920 × 1080 (face about 500 px wide) and at franck's 360 × 288 (about 110 px):
+// same frame as a half-float EXR, measured in the same run. A rendered synthetic face on
+// plates of a compositor's sizes: franck's 360 × 288 (face 110 px wide), 1920 × 1080 and
+// 3840 × 2160 with the face 400 px wide, and 3840 × 2160 with it 1,000 px wide (issue 28):
 //   pixel_stages_bench [--benchmark_filter=...]
-// Report: whole / (read + write), the goal being at most 2 (docs/blend.md).
+// "Time" is wall time, "CPU" the process's CPU time over all its threads (OpenEXR's and
+// OpenCV's included). Report: whole / (read + write), the goal being at most 1, and the UHD
+// edit against the 1080p one with the same face, at most 1.2 (the cost follows the face).
 #include <benchmark/benchmark.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <memory>
+#include <tuple>
 
 #include "face_render.hpp"
 #include "mien/model/model_file.hpp"
@@ -43,15 +47,17 @@ Eigen::Matrix3Xd smile(double strength) {
 
 // Frame t shows smile 0.6 at 5° of yaw; the source frame j smile 0.3, frontal, 3 px to the
 // side, so that every stage has work: the face flow, the background flow and the correction.
-const Scene& scene(int width) {
-  static std::map<int, std::unique_ptr<Scene>> scenes;
-  auto& slot = scenes[width];
+// The face is centred; `face_px` is about its width (the model's face is about 15 cm).
+const Scene& scene(const benchmark::State& state) {
+  const int width = static_cast<int>(state.range(0)), height = static_cast<int>(state.range(1));
+  const double face_px = static_cast<double>(state.range(2));
+  static std::map<std::tuple<int, int, double>, std::unique_ptr<Scene>> scenes;
+  auto& slot = scenes[{width, height, face_px}];
   if (slot) return *slot;
   slot = std::make_unique<Scene>();
   Scene& s = *slot;
   s.scene.width = width;
-  s.scene.height = width == 1920 ? 1080 : 288;
-  const double face_px = width == 1920 ? 500 : 110;
+  s.scene.height = height;
   Pose target = test::centred_pose(s.scene, 5), source = test::centred_pose(s.scene, 0);
   target.scale = source.scale = face_px / 15.0;
   source.translation.x() += 3;
@@ -70,7 +76,7 @@ const Scene& scene(int width) {
 BlendFrame blend_frame(const Scene& s) { return {view_of(s.target), view_of(s.source), false, view_of(s.flow)}; }
 
 void BM_BaselineExrReadWrite(benchmark::State& state) {
-  const Scene& s = scene(static_cast<int>(state.range(0)));
+  const Scene& s = scene(state);
   const std::string path = (std::filesystem::temp_directory_path() / "mien-bench-stage.exr").string();
   for (auto _ : state) {
     write_image(path, s.target);
@@ -80,14 +86,14 @@ void BM_BaselineExrReadWrite(benchmark::State& state) {
 }
 
 void BM_FaceRaster(benchmark::State& state) {
-  const Scene& s = scene(static_cast<int>(state.range(0)));
+  const Scene& s = scene(state);
   Image flow = s.flow;
   for (auto _ : state)
     render_expression_flow(topology(), build_flow_mesh(topology(), s.faces), view_of(flow), flow.data_window);
 }
 
 void BM_BackgroundFlowDis(benchmark::State& state) {
-  const Scene& s = scene(static_cast<int>(state.range(0)));
+  const Scene& s = scene(state);
   BlendFrame frame = blend_frame(s);
   frame.same_frame = true;
   const Rect work = plan_boundary_blend(frame).work;
@@ -96,14 +102,14 @@ void BM_BackgroundFlowDis(benchmark::State& state) {
 }
 
 void BM_PlanWithoutDis(benchmark::State& state) {  // distance, outline and the MLS field
-  const Scene& s = scene(static_cast<int>(state.range(0)));
+  const Scene& s = scene(state);
   BlendFrame frame = blend_frame(s);
   frame.same_frame = true;
   for (auto _ : state) benchmark::DoNotOptimize(plan_boundary_blend(frame));
 }
 
 void BM_RemapAndComposite(benchmark::State& state) {
-  const Scene& s = scene(static_cast<int>(state.range(0)));
+  const Scene& s = scene(state);
   const BlendFrame frame = blend_frame(s);
   const BlendPlan plan = plan_boundary_blend(frame);
   Image out = s.target;
@@ -111,7 +117,7 @@ void BM_RemapAndComposite(benchmark::State& state) {
 }
 
 void BM_WholeEditOfAFrame(benchmark::State& state) {  // face raster + plan (with DIS) + render
-  const Scene& s = scene(static_cast<int>(state.range(0)));
+  const Scene& s = scene(state);
   Image flow = s.flow, out = s.target;
   for (auto _ : state) {
     render_expression_flow(topology(), build_flow_mesh(topology(), s.faces), view_of(flow), flow.data_window);
@@ -119,13 +125,23 @@ void BM_WholeEditOfAFrame(benchmark::State& state) {  // face raster + plan (wit
   }
 }
 
-#define MIEN_AT_BOTH_SIZES(bench) BENCHMARK(bench)->Arg(1920)->Arg(360)->Unit(benchmark::kMillisecond)
-MIEN_AT_BOTH_SIZES(BM_BaselineExrReadWrite);
-MIEN_AT_BOTH_SIZES(BM_FaceRaster);
-MIEN_AT_BOTH_SIZES(BM_BackgroundFlowDis);
-MIEN_AT_BOTH_SIZES(BM_PlanWithoutDis);
-MIEN_AT_BOTH_SIZES(BM_RemapAndComposite);
-MIEN_AT_BOTH_SIZES(BM_WholeEditOfAFrame);
+// Arguments: plate width, height, face width in pixels.
+#define MIEN_AT_PLATE_SIZES(bench)   \
+  BENCHMARK(bench)                   \
+      ->ArgNames({"w", "h", "face"}) \
+      ->Args({360, 288, 110})        \
+      ->Args({1920, 1080, 400})      \
+      ->Args({3840, 2160, 400})      \
+      ->Args({3840, 2160, 1000})     \
+      ->MeasureProcessCPUTime()      \
+      ->UseRealTime()                \
+      ->Unit(benchmark::kMillisecond)
+MIEN_AT_PLATE_SIZES(BM_BaselineExrReadWrite);
+MIEN_AT_PLATE_SIZES(BM_FaceRaster);
+MIEN_AT_PLATE_SIZES(BM_BackgroundFlowDis);
+MIEN_AT_PLATE_SIZES(BM_PlanWithoutDis);
+MIEN_AT_PLATE_SIZES(BM_RemapAndComposite);
+MIEN_AT_PLATE_SIZES(BM_WholeEditOfAFrame);
 
 }  // namespace
 

@@ -204,14 +204,11 @@ Rect flow_mesh_bounds(const FlowMesh& mesh, const Rect& frame) {
   return {x0, y0, x1 - x0, y1 - y0};
 }
 
-void render_expression_flow(const FlowTopology& topology, const FlowMesh& mesh,
-                            const ImageView& flow, const Rect& roi, const TriangleBins* bins) {
-  if (flow.channels < 4) throw Error({}, "flow: the flow image needs 4 channels (R, G, B, A)");
-  if (!contains(flow.bounds, roi)) throw Error({}, "flow: the region of interest lies outside the flow image");
-  if (mesh.target.cols() != topology.vertex_count() || mesh.source.cols() != topology.vertex_count())
-    throw Error({}, "flow: the flow mesh does not match the topology");
-  if (is_empty(roi)) return;
+namespace {
 
+// The flow over `roi`, every pixel of it rasterised.
+void draw_flow(const FlowTopology& topology, const FlowMesh& mesh, const ImageView& flow,
+               const Rect& roi, const TriangleBins* bins) {
   // Two pixels more on each side, so that a silhouette pixel finds the same neighbours
   // whatever the ROI (tiles give the pixels of the whole).
   constexpr int kMargin = 2;
@@ -266,6 +263,40 @@ void render_expression_flow(const FlowTopology& topology, const FlowMesh& mesh,
       out[3] = matte;
     }
   }
+}
+
+// Frame t's flow is (0, 0, 0, 0) where no face is; channels past A are left as they are.
+void clear_flow(const ImageView& flow, int x0, int x1, int y) {
+  for (float* out = flow.pixel(x0, y); x0 < x1; ++x0, out += flow.channels)
+    std::fill(out, out + 4, 0.0f);
+}
+
+}  // namespace
+
+void render_expression_flow(const FlowTopology& topology, const FlowMesh& mesh,
+                            const ImageView& flow, const Rect& roi, const TriangleBins* bins) {
+  if (flow.channels < 4) throw Error({}, "flow: the flow image needs 4 channels (R, G, B, A)");
+  if (!contains(flow.bounds, roi))
+    throw Error({}, "flow: the region of interest lies outside the flow image");
+  if (mesh.target.cols() != topology.vertex_count() ||
+      mesh.source.cols() != topology.vertex_count())
+    throw Error({}, "flow: the flow mesh does not match the topology");
+  if (is_empty(roi)) return;
+
+  // Beyond the face's box (a pixel past its vertices) no sub-sample is covered: the matte, and
+  // so the flow, is 0. Only the face's pixels are rasterised, so the cost follows the face,
+  // not the frame. (A mesh with a corner that is not finite is drawn whole, as it was.)
+  const Rect face = mesh.target.allFinite() ? intersect(roi, flow_mesh_bounds(mesh, roi)) : roi;
+  const int roi_x1 = roi.x + roi.width;
+  for (int y = roi.y; y < roi.y + roi.height; ++y) {
+    if (is_empty(face) || y < face.y || y >= face.y + face.height) {
+      clear_flow(flow, roi.x, roi_x1, y);
+    } else {
+      clear_flow(flow, roi.x, face.x, y);
+      clear_flow(flow, face.x + face.width, roi_x1, y);
+    }
+  }
+  if (!is_empty(face)) draw_flow(topology, mesh, flow, face, bins);
 }
 
 }  // namespace mien
