@@ -125,6 +125,36 @@ void BM_WholeEditOfAFrame(benchmark::State& state) {  // face raster + plan (wit
   }
 }
 
+// The same, with the face raster and the remap in row bands on `threads` threads (state.range(3)),
+// as the nodes run them on a host's multithread suite; the plan (DIS, distances, MLS) stays on
+// one thread. Pixels: the same at any count (BoundaryBlendTest, StageTest).
+void BM_WholeEditOfAFrameInBands(benchmark::State& state) {
+  const Scene& s = scene(state);
+  const RowBands bands = test::threaded_row_bands(static_cast<int>(state.range(3)));
+  Image flow = s.flow, out = s.target;
+  const Rect all = out.data_window;
+  for (auto _ : state) {
+    const FlowMesh mesh = build_flow_mesh(topology(), s.faces);
+    run_in_row_bands(bands, all.y, all.y + all.height, [&](int y0, int y1) {
+      render_expression_flow(topology(), mesh, view_of(flow), Rect{all.x, y0, all.width, y1 - y0});
+    });
+    const BlendFrame frame{view_of(s.target), view_of(s.source), false, view_of(flow)};
+    const BlendPlan plan = plan_boundary_blend(frame);
+    run_in_row_bands(bands, all.y, all.y + all.height, [&](int y0, int y1) {
+      render_boundary_blend(frame, plan, {}, view_of(out), Rect{all.x, y0, all.width, y1 - y0});
+    });
+  }
+}
+BENCHMARK(BM_WholeEditOfAFrameInBands)
+    ->ArgNames({"w", "h", "face", "threads"})
+    ->Args({1920, 1080, 400, 1})
+    ->Args({1920, 1080, 400, 2})
+    ->Args({3840, 2160, 1000, 1})
+    ->Args({3840, 2160, 1000, 2})
+    ->MeasureProcessCPUTime()
+    ->UseRealTime()
+    ->Unit(benchmark::kMillisecond);
+
 // Arguments: plate width, height, face width in pixels.
 #define MIEN_AT_PLATE_SIZES(bench)   \
   BENCHMARK(bench)                   \

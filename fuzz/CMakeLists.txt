@@ -10,7 +10,7 @@ set(mien_parser_sources base/atomic_file base/checksum base/error edit/expressio
     sidecar/fit_sidecar image/frame_rate image/frame_sequence image/image
     sidecar/landmark_pts sidecar/landmark_track model/model_file sidecar/model_reference
     sidecar/retime_sidecar
-    image/sequence_lock base/run_lock base/text_file)
+    image/sequence_lock base/run_lock base/text_file base/remembered_checksum)
 list(TRANSFORM mien_parser_sources PREPEND ${PROJECT_SOURCE_DIR}/core/src/)
 list(TRANSFORM mien_parser_sources APPEND .cpp)
 add_library(mien_parsers STATIC ${mien_parser_sources})

@@ -35,6 +35,7 @@
 #include "mien/ofx/sequence_snapshot.hpp"
 #include "mien/ofx/sidecar_cache.hpp"
 #include "mien/ofx/sidecar_frames.hpp"
+#include "mien/ofx/threading.hpp"
 #include "mien/pixels/boundary_blend.hpp"
 #include "mien/pixels/edit_frames.hpp"
 #include "mien/pixels/expression_flow.hpp"
@@ -194,7 +195,7 @@ class BoundaryBlend : public Effect {
       key.inputs = text + ids[0] + "|" + ids[1] + "|" + ids[2];
       key.owner = std::make_shared<const PlanInputs>(PlanInputs{fit, retime, drawn});
     }
-    stage_.render(blend, options_.value(args.time), out, roi, key);
+    stage_.render(blend, options_.value(args.time), out, roi, key, host_row_bands());
   }
 
  private:
@@ -244,7 +245,7 @@ class BoundaryBlend : public Effect {
       const mien::ImageView view{drawn.pixels.data(), bounds,
                                  static_cast<std::ptrdiff_t>(bounds.width) * 4 * 4, 4};
       stage->render(frame, options, view, bounds, args.render_scale.x * to_frame,
-                    args.render_scale.y * to_frame, start);
+                    args.render_scale.y * to_frame, start, host_row_bands());
       return drawn;
     });
   }

@@ -17,6 +17,7 @@
 #include "mien/ofx/params.hpp"
 #include "mien/ofx/sequence_snapshot.hpp"
 #include "mien/ofx/sidecar_frames.hpp"
+#include "mien/ofx/threading.hpp"
 #include "mien/pixels/expression_flow.hpp"
 
 namespace {
@@ -65,7 +66,8 @@ class ExpressionFlow : public Effect {
     const mien::ImageView view = to_core_view(out, frame.height);
     const mien::Rect roi = mien::intersect(to_core_rect(args.window, frame.height), view.bounds);
     stage->render(frame_offset_.sidecar_frame(args.time), options_.value(args.time), view, roi,
-                  frame.render_scale.x * to_frame, frame.render_scale.y * to_frame);
+                  frame.render_scale.x * to_frame, frame.render_scale.y * to_frame,
+                  mien::FlowStart::retimed_source, host_row_bands());
   }
 
   void begin_sequence(double, double) override { snapshot_.begin(); }

@@ -139,6 +139,13 @@ TEST_F(BoundaryBlendTest, TheStagePlansAFrameOnceForItsTilesAndGivesTheFunctions
                         expected.pixels.size() * sizeof(float)),
             0);
   EXPECT_EQ(stage.plans_computed(), 1);  // one plan for every tile of the frame
+  Image banded = target;  // the rows on three threads at once, as a host's multithread suite
+  stage.render(frame, defaults, view_of(banded), banded.data_window, {"frame 7", nullptr},
+               test::threaded_row_bands(3));
+  EXPECT_EQ(std::memcmp(expected.pixels.data(), banded.pixels.data(),
+                        expected.pixels.size() * sizeof(float)),
+            0);
+  EXPECT_EQ(stage.plans_computed(), 1) << "the bands share the frame's plan";
   stage.plan(frame, defaults, {"frame 8", nullptr});
   frame.same_frame = true;  // the same key, but s(t) = t: another plan (no background flow)
   stage.plan(frame, defaults, {"frame 7", nullptr});

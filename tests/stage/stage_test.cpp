@@ -267,6 +267,10 @@ TEST(StageTest, TheFlowStageDrawsTheEditsFlowAndRefusesAChangedFit) {
       stage.render(t, options, view_of(tiled), intersect(Rect{x, y, 7, 5}, tiled.data_window));
   EXPECT_EQ(tiled.pixels, whole.pixels);
   EXPECT_EQ(stage.meshes_computed(), 2) << "the tiles drew the kept mesh";
+  Image banded = rgba(fit->image_width, fit->image_height, -7);  // rows on 3 threads at once
+  stage.render(t, options, view_of(banded), banded.data_window, 1, 1, FlowStart::retimed_source,
+               test::threaded_row_bands(3));
+  EXPECT_EQ(banded.pixels, whole.pixels);
   ExpressionFlowOptions unlimited;
   unlimited.max_residual_cm = 0;
   stage.render(t, unlimited, view_of(tiled), tiled.data_window);

@@ -5,10 +5,24 @@
 #include <fstream>
 #include <iterator>
 #include <random>
+#include <thread>
+#include <vector>
 
 namespace mien::test {
 
 namespace fs = std::filesystem;
+
+RowBands threaded_row_bands(int threads) {
+  return [threads](int first, int end, const std::function<void(int, int)>& rows) {
+    std::vector<std::thread> bands;
+    for (int i = 0; i < threads; ++i) {
+      const int y0 = first + static_cast<int>(static_cast<long>(end - first) * i / threads);
+      const int y1 = first + static_cast<int>(static_cast<long>(end - first) * (i + 1) / threads);
+      if (y1 > y0) bands.emplace_back(rows, y0, y1);
+    }
+    for (std::thread& band : bands) band.join();
+  };
+}
 
 fs::path data_cache() {
   if (const char* cache = std::getenv("MIEN_CACHE"); cache && *cache) return cache;

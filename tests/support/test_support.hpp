@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mien/base/error.hpp"
+#include "mien/base/row_bands.hpp"
 #include "mien/sidecar/landmark_track.hpp"
 
 namespace mien::test {
@@ -37,6 +38,10 @@ std::string file_bytes(const std::filesystem::path& path);
 // A track of one frame (7) with 68 points all at (100.25, 100.25), for the sidecar tests to
 // set the one field they are about (frame_rate, pixel_aspect).
 LandmarkTrack one_frame_track(int image_width, int image_height);
+
+// Row bands run at once on `threads` threads of their own, as a host's multithread suite runs
+// them (the stages' pixels must not depend on it).
+RowBands threaded_row_bands(int threads);
 
 // A fresh empty folder, removed with everything in it when the object goes.
 class TempDir {

@@ -54,9 +54,14 @@ std::shared_ptr<const BlendPlan> BoundaryBlendStage::plan(const BlendStageFrame&
 std::shared_ptr<const BlendPlan> BoundaryBlendStage::render(const BlendStageFrame& frame,
                                                             const BoundaryBlendOptions& given,
                                                             const ImageView& out, const Rect& roi,
-                                                            const BlendPlanKey& key) {
+                                                            const BlendPlanKey& key,
+                                                            const RowBands& bands) {
   const std::shared_ptr<const BlendPlan> planned = plan(frame, given, key);
-  render_boundary_blend(blend_frame(frame), *planned, frame_options(given, frame), out, roi);
+  const BoundaryBlendOptions options = frame_options(given, frame);
+  run_in_row_bands(bands, roi.y, roi.y + roi.height, [&](int y0, int y1) {
+    render_boundary_blend(blend_frame(frame), *planned, options, out,
+                          Rect{roi.x, y0, roi.width, y1 - y0});
+  });
   return planned;
 }
 

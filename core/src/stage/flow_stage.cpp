@@ -20,8 +20,8 @@ ExpressionFlowStage::ExpressionFlowStage(std::shared_ptr<const FaceModel> model,
 }
 
 void ExpressionFlowStage::render(int t, const ExpressionFlowOptions& options, const ImageView& out,
-                                 const Rect& roi, double scale_x, double scale_y,
-                                 FlowStart start) const {
+                                 const Rect& roi, double scale_x, double scale_y, FlowStart start,
+                                 const RowBands& bands) const {
   if (out.channels != 4) throw Error({}, "the flow is an RGBA image");
   if (!frames_->has_frame(t)) {  // outside the edit: no face moves
     for (int y = roi.y; y < roi.y + roi.height; ++y)
@@ -40,7 +40,10 @@ void ExpressionFlowStage::render(int t, const ExpressionFlowOptions& options, co
     TriangleBins bins(mesh.target, topology_->triangles());
     return DrawnMesh{std::move(mesh), std::move(bins)};
   });
-  render_expression_flow(*topology_, drawn->mesh, out, roi, &drawn->bins);
+  run_in_row_bands(bands, roi.y, roi.y + roi.height, [&](int y0, int y1) {
+    render_expression_flow(*topology_, drawn->mesh, out, Rect{roi.x, y0, roi.width, y1 - y0},
+                           &drawn->bins);
+  });
 }
 
 }  // namespace mien

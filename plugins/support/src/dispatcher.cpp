@@ -102,7 +102,8 @@ void describe(const PluginDefinition& d, OfxImageEffectHandle effect) {
     p.set_string(kOfxImageEffectPropSupportedContexts, d.contexts[i], static_cast<int>(i));
   p.set_string(kOfxImageEffectPropSupportedPixelDepths, kOfxBitDepthFloat);
   p.set_string(kOfxImageEffectPluginRenderThreadSafety, d.thread_safety);
-  // The layer splits a frame itself (parallel_rows): the host need not.
+  // Not asked of the host: Expression Flow and Boundary Blend split a frame over the
+  // multithread suite themselves (host_row_bands), once the frame's mesh and plan are made.
   p.set_int(kOfxImageEffectPluginPropHostFrameThreading, 0);
   p.set_int(kOfxImageEffectPropSupportsTiles, d.supports_tiles ? 1 : 0);
   p.set_int(kOfxImageEffectPropSupportsMultiResolution, d.multi_resolution ? 1 : 0);

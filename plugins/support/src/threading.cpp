@@ -48,4 +48,10 @@ void parallel_rows(const OfxRectI& window, const std::function<void(int, int)>& 
   if (bands.error) std::rethrow_exception(bands.error);
 }
 
+mien::RowBands host_row_bands() {
+  return [](int first, int end, const std::function<void(int, int)>& rows) {
+    parallel_rows(OfxRectI{0, first, 1, end}, rows);
+  };
+}
+
 }  // namespace mien::ofx

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "mien/base/frame_cache.hpp"
+#include "mien/base/row_bands.hpp"
 #include "mien/image/image_view.hpp"
 #include "mien/pixels/boundary_blend.hpp"
 
@@ -57,10 +58,12 @@ class BoundaryBlendStage {
                                         const BlendPlanKey& key = {});
 
   // Frame t's edited pixels over `roi` of `out` (the channels of `frame.target`), planned as
-  // plan() plans. Returns the plan, for the seam measure.
+  // plan() plans, its rows in `bands` (one band when empty) once the plan is made. Returns
+  // the plan, for the seam measure.
   std::shared_ptr<const BlendPlan> render(const BlendStageFrame& frame,
                                           const BoundaryBlendOptions& options, const ImageView& out,
-                                          const Rect& roi, const BlendPlanKey& key = {});
+                                          const Rect& roi, const BlendPlanKey& key = {},
+                                          const RowBands& bands = {});
 
   // The seam measure of docs/blend.md over the frame rendered with `plan`.
   static double seam_ratio(const BlendStageFrame& frame, const BlendPlan& plan,

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "mien/base/frame_cache.hpp"
+#include "mien/base/row_bands.hpp"
 #include "mien/image/image_view.hpp"
 #include "mien/model/face_model.hpp"
 #include "mien/pixels/edit_frames.hpp"
@@ -45,9 +46,10 @@ class ExpressionFlowStage {
   // from the face of s(t) or of frame t itself (`start`). A frame the retime does not hold
   // has no flow: zeros over `roi`. The frame's mesh is made once and kept for the frame's
   // other tiles (the last few frames, any options), so a tile costs little beyond its pixels.
+  // The rows are drawn in `bands` (one band when empty), after the mesh is made.
   void render(int t, const ExpressionFlowOptions& options, const ImageView& out, const Rect& roi,
-              double scale_x = 1, double scale_y = 1,
-              FlowStart start = FlowStart::retimed_source) const;
+              double scale_x = 1, double scale_y = 1, FlowStart start = FlowStart::retimed_source,
+              const RowBands& bands = {}) const;
 
   // How many frame meshes were made, to be kept for the frame's tiles (for tests).
   int meshes_computed() const { return meshes_.computed(); }

@@ -5,11 +5,15 @@
 
 #include <functional>
 
+#include "mien/base/row_bands.hpp"
 #include "ofxCore.h"
 
 namespace mien::ofx {
 
 // rows(y1, y2) for bands [y1, y2) covering window.y1 .. window.y2.
 void parallel_rows(const OfxRectI& window, const std::function<void(int y1, int y2)>& rows);
+
+// The same as core's RowBands: how a node hands a stage the host's threads for one frame.
+mien::RowBands host_row_bands();
 
 }  // namespace mien::ofx
