@@ -17,10 +17,6 @@ void cubic_weights(float t, float w[4]) {
   w[3] = 0.5f * (t3 - t2);
 }
 
-}  // namespace
-
-namespace {
-
 // The sampler for `Channels` channels known when compiled (0: `channels` at run time): for
 // the usual 3 and 4 the compiler unrolls and vectorises the channel loops (the blend's remap
 // of a 1080p frame: 74 ms, against 97 ms with the count known only at run time). The same

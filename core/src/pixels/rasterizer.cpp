@@ -11,12 +11,6 @@ namespace mien {
 
 namespace {
 
-// The sub-sample coverage of Raster::coverage. A pixel whose centre and whose 8 neighbours'
-// centres are all covered counts as wholly covered, one whose 3 × 3 centres are all
-// uncovered as not at all; only the pixels in between (the silhouette) are tested at
-// 4 × 4 sub-samples, which keeps the cost near that of the centres alone. The region's own
-// border pixels count as silhouette, so a pixel's coverage depends only on its neighbours,
-// never on where the region ends.
 // Calls `draw(t)` for every triangle that may reach `region`, in ascending order (the
 // z-buffer keeps the first of equally near triangles, so the order is part of the result).
 template <typename Draw>
@@ -30,6 +24,12 @@ void for_each_candidate(const Eigen::Matrix3Xi& triangles, const Rect& region,
   }
 }
 
+// The sub-sample coverage of Raster::coverage. A pixel whose centre and whose 8 neighbours'
+// centres are all covered counts as wholly covered, one whose 3 × 3 centres are all
+// uncovered as not at all; only the pixels in between (the silhouette) are tested at
+// 4 × 4 sub-samples, which keeps the cost near that of the centres alone. The region's own
+// border pixels count as silhouette, so a pixel's coverage depends only on its neighbours,
+// never on where the region ends.
 void add_coverage(const Eigen::Matrix3Xd& screen, const Eigen::Matrix3Xi& triangles,
                   const TriangleBins* bins, Raster& raster) {
   const int w = raster.width, h = raster.height;
