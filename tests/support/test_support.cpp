@@ -2,6 +2,7 @@
 
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <fstream>
 #include <iterator>
 #include <random>
@@ -15,12 +16,22 @@ namespace fs = std::filesystem;
 RowBands threaded_row_bands(int threads) {
   return [threads](int first, int end, const std::function<void(int, int)>& rows) {
     std::vector<std::thread> bands;
+    std::vector<std::exception_ptr> errors(static_cast<size_t>(threads));
     for (int i = 0; i < threads; ++i) {
       const int y0 = first + static_cast<int>(static_cast<long>(end - first) * i / threads);
       const int y1 = first + static_cast<int>(static_cast<long>(end - first) * (i + 1) / threads);
-      if (y1 > y0) bands.emplace_back(rows, y0, y1);
+      if (y1 > y0)
+        bands.emplace_back([&rows, &error = errors[static_cast<size_t>(i)], y0, y1] {
+          try {
+            rows(y0, y1);
+          } catch (...) {  // rethrown on the calling thread, as RowBands promises
+            error = std::current_exception();
+          }
+        });
     }
     for (std::thread& band : bands) band.join();
+    for (const std::exception_ptr& error : errors)
+      if (error) std::rethrow_exception(error);
   };
 }
 

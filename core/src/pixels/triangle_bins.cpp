@@ -10,6 +10,8 @@ namespace {
 constexpr double kFarthest = 1 << 29;
 // Cells per side at most, so that a mesh spread over a huge area does not make a huge grid.
 constexpr int kMaxCellsPerSide = 512;
+// A cell as asked at most (the grid's width in pixels must stay an int).
+constexpr int kMaxCellPx = 1 << 16;
 
 int pixel_floor(double v) {
   return static_cast<int>(std::floor(std::clamp(v, -kFarthest, kFarthest)));
@@ -64,7 +66,7 @@ TriangleBins::TriangleBins(const Eigen::Matrix3Xd& screen, const Eigen::Matrix3X
                   height = static_cast<long long>(y1) - y0 + 1;
   const long long widest = std::max(width, height);
   cell_px_ = static_cast<int>(std::max<long long>(
-      std::max(1, cell_px), (widest + kMaxCellsPerSide - 1) / kMaxCellsPerSide));
+      std::clamp(cell_px, 1, kMaxCellPx), (widest + kMaxCellsPerSide - 1) / kMaxCellsPerSide));
   columns_ = static_cast<int>((width + cell_px_ - 1) / cell_px_);
   rows_ = static_cast<int>((height + cell_px_ - 1) / cell_px_);
   grid_ = Rect{x0, y0, columns_ * cell_px_, rows_ * cell_px_};

@@ -34,14 +34,18 @@ struct Raster {
 
 struct RasterOptions {
   bool coverage = false;  // also record the 4 × 4 sub-sample coverage (anti-aliased mattes)
-  // The same triangles binned on the same screen: only those near the region are tested.
-  // The raster is the same with or without; with, a small region costs little.
+  // The same triangles binned from the same screen positions (only the triangle count is
+  // checked): only those near the region are tested. The raster is the same with or without;
+  // with, a small region costs little.
   const TriangleBins* bins = nullptr;
 };
 
 // `screen` holds per vertex (x, y) in pixels (y down, pixel centres at +0.5) and a depth
 // that grows toward the viewer. Triangles are drawn from both sides. Only the pixels of
-// `region` are computed, and each exactly as in a raster of a larger region.
+// `region` are computed, each pixel's triangle, weights and depth exactly as in a raster of a
+// larger region; its coverage too, except on the region's own border, where every pixel is
+// tested at its sub-samples (so a caller that needs tiles to agree, as the flow does, keeps a
+// margin of a pixel or more around what it uses).
 Raster rasterize(const Eigen::Matrix3Xd& screen, const Eigen::Matrix3Xi& triangles,
                  const Rect& region, const RasterOptions& options = {});
 

@@ -65,8 +65,10 @@ class ExpressionFlowStage {
     FlowMesh mesh;
     TriangleBins bins;
   };
-  // Two frames at once, each perhaps at two scales (a host's viewer and its render).
-  mutable FrameCache<DrawnMesh> meshes_{4};
+  // The stage is shared by every node instance of the same files (shared_flow_stage): a few
+  // frames at once, each perhaps at two scales (a host's viewer and its render) and from both
+  // starts (Expression Flow's, and Boundary Blend drawing its own). About 1 MB each.
+  mutable FrameCache<DrawnMesh> meshes_{8};
 };
 
 }  // namespace mien
