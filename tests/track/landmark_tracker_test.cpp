@@ -133,6 +133,36 @@ TEST(LandmarkTrackerTest, FrameWithoutAFaceIsLostNotAnError) {
   EXPECT_EQ(frame.face_confidence, 0.0);
 }
 
+// Issue 27: a 16384 x 16 frame overran a buffer in dlib's detector pyramid (SIGABRT, the host
+// killed), 4096 x 16 hit OpenCV remap's 16-bit coordinates. Refused before any work, naming the
+// frame and the sizes, by detect and track alike; here, so that ASan runs these sizes too.
+TEST(LandmarkTrackerTest, FramesOfSizesItCannotTakeAreRefusedNamingFrameAndSize) {
+  LandmarkTracker tracker;
+  const struct {
+    int width, height;
+    const char* message;
+  } sizes[] = {{16384, 16, "a 16384x16 frame is too small to track"},
+               {4096, 16, "a 4096x16 frame is too small to track"},
+               {16, 4096, "a 16x4096 frame is too small to track"},
+               {4096, 64, "a 4096x64 frame is too long to track"},
+               {64, 4096, "a 64x4096 frame is too long to track"}};
+  for (const auto& size : sizes)
+    for (const bool detect : {true, false}) {
+      const Image frame = uniform_frame(size.width, size.height, 0.18f);
+      try {
+        if (detect) {
+          tracker.detect(frame, 9);
+        } else {
+          tracker.track(frame, 9);
+        }
+        ADD_FAILURE() << size.message << ": accepted";
+      } catch (const Error& error) {
+        EXPECT_EQ(error.context().frame, 9);
+        EXPECT_THAT(error.message(), HasSubstr(size.message));
+      }
+    }
+}
+
 TEST(LandmarkTrackerTest, FaceThatLeavesTheFrameIsLostThenFoundAgain) {
   const FrameSequence franck((test::data_cache() / "footage/franck/franck.####.exr").string());
   LandmarkTracker tracker;
