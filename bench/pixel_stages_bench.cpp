@@ -116,21 +116,14 @@ void BM_RemapAndComposite(benchmark::State& state) {
   for (auto _ : state) render_boundary_blend(frame, plan, {}, view_of(out), out.data_window);
 }
 
-void BM_WholeEditOfAFrame(benchmark::State& state) {  // face raster + plan (with DIS) + render
+// Face raster + plan (with DIS) + render; the raster and the remap in row bands on
+// `threads` threads (state.range(3)), as the nodes run them on a host's multithread suite,
+// the plan (DIS, distances, MLS) on one. Pixels: the same at any count (BoundaryBlendTest,
+// StageTest).
+void BM_WholeEditOfAFrame(benchmark::State& state) {
   const Scene& s = scene(state);
-  Image flow = s.flow, out = s.target;
-  for (auto _ : state) {
-    render_expression_flow(topology(), build_flow_mesh(topology(), s.faces), view_of(flow), flow.data_window);
-    boundary_blend({view_of(s.target), view_of(s.source), false, view_of(flow)}, {}, view_of(out), out.data_window);
-  }
-}
-
-// The same, with the face raster and the remap in row bands on `threads` threads (state.range(3)),
-// as the nodes run them on a host's multithread suite; the plan (DIS, distances, MLS) stays on
-// one thread. Pixels: the same at any count (BoundaryBlendTest, StageTest).
-void BM_WholeEditOfAFrameInBands(benchmark::State& state) {
-  const Scene& s = scene(state);
-  const RowBands bands = test::threaded_row_bands(static_cast<int>(state.range(3)));
+  const int threads = static_cast<int>(state.range(3));
+  const RowBands bands = threads > 1 ? test::threaded_row_bands(threads) : RowBands{};
   Image flow = s.flow, out = s.target;
   const Rect all = out.data_window;
   for (auto _ : state) {
@@ -145,10 +138,12 @@ void BM_WholeEditOfAFrameInBands(benchmark::State& state) {
     });
   }
 }
-BENCHMARK(BM_WholeEditOfAFrameInBands)
+BENCHMARK(BM_WholeEditOfAFrame)
     ->ArgNames({"w", "h", "face", "threads"})
+    ->Args({360, 288, 110, 1})
     ->Args({1920, 1080, 400, 1})
     ->Args({1920, 1080, 400, 2})
+    ->Args({3840, 2160, 400, 1})
     ->Args({3840, 2160, 1000, 1})
     ->Args({3840, 2160, 1000, 2})
     ->MeasureProcessCPUTime()
@@ -171,7 +166,6 @@ MIEN_AT_PLATE_SIZES(BM_FaceRaster);
 MIEN_AT_PLATE_SIZES(BM_BackgroundFlowDis);
 MIEN_AT_PLATE_SIZES(BM_PlanWithoutDis);
 MIEN_AT_PLATE_SIZES(BM_RemapAndComposite);
-MIEN_AT_PLATE_SIZES(BM_WholeEditOfAFrame);
 
 }  // namespace
 

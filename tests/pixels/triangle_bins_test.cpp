@@ -6,9 +6,11 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <random>
 #include <vector>
 
+#include "mien/image/image_view.hpp"
 #include "mien/pixels/rasterizer.hpp"
 #include "mien/pixels/triangle_bins.hpp"
 
@@ -110,6 +112,29 @@ TEST(TriangleBins, NearListsEveryTriangleThatReachesTheRegionInOrder) {
   EXPECT_FALSE(bins.near({-1000, -1000, 3000, 3000}, untouched))
       << "all of it: test every triangle";
   EXPECT_EQ(untouched, std::vector<int>{42});
+}
+
+TEST(TriangleBins, NoPixelOutsideTheReachIsCovered) {
+  const Mesh mesh = awkward_mesh();
+  EXPECT_FALSE(TriangleBins(mesh.screen, mesh.triangles).reach())
+      << "a NaN corner reaches anywhere";
+  const Eigen::Matrix3Xi finite = mesh.triangles.leftCols(300);  // the small triangles
+  const std::optional<Rect> reach = TriangleBins(mesh.screen, finite).reach();
+  ASSERT_TRUE(reach);
+  RasterOptions options;
+  options.coverage = true;
+  const Rect area{-10, -10, 170, 130};  // all of them, and a margin
+  const Raster raster = rasterize(mesh.screen, finite, area, options);
+  int covered = 0;
+  for (int y = 0; y < area.height; ++y)
+    for (int x = 0; x < area.width; ++x)
+      if (raster.covered(x, y) || raster.coverage_fraction(x, y) > 0) {
+        ++covered;
+        EXPECT_TRUE(contains(*reach, Rect{area.x + x, area.y + y, 1, 1})) << x << "," << y;
+      }
+  EXPECT_GT(covered, 1000);
+  EXPECT_LT(reach->width, 160) << "the triangles' box, not the picture's";
+  EXPECT_EQ(TriangleBins(mesh.screen, mesh.triangles.leftCols(0)).reach(), Rect({0, 0, 0, 0}));
 }
 
 TEST(TriangleBins, BinsForAnotherMeshAreRefused) {

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <utility>
 
 #include "mien/base/error.hpp"
@@ -283,10 +284,15 @@ void render_expression_flow(const FlowTopology& topology, const FlowMesh& mesh,
     throw Error({}, "flow: the flow mesh does not match the topology");
   if (is_empty(roi)) return;
 
-  // Beyond the face's box (a pixel past its vertices) no sub-sample is covered: the matte, and
-  // so the flow, is 0. Only the face's pixels are rasterised, so the cost follows the face,
-  // not the frame. (A mesh with a corner that is not finite is drawn whole, as it was.)
-  const Rect face = mesh.target.allFinite() ? intersect(roi, flow_mesh_bounds(mesh, roi)) : roi;
+  // Beyond the face's box no sub-sample is covered: the matte, and so the flow, is 0. Only
+  // the face's pixels are rasterised, so the cost follows the face, not the frame. The bins
+  // know the box (made once per frame, not per tile); without them it is the vertices' box,
+  // a pixel wider. A mesh with a corner that is not finite is drawn whole, as it was.
+  const std::optional<Rect> reach =
+      bins ? bins->reach()
+           : (mesh.target.allFinite() ? std::optional<Rect>(flow_mesh_bounds(mesh, roi))
+                                      : std::nullopt);
+  const Rect face = reach ? intersect(roi, *reach) : roi;
   const int roi_x1 = roi.x + roi.width;
   for (int y = roi.y; y < roi.y + roi.height; ++y) {
     if (is_empty(face) || y < face.y || y >= face.y + face.height) {

@@ -50,6 +50,15 @@ TriangleBins::TriangleBins(const Eigen::Matrix3Xd& screen, const Eigen::Matrix3X
     centre_x.push_back(box.x0 / 2 + box.x1 / 2);
     centre_y.push_back(box.y0 / 2 + box.y1 / 2);
   }
+  if (!anywhere_.empty()) {
+    reach_.reset();
+  } else if (!centre_x.empty()) {
+    PixelBox all = boxes.front();
+    for (const PixelBox& box : boxes)
+      all = {std::min(all.x0, box.x0), std::min(all.y0, box.y0), std::max(all.x1, box.x1),
+             std::max(all.y1, box.y1)};
+    reach_ = Rect{all.x0, all.y0, all.x1 - all.x0 + 1, all.y1 - all.y0 + 1};
+  }
   if (centre_x.empty()) return;
   // The grid spans where nearly all triangles are (2nd to 98th percentile of their centres),
   // so one stray triangle far off does not spread the cells thin. Boxes and regions beyond it
@@ -79,6 +88,8 @@ TriangleBins::TriangleBins(const Eigen::Matrix3Xd& screen, const Eigen::Matrix3X
         cells_[static_cast<size_t>(cy) * columns_ + cx].push_back(t);
   }
 }
+
+std::optional<Rect> TriangleBins::reach() const { return reach_; }
 
 int TriangleBins::cell_column(long long x) const {
   return static_cast<int>(std::clamp<long long>((x - grid_.x) / cell_px_, 0, columns_ - 1));

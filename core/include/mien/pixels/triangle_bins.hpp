@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <optional>
 #include <vector>
 
 #include "mien/image/image.hpp"
@@ -26,6 +27,11 @@ class TriangleBins {
 
   int triangle_count() const { return triangle_count_; }
 
+  // The pixels any triangle can cover a sub-sample of (the union of their boxes, rounded out
+  // to whole pixels); none can reach a pixel outside it. Empty for no triangles; nothing
+  // when a triangle has a corner that is not finite (it may reach anywhere).
+  std::optional<Rect> reach() const;
+
  private:
   // The cell of a pixel column (row); one beyond the grid falls in its edge cell (division
   // truncates toward zero, and the clamp puts anything before the grid in its first cell).
@@ -34,6 +40,7 @@ class TriangleBins {
 
   int triangle_count_ = 0;
   int cell_px_ = 16;
+  std::optional<Rect> reach_ = Rect{0, 0, 0, 0};
   Rect grid_;  // the cells' area in pixels: columns_ × rows_ cells of cell_px_
   int columns_ = 0, rows_ = 0;
   std::vector<std::vector<int>> cells_;  // triangles per cell, ascending
