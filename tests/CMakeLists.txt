@@ -61,6 +61,7 @@ mien_test(fit/fit_candidate_rows_test)
 # The fit's private row cache is tested from core/src directly.
 target_include_directories(fit_candidate_rows_test PRIVATE ${PROJECT_SOURCE_DIR}/core/src)
 mien_test(image/image_test)
+mien_test(image/warp_test)
 mien_test(review/jaw_width_test)
 mien_test(sidecar/landmark_track_test)
 mien_test(track/landmark_tracker_test support/rotated_frames.cpp opencv_core opencv_imgproc)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "mien/base/error.hpp"
 
@@ -17,10 +18,48 @@ void cubic_weights(float t, float w[4]) {
   w[3] = 0.5f * (t3 - t2);
 }
 
+// Four channels as one vector (GCC's and Clang's vector extensions), for a point whose 4 × 4
+// taps, from (x0, y0), lie inside the image: the compiler does not vectorise the general
+// loops below by itself (the blend's remap of a 1080p frame: 46-53 ms, against 68-73 ms). Per
+// channel the same operations in the same order as the general path, so the same bits
+// (WarpTest compares the two).
+using Float4 = float __attribute__((vector_size(16)));
+using Int4 = int __attribute__((vector_size(16)));
+
+// std::isfinite(v) ? v : 0 for each lane.
+Float4 finite_or_zero(Float4 v) {
+  const Int4 bits = (Int4)v;  // a cast between vectors of one size keeps the bits
+  const Int4 finite = (bits & 0x7fffffff) < 0x7f800000;  // below infinity's exponent; NaN is above
+  return (Float4)(bits & finite);
+}
+
+Float4 finite_pixel(const float* pixel) {
+  Float4 v;
+  std::memcpy(&v, pixel, sizeof v);
+  return finite_or_zero(v);
+}
+
+void sample_four_channels_inside(const ConstImageView& image, int x0, int y0, const float wx[4],
+                                 const float wy[4], float* out) {
+  const auto tap = [&](int i, int j) { return finite_pixel(image.pixel(x0 + i, y0 + j)); };
+  Float4 sum = {0, 0, 0, 0};
+  for (int j = 0; j < 4; ++j)
+    for (int i = 0; i < 4; ++i) sum += (wx[i] * wy[j]) * tap(i, j);
+  Float4 low = {INFINITY, INFINITY, INFINITY, INFINITY}, high = -low;
+  for (int j = 1; j <= 2; ++j)
+    for (int i = 1; i <= 2; ++i) {
+      const Float4 value = tap(i, j);
+      low = value < low ? value : low;     // std::min(low, value)
+      high = high < value ? value : high;  // std::max(high, value)
+    }
+  const Float4 clamped = sum < low ? low : (high < sum ? high : sum);  // std::clamp
+  std::memcpy(out, &clamped, sizeof clamped);
+}
+
 // The sampler for `Channels` channels known when compiled (0: `channels` at run time): for
-// the usual 3 and 4 the compiler unrolls and vectorises the channel loops (the blend's remap
-// of a 1080p frame: 74 ms, against 97 ms with the count known only at run time). The same
-// arithmetic in the same order.
+// the usual 3 and 4 the compiler unrolls the channel loops (the blend's remap of a 1080p
+// frame: 74 ms, against 97 ms with the count known only at run time); four channels inside
+// the image take the vector path above. The same arithmetic in the same order throughout.
 template <int Channels>
 void sample_bicubic_with(const ConstImageView& image, double x, double y, int run_time_channels,
                          float* out) {
@@ -32,6 +71,9 @@ void sample_bicubic_with(const ConstImageView& image, double x, double y, int ru
   cubic_weights(static_cast<float>(fx - floor_x), wx);
   cubic_weights(static_cast<float>(fy - floor_y), wy);
   const Rect& b = image.bounds;
+  if (Channels == 4 && ix - 1 >= b.x && iy - 1 >= b.y && ix + 2 < b.x + b.width &&
+      iy + 2 < b.y + b.height)
+    return sample_four_channels_inside(image, ix - 1, iy - 1, wx, wy, out);
   float low[8], high[8], sum[8] = {0, 0, 0, 0, 0, 0, 0, 0};
   std::fill(low, low + 8, INFINITY);
   std::fill(high, high + 8, -INFINITY);
