@@ -56,6 +56,7 @@ add_library(mien_core
   src/edit/source_path.cpp
   src/pixels/background_flow.cpp
   src/pixels/boundary_blend.cpp
+  src/pixels/display_code.cpp
   src/pixels/edit_frames.cpp
   src/pixels/expression_flow.cpp
   src/pixels/flow_image.cpp

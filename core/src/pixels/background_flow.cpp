@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "mien/base/error.hpp"
+#include "mien/pixels/display_code.hpp"
 
 namespace mien {
 namespace {
@@ -15,14 +16,10 @@ namespace {
 // The largest side DIS matches at (pixels); larger regions are reduced by a whole factor.
 constexpr int kMaxFlowSide = 640;
 
-// Linear light to the sRGB curve, 8 bits: DIS matches patches of 8-bit intensity, and the
-// encoded values spread shadows and highlights the way the eye (and the tracker) sees them.
+// Luma of linear light as DIS's 8-bit intensity (display_code.hpp).
 unsigned char display_luma(const float* pixel, int channels) {
-  float y = channels >= 3 ? 0.2126f * pixel[0] + 0.7152f * pixel[1] + 0.0722f * pixel[2] : pixel[0];
-  if (!std::isfinite(y)) y = 0;
-  y = std::clamp(y, 0.0f, 1.0f);
-  const float encoded = y <= 0.0031308f ? 12.92f * y : 1.055f * std::pow(y, 1 / 2.4f) - 0.055f;
-  return static_cast<unsigned char>(std::lround(encoded * 255.0f));
+  return display_code(channels >= 3 ? 0.2126f * pixel[0] + 0.7152f * pixel[1] + 0.0722f * pixel[2]
+                                    : pixel[0]);
 }
 
 cv::Mat luma_of(const ConstImageView& image, const Rect& region) {

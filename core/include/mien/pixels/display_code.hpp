@@ -1,0 +1,19 @@
+// The 8-bit display code DIS matches (background_flow.cpp): linear light through the sRGB
+// curve, rounded to 0..255. Encoded values spread shadows and highlights the way the eye (and
+// the tracker) sees them.
+#pragma once
+
+namespace mien {
+
+// The code of a linear value (luma), by its formula: clamped to [0, 1], the sRGB curve (a
+// power per value), rounded. Non-finite values give 0.
+unsigned char display_code_by_formula(float linear);
+
+// The same code without a power: the formula never decreases in `linear` (checked over every
+// float in [0, 1]), so the code is the number of the 255 values where it steps up that lie at
+// or below `linear`, found from a table of 4,096 equal intervals of [0, 1]. The same result
+// as the formula for every float (DisplayCodeTest); about a fifth of the background flow's
+// time at 1080p was the formula's power and rounding.
+unsigned char display_code(float linear);
+
+}  // namespace mien
