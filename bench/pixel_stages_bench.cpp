@@ -116,9 +116,10 @@ void BM_RemapAndComposite(benchmark::State& state) {
   for (auto _ : state) render_boundary_blend(frame, plan, {}, view_of(out), out.data_window);
 }
 
-// Face raster + plan (with DIS) + render; the raster and the remap in row bands on
-// `threads` threads (state.range(3)), as the nodes run them on a host's multithread suite,
-// the plan (DIS, distances, MLS) on one. Pixels: the same at any count (BoundaryBlendTest,
+// Face raster + plan (with DIS) + render; the raster, the plan's MLS grid and correction, and
+// the remap in row bands on `threads` threads (state.range(3)), as the nodes run them on a
+// host's multithread suite; DIS (with OpenCV's own threads), the distances and the face's
+// alignment on one. Pixels: the same at any count (BoundaryBlendTest,
 // StageTest).
 void BM_WholeEditOfAFrame(benchmark::State& state) {
   const Scene& s = scene(state);
@@ -132,7 +133,7 @@ void BM_WholeEditOfAFrame(benchmark::State& state) {
       render_expression_flow(topology(), mesh, view_of(flow), Rect{all.x, y0, all.width, y1 - y0});
     });
     const BlendFrame frame{view_of(s.target), view_of(s.source), false, view_of(flow)};
-    const BlendPlan plan = plan_boundary_blend(frame);
+    const BlendPlan plan = plan_boundary_blend(frame, {}, bands);
     run_in_row_bands(bands, all.y, all.y + all.height, [&](int y0, int y1) {
       render_boundary_blend(frame, plan, {}, view_of(out), Rect{all.x, y0, all.width, y1 - y0});
     });

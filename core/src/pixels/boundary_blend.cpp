@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 #include "mien/base/error.hpp"
 #include "mien/image/warp.hpp"
@@ -17,14 +18,6 @@ float fade_out(float t) {
   if (t <= 0) return 1;
   if (t >= 1) return 0;
   return 1 - t * t * (3 - 2 * t);
-}
-
-float matte_at(const ConstImageView& flow, int x, int y) {
-  if (x < flow.bounds.x || y < flow.bounds.y || x >= flow.bounds.x + flow.bounds.width ||
-      y >= flow.bounds.y + flow.bounds.height)
-    return 0;
-  const float matte = flow.pixel(x, y)[3];
-  return std::isfinite(matte) ? std::clamp(matte, 0.0f, 1.0f) : 0.0f;
 }
 
 Eigen::Vector2f face_displacement_at(const ConstImageView& flow, int x, int y) {
@@ -84,19 +77,38 @@ Eigen::Matrix<double, 2, 3> align_face_to_image(const ConstImageView& flow, cons
   return a;
 }
 
-// The face matte's bounding box (matte > 0) over the whole flow image.
+// The face matte's bounding box (matte > 0) over the whole flow image, and the matte's sum
+// (each value clamped to [0, 1], a non-finite one read as 0, added in scan order). The one pass
+// over the whole frame in the plan, so it reads the matte channel directly: most of a frame is no
+// face.
 Rect face_box(const ConstImageView& flow, double& area) {
-  int x0 = flow.bounds.x + flow.bounds.width, y0 = flow.bounds.y + flow.bounds.height, x1 = -1, y1 = -1;
+  const Rect& b = flow.bounds;
+  int x0 = b.x + b.width, y0 = b.y + b.height, x1 = -1, y1 = -1;
   area = 0;
-  for (int y = flow.bounds.y; y < flow.bounds.y + flow.bounds.height; ++y)
-    for (int x = flow.bounds.x; x < flow.bounds.x + flow.bounds.width; ++x) {
-      const float matte = matte_at(flow, x, y);
-      if (matte <= 0) continue;
-      area += matte;
+  for (int y = b.y; y < b.y + b.height; ++y) {
+    const float* matte = flow.pixel(b.x, y) + 3;
+    for (int x = b.x; x < b.x + b.width; ++x, matte += flow.channels) {
+      // Only a finite matte above 0 counts (NaN fails the first test, +inf the second).
+      if (!(*matte > 0) || !(*matte <= std::numeric_limits<float>::max())) continue;
+      area += std::min(*matte, 1.0f);
       x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
     }
+  }
   if (x1 < 0) return {0, 0, 0, 0};
   return {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+}
+
+// 0 on the face (a finite matte ≥ 0.5) and 255 elsewhere, over `work`.
+cv::Mat outside_face(const ConstImageView& flow, const Rect& work) {
+  cv::Mat outside(work.height, work.width, CV_8UC1, cv::Scalar(255));
+  const Rect inside = intersect(work, flow.bounds);
+  for (int y = inside.y; y < inside.y + inside.height; ++y) {
+    const float* matte = flow.pixel(inside.x, y) + 3;
+    unsigned char* row = outside.ptr<unsigned char>(y - work.y) + (inside.x - work.x);
+    for (int x = 0; x < inside.width; ++x, matte += flow.channels)
+      if (*matte >= 0.5f && *matte <= std::numeric_limits<float>::max()) row[x] = 0;
+  }
+  return outside;
 }
 
 }  // namespace
@@ -154,7 +166,8 @@ void BoundaryBlendOptions::validate() const {
     throw Error({{}, std::nullopt, "warped_channels"}, "blend: must be 1 to 8");
 }
 
-BlendPlan plan_boundary_blend(const BlendFrame& frame, const BoundaryBlendOptions& options) {
+BlendPlan plan_boundary_blend(const BlendFrame& frame, const BoundaryBlendOptions& options,
+                              const RowBands& bands) {
   if (frame.face_flow.channels < 4) throw Error({}, "blend: the face flow needs 4 channels (R, G, B, A)");
   options.validate();
   if (options.warped_channels > frame.target.channels ||
@@ -177,10 +190,7 @@ BlendPlan plan_boundary_blend(const BlendFrame& frame, const BoundaryBlendOption
   const Rect& work = plan.work;
 
   // Distance to the face (matte >= 0.5), exact Euclidean.
-  cv::Mat outside(work.height, work.width, CV_8UC1);
-  for (int y = 0; y < work.height; ++y)
-    for (int x = 0; x < work.width; ++x)
-      outside.at<unsigned char>(y, x) = matte_at(frame.face_flow, work.x + x, work.y + y) >= 0.5f ? 0 : 255;
+  const cv::Mat outside = outside_face(frame.face_flow, work);
   cv::Mat distance;
   cv::distanceTransform(outside, distance, cv::DIST_L2, cv::DIST_MASK_PRECISE, CV_32F);
   plan.outside_distance.assign(distance.begin<float>(), distance.end<float>());
@@ -237,17 +247,21 @@ BlendPlan plan_boundary_blend(const BlendFrame& frame, const BoundaryBlendOption
            plan.inside_distance[index] < plan.feather_px + 1.5 * options.mls_grid_step;
   };
   const MlsField field(plan.control_points, plan.control_points + plan.control_correction,
-                       options.mls_variant, work, options.mls_grid_step, needed);
-  for (int y = 0; y < work.height; ++y)
-    for (int x = 0; x < work.width; ++x) {
-      const size_t index = static_cast<size_t>(y) * work.width + x;
-      if (plan.inside_distance[index] > plan.feather_px + 1) continue;  // deep in the face: unused
-      const float d = plan.outside_distance[index];
-      const float fade = plan.reach_px > 0 ? fade_out(static_cast<float>(d / plan.reach_px)) : (d <= 0 ? 1.0f : 0.0f);
-      if (fade <= 0) continue;
-      plan.correction[index] =
-          fade * field.displacement(work.x + x + 0.5, work.y + y + 0.5).cast<float>();
-    }
+                       options.mls_variant, work, options.mls_grid_step, needed, bands);
+  run_in_row_bands(bands, 0, work.height, [&](int first_row, int end_row) {
+    for (int y = first_row; y < end_row; ++y)
+      for (int x = 0; x < work.width; ++x) {
+        const size_t index = static_cast<size_t>(y) * work.width + x;
+        if (plan.inside_distance[index] > plan.feather_px + 1)
+          continue;  // deep in the face: unused
+        const float d = plan.outside_distance[index];
+        const float fade = plan.reach_px > 0 ? fade_out(static_cast<float>(d / plan.reach_px))
+                                             : (d <= 0 ? 1.0f : 0.0f);
+        if (fade <= 0) continue;
+        plan.correction[index] =
+            fade * field.displacement(work.x + x + 0.5, work.y + y + 0.5).cast<float>();
+      }
+  });
   return plan;
 }
 

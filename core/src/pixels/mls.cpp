@@ -68,17 +68,21 @@ Eigen::Vector2d mls_deform(const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& q,
 }
 
 MlsField::MlsField(const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& q, MlsVariant variant,
-                   const Rect& region, int step, const std::function<bool(double x, double y)>& needed)
+                   const Rect& region, int step,
+                   const std::function<bool(double x, double y)>& needed, const RowBands& bands)
     : region_(region), step_(std::max(1, step)) {
   columns_ = std::max(1, region.width) / step_ + 2;
   rows_ = std::max(1, region.height) / step_ + 2;
   grid_.resize(static_cast<size_t>(columns_) * rows_);
-  for (int r = 0; r < rows_; ++r)
-    for (int c = 0; c < columns_; ++c) {
-      const Eigen::Vector2d v(region.x + c * step_ + 0.5, region.y + r * step_ + 0.5);
-      grid_[static_cast<size_t>(r) * columns_ + c] =
-          !needed || needed(v.x(), v.y()) ? Eigen::Vector2d(mls_deform(p, q, v, variant) - v) : Eigen::Vector2d::Zero();
-    }
+  run_in_row_bands(bands, 0, rows_, [&](int first_row, int end_row) {
+    for (int r = first_row; r < end_row; ++r)
+      for (int c = 0; c < columns_; ++c) {
+        const Eigen::Vector2d v(region.x + c * step_ + 0.5, region.y + r * step_ + 0.5);
+        grid_[static_cast<size_t>(r) * columns_ + c] =
+            !needed || needed(v.x(), v.y()) ? Eigen::Vector2d(mls_deform(p, q, v, variant) - v)
+                                            : Eigen::Vector2d::Zero();
+      }
+  });
 }
 
 Eigen::Vector2d MlsField::displacement(double x, double y) const {

@@ -34,10 +34,11 @@ int blend_warped_channels(const std::vector<std::string>& c, const std::string& 
 
 std::shared_ptr<const BlendPlan> BoundaryBlendStage::plan(const BlendStageFrame& frame,
                                                           const BoundaryBlendOptions& given,
-                                                          const BlendPlanKey& key) {
+                                                          const BlendPlanKey& key,
+                                                          const RowBands& bands) {
   const BoundaryBlendOptions options = frame_options(given, frame);
   const auto compute = [&] {
-    return KeptPlan{key.owner, plan_boundary_blend(blend_frame(frame), options)};
+    return KeptPlan{key.owner, plan_boundary_blend(blend_frame(frame), options, bands)};
   };
   // Everything a plan depends on besides the pixels the caller names: the options (all of
   // them, from the option table, so a new option needs no change here) and s(t) = t.
@@ -56,7 +57,7 @@ std::shared_ptr<const BlendPlan> BoundaryBlendStage::render(const BlendStageFram
                                                             const ImageView& out, const Rect& roi,
                                                             const BlendPlanKey& key,
                                                             const RowBands& bands) {
-  const std::shared_ptr<const BlendPlan> planned = plan(frame, given, key);
+  const std::shared_ptr<const BlendPlan> planned = plan(frame, given, key, bands);
   const BoundaryBlendOptions options = frame_options(given, frame);
   run_in_row_bands(bands, roi.y, roi.y + roi.height, [&](int y0, int y1) {
     render_boundary_blend(blend_frame(frame), *planned, options, out,

@@ -104,7 +104,10 @@ struct BlendPlan {
   bool leaves_alone(int x, int y) const;
 };
 
-BlendPlan plan_boundary_blend(const BlendFrame& frame, const BoundaryBlendOptions& options = {});
+// The plan; its per-pixel parts (the MLS field's grid, the correction) in `bands`, the same
+// plan for any bands.
+BlendPlan plan_boundary_blend(const BlendFrame& frame, const BoundaryBlendOptions& options = {},
+                              const RowBands& bands = {});
 
 // Writes the edited pixels of `roi` into `out` (same channels as frame.target).
 void render_boundary_blend(const BlendFrame& frame, const BlendPlan& plan,

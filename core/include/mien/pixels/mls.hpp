@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "mien/base/row_bands.hpp"
 #include "mien/image/image.hpp"
 
 namespace mien {
@@ -35,9 +36,11 @@ class MlsField {
  public:
   // `needed(x, y)`, when given, says which grid corners are ever read; the others are left
   // at 0 displacement without evaluating MLS (the blend reads the field only near the face).
+  // The grid's rows are evaluated in `bands` (`needed` is called from each band's thread).
   MlsField(const Eigen::Matrix2Xd& p, const Eigen::Matrix2Xd& q, MlsVariant variant,
            const Rect& region, int step,
-           const std::function<bool(double x, double y)>& needed = nullptr);
+           const std::function<bool(double x, double y)>& needed = nullptr,
+           const RowBands& bands = {});
   // At a point in image coordinates inside the region (clamped to it outside).
   Eigen::Vector2d displacement(double x, double y) const;
 

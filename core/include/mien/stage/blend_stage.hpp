@@ -51,15 +51,15 @@ class BoundaryBlendStage {
   // frame in tiles, each a call), whatever options they were made with.
   explicit BoundaryBlendStage(size_t kept_plans = 0) : plans_(kept_plans) {}
 
-  // The frame's plan: the kept one for the same key and options, or planned now. Throws
-  // mien::Error naming an option out of its range.
+  // The frame's plan: the kept one for the same key and options, or planned now (its
+  // per-pixel parts in `bands`). Throws mien::Error naming an option out of its range.
   std::shared_ptr<const BlendPlan> plan(const BlendStageFrame& frame,
                                         const BoundaryBlendOptions& options,
-                                        const BlendPlanKey& key = {});
+                                        const BlendPlanKey& key = {}, const RowBands& bands = {});
 
   // Frame t's edited pixels over `roi` of `out` (the channels of `frame.target`), planned as
-  // plan() plans, its rows in `bands` (one band when empty) once the plan is made. Returns
-  // the plan, for the seam measure.
+  // plan() plans; the plan's per-pixel parts and then the rows in `bands` (one band when
+  // empty). Returns the plan, for the seam measure.
   std::shared_ptr<const BlendPlan> render(const BlendStageFrame& frame,
                                           const BoundaryBlendOptions& options, const ImageView& out,
                                           const Rect& roi, const BlendPlanKey& key = {},
