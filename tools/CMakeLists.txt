@@ -6,6 +6,7 @@ add_executable(mien
   mien/commands.cpp
   mien/cpu_guard.cpp
   mien/edit_command.cpp
+  mien/edit_pass.cpp
   mien/expressions_command.cpp
   mien/farm_command.cpp
   mien/fit_command.cpp

@@ -3,6 +3,8 @@
 #  - the demo graph's shape (Track Landmarks, Fit Face and Retime DTW pressed, then Expression
 #    Flow and Boundary Blend rendered) gives the same edited frames as `mien edit`, value for
 #    value, at 1 thread, at 4 and in tiles of 100 x 70 (each its own output image);
+#  - `mien edit`'s one flow-and-blend pass gives the frames of `mien flow` then `mien blend`,
+#    and with --keep-flow the flow frames `mien flow` writes;
 #  - Retime DTW's output at t is Source at s(t), interpolated between frames;
 #  - the overlay nodes render at render scale 0.5 (frames half the size), and in tiles as whole;
 #  - Fit Face with Smoothing auto records its search in the fit file;
@@ -31,6 +33,23 @@ step "$mien" edit "$shot" 1-12 "${retime_flags[@]}" -o "$scratch/cli/e.####.exr"
 [[ -f "$scratch/cli_work/check.png" ]] || fail "mien edit --check wrote no check.png"
 grep -q '"frame": 12' "$scratch/cli_work/check.fit.json" || fail "mien edit --check did not fit the edited frames"
 [[ -f "$scratch/cli_work/contact_sheet.png" ]] || fail "mien edit wrote no contact sheet"
+# The flow and the blend in one pass, no flow files (#28 item 4): the frames the two stages
+# give run one by one, and with --keep-flow (the same track, fitted again) `mien flow`'s files.
+[[ ! -e "$scratch/cli_work/flow" ]] || fail "mien edit wrote flow frames without --keep-flow"
+mkdir -p "$scratch/cli_stages/flow"
+step "$mien" flow --fit "$scratch/cli_work/fit.json" --retime "$scratch/cli_work/retime.json" "$shot" 1-12 \
+  -o "$scratch/cli_stages/flow/f.####.exr"
+step "$mien" blend "$shot" 1-12 --retime "$scratch/cli_work/retime.json" --flow "$scratch/cli_stages/flow/f.####.exr" \
+  -o "$scratch/cli_stages/e.####.exr"
+step "$mien" edit "$shot" 1-12 "${retime_flags[@]}" --landmarks "$scratch/cli_work/landmarks.json" --keep-flow \
+  -o "$scratch/cli_keep/e.####.exr" --work "$scratch/cli_keep_work"
+for f in $(seq -f %04g 1 12); do
+  same_pixels "$scratch/cli_stages/e.$f.exr" "$scratch/cli/e.$f.exr" ||
+    fail "mien edit's frame $f differs from mien flow then mien blend's"
+  same_pixels "$scratch/cli_keep/e.$f.exr" "$scratch/cli/e.$f.exr" || fail "mien edit --keep-flow's frame $f differs"
+  same_pixels "$scratch/cli_keep_work/flow/flow.$f.exr" "$scratch/cli_stages/flow/f.$f.exr" ||
+    fail "mien edit --keep-flow's flow frame $f differs from mien flow's"
+done
 
 # The same edit as a node graph (paths relative to the graph's working folder).
 sed -e 's/"frames": "2376-2535"/"frames": "1-12"/' -e 's/"first_frame": 2376/"first_frame": 1/' \

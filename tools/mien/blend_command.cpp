@@ -10,6 +10,7 @@
 #include <optional>
 
 #include "arguments.hpp"
+#include "blend_pass.hpp"
 #include "command.hpp"
 #include "frame_pool.hpp"
 #include "mien/base/checksum.hpp"
@@ -63,6 +64,12 @@ Image read_source_at(const FrameSequence& source, double s) {
   return image;
 }
 
+// The source frames position s shows: the one at or before it, and the next when s lies between.
+std::vector<int> source_frames(double s) {
+  const int before = static_cast<int>(std::floor(s));
+  return s == before ? std::vector<int>{before} : std::vector<int>{before, before + 1};
+}
+
 BlendJob parse_blend(const std::vector<std::string>& args) {
   const Arguments a(
       args, with_option_flags({"retime", "flow", "out", "threads"}, boundary_blend_option_table()));
@@ -90,33 +97,28 @@ int run_blend(const std::vector<std::string>& args) {
 
 }  // namespace
 
-void run_blend_job(const BlendJob& job) {
+BlendPass prepare_blend_pass(const BlendJob& job, bool flow_files) {
   const std::string& retime_path = job.retime;
   const FrameSequence source(job.source), flow(job.flow), out(job.out);
-  job.options.validate();    // before any file is read
-  BoundaryBlendStage stage;  // plans are not kept: each frame is rendered once, whole
-  const int threads = job.threads;
+  job.options.validate();  // before any file is read
+  BlendPass pass;
   const RetimeSidecar retime = read_retime_sidecar(retime_path);
   require_fresh_retime(retime, retime_path);
-  const uint32_t retime_checksum = crc32_of_file(retime_path);
-  std::map<int, double> source_of;  // t -> s(t)
-  for (const RetimeFrame& frame : retime.frames) source_of[frame.frame] = frame.source_position;
-  // The source frames position s shows: the one at or before it, and the next when s lies between.
-  const auto source_frames = [](double s) {
-    const int before = static_cast<int>(std::floor(s));
-    return s == before ? std::vector<int>{before} : std::vector<int>{before, before + 1};
-  };
-  std::vector<int> frames;
+  pass.retime_checksum = crc32_of_file(retime_path);
+  for (const RetimeFrame& frame : retime.frames)
+    pass.source_of[frame.frame] = frame.source_position;
   if (job.frames) {
-    frames = *job.frames;
+    pass.frames = *job.frames;
   } else {
-    for (const auto& [t, j] : source_of) frames.push_back(t);
+    for (const auto& [t, j] : pass.source_of) pass.frames.push_back(t);
   }
+  const std::vector<int>& frames = pass.frames;
   // No output frame may be an input: a source frame, a flow frame or the retime sidecar.
   std::vector<std::string> inputs = sequence_paths(source, frames), outputs = sequence_paths(out, frames);
-  for (const std::string& path : sequence_paths(flow, frames)) inputs.push_back(path);
+  if (flow_files)
+    for (const std::string& path : sequence_paths(flow, frames)) inputs.push_back(path);
   for (const int t : frames)
-    if (const auto found = source_of.find(t); found != source_of.end())
+    if (const auto found = pass.source_of.find(t); found != pass.source_of.end())
       for (const int j : source_frames(found->second)) inputs.push_back(source.path(j));
   inputs.push_back(retime_path);
   check_outputs(inputs, outputs);
@@ -125,8 +127,9 @@ void run_blend_job(const BlendJob& job) {
   // j and its flow exist, agree in size, and the flow was made from this retime sidecar.
   std::vector<int> unseen;  // frames whose data window lies outside the display window
   for (const int t : frames) {
-    const auto found = source_of.find(t);
-    if (found == source_of.end()) throw Error({retime_path, t, {}}, "no such output frame in the retime sidecar");
+    const auto found = pass.source_of.find(t);
+    if (found == pass.source_of.end())
+      throw Error({retime_path, t, {}}, "no such output frame in the retime sidecar");
     const ImageHeader target = read_image_header(source.path(t));
     blend_warped_channels(target.channels, source.path(t), t);
     if (!overlaps(target.data_window, target.display_window)) unseen.push_back(t);
@@ -138,15 +141,17 @@ void run_blend_job(const BlendJob& job) {
                     "its size, windows or channels differ from frame " + std::to_string(t) +
                         "'s, which it is copied into");
     }
+    if (!flow_files) continue;
     const ImageHeader face_flow = read_image_header(flow.path(t));
     if (!(face_flow.display_window == target.display_window))
       throw Error({flow.path(t), t, {}}, "its display window differs from the source frame's");
     if (face_flow.channels.size() < 4) throw Error({flow.path(t), t, "channels"}, "a flow image has R, G, B, A");
     const FlowProvenance provenance = read_flow_provenance(face_flow.attributes, flow.path(t));
-    if (provenance.retime_checksum != retime_checksum)
+    if (provenance.retime_checksum != pass.retime_checksum)
       throw Error({flow.path(t), t, "mien:retime_checksum"},
-                  "made from another retime sidecar (" + hex32(provenance.retime_checksum) + ") than " +
-                      retime_path + " (" + hex32(retime_checksum) + "): run `mien flow` again");
+                  "made from another retime sidecar (" + hex32(provenance.retime_checksum) +
+                      ") than " + retime_path + " (" + hex32(pass.retime_checksum) +
+                      "): run `mien flow` again");
     if (provenance.frame != t || provenance.source_position != found->second)
       throw Error({flow.path(t), t, "mien:frame"}, "is the flow of frame " + std::to_string(provenance.frame) +
                                                       " (from " + format_source_position(provenance.source_position) + ")");
@@ -160,47 +165,64 @@ void run_blend_job(const BlendJob& job) {
                  "its display window: nothing of those frames, or of their edit, is seen\n",
                  source.path(unseen.front()).c_str(), unseen.size(),
                  format_frame_range(unseen).c_str());
+  return pass;
+}
 
+double blend_and_write_frame(const BlendJob& job, const BlendPass& pass, BoundaryBlendStage& stage,
+                             int t, const Image& target, const Image& face_flow) {
+  const FrameSequence source(job.source), out(job.out);
+  const double s = pass.source_of.at(t);
+  const Image source_image = s == t ? Image{} : read_source_at(source, s);
+  BlendStageFrame frame;
+  frame.target = view_of(target);
+  frame.source = view_of(source_image);
+  frame.same_frame = s == t;
+  frame.face_flow = view_of(face_flow);
+  frame.warped_channels = blend_warped_channels(target.channels, source.path(t), t);
+  Image edited = target;
+  const auto plan =
+      stage.render(frame, job.options, view_of(edited), window_in_image_coordinates(edited));
+  write_image(out.path(t), edited);
+  return BoundaryBlendStage::seam_ratio(frame, *plan, view_of(edited));
+}
+
+void BlendTally::add(bool left_alone, double seam, int t) {
+  const std::lock_guard<std::mutex> lock(mutex_);
+  left_alone_ += left_alone;
+  if (!left_alone && seam > worst_seam_) worst_seam_ = seam, worst_seam_frame_ = t;
+}
+
+void BlendTally::print(const std::string& out, size_t frames) const {
+  std::printf("wrote %s: %zu frames (%d left alone by the edit)\n", out.c_str(), frames,
+              left_alone_);
+  if (worst_seam_frame_ >= 0)
+    std::printf(
+        "seam: gradient energy along the blend's seams at most %.3f x the source's (frame %d; "
+        "docs/blend.md)\n",
+        worst_seam_, worst_seam_frame_);
+}
+
+void run_blend_job(const BlendJob& job) {
+  const BlendPass pass = prepare_blend_pass(job, true);
+  const FrameSequence source(job.source), flow(job.flow), out(job.out);
   // One blend at a time into an output pattern: two runs of different edits into one -o both
   // exited 0 with their frames mixed. The second is refused, naming the first.
   std::optional<SequenceLock> lock;
   if (job.lock_output) lock.emplace(out, RunLock::IfHeld::refuse, "mien blend");
 
-  std::mutex mutex;
-  int left_alone = 0, worst_seam_frame = -1;
-  double worst_seam = 0;
-  for_each_frame(frames, threads, "blend", [&](int t) {
-    const double s = source_of.at(t);
+  BoundaryBlendStage stage;  // plans are not kept: each frame is rendered once, whole
+  BlendTally tally;
+  for_each_frame(pass.frames, job.threads, "blend", [&](int t) {
     const Image target = read_image(source.path(t));
     const Image face_flow = read_image(flow.path(t));
     if (read_flow_provenance(face_flow.attributes, flow.path(t)).leaves_alone) {
       write_image(out.path(t), target);  // the edit leaves this frame alone: I_t as it is
-      const std::lock_guard<std::mutex> lock(mutex);
-      ++left_alone;
+      tally.add(true, 0, t);
       return;
     }
-    const Image source_image = s == t ? Image{} : read_source_at(source, s);
-    BlendStageFrame frame;
-    frame.target = view_of(target);
-    frame.source = view_of(source_image);
-    frame.same_frame = s == t;
-    frame.face_flow = view_of(face_flow);
-    frame.warped_channels = blend_warped_channels(target.channels, source.path(t), t);
-    Image edited = target;
-    const auto plan =
-        stage.render(frame, job.options, view_of(edited), window_in_image_coordinates(edited));
-    write_image(out.path(t), edited);
-    const double seam = BoundaryBlendStage::seam_ratio(frame, *plan, view_of(edited));
-    const std::lock_guard<std::mutex> lock(mutex);
-    if (seam > worst_seam) worst_seam = seam, worst_seam_frame = t;
+    tally.add(false, blend_and_write_frame(job, pass, stage, t, target, face_flow), t);
   });
-  std::printf("wrote %s: %zu frames (%d left alone by the edit)\n", out.pattern().c_str(), frames.size(),
-              left_alone);
-  if (worst_seam_frame >= 0)
-    std::printf(
-        "seam: gradient energy along the blend's seams at most %.3f x the source's (frame %d; "
-        "docs/blend.md)\n",
-        worst_seam, worst_seam_frame);
+  tally.print(out.pattern(), pass.frames.size());
 }
 
 Command blend_command() {

@@ -2,7 +2,8 @@
 // command — track (or given landmarks), fit, edit and retime, flow, blend — then a before /
 // after preview. Each stage is the job its subcommand runs (pipeline_jobs.hpp), built here from
 // this command's flags, so `mien edit` gives exactly what the stages give one by one (and the
-// nodes give the same frames, tests/ofx/edit_graph_test.sh).
+// nodes give the same frames, tests/ofx/edit_graph_test.sh). The flow and the blend run as one
+// pass over the frames (edit_pass.hpp), with no flow files unless --keep-flow.
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -10,6 +11,7 @@
 
 #include "arguments.hpp"
 #include "command.hpp"
+#include "edit_pass.hpp"
 #include "edit_review.hpp"
 #include "frame_pool.hpp"
 #include "mien/base/atomic_file.hpp"
@@ -45,7 +47,7 @@ const std::string& usage() {
       "N]\n"
       "                 [--landmarks TRACK.json] [--refine] [--check] [--model default|FILE] "
       "[--work DIR] [--threads N]\n"
-      "                 [--fps R]\n"
+      "                 [--fps R] [--keep-flow]\n"
       "                 " +
       wrap_words(option_flag_synopsis(retime_option_table()) + " " +
                      option_flag_synopsis(expression_flow_option_table()) + " " +
@@ -71,11 +73,14 @@ const std::string& usage() {
       "               movie's rate (default: the frames' framesPerSecond through the track and "
       "fit;\n"
       "               none: 25, which the retime says it assumed)\n"
+      "  --keep-flow  also write the flow frames (WORK/flow/flow.####.exr, as `mien flow` writes "
+      "them);\n"
+      "               by default each frame's flow is rendered in memory and blended at once\n"
       "  --work       where the sidecars, the flow frames and the preview go (default: the "
       "output's\n"
       "               folder, subfolder mien_edit); every stage's own checks apply to them\n"
       "Writes WORK/landmarks.json (with --refine also fit.unrefined.json, landmarks.refined.json), "
-      "fit.json, retime.json (+ retime.png), flow/flow.####.exr,\n"
+      "fit.json, retime.json (+ retime.png), with --keep-flow flow/flow.####.exr,\n"
       "the edited frames, WORK/contact_sheet.png (six frames across the edited section, its peak\n"
       "among them), WORK/fastest.png (twelve consecutive frames of the face where the source\n"
       "position moves fastest) and, when ffmpeg is present, WORK/before_after.mp4 (the section and "
@@ -111,7 +116,7 @@ int run_edit(const std::vector<std::string>& args) {
                                 retime_option_table()),
               expression_flow_option_table()),
           boundary_blend_option_table()),
-      {"refine", "check"});
+      {"refine", "check", "keep-flow"});
   if (a.positional().empty() || a.positional().size() > 2)
     throw Error({{}, {}, "edit"}, "\n" + usage());
   if (a.has("edit") == a.has("alpha")) throw Error({{}, {}, "--edit"}, "give either --edit FILE or --alpha A");
@@ -159,7 +164,8 @@ int run_edit(const std::vector<std::string>& args) {
       written.insert(written.end(), {"check.landmarks.json", "check.fit.json", "check.png"});
     for (const std::string& name : written) resolve_output_path((work / name).string());
   }
-  fs::create_directories(work / "flow");
+  const bool keep_flow = a.has("keep-flow");
+  fs::create_directories(keep_flow ? work / "flow" : work);
   if (const fs::path folder = fs::path(out.pattern()).parent_path(); !folder.empty()) fs::create_directories(folder);
   // One edit at a time in a work folder and into an output pattern, for the whole run: two
   // runs into one --work folder mixed their sidecars, and the first exited 0 with the
@@ -216,6 +222,7 @@ int run_edit(const std::vector<std::string>& args) {
   retime.options = retime_options;
   retime.plot = in_work("retime.png");
   run_stage("retime", run_retime_job, retime);
+  // The flow and the blend in one pass: the flow frames are written only with --keep-flow.
   const std::string flow = in_work("flow/flow.####.exr");
   FlowJob flow_job;
   flow_job.fit = in_work("fit.json");
@@ -226,7 +233,6 @@ int run_edit(const std::vector<std::string>& args) {
   flow_job.frames = frames;
   flow_job.options = flow_options;
   flow_job.threads = threads;
-  run_stage("flow", run_flow_job, flow_job);
   BlendJob blend;
   blend.source = source.pattern();
   blend.retime = in_work("retime.json");
@@ -236,7 +242,9 @@ int run_edit(const std::vector<std::string>& args) {
   blend.options = blend_options;
   blend.threads = threads;
   blend.lock_output = false;  // held for the whole edit (output_lock)
-  run_stage("blend", run_blend_job, blend);
+  std::printf("== mien flow and blend\n");
+  std::fflush(stdout);
+  const FaceBoxes faces = run_flow_and_blend_pass(flow_job, blend, keep_flow);
 
   if (a.has("check")) {
     // The closed loop: the edited frames tracked and fitted like a shot of their own; their
@@ -257,7 +265,7 @@ int run_edit(const std::vector<std::string>& args) {
   std::printf("== preview\n");
   // The previews show the edit: its section and peak, and where the source position moves
   // fastest (where a retimed edit would pop), not frames the edit leaves alone.
-  write_edit_previews(source, out, FrameSequence(flow), in_work("fit.json"), in_work("retime.json"), frames,
+  write_edit_previews(source, out, faces, in_work("fit.json"), in_work("retime.json"), frames,
                       work.string());
   std::printf("edited %s frames %s -> %s\n", source.pattern().c_str(), range.c_str(), out.pattern().c_str());
   return 0;

@@ -62,7 +62,7 @@ EditReview review_edit(const FitSidecar& fit, const RetimeSidecar& retime,
 }
 
 void write_edit_previews(const FrameSequence& source, const FrameSequence& edited,
-                         const FrameSequence& flow, const std::string& fit_path,
+                         const FaceBoxes& faces, const std::string& fit_path,
                          const std::string& retime_path, const std::vector<int>& frames,
                          const std::string& folder) {
   const FitSidecar fit = read_fit_sidecar(fit_path);
@@ -79,7 +79,7 @@ void write_edit_previews(const FrameSequence& source, const FrameSequence& edite
       in_folder("contact_sheet.png").c_str(), shown.c_str(), review.section.front(),
       review.section.back(), review.peak);
   write_contact_sheet(source, edited, review.fastest, in_folder("fastest.png"),
-                      face_box(flow, review.fastest));
+                      face_box(faces, review.fastest));
   std::printf("wrote %s (frames %d-%d, where the source position moves fastest; the face)\n",
               in_folder("fastest.png").c_str(), review.fastest.front(), review.fastest.back());
   if (write_before_after_movie(source, edited, review.movie, in_folder("before_after.mp4"), fps))
@@ -90,18 +90,33 @@ void write_edit_previews(const FrameSequence& source, const FrameSequence& edite
     std::printf("no before_after.mp4: ffmpeg is not installed\n");
 }
 
-Rect face_box(const FrameSequence& flow, const std::vector<int>& frames) {
-  int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1, width = 0, height = 0;
+Rect matte_box(const Image& flow) {
+  const Rect window = window_in_image_coordinates(flow);
+  int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1;
+  for (int y = 0; y < flow.data_window.height; ++y)
+    for (int x = 0; x < flow.data_window.width; ++x)
+      if (flow.at(x, y, 3) > 0) {
+        x0 = std::min(x0, x + window.x), x1 = std::max(x1, x + window.x);
+        y0 = std::min(y0, y + window.y), y1 = std::max(y1, y + window.y);
+      }
+  if (x1 < 0) return {};
+  return {x0, y0, x1 - x0 + 1, y1 - y0 + 1};
+}
+
+Rect face_box(const FaceBoxes& faces, const std::vector<int>& frames) {
+  int x0 = 1 << 30, y0 = 1 << 30, x1 = -1, y1 = -1, width = faces.width, height = faces.height;
   for (const int t : frames) {
-    const Image image = read_image(flow.path(t));
-    width = image.display_window.width, height = image.display_window.height;
-    const Rect window = window_in_image_coordinates(image);
-    for (int y = 0; y < image.data_window.height; ++y)
-      for (int x = 0; x < image.data_window.width; ++x)
-        if (image.at(x, y, 3) > 0) {
-          x0 = std::min(x0, x + window.x), x1 = std::max(x1, x + window.x);
-          y0 = std::min(y0, y + window.y), y1 = std::max(y1, y + window.y);
-        }
+    Rect box;
+    if (const auto found = faces.of_frame.find(t); found != faces.of_frame.end()) {
+      box = found->second;
+    } else if (faces.flow) {
+      const Image flow = read_image(faces.flow->path(t));
+      box = matte_box(flow);
+      width = flow.display_window.width, height = flow.display_window.height;
+    }
+    if (box.width <= 0 || box.height <= 0) continue;
+    x0 = std::min(x0, box.x), x1 = std::max(x1, box.x + box.width - 1);
+    y0 = std::min(y0, box.y), y1 = std::max(y1, box.y + box.height - 1);
   }
   if (x1 < 0) return {};
   const int grow_x = (x1 - x0 + 1) / 10, grow_y = (y1 - y0 + 1) / 10;

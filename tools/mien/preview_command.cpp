@@ -33,9 +33,10 @@ int run_preview(const std::vector<std::string>& args) {
   for (const RetimeFrame& frame : read_retime_sidecar(retime_path).frames)
     frames.push_back(frame.frame);
   std::filesystem::create_directories(a.require("out"));
-  write_edit_previews(FrameSequence(a.positional()[0]), FrameSequence(a.positional()[1]),
-                      FrameSequence(a.require("flow")), a.require("fit"), retime_path, frames,
-                      a.require("out"));
+  FaceBoxes faces;
+  faces.flow = FrameSequence(a.require("flow"));  // read for the frames the sheet shows
+  write_edit_previews(FrameSequence(a.positional()[0]), FrameSequence(a.positional()[1]), faces,
+                      a.require("fit"), retime_path, frames, a.require("out"));
   return 0;
 }
 
