@@ -7,6 +7,7 @@ add_executable(mien
   mien/cpu_guard.cpp
   mien/edit_command.cpp
   mien/edit_pass.cpp
+  mien/stage_times.cpp
   mien/expressions_command.cpp
   mien/farm_command.cpp
   mien/fit_command.cpp

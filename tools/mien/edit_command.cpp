@@ -33,6 +33,7 @@
 #include "preview.hpp"
 #include "retime_flags.hpp"
 #include "retime_plot.hpp"
+#include "stage_times.hpp"
 
 namespace mien::cli {
 namespace {
@@ -92,14 +93,6 @@ const std::string& usage() {
 // The edit a retime sidecar records (its `edit`, as to_json wrote it).
 EditSpec edit_spec_of(const RetimeSidecar& retime, const std::string& path) {
   return parse_edit_spec(retime.edit.dump(), path);
-}
-
-// Runs one stage, with a heading; a stage that fails stops the edit with its own error.
-template <typename Job>
-void run_stage(const char* name, void (*run)(const Job&), const Job& job) {
-  std::printf("== mien %s\n", name);
-  std::fflush(stdout);
-  run(job);
 }
 
 int run_edit(const std::vector<std::string>& args) {
@@ -174,6 +167,7 @@ int run_edit(const std::vector<std::string>& args) {
                           RunLock::IfHeld::refuse);
   const SequenceLock output_lock(out, RunLock::IfHeld::refuse, "mien edit");
   const auto in_work = [&](const std::string& name) { return (work / name).string(); };
+  StageTimes times;
 
   // The track of the source frames, or of the edited frames (--check).
   const auto track_job = [&](const std::string& pattern, const std::string& out_path) {
@@ -189,7 +183,7 @@ int run_edit(const std::vector<std::string>& args) {
     landmarks = in_work("landmarks.json");
     TrackJob job = track_job(source.pattern(), landmarks);
     job.fps = fps;  // the track states the rate given
-    run_stage("track", run_track_job, job);
+    times.run("mien track", [&] { run_track_job(job); });
   }
   // A given --landmarks may state no frame rate: --fps reaches every fit.
   const auto fit_job = [&](const std::string& track, const std::string& out_path) {
@@ -204,15 +198,15 @@ int run_edit(const std::vector<std::string>& args) {
   };
   if (a.has("refine")) {
     // The first fit keeps its own name: the refined track records it (provenance).
-    run_stage("fit", run_fit_job, fit_job(landmarks, in_work("fit.unrefined.json")));
+    times.run("mien fit", [&] { run_fit_job(fit_job(landmarks, in_work("fit.unrefined.json"))); });
     TrackJob refine = track_job(source.pattern(), in_work("landmarks.refined.json"));
     refine.refine_with = in_work("fit.unrefined.json");
     refine.landmarks = landmarks;
     refine.model = model;
-    run_stage("track", run_track_job, refine);
+    times.run("mien track", [&] { run_track_job(refine); });
     landmarks = refine.out;
   }
-  run_stage("fit", run_fit_job, fit_job(landmarks, in_work("fit.json")));
+  times.run("mien fit", [&] { run_fit_job(fit_job(landmarks, in_work("fit.json"))); });
   RetimeJob retime;
   retime.fit = in_work("fit.json");
   retime.out = in_work("retime.json");
@@ -221,7 +215,7 @@ int run_edit(const std::vector<std::string>& args) {
   retime.edit_file = a.get("edit", "");
   retime.options = retime_options;
   retime.plot = in_work("retime.png");
-  run_stage("retime", run_retime_job, retime);
+  times.run("mien retime", [&] { run_retime_job(retime); });
   // The flow and the blend in one pass: the flow frames are written only with --keep-flow.
   const std::string flow = in_work("flow/flow.####.exr");
   FlowJob flow_job;
@@ -242,16 +236,18 @@ int run_edit(const std::vector<std::string>& args) {
   blend.options = blend_options;
   blend.threads = threads;
   blend.lock_output = false;  // held for the whole edit (output_lock)
-  std::printf("== mien flow and blend\n");
-  std::fflush(stdout);
-  const FaceBoxes faces = run_flow_and_blend_pass(flow_job, blend, keep_flow);
+  FaceBoxes faces;
+  times.run("mien flow and blend",
+            [&] { faces = run_flow_and_blend_pass(flow_job, blend, keep_flow); });
 
   if (a.has("check")) {
     // The closed loop: the edited frames tracked and fitted like a shot of their own; their
     // strength against the target's, drawn into check.png beside the source and the target.
-    run_stage("track", run_track_job, track_job(out.pattern(), in_work("check.landmarks.json")));
-    run_stage("fit", run_fit_job,
-              fit_job(in_work("check.landmarks.json"), in_work("check.fit.json")));
+    times.run("mien track",
+              [&] { run_track_job(track_job(out.pattern(), in_work("check.landmarks.json"))); });
+    times.run("mien fit", [&] {
+      run_fit_job(fit_job(in_work("check.landmarks.json"), in_work("check.fit.json")));
+    });
     const auto shared_model = shared_face_model(resolve_model_path(model));  // read once per process
     const FaceModel& face_model = *shared_model;
     const FitSidecar fitted = read_fit_sidecar(in_work("fit.json")), refit = read_fit_sidecar(in_work("check.fit.json"));
@@ -262,11 +258,13 @@ int run_edit(const std::vector<std::string>& args) {
                 "edited frames)\n",
                 in_work("check.png").c_str());
   }
-  std::printf("== preview\n");
   // The previews show the edit: its section and peak, and where the source position moves
   // fastest (where a retimed edit would pop), not frames the edit leaves alone.
-  write_edit_previews(source, out, faces, in_work("fit.json"), in_work("retime.json"), frames,
-                      work.string());
+  times.run("preview", [&] {
+    write_edit_previews(source, out, faces, in_work("fit.json"), in_work("retime.json"), frames,
+                        work.string());
+  });
+  times.print_summary();
   std::printf("edited %s frames %s -> %s\n", source.pattern().c_str(), range.c_str(), out.pattern().c_str());
   return 0;
 }
