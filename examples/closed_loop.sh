@@ -10,7 +10,7 @@ mien=$build/tools/mien
 cache=${MIEN_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/mien}
 # The two benchmarks this measures with (the main job builds only what it runs).
 cmake --build "$build" --target closed_loop temporal_stability >/dev/null ||
-  { echo "$(basename "$0"): error: cannot build the benchmarks; configure with bash scripts/build.sh -DMIEN_BUILD_BENCH=ON" >&2; exit 1; }
+  { echo "$(basename "$0"): error: cannot build the benchmarks; install their packages (bash scripts/setup-deps.sh, as root) and configure with bash scripts/build.sh -DMIEN_BUILD_TESTS=ON -DMIEN_BUILD_BENCH=ON" >&2; exit 1; }
 frames=${MIEN_FRAMES:-2376-2535}
 out=${MIEN_OUT:-$repo_root/out/franck_smile}
 fit=$out/franck.fit.json

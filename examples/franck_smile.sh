@@ -14,11 +14,11 @@ out=${MIEN_OUT:-$repo_root/out/franck_smile}
 build=${MIEN_BUILD_DIR:-$repo_root/build}
 start=$SECONDS
 
-bash "$repo_root/scripts/setup-deps.sh"
+bash "$repo_root/scripts/setup-deps.sh" --main-job  # what this job builds and runs, no test tools
 bash "$repo_root/scripts/fetch-data.sh" --frames "$frames" --clip franck  # this job's clip alone
 # Only what this job runs (target main_job: mien, mien-render, the bundle of the five nodes); the tests and
-# benchmarks are configured, and built by the test command or by the scripts that run them.
-MIEN_BUILD_TARGET=main_job bash "$repo_root/scripts/build.sh" -DMIEN_BUILD_BENCH=ON
+# benchmarks are not even configured (the test command turns them on, with their packages).
+MIEN_BUILD_TARGET=main_job bash "$repo_root/scripts/build.sh" -DMIEN_BUILD_TESTS=OFF -DMIEN_BUILD_BENCH=OFF
 bash "$repo_root/scripts/build-model.sh"
 setup_seconds=$((SECONDS - start))
 

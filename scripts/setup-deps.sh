@@ -1,13 +1,21 @@
 #!/usr/bin/env bash
-# Installs every Debian package Mien builds, tests and runs with.
+# Installs every Debian package Mien builds, tests and runs with; with --main-job, only what
+# the README's main job builds and runs (no clang, clang-format, GoogleTest, Google Benchmark or
+# xmllint: the test command's, which installs them when it runs).
 # Run as root on Debian 12. When everything is already installed it only asks dpkg
 # and returns in well under a second, so every entry point can call it unconditionally.
 set -euo pipefail
 
+main_job_only=false
+case "${1:-}" in
+  "") ;;
+  --main-job) main_job_only=true ;;
+  *) echo "usage: setup-deps.sh [--main-job]" >&2; exit 2 ;;
+esac
+
 packages=(
   # toolchain
   build-essential cmake ninja-build ccache pkg-config git xz-utils ca-certificates
-  clang libclang-rt-14-dev clang-format
   # mathematics and solver
   libeigen3-dev libceres-dev
   # images, video, optical flow
@@ -17,9 +25,15 @@ packages=(
   libdlib-dev libdlib-data
   # sidecars
   nlohmann-json3-dev
-  # tests and benchmarks (xmllint checks OpenCue job files against OpenCue's DTD)
-  libgtest-dev libgmock-dev libbenchmark-dev libxml2-utils
 )
+if ! $main_job_only; then
+  packages+=(
+    # sanitizer and fuzzing builds (clang's libFuzzer), the formatting check
+    clang libclang-rt-14-dev clang-format
+    # tests and benchmarks (xmllint checks OpenCue job files against OpenCue's DTD)
+    libgtest-dev libgmock-dev libbenchmark-dev libxml2-utils
+  )
+fi
 
 missing=()
 for p in "${packages[@]}"; do

@@ -16,8 +16,9 @@ bash "$repo_root/scripts/fetch-data.sh" --frames 1-300
 bash "$repo_root/scripts/fetch-data.sh" --frames 2376-2415 --clip franck
 step_done "setup and data"
 # CI runs no benchmark, and they were an eighth of the build; `scripts/build.sh
-# -DMIEN_BUILD_BENCH=ON` builds them again in the same tree.
-bash "$repo_root/scripts/build.sh" -DMIEN_BUILD_BENCH=OFF
+# -DMIEN_BUILD_BENCH=ON` builds them again in the same tree. The tests are turned on by name:
+# the main job configures the same tree without them.
+bash "$repo_root/scripts/build.sh" -DMIEN_BUILD_TESTS=ON -DMIEN_BUILD_BENCH=OFF
 step_done "build"
 bash "$repo_root/scripts/build-model.sh"
 step_done "default model"
