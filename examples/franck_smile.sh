@@ -19,7 +19,7 @@ bash "$repo_root/scripts/fetch-data.sh" --frames "$frames" --clip franck  # this
 # Only what this job runs (target main_job: mien, mien-render, the bundle of the five nodes); the tests and
 # benchmarks are not even configured (the test command turns them on, with their packages).
 MIEN_BUILD_TARGET=main_job bash "$repo_root/scripts/build.sh" -DMIEN_BUILD_TESTS=OFF -DMIEN_BUILD_BENCH=OFF
-bash "$repo_root/scripts/build-model.sh"
+bash "$repo_root/scripts/build-model.sh" --default-only  # the tests' models are the test command's
 setup_seconds=$((SECONDS - start))
 
 cache=${MIEN_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/mien}

@@ -7,7 +7,14 @@
 # Each is rebuilt only when its inputs change: the ICT-FaceKit manifest, the builder's
 # source files, or the build options (recorded in a stamp beside the model).
 # Needs the `mien` binary (scripts/build.sh) and the data (scripts/fetch-data.sh).
+# --default-only builds the default model alone (the main job's; the others are the tests').
 set -euo pipefail
+default_only=false
+case "${1:-}" in
+  "") ;;
+  --default-only) default_only=true ;;
+  *) echo "usage: build-model.sh [--default-only]" >&2; exit 2 ;;
+esac
 repo_root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cache=${MIEN_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/mien}
 mien="${MIEN_BUILD_DIR:-$repo_root/build}/tools/mien"
@@ -37,6 +44,7 @@ build_model() { # name, then the options of `mien model build`
 
 # ICT's first 50 identity modes, fitted from 70 identities (docs/model.md, "The identity floor").
 build_model default --layout bilinear --identity-space ict --identity-modes 51 --training-identities 70
+$default_only && exit 0
 build_model additive --layout additive --identity-modes 100
 # The exact model of the fitting tests: ICT with its first 50 identity modes.
 build_model additive50 --layout additive --identity-modes 50
