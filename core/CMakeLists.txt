@@ -14,6 +14,7 @@ add_library(mien_core
   src/base/run_lock.cpp
   src/base/text_file.cpp
   src/base/utf8.cpp
+  src/image/byte_curve.cpp
   src/image/frame_rate.cpp
   src/image/frame_sequence.cpp
   src/image/image.cpp

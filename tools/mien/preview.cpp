@@ -10,6 +10,7 @@
 #include "canvas.hpp"
 #include "mien/base/atomic_file.hpp"
 #include "mien/base/error.hpp"
+#include "mien/image/byte_curve.hpp"
 #include "mien/image/image.hpp"
 #include "mien/image/image_view.hpp"
 #include "mien/image/srgb.hpp"
@@ -17,8 +18,16 @@
 namespace mien::cli {
 namespace {
 
-// The frame's display window as 8-bit sRGB BGR (outside the data window: black).
+// A linear value's 8-bit sRGB code in the previews.
+unsigned char preview_code_by_formula(float linear) {
+  return static_cast<unsigned char>(std::lround(255.0 * srgb_encode(linear)));
+}
+
+// The frame's display window as 8-bit sRGB BGR (outside the data window: black). The codes come
+// from the curve's steps (the formula's codes, without a power per value: the previews of a
+// 1080p edit read some 80 frames).
 cv::Mat display_frame(const std::string& path) {
+  static const ByteCurve preview_code(preview_code_by_formula);
   const Image image = read_image(path);
   cv::Mat out(image.display_window.height, image.display_window.width, CV_8UC3, cv::Scalar(0, 0, 0));
   const int channels = image.channel_count();
@@ -29,8 +38,7 @@ cv::Mat display_frame(const std::string& path) {
       if (ox < 0 || oy < 0 || ox >= out.cols || oy >= out.rows) continue;
       cv::Vec3b& pixel = out.at<cv::Vec3b>(oy, ox);
       for (int c = 0; c < 3; ++c)
-        pixel[2 - c] = static_cast<unsigned char>(
-            std::lround(255.0 * srgb_encode(image.at(x, y, std::min(c, channels - 1)))));
+        pixel[2 - c] = preview_code(image.at(x, y, std::min(c, channels - 1)));
     }
   return out;
 }

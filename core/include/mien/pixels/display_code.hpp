@@ -9,11 +9,10 @@ namespace mien {
 // power per value), rounded. Non-finite values give 0.
 unsigned char display_code_by_formula(float linear);
 
-// The same code without a power: the formula never decreases in `linear` (checked over every
-// float in [0, 1]), so the code is the number of the 255 values where it steps up that lie at
-// or below `linear`, found from a table of 4,096 equal intervals of [0, 1]. The same result
-// as the formula for every float (DisplayCodeTest); about a fifth of the background flow's
-// time at 1080p was the formula's power and rounding.
+// The same code without a power, by the formula's steps (mien/image/byte_curve.hpp; the
+// formula never decreases, checked over every float in [0, 1]). The same result as the formula
+// for every float (DisplayCodeTest); about a fifth of the background flow's time at 1080p was
+// the formula's power and rounding.
 unsigned char display_code(float linear);
 
 }  // namespace mien
