@@ -63,6 +63,9 @@ target_include_directories(fit_candidate_rows_test PRIVATE ${PROJECT_SOURCE_DIR}
 mien_test(image/image_test)
 mien_test(image/warp_test)
 mien_test(image/byte_curve_test)
+add_test(NAME byte_curve_exhaustive_test
+         COMMAND byte_curve_test --gtest_also_run_disabled_tests --gtest_filter=ByteCurveExhaustive.*)
+set_tests_properties(byte_curve_exhaustive_test PROPERTIES LABELS long)
 mien_test(review/jaw_width_test)
 mien_test(sidecar/landmark_track_test)
 mien_test(track/landmark_tracker_test support/rotated_frames.cpp opencv_core opencv_imgproc)

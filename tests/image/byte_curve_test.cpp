@@ -1,6 +1,7 @@
 // A byte curve's table against its formula: the preview's sRGB codes (in double precision) and
 // a curve that steps only once, for every 61st float in [0, 1], the floats next to each step,
-// values outside [0, 1] and non-finite ones; and a formula that decreases, refused.
+// values outside [0, 1] and non-finite ones; a formula that decreases, refused; and (`long`)
+// the two curves in use on every float of [0, 1].
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +12,7 @@
 #include "mien/base/error.hpp"
 #include "mien/image/byte_curve.hpp"
 #include "mien/image/srgb.hpp"
+#include "mien/pixels/display_code.hpp"
 
 namespace mien {
 namespace {
@@ -60,6 +62,25 @@ TEST(ByteCurveTest, ACurveWithOneStepHasItWhereTheFormulaDoes) {
 }
 
 TEST(ByteCurveTest, AFormulaThatDecreasesIsRefused) { EXPECT_THROW(ByteCurve{falls}, Error); }
+
+// Every float of [0, 1], about a billion, through both curves in use: a formula whose rounding
+// made it step down and up again between two found steps would show here. Disabled in the
+// ordinary run (a minute under instrumentation); byte_curve_exhaustive_test runs it, `long`.
+TEST(ByteCurveExhaustive, DISABLED_TheCurvesInUseAreTheirFormulasOnEveryFloatOfZeroToOne) {
+  const ByteCurve preview(srgb_code);
+  std::uint32_t one;
+  const float one_float = 1.0f;
+  std::memcpy(&one, &one_float, sizeof one);
+  long preview_differs = 0, display_differs = 0;
+  for (std::uint32_t bits = 0; bits <= one; ++bits) {
+    float v;
+    std::memcpy(&v, &bits, sizeof v);
+    preview_differs += preview(v) != srgb_code(v);
+    display_differs += display_code(v) != display_code_by_formula(v);
+  }
+  EXPECT_EQ(preview_differs, 0);
+  EXPECT_EQ(display_differs, 0);
+}
 
 }  // namespace
 }  // namespace mien

@@ -166,6 +166,11 @@ int run_edit(const std::vector<std::string>& args) {
   const RunLock work_lock((work / ".mien-edit.mien-lock").string(), work.string(), "mien edit",
                           RunLock::IfHeld::refuse);
   const SequenceLock output_lock(out, RunLock::IfHeld::refuse, "mien edit");
+  if (!keep_flow && fs::exists(work / "flow"))
+    std::fprintf(stderr,
+                 "mien: warning: %s holds flow frames of an earlier run; this run writes none "
+                 "(--keep-flow writes them), so they are not this edit's\n",
+                 (work / "flow").string().c_str());
   const auto in_work = [&](const std::string& name) { return (work / name).string(); };
   StageTimes times;
 
@@ -237,8 +242,13 @@ int run_edit(const std::vector<std::string>& args) {
   blend.threads = threads;
   blend.lock_output = false;  // held for the whole edit (output_lock)
   FaceBoxes faces;
-  times.run("mien flow and blend",
-            [&] { faces = run_flow_and_blend_pass(flow_job, blend, keep_flow); });
+  times.run("mien flow and blend", [&] {
+    // The frames fastest.png frames the face in: their flow is rendered even where the edit
+    // leaves them alone, for its box.
+    const std::vector<int> previewed =
+        review_edit(in_work("fit.json"), in_work("retime.json"), frames).fastest;
+    faces = run_flow_and_blend_pass(flow_job, blend, keep_flow, previewed);
+  });
 
   if (a.has("check")) {
     // The closed loop: the edited frames tracked and fitted like a shot of their own; their

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <memory>
 #include <mutex>
+#include <set>
 
 #include "blend_pass.hpp"
 #include "frame_pool.hpp"
@@ -42,7 +43,8 @@ double largest_displacement(const Image& flow) {
 }  // namespace
 
 FaceBoxes run_flow_and_blend_pass(const FlowJob& flow_job, const BlendJob& blend_job,
-                                  bool keep_flow) {
+                                  bool keep_flow, const std::vector<int>& boxes_wanted) {
+  const std::set<int> box_wanted(boxes_wanted.begin(), boxes_wanted.end());
   const FrameSequence source(flow_job.source), flow_out(flow_job.out), out(blend_job.out);
   const std::string model_path = resolve_model_path(flow_job.model);
   const auto shared_model = shared_face_model(model_path);  // read once per process
@@ -75,7 +77,7 @@ FaceBoxes run_flow_and_blend_pass(const FlowJob& flow_job, const BlendJob& blend
   for_each_frame(pass.frames, blend_job.threads, "flow and blend", [&](int t) {
     const Image target = read_image(source.path(t));
     const bool alone = edit.leaves_alone(t);
-    if (alone && !keep_flow) {
+    if (alone && !keep_flow && box_wanted.count(t) == 0) {
       write_image(out.path(t), target);  // the edit leaves this frame alone: I_t as it is
       tally.add(true, 0, t);
       return;

@@ -11,7 +11,10 @@ namespace mien::cli {
 
 // Renders `flow`'s frames and blends them as `blend` says (blend.flow is not read). With
 // `keep_flow`, also writes the flow frames to flow.out, as `mien flow` does. Everything is
-// checked before the first frame is written, as the two commands check it.
-FaceBoxes run_flow_and_blend_pass(const FlowJob& flow, const BlendJob& blend, bool keep_flow);
+// checked before the first frame is written, as the two commands check it. Returns the face's
+// box of every frame whose flow it rendered: those the edit changes, and `boxes_wanted` (the
+// previews' frames) even where the edit leaves them alone.
+FaceBoxes run_flow_and_blend_pass(const FlowJob& flow, const BlendJob& blend, bool keep_flow,
+                                  const std::vector<int>& boxes_wanted);
 
 }  // namespace mien::cli

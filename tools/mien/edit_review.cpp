@@ -61,13 +61,20 @@ EditReview review_edit(const FitSidecar& fit, const RetimeSidecar& retime,
   return review;
 }
 
+EditReview review_edit(const std::string& fit_path, const std::string& retime_path,
+                       const std::vector<int>& frames) {
+  const FitSidecar fit = read_fit_sidecar(fit_path);
+  const double fps = fit.frame_rate.value_or(kAssumedFrameRate);  // the shot's rate
+  return review_edit(fit, read_retime_sidecar(retime_path), frames, fps);
+}
+
 void write_edit_previews(const FrameSequence& source, const FrameSequence& edited,
                          const FaceBoxes& faces, const std::string& fit_path,
                          const std::string& retime_path, const std::vector<int>& frames,
                          const std::string& folder) {
-  const FitSidecar fit = read_fit_sidecar(fit_path);
-  const double fps = fit.frame_rate.value_or(kAssumedFrameRate);  // the shot's rate
-  const EditReview review = review_edit(fit, read_retime_sidecar(retime_path), frames, fps);
+  const EditReview review = review_edit(fit_path, retime_path, frames);
+  const double fps =
+      read_fit_sidecar(fit_path).frame_rate.value_or(kAssumedFrameRate);  // the shot's rate
   const auto in_folder = [&](const char* name) {
     return (std::filesystem::path(folder) / name).string();
   };

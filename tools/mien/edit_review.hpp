@@ -28,6 +28,9 @@ struct EditReview {
 // `frames`: the edited frames, ascending, all held by both sidecars.
 EditReview review_edit(const FitSidecar& fit, const RetimeSidecar& retime,
                        const std::vector<int>& frames, double fps);
+// The same from the sidecars' files, at the fit's frame rate (25 when it states none).
+EditReview review_edit(const std::string& fit_path, const std::string& retime_path,
+                       const std::vector<int>& frames);
 
 // What the previews frame the face by: the face's box (flow matte > 0) of each frame whose
 // flow `mien edit` rendered, in display-window pixels, and the frame's size; or (`mien

@@ -86,11 +86,12 @@ Rect face_box(const ConstImageView& flow, double& area) {
   int x0 = b.x + b.width, y0 = b.y + b.height, x1 = -1, y1 = -1;
   area = 0;
   for (int y = b.y; y < b.y + b.height; ++y) {
-    const float* matte = flow.pixel(b.x, y) + 3;
-    for (int x = b.x; x < b.x + b.width; ++x, matte += flow.channels) {
+    const float* row = flow.pixel(b.x, y);
+    for (int x = b.x; x < b.x + b.width; ++x) {
+      const float matte = row[static_cast<size_t>(x - b.x) * flow.channels + 3];
       // Only a finite matte above 0 counts (NaN fails the first test, +inf the second).
-      if (!(*matte > 0) || !(*matte <= std::numeric_limits<float>::max())) continue;
-      area += std::min(*matte, 1.0f);
+      if (!(matte > 0) || !(matte <= std::numeric_limits<float>::max())) continue;
+      area += std::min(matte, 1.0f);
       x0 = std::min(x0, x), y0 = std::min(y0, y), x1 = std::max(x1, x), y1 = std::max(y1, y);
     }
   }
@@ -103,10 +104,12 @@ cv::Mat outside_face(const ConstImageView& flow, const Rect& work) {
   cv::Mat outside(work.height, work.width, CV_8UC1, cv::Scalar(255));
   const Rect inside = intersect(work, flow.bounds);
   for (int y = inside.y; y < inside.y + inside.height; ++y) {
-    const float* matte = flow.pixel(inside.x, y) + 3;
+    const float* pixels = flow.pixel(inside.x, y);
     unsigned char* row = outside.ptr<unsigned char>(y - work.y) + (inside.x - work.x);
-    for (int x = 0; x < inside.width; ++x, matte += flow.channels)
-      if (*matte >= 0.5f && *matte <= std::numeric_limits<float>::max()) row[x] = 0;
+    for (int x = 0; x < inside.width; ++x) {
+      const float matte = pixels[static_cast<size_t>(x) * flow.channels + 3];
+      if (matte >= 0.5f && matte <= std::numeric_limits<float>::max()) row[x] = 0;
+    }
   }
   return outside;
 }

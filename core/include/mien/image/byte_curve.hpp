@@ -2,7 +2,7 @@
 // the codes' steps instead of its formula: a power and a rounding per value cost more than a
 // table lookup, and a frame has millions of values. Exact: for a formula that never decreases
 // over the floats of [0, 1], the code of v there is the number of steps at or below v, found
-// from 4,096 equal intervals of [0, 1]; values outside [0, 1] (and NaN) are given to the
+// from 4,096 equal intervals of [0, 1]; values outside (0, 1] (and NaN) are given to the
 // formula itself.
 #pragma once
 
@@ -19,7 +19,8 @@ class ByteCurve {
   explicit ByteCurve(Formula formula);
 
   unsigned char operator()(float linear) const {
-    if (!(linear >= 0.0f && linear <= 1.0f)) return formula_(linear);
+    // 0 and -0 too: the steps' search never asked the formula of -0, and 0 is cheap for it.
+    if (!(linear > 0.0f && linear <= 1.0f)) return formula_(linear);
     int code = first_code_[min(kIntervals - 1, static_cast<int>(linear * kIntervals))];
     // The steepest part of a display curve (near 0) steps about once per interval.
     while (code < 255 && steps_[code] <= linear) ++code;

@@ -9,10 +9,10 @@ namespace mien {
 // power per value), rounded. Non-finite values give 0.
 unsigned char display_code_by_formula(float linear);
 
-// The same code without a power, by the formula's steps (mien/image/byte_curve.hpp; the
-// formula never decreases, checked over every float in [0, 1]). The same result as the formula
-// for every float (DisplayCodeTest); about a fifth of the background flow's time at 1080p was
-// the formula's power and rounding.
+// The same code without a power, by the formula's steps (mien/image/byte_curve.hpp). The same
+// result as the formula for every float in [0, 1] (byte_curve_exhaustive_test, `long`, asks
+// both of each) and for every other value (DisplayCodeTest); about a fifth of the background
+// flow's time at 1080p was the formula's power and rounding.
 unsigned char display_code(float linear);
 
 }  // namespace mien
