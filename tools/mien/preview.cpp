@@ -95,8 +95,19 @@ bool write_before_after_movie(const FrameSequence& source, const FrameSequence& 
   if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) return false;
   if (frames.empty()) throw Error({path, {}, {}}, "no frames for a movie");
   const cv::Mat first = display_frame(source.path(frames.front()));
+  // A 1080p plate side by side made a 3840-pixel movie, whose encoding was most of the
+  // previews' time: each side is reduced to at most kMovieSideWidth pixels wide.
+  const double reduction = std::min(1.0, static_cast<double>(kMovieSideWidth) / first.cols);
+  const cv::Size side(std::max(1, static_cast<int>(std::lround(first.cols * reduction))),
+                      std::max(1, static_cast<int>(std::lround(first.rows * reduction))));
+  const auto shown = [&](const cv::Mat& frame) {
+    if (side == frame.size()) return frame;
+    cv::Mat reduced;
+    cv::resize(frame, reduced, side, 0, 0, cv::INTER_AREA);
+    return reduced;
+  };
   // Even sizes for yuv420p: the side-by-side frame is padded by a pixel where needed.
-  const int width = (2 * first.cols + 1) / 2 * 2, height = (first.rows + 1) / 2 * 2;
+  const int width = (2 * side.width + 1) / 2 * 2, height = (side.height + 1) / 2 * 2;
   // Written as every output is (mien/base/atomic_file.hpp): a folder or device refused, a link
   // written through, a temporary named by host and process that a dead run's cleanup removes.
   AtomicFile file(path);
@@ -114,8 +125,8 @@ bool write_before_after_movie(const FrameSequence& source, const FrameSequence& 
       pclose(pipe);
       throw Error({edited.path(frame), frame, {}}, "frame size differs from the first source frame's");
     }
-    before.copyTo(both(cv::Rect(0, 0, first.cols, first.rows)));
-    after.copyTo(both(cv::Rect(first.cols, 0, first.cols, first.rows)));
+    shown(before).copyTo(both(cv::Rect(0, 0, side.width, side.height)));
+    shown(after).copyTo(both(cv::Rect(side.width, 0, side.width, side.height)));
     written = written && std::fwrite(both.data, 1, both.total() * 3, pipe) == both.total() * 3;
   }
   if (pclose(pipe) != 0 || !written)

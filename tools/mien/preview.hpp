@@ -20,7 +20,10 @@ void write_contact_sheet(const FrameSequence& source, const FrameSequence& edite
 // Up to `count` frames evenly across `frames`, ends included.
 std::vector<int> spread_frames(const std::vector<int>& frames, size_t count);
 
-// False (and nothing written) when ffmpeg is not installed.
+// The source and the edit side by side, each at most kMovieSideWidth pixels wide (a larger
+// plate is reduced; the face's detail is fastest.png's). False (and nothing written) when
+// ffmpeg is not installed.
+constexpr int kMovieSideWidth = 1280;
 bool write_before_after_movie(const FrameSequence& source, const FrameSequence& edited,
                               const std::vector<int>& frames, const std::string& path, double fps);
 
