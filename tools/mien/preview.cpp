@@ -5,9 +5,12 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
+#include <future>
 #include <memory>
 
 #include "canvas.hpp"
+#include "frame_pool.hpp"
 #include "mien/base/atomic_file.hpp"
 #include "mien/base/error.hpp"
 #include "mien/image/byte_curve.hpp"
@@ -57,6 +60,20 @@ std::string shell_quote(const std::string& text) {
   return quoted + "'";
 }
 
+// make(i) for every i in [0, count), as many at once as there are cores (reading the frames
+// was most of the previews' time at 1080p), each batch handed to `take` in order. The first
+// exception is rethrown once its batch has ended.
+void make_in_batches(size_t count, const std::function<cv::Mat(size_t i)>& make,
+                     const std::function<void(const cv::Mat& made)>& take) {
+  const size_t batch = static_cast<size_t>(thread_count(0));
+  for (size_t first = 0; first < count; first += batch) {
+    std::vector<std::future<cv::Mat>> made;
+    for (size_t i = first; i < std::min(count, first + batch); ++i)
+      made.push_back(std::async(std::launch::async, make, i));
+    for (auto& one : made) take(one.get());
+  }
+}
+
 }  // namespace
 
 std::vector<int> spread_frames(const std::vector<int>& frames, size_t count) {
@@ -69,22 +86,28 @@ std::vector<int> spread_frames(const std::vector<int>& frames, size_t count) {
 void write_contact_sheet(const FrameSequence& source, const FrameSequence& edited,
                          const std::vector<int>& picked, const std::string& path, const Rect& crop) {
   if (picked.empty()) throw Error({path, {}, {}}, "no frames for a contact sheet");
-  std::vector<cv::Mat> rows;
-  for (const FrameSequence* sequence : {&source, &edited}) {
-    std::vector<cv::Mat> tiles;
-    for (int frame : picked) {
-      cv::Mat tile = display_frame(sequence->path(frame));
-      if (!is_empty(crop)) {
-        const cv::Rect inside = cv::Rect(crop.x, crop.y, crop.width, crop.height) & cv::Rect(0, 0, tile.cols, tile.rows);
-        if (!inside.empty()) tile = tile(inside).clone();
-      }
-      label(tile, (sequence == &source ? "source " : "edit ") + std::to_string(frame));
-      tiles.push_back(tile);
+  // Tile i: the source's frames, then the edit's.
+  const auto tile_of = [&](size_t i) {
+    const bool is_source = i < picked.size();
+    const int frame = picked[i % picked.size()];
+    cv::Mat tile = display_frame((is_source ? source : edited).path(frame));
+    if (!is_empty(crop)) {
+      const cv::Rect inside =
+          cv::Rect(crop.x, crop.y, crop.width, crop.height) & cv::Rect(0, 0, tile.cols, tile.rows);
+      if (!inside.empty()) tile = tile(inside).clone();
     }
-    cv::Mat row;
-    cv::hconcat(tiles, row);
-    rows.push_back(row);
-  }
+    label(tile, (is_source ? "source " : "edit ") + std::to_string(frame));
+    return tile;
+  };
+  std::vector<cv::Mat> tiles;
+  make_in_batches(2 * picked.size(), tile_of, [&](const cv::Mat& tile) { tiles.push_back(tile); });
+  std::vector<cv::Mat> rows(2);
+  cv::hconcat(std::vector<cv::Mat>(tiles.begin(),
+                                   tiles.begin() + static_cast<std::ptrdiff_t>(picked.size())),
+              rows[0]);
+  cv::hconcat(
+      std::vector<cv::Mat>(tiles.begin() + static_cast<std::ptrdiff_t>(picked.size()), tiles.end()),
+      rows[1]);
   cv::Mat sheet;
   cv::vconcat(rows, sheet);
   write_canvas(path, sheet);
@@ -95,8 +118,8 @@ bool write_before_after_movie(const FrameSequence& source, const FrameSequence& 
   if (std::system("command -v ffmpeg >/dev/null 2>&1") != 0) return false;
   if (frames.empty()) throw Error({path, {}, {}}, "no frames for a movie");
   const cv::Mat first = display_frame(source.path(frames.front()));
-  // A 1080p plate side by side made a 3840-pixel movie, whose encoding was most of the
-  // previews' time: each side is reduced to at most kMovieSideWidth pixels wide.
+  // A 1080p plate side by side made a 3840-pixel movie: each side is reduced to at most
+  // kMovieSideWidth pixels wide.
   const double reduction = std::min(1.0, static_cast<double>(kMovieSideWidth) / first.cols);
   const cv::Size side(std::max(1, static_cast<int>(std::lround(first.cols * reduction))),
                       std::max(1, static_cast<int>(std::lround(first.rows * reduction))));
@@ -117,17 +140,28 @@ bool write_before_after_movie(const FrameSequence& source, const FrameSequence& 
                               " -i - -c:v libx264 -pix_fmt yuv420p -crf 16 " + shell_quote(temporary);
   FILE* pipe = popen(command.c_str(), "w");
   if (!pipe) throw Error({path, {}, {}}, "cannot start ffmpeg");
-  bool written = true;
-  for (int frame : frames) {
+  // One movie frame: the two EXRs read and shown side by side.
+  const auto compose = [&](int frame) {
     cv::Mat both(height, width, CV_8UC3, cv::Scalar(0, 0, 0));
     const cv::Mat before = display_frame(source.path(frame)), after = display_frame(edited.path(frame));
-    if (before.size() != first.size() || after.size() != first.size()) {
-      pclose(pipe);
-      throw Error({edited.path(frame), frame, {}}, "frame size differs from the first source frame's");
-    }
+    if (before.size() != first.size() || after.size() != first.size())
+      throw Error({edited.path(frame), frame, {}},
+                  "frame size differs from the first source frame's");
     shown(before).copyTo(both(cv::Rect(0, 0, side.width, side.height)));
     shown(after).copyTo(both(cv::Rect(side.width, 0, side.width, side.height)));
-    written = written && std::fwrite(both.data, 1, both.total() * 3, pipe) == both.total() * 3;
+    return both;
+  };
+  bool written = true;
+  try {
+    make_in_batches(
+        frames.size(), [&](size_t i) { return compose(frames[i]); },
+        [&](const cv::Mat& both) {
+          written =
+              written && std::fwrite(both.data, 1, both.total() * 3, pipe) == both.total() * 3;
+        });
+  } catch (...) {
+    pclose(pipe);
+    throw;
   }
   if (pclose(pipe) != 0 || !written)
     throw Error({path, {}, {}}, "ffmpeg failed to encode the preview");
