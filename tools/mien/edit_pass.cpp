@@ -90,10 +90,12 @@ FaceBoxes run_flow_and_blend_pass(const FlowJob& flow_job, const BlendJob& blend
       write_image(flow_out.path(t), face_flow);
     }
     {
+      const Rect box = matte_box(face_flow);
+      const double frame_largest = largest_displacement(face_flow);
       const std::lock_guard<std::mutex> lock(mutex);
-      boxes.of_frame[t] = matte_box(face_flow);
+      boxes.of_frame[t] = box;
       boxes.width = face_flow.display_window.width, boxes.height = face_flow.display_window.height;
-      largest = std::max(largest, largest_displacement(face_flow));
+      largest = std::max(largest, frame_largest);
     }
     if (alone) {
       write_image(out.path(t), target);
