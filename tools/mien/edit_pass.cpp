@@ -1,6 +1,6 @@
 #include "edit_pass.hpp"
 
-#include <cmath>
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 #include <mutex>
@@ -29,15 +29,6 @@ ImageHeader header_of(const Image& frame) {
   header.channels = frame.channels;
   header.pixel_aspect = frame.pixel_aspect;
   return header;
-}
-
-// The largest face displacement of a flow image, as `mien flow` reports it.
-double largest_displacement(const Image& flow) {
-  double largest = 0;
-  for (size_t i = 0; i < flow.pixels.size(); i += 4)
-    if (flow.pixels[i + 3] > 0)
-      largest = std::max(largest, std::hypot(double{flow.pixels[i]}, double{flow.pixels[i + 1]}));
-  return largest;
 }
 
 }  // namespace
@@ -91,7 +82,7 @@ FaceBoxes run_flow_and_blend_pass(const FlowJob& flow_job, const BlendJob& blend
     }
     {
       const Rect box = matte_box(face_flow);
-      const double frame_largest = largest_displacement(face_flow);
+      const double frame_largest = largest_face_displacement(face_flow);
       const std::lock_guard<std::mutex> lock(mutex);
       boxes.of_frame[t] = box;
       boxes.width = face_flow.display_window.width, boxes.height = face_flow.display_window.height;

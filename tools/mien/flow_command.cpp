@@ -105,10 +105,7 @@ void run_flow_job(const FlowJob& job) {
     const bool alone = edit.leaves_alone(t);
     flow.attributes = flow_provenance(retime_checksum, t, edit.source_position(t), alone);
     write_image(out.path(t), flow);
-    double frame_largest = 0;
-    for (size_t i = 0; i < flow.pixels.size(); i += 4)
-      if (flow.pixels[i + 3] > 0)
-        frame_largest = std::max(frame_largest, std::hypot(double{flow.pixels[i]}, double{flow.pixels[i + 1]}));
+    const double frame_largest = largest_face_displacement(flow);
     const std::lock_guard<std::mutex> lock(mutex);
     largest = std::max(largest, frame_largest);
     left_alone += alone;

@@ -1,5 +1,6 @@
 #include "mien/pixels/flow_image.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -47,6 +48,15 @@ Image make_flow_image(const ImageHeader& frame) {
   flow.file_pixel_type = PixelType::float32;  // half would quantise 50 px to 1/32 px
   flow.pixels.assign(flow.value_count(), 0.0f);
   return flow;
+}
+
+double largest_face_displacement(const Image& flow) {
+  double largest = 0;
+  const size_t channels = flow.channels.size();
+  for (size_t i = 0; channels >= 4 && i + 3 < flow.pixels.size(); i += channels)
+    if (flow.pixels[i + 3] > 0)
+      largest = std::max(largest, std::hypot(double{flow.pixels[i]}, double{flow.pixels[i + 1]}));
+  return largest;
 }
 
 std::map<std::string, std::string> flow_provenance(uint32_t retime_checksum, int frame,

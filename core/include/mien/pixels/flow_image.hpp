@@ -23,6 +23,9 @@ namespace mien {
 // A zero flow image (R, G, B, A float32) over the display window of `frame`.
 Image make_flow_image(const ImageHeader& frame);
 
+// The largest displacement |(R, G)| in pixels where the matte is above 0; 0 without a face.
+double largest_face_displacement(const Image& flow);
+
 std::map<std::string, std::string> flow_provenance(uint32_t retime_checksum, int frame,
                                                    double source_position, bool leaves_alone);
 
